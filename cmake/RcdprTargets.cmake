@@ -1,0 +1,31 @@
+# Helpers shared by every folder: one library per top-level folder, warnings on, exported as rcdpr::<name>.
+
+add_library(rcdpr_compile_options INTERFACE)
+target_compile_options(rcdpr_compile_options INTERFACE -Wall -Wextra -Wpedantic)
+if(RCDPR_SANITIZE)
+  target_compile_options(rcdpr_compile_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rcdpr_compile_options INTERFACE -fsanitize=address,undefined)
+endif()
+install(TARGETS rcdpr_compile_options EXPORT rcdprTargets)
+
+# rcdpr_add_library(<name> SOURCES ... HEADERS ... DEPENDS ...)
+# Creates target rcdpr_<name> with alias rcdpr::<name>; headers install under include/ keeping
+# their path from the project root, so "systems/framework/context.h" works both in-tree and installed.
+function(rcdpr_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
+  add_library(rcdpr_${name} ${ARG_SOURCES} ${ARG_HEADERS})
+  add_library(rcdpr::${name} ALIAS rcdpr_${name})
+  set_target_properties(rcdpr_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME rcdpr_${name})
+  target_include_directories(rcdpr_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(rcdpr_${name} PUBLIC ${ARG_DEPENDS} PRIVATE rcdpr_compile_options)
+  install(TARGETS rcdpr_${name} EXPORT rcdprTargets
+    ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+  foreach(header ${ARG_HEADERS})
+    file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${header})
+    get_filename_component(directory ${relative} DIRECTORY)
+    install(FILES ${header} DESTINATION include/${directory})
+  endforeach()
+endfunction()

@@ -1,0 +1,142 @@
+#include "systems/analysis/cvode_integrator.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+namespace rcdpr::systems {
+
+CvodeIntegrator::CvodeIntegrator(const System& system, const Settings& settings)
+    : Integrator(system), settings_(settings) {
+  const bool tolerances_ok = settings.relative_tolerance > 0.0 && settings.absolute_tolerance > 0.0 &&
+                             std::isfinite(settings.relative_tolerance) && std::isfinite(settings.absolute_tolerance);
+  if (!tolerances_ok || !(settings.max_step_s >= 0.0) || settings.max_steps_per_interval <= 0) {
+    std::ostringstream message;
+    message << "CvodeIntegrator: needs relative and absolute tolerances > 0, max step >= 0 s and max steps > 0; got "
+            << settings.relative_tolerance << ", " << settings.absolute_tolerance << ", " << settings.max_step_s
+            << " s, " << settings.max_steps_per_interval;
+    throw std::invalid_argument(message.str());
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() { FreeAll(); }
+
+void CvodeIntegrator::FreeAll() {
+  if (cvode_memory_ != nullptr) CVodeFree(&cvode_memory_);
+  if (nonlinear_solver_ != nullptr) SUNNonlinSolFree(nonlinear_solver_);
+  if (linear_solver_ != nullptr) SUNLinSolFree(linear_solver_);
+  if (jacobian_ != nullptr) SUNMatDestroy(jacobian_);
+  if (state_ != nullptr) N_VDestroy(state_);
+  if (sundials_context_ != nullptr) SUNContext_Free(&sundials_context_);
+  cvode_memory_ = nullptr;
+  nonlinear_solver_ = nullptr;
+  linear_solver_ = nullptr;
+  jacobian_ = nullptr;
+  state_ = nullptr;
+  sundials_context_ = nullptr;
+}
+
+void CvodeIntegrator::Check(int flag, const char* call, double time_s) const {
+  if (flag >= 0) return;
+  char* name = CVodeGetReturnFlagName(flag);
+  std::ostringstream message;
+  message.precision(17);
+  message << "CvodeIntegrator: " << call << " failed with " << (name != nullptr ? name : "an unknown flag") << " ("
+          << flag << ") at t = " << time_s << " s while integrating system '" << system_.get_name() << "'";
+  if (!last_cvode_message_.empty()) message << ": " << last_cvode_message_;
+  std::free(name);
+  throw std::runtime_error(message.str());
+}
+
+void CvodeIntegrator::Create(const Context& context) {
+  FreeAll();
+  size_ = context.num_continuous_states();
+  const double t0 = context.get_time();
+  if (SUNContext_Create(nullptr, &sundials_context_) != 0) {
+    throw std::runtime_error("CvodeIntegrator: SUNContext_Create failed");
+  }
+  state_ = N_VNew_Serial(size_, sundials_context_);
+  const bool bdf = settings_.method == Method::kBdf;
+  cvode_memory_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, sundials_context_);
+  if (state_ == nullptr || cvode_memory_ == nullptr) throw std::runtime_error("CvodeIntegrator: allocation failed");
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(state_), size_) = context.get_continuous_state();
+  Check(CVodeInit(cvode_memory_, &CvodeIntegrator::RightHandSide, t0, state_), "CVodeInit", t0);
+  Check(CVodeSetUserData(cvode_memory_, this), "CVodeSetUserData", t0);
+  Check(CVodeSetErrHandlerFn(cvode_memory_, &CvodeIntegrator::KeepErrorMessage, this), "CVodeSetErrHandlerFn", t0);
+  Check(CVodeSStolerances(cvode_memory_, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "CVodeSStolerances", t0);
+  Check(CVodeSetMaxNumSteps(cvode_memory_, settings_.max_steps_per_interval), "CVodeSetMaxNumSteps", t0);
+  if (settings_.max_step_s > 0.0) Check(CVodeSetMaxStep(cvode_memory_, settings_.max_step_s), "CVodeSetMaxStep", t0);
+  if (bdf) {
+    jacobian_ = SUNDenseMatrix(size_, size_, sundials_context_);
+    linear_solver_ = SUNLinSol_Dense(state_, jacobian_, sundials_context_);
+    Check(CVodeSetLinearSolver(cvode_memory_, linear_solver_, jacobian_), "CVodeSetLinearSolver", t0);
+  } else {
+    nonlinear_solver_ = SUNNonlinSol_FixedPoint(state_, 0, sundials_context_);
+    Check(CVodeSetNonlinearSolver(cvode_memory_, nonlinear_solver_), "CVodeSetNonlinearSolver", t0);
+  }
+}
+
+void CvodeIntegrator::Reset(const Context& context) {
+  if (cvode_memory_ == nullptr || size_ != context.num_continuous_states()) {
+    Create(context);
+    steps_before_reset_ = 0;
+    return;
+  }
+  steps_before_reset_ = num_steps();
+  const double t0 = context.get_time();
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(state_), size_) = context.get_continuous_state();
+  Check(CVodeReInit(cvode_memory_, t0, state_), "CVodeReInit", t0);
+}
+
+void CvodeIntegrator::IntegrateTo(Context* context, double end_time_s) {
+  if (cvode_memory_ == nullptr) Reset(*context);
+  if (end_time_s <= context->get_time()) return;
+  Check(CVodeSetStopTime(cvode_memory_, end_time_s), "CVodeSetStopTime", context->get_time());
+  active_context_ = context;
+  callback_error_ = nullptr;
+  last_cvode_message_.clear();
+  sunrealtype reached = context->get_time();
+  const int flag = CVode(cvode_memory_, end_time_s, state_, &reached, CV_NORMAL);
+  active_context_ = nullptr;
+  if (callback_error_) std::rethrow_exception(callback_error_);
+  Check(flag, "CVode", reached);
+  context->SetTimeAndContinuousState(end_time_s, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(state_), size_));
+}
+
+long CvodeIntegrator::num_steps() const {
+  long steps = 0;
+  if (cvode_memory_ != nullptr) CVodeGetNumSteps(cvode_memory_, &steps);
+  return steps_before_reset_ + steps;
+}
+
+void CvodeIntegrator::KeepErrorMessage(int /*code*/, const char* /*module*/, const char* /*function*/, char* message,
+                                       void* user_data) {
+  // CVODE reports here before returning its failure flag; Check() puts the text in the exception
+  // instead of letting SUNDIALS print to stderr.
+  static_cast<CvodeIntegrator*>(user_data)->last_cvode_message_ = message != nullptr ? message : "";
+}
+
+int CvodeIntegrator::RightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try {
+    const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer(y), self->size_);
+    Eigen::Map<Eigen::VectorXd> derivatives(N_VGetArrayPointer(ydot), self->size_);
+    self->EvalDerivatives(self->active_context_, t, state, derivatives);
+    return 0;
+  } catch (...) {
+    // Exceptions must not unwind through SUNDIALS' C frames: keep it and make CVode stop.
+    self->callback_error_ = std::current_exception();
+    return -1;
+  }
+}
+
+}  // namespace rcdpr::systems

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <exception>
+#include <string>
+
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+#include <sundials/sundials_nonlinearsolver.h>
+#include <sundials/sundials_nvector.h>
+
+#include "systems/analysis/integrator.h"
+
+namespace rcdpr::systems {
+
+// SUNDIALS CVODE (variable order, variable step) integrating the continuous state of a Context:
+// BDF with Newton iteration and a dense linear solver for stiff systems, or Adams-Moulton with
+// fixed-point iteration for non-stiff ones. Each IntegrateTo stops exactly at its end time
+// (CVodeSetStopTime) and keeps CVODE's history for the next interval unless Reset is called.
+// CVODE failures become std::runtime_error carrying the flag name and the time.
+class CvodeIntegrator final : public Integrator {
+ public:
+  enum class Method { kBdf, kAdams };
+  struct Settings {
+    Method method = Method::kBdf;
+    double relative_tolerance = 1e-6;
+    double absolute_tolerance = 1e-8;
+    double max_step_s = 0.0;  // 0: no limit
+    long max_steps_per_interval = 100000;
+  };
+
+  CvodeIntegrator(const System& system, const Settings& settings);
+  ~CvodeIntegrator() override;
+
+  void Reset(const Context& context) override;
+  void IntegrateTo(Context* context, double end_time_s) override;
+  long num_steps() const override;
+
+ private:
+  static int RightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
+  static void KeepErrorMessage(int code, const char* module, const char* function, char* message, void* user_data);
+  void Create(const Context& context);
+  void Check(int flag, const char* call, double time_s) const;
+  void FreeAll();
+
+  Settings settings_;
+  SUNContext sundials_context_ = nullptr;
+  void* cvode_memory_ = nullptr;
+  N_Vector state_ = nullptr;
+  SUNMatrix jacobian_ = nullptr;
+  SUNLinearSolver linear_solver_ = nullptr;
+  SUNNonlinearSolver nonlinear_solver_ = nullptr;
+  long size_ = -1;
+  long steps_before_reset_ = 0;
+  Context* active_context_ = nullptr;
+  std::exception_ptr callback_error_;
+  std::string last_cvode_message_;
+};
+
+}  // namespace rcdpr::systems

@@ -1,0 +1,174 @@
+#include "systems/analysis/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "systems/analysis/cvode_integrator.h"
+#include "systems/analysis/runge_kutta4_integrator.h"
+
+namespace rcdpr::systems {
+namespace {
+
+constexpr double kRelativeTimeTolerance = 1e-12;
+
+bool SameInstant(double a, double b) {
+  return std::abs(a - b) <= kRelativeTimeTolerance * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+double EventTime(double offset_s, double period_s, long index) { return offset_s + static_cast<double>(index) * period_s; }
+
+// The first index whose time is not before `time_s` (within the tolerance).
+long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
+  long index = std::max(0L, static_cast<long>(std::floor((time_s - offset_s) / period_s)) - 1);
+  while (EventTime(offset_s, period_s, index) < time_s && !SameInstant(EventTime(offset_s, period_s, index), time_s)) {
+    ++index;
+  }
+  return index;
+}
+
+std::unique_ptr<Integrator> MakeIntegrator(const System& system, const IntegratorConfig& config) {
+  if (config.type == IntegratorType::kRungeKutta4) {
+    return std::make_unique<RungeKutta4Integrator>(system, config.fixed_step_s);
+  }
+  CvodeIntegrator::Settings settings;
+  settings.method = config.type == IntegratorType::kCvodeBdf ? CvodeIntegrator::Method::kBdf
+                                                             : CvodeIntegrator::Method::kAdams;
+  settings.relative_tolerance = config.relative_tolerance;
+  settings.absolute_tolerance = config.absolute_tolerance;
+  settings.max_step_s = config.max_step_s;
+  settings.max_steps_per_interval = config.max_steps_per_interval;
+  return std::make_unique<CvodeIntegrator>(system, settings);
+}
+
+}  // namespace
+
+Simulator::Simulator(const System& system, std::unique_ptr<Context> context, const IntegratorConfig& config)
+    : system_(system), context_(context != nullptr ? std::move(context) : system.CreateDefaultContext()) {
+  system_.ValidateContext(*context_, "Simulator");
+  if (!context_->is_root()) throw std::invalid_argument("Simulator: the context must be a root context");
+  set_integrator_config(config);
+}
+
+void Simulator::set_integrator_config(const IntegratorConfig& config) {
+  integrator_ = MakeIntegrator(system_, config);
+  config_ = config;
+  initialized_ = false;
+}
+
+void Simulator::ResetStatistics() {
+  statistics_ = {};
+  integrator_steps_offset_ = integrator_->num_steps();
+  derivative_evaluations_offset_ = integrator_->num_derivative_evaluations();
+}
+
+void Simulator::CollectEvents(Context* context) {
+  if (context->num_subcontexts() > 0) {
+    for (int i = 0; i < context->num_subcontexts(); ++i) CollectEvents(&context->get_mutable_subcontext(i));
+    return;
+  }
+  const auto* leaf = dynamic_cast<const LeafSystem*>(&context->get_system());
+  if (leaf == nullptr) return;
+  for (const PeriodicDiscreteUpdate& event : leaf->periodic_discrete_updates()) {
+    updates_.push_back({context, &event, 0, Eigen::VectorXd(context->get_discrete_state(event.group).size())});
+  }
+  for (const PeriodicPublish& event : leaf->periodic_publishes()) publishes_.push_back({context, &event, 0});
+  for (const PublishCallback& publish : leaf->per_step_publishes()) step_publishes_.push_back({context, &publish});
+}
+
+void Simulator::Initialize() {
+  updates_.clear();
+  publishes_.clear();
+  step_publishes_.clear();
+  CollectEvents(context_.get());
+  due_.clear();
+  due_.reserve(updates_.size());
+  const double now_s = context_->get_time();
+  for (TimedUpdate& u : updates_) u.next_index = FirstIndexAtOrAfter(u.event->offset_s, u.event->period_s, now_s);
+  for (TimedPublish& p : publishes_) p.next_index = FirstIndexAtOrAfter(p.event->offset_s, p.event->period_s, now_s);
+  if (context_->num_continuous_states() > 0) {
+    integrator_->Reset(*context_);
+    ++statistics_.integrator_resets;
+  }
+  integrator_inputs_version_ = context_->get_derivative_inputs_version();
+  initialized_ = true;
+  DispatchPublishes(now_s);
+}
+
+void Simulator::ApplyDueDiscreteUpdates(double time_s) {
+  due_.clear();
+  for (TimedUpdate& u : updates_) {
+    if (SameInstant(EventTime(u.event->offset_s, u.event->period_s, u.next_index), time_s)) due_.push_back(&u);
+  }
+  // Compute every update from the pre-update state, then write them together.
+  for (TimedUpdate* u : due_) {
+    u->next_value = u->leaf->get_discrete_state(u->event->group);
+    u->event->update(*u->leaf, u->next_value);
+    ++statistics_.discrete_updates;
+  }
+  for (TimedUpdate* u : due_) {
+    if (u->next_value != u->leaf->get_discrete_state(u->event->group)) {
+      u->leaf->get_mutable_discrete_state(u->event->group) = u->next_value;
+    }
+    ++u->next_index;
+  }
+}
+
+void Simulator::DispatchPublishes(double time_s) {
+  for (TimedPublish& p : publishes_) {
+    if (!SameInstant(EventTime(p.event->offset_s, p.event->period_s, p.next_index), time_s)) continue;
+    p.event->publish(*p.leaf);
+    ++p.next_index;
+    ++statistics_.publishes;
+  }
+  for (const StepPublish& p : step_publishes_) {
+    (*p.publish)(*p.leaf);
+    ++statistics_.publishes;
+  }
+  if (monitor_) monitor_(*context_);
+}
+
+double Simulator::NextEventTime(double end_time_s) const {
+  double next_s = end_time_s;
+  auto consider = [&](double t) {
+    if (t < next_s && !SameInstant(t, end_time_s)) next_s = t;
+  };
+  for (const TimedUpdate& u : updates_) consider(EventTime(u.event->offset_s, u.event->period_s, u.next_index));
+  for (const TimedPublish& p : publishes_) consider(EventTime(p.event->offset_s, p.event->period_s, p.next_index));
+  return next_s;
+}
+
+void Simulator::AdvanceTo(double end_time_s) {
+  if (!initialized_) Initialize();
+  double now_s = context_->get_time();
+  if (!std::isfinite(end_time_s) || (end_time_s < now_s && !SameInstant(end_time_s, now_s))) {
+    std::ostringstream message;
+    message.precision(17);
+    message << "Simulator::AdvanceTo: the end time " << end_time_s << " s is not finite or lies before the current time "
+            << now_s << " s";
+    throw std::invalid_argument(message.str());
+  }
+  const bool has_continuous_state = context_->num_continuous_states() > 0;
+  while (!SameInstant(now_s, end_time_s)) {
+    ApplyDueDiscreteUpdates(now_s);
+    const double next_s = NextEventTime(end_time_s);
+    if (has_continuous_state) {
+      if (context_->get_derivative_inputs_version() != integrator_inputs_version_) {
+        integrator_->Reset(*context_);
+        ++statistics_.integrator_resets;
+        integrator_inputs_version_ = context_->get_derivative_inputs_version();
+      }
+      integrator_->IntegrateTo(context_.get(), next_s);
+    } else {
+      context_->SetTime(next_s);
+    }
+    now_s = next_s;
+    ++statistics_.steps;
+    DispatchPublishes(now_s);
+  }
+  statistics_.integrator_steps = integrator_->num_steps() - integrator_steps_offset_;
+  statistics_.derivative_evaluations = integrator_->num_derivative_evaluations() - derivative_evaluations_offset_;
+}
+
+}  // namespace rcdpr::systems

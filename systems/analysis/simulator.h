@@ -1,0 +1,115 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "systems/analysis/integrator.h"
+#include "systems/framework/context.h"
+#include "systems/framework/leaf_system.h"
+#include "systems/framework/system.h"
+
+namespace rcdpr::systems {
+
+enum class IntegratorType { kCvodeBdf, kCvodeAdams, kRungeKutta4 };
+
+struct IntegratorConfig {
+  IntegratorType type = IntegratorType::kCvodeBdf;
+  double relative_tolerance = 1e-6;  // CVODE
+  double absolute_tolerance = 1e-8;  // CVODE
+  double max_step_s = 0.0;           // CVODE: 0 means no limit
+  long max_steps_per_interval = 100000;
+  double fixed_step_s = 1e-3;  // RK4
+};
+
+struct SimulatorStatistics {
+  long steps = 0;                 // simulator steps: intervals between event times
+  long integrator_steps = 0;      // internal steps of the integrator
+  long derivative_evaluations = 0;
+  long discrete_updates = 0;      // discrete update callbacks run
+  long publishes = 0;             // publish callbacks run (periodic and per-step)
+  long integrator_resets = 0;     // integrator (re)initialisations
+};
+
+// Advances a System in time. Between event times it integrates the continuous state (CVODE BDF or
+// Adams, or fixed-step RK4); at each event time it runs the periodic discrete updates due then.
+//
+// Timing. Event k of a periodic event fires at offset + k * period, computed from the integer k,
+// so times never drift; two events are simultaneous when their times agree within 1e-12 (relative,
+// absolute below 1 s). AdvanceTo(t) handles events in [now, t) and ends with the state at t before
+// the updates due at t (as Drake does): a 1 ms update fires exactly 10,000 times in AdvanceTo(10).
+//
+// Order at one instant. All discrete updates due at the same time read the state from before any
+// of them (simultaneous semantics), then their results are written together; so the result does
+// not depend on an order. Updates are computed in subsystem order. Publish events see the state at
+// the end of a step: periodic publishes due then, then per-step publishes, then the monitor.
+//
+// The integrator is reset only when something its derivatives see changed other than through
+// integration (Context::get_derivative_inputs_version): a discrete update that changed a value,
+// a parameter, a fixed input, or state set by the user. Steady-state AdvanceTo allocates nothing.
+class Simulator {
+ public:
+  using Monitor = std::function<void(const Context&)>;
+
+  // Simulates `system` (which must outlive the simulator) in `context` (a root context of it),
+  // or in a new default context when null.
+  explicit Simulator(const System& system, std::unique_ptr<Context> context = nullptr,
+                     const IntegratorConfig& config = {});
+
+  // Replaces the integrator; takes effect at the next Initialize.
+  void set_integrator_config(const IntegratorConfig& config);
+  const IntegratorConfig& get_integrator_config() const { return config_; }
+  // Called after Initialize and after every step.
+  void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
+
+  // Prepares events from the context's current time and state and resets the integrator;
+  // publishes once. Call again after changing the context by hand to start a new run.
+  void Initialize();
+  void AdvanceTo(double end_time_s);
+
+  const Context& get_context() const { return *context_; }
+  Context& get_mutable_context() { return *context_; }
+  const SimulatorStatistics& get_statistics() const { return statistics_; }
+  void ResetStatistics();
+
+ private:
+  struct TimedUpdate {
+    Context* leaf;
+    const PeriodicDiscreteUpdate* event;
+    long next_index;
+    Eigen::VectorXd next_value;  // scratch: the value the update computes
+  };
+  struct TimedPublish {
+    const Context* leaf;
+    const PeriodicPublish* event;
+    long next_index;
+  };
+  struct StepPublish {
+    const Context* leaf;
+    const PublishCallback* publish;
+  };
+
+  void CollectEvents(Context* context);
+  void ApplyDueDiscreteUpdates(double time_s);
+  void DispatchPublishes(double time_s);
+  double NextEventTime(double end_time_s) const;
+
+  const System& system_;
+  std::unique_ptr<Context> context_;
+  IntegratorConfig config_;
+  std::unique_ptr<Integrator> integrator_;
+  Monitor monitor_;
+  std::vector<TimedUpdate> updates_;
+  std::vector<TimedPublish> publishes_;
+  std::vector<StepPublish> step_publishes_;
+  std::vector<TimedUpdate*> due_;
+  std::uint64_t integrator_inputs_version_ = 0;
+  bool initialized_ = false;
+  long integrator_steps_offset_ = 0;
+  long derivative_evaluations_offset_ = 0;
+  SimulatorStatistics statistics_;
+};
+
+}  // namespace rcdpr::systems

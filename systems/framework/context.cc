@@ -1,0 +1,221 @@
+#include "systems/framework/context.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "systems/framework/leaf_system.h"
+#include "systems/framework/system.h"
+
+namespace rcdpr::systems {
+namespace {
+
+constexpr int kTimeTicket = 0;
+
+// SplitMix64: derives well-separated child seeds from a parent seed and a child index.
+std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// Builds the message only on failure, so that the checks cost nothing on the hot path.
+template <class Describe>
+void CheckSize(const char* caller, const Describe& what, Eigen::Index expected, Eigen::Index got) {
+  if (expected != got) {
+    throw std::invalid_argument(std::string(caller) + ": " + what() + " has size " + std::to_string(expected) +
+                                ", got a value of size " + std::to_string(got));
+  }
+}
+
+}  // namespace
+
+Context::Context(const System* system) : system_(system) {}
+
+Context::~Context() = default;
+
+void Context::SetTime(double time_s) {
+  root_->time_ = time_s;
+  InvalidateTicket(kTimeTicket, true);
+}
+
+Eigen::Map<const Eigen::VectorXd> Context::get_continuous_state() const {
+  return {root_->continuous_storage_.data() + continuous_offset_, continuous_size_};
+}
+
+Eigen::Map<Eigen::VectorXd> Context::get_mutable_continuous_state() {
+  InvalidateContinuousState();
+  return {root_->continuous_storage_.data() + continuous_offset_, continuous_size_};
+}
+
+void Context::SetContinuousState(const Eigen::Ref<const Eigen::VectorXd>& state) {
+  CheckSize("Context::SetContinuousState", [this] { return "the continuous state of " + DescribeSystem(); },
+            continuous_size_, state.size());
+  get_mutable_continuous_state() = state;
+}
+
+void Context::SetTimeAndContinuousState(double time_s, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  if (!is_root()) {
+    throw std::logic_error("Context::SetTimeAndContinuousState: only for a root context, called on " +
+                           DescribeSystem());
+  }
+  CheckSize("Context::SetTimeAndContinuousState", [this] { return "the continuous state of " + DescribeSystem(); },
+            continuous_size_, state.size());
+  time_ = time_s;
+  continuous_storage_ = state;
+  InvalidateTicket(kTimeTicket, false);
+  InvalidateTicket(ticket_continuous_, false);
+}
+
+Eigen::Map<const Eigen::VectorXd> Context::get_discrete_state(int group) const {
+  CheckGroupIndex(group, "Context::get_discrete_state");
+  const GroupSlice& slice = root_->all_groups_[groups_[group]];
+  return {root_->discrete_storage_.data() + slice.offset, slice.size};
+}
+
+Eigen::Map<Eigen::VectorXd> Context::get_mutable_discrete_state(int group) {
+  CheckGroupIndex(group, "Context::get_mutable_discrete_state");
+  InvalidateDiscreteStateOfGroup(groups_[group]);
+  const GroupSlice& slice = root_->all_groups_[groups_[group]];
+  return {root_->discrete_storage_.data() + slice.offset, slice.size};
+}
+
+void Context::SetDiscreteState(int group, const Eigen::Ref<const Eigen::VectorXd>& value) {
+  CheckGroupIndex(group, "Context::SetDiscreteState");
+  CheckSize("Context::SetDiscreteState",
+            [&] { return "discrete group " + std::to_string(group) + " of " + DescribeSystem(); },
+            root_->all_groups_[groups_[group]].size, value.size());
+  get_mutable_discrete_state(group) = value;
+}
+
+const Eigen::VectorXd& Context::get_numeric_parameter(int index) const {
+  CheckParameterIndex(index, "Context::get_numeric_parameter");
+  return parameters_[index];
+}
+
+Eigen::VectorXd& Context::get_mutable_numeric_parameter(int index) {
+  CheckParameterIndex(index, "Context::get_mutable_numeric_parameter");
+  InvalidateTicket(ticket_parameters_, true);
+  return parameters_[index];
+}
+
+void Context::SetNumericParameter(int index, const Eigen::Ref<const Eigen::VectorXd>& value) {
+  CheckParameterIndex(index, "Context::SetNumericParameter");
+  CheckSize("Context::SetNumericParameter",
+            [&] { return "parameter " + std::to_string(index) + " of " + DescribeSystem(); },
+            parameters_[index].size(), value.size());
+  get_mutable_numeric_parameter(index) = value;
+}
+
+void Context::SetRandomSeed(std::uint64_t seed) {
+  random_seed_ = seed;
+  if (leaf_ != nullptr) {
+    leaf_->SetRandomState(this);
+    return;
+  }
+  for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->SetRandomSeed(MixSeed(seed, i));
+}
+
+const Context& Context::get_subcontext(int index) const {
+  if (index < 0 || index >= num_subcontexts()) {
+    throw std::out_of_range("Context::get_subcontext: " + DescribeSystem() + " has " +
+                            std::to_string(num_subcontexts()) + " subcontexts, asked for index " +
+                            std::to_string(index));
+  }
+  return *children_[index];
+}
+
+Context& Context::get_mutable_subcontext(int index) {
+  return const_cast<Context&>(static_cast<const Context*>(this)->get_subcontext(index));
+}
+
+std::string Context::DescribeSystem() const {
+  std::string text = "system '" + system_->get_name() + "'";
+  if (parent_ != nullptr) text += " in diagram '" + parent_->system_->get_name() + "'";
+  return text;
+}
+
+AbstractValue& Context::abstract_state(int index) const {
+  if (index < 0 || index >= num_abstract_states()) {
+    throw std::out_of_range("Context::get_abstract_state: " + DescribeSystem() + " has " +
+                            std::to_string(num_abstract_states()) + " abstract states, asked for index " +
+                            std::to_string(index));
+  }
+  return *abstract_states_[index];
+}
+
+void Context::CheckGroupIndex(int group, const char* caller) const {
+  if (group < 0 || group >= num_discrete_state_groups()) {
+    throw std::out_of_range(std::string(caller) + ": " + DescribeSystem() + " has " +
+                            std::to_string(num_discrete_state_groups()) + " discrete state groups, asked for group " +
+                            std::to_string(group));
+  }
+}
+
+void Context::CheckParameterIndex(int index, const char* caller) const {
+  if (index < 0 || index >= num_numeric_parameters()) {
+    throw std::out_of_range(std::string(caller) + ": " + DescribeSystem() + " has " +
+                            std::to_string(num_numeric_parameters()) + " numeric parameters, asked for index " +
+                            std::to_string(index));
+  }
+}
+
+const Eigen::VectorXd& Context::EvalInput(int port) const {
+  const internal::InputSource& source = input_sources_[port];
+  if (source.upstream != nullptr) return source.upstream->EvalLeafOutput(source.upstream_output);
+  const Context& owner = *source.fixed_owner;
+  if (!owner.fixed_[source.fixed_port]) {
+    std::string message = "InputPort::Eval: " + system_->get_input_port(port).Describe();
+    if (&owner != this) {
+      message += ", exported as " + owner.system_->get_input_port(source.fixed_port).Describe() + ",";
+    }
+    throw std::logic_error(message + " is neither connected nor fixed");
+  }
+  return owner.fixed_values_[source.fixed_port];
+}
+
+const Eigen::VectorXd& Context::EvalOutput(int port) const {
+  if (leaf_ != nullptr) return EvalLeafOutput(port);
+  const internal::OutputSource& source = output_sources_[port];
+  return source.leaf->EvalLeafOutput(source.output);
+}
+
+const Eigen::VectorXd& Context::EvalLeafOutput(int port) const {
+  internal::CacheEntry& entry = cache_[port];
+  if (!entry.valid) {
+    leaf_->CalcOutput(*this, port, entry.value);
+    entry.valid = true;
+  }
+  return entry.value;
+}
+
+void Context::FixInput(int port, const Eigen::Ref<const Eigen::VectorXd>& value) {
+  if (!fixable_[port]) {
+    const internal::InputSource& source = input_sources_[port];
+    std::string where = source.upstream != nullptr
+                            ? "it is connected to " +
+                                  source.upstream->system_->get_output_port(source.upstream_output).Describe()
+                            : "it is exported as " +
+                                  source.fixed_owner->system_->get_input_port(source.fixed_port).Describe() +
+                                  "; fix that port instead";
+    throw std::logic_error("InputPort::FixValue: cannot fix " + system_->get_input_port(port).Describe() + ": " +
+                           where);
+  }
+  fixed_values_[port] = value;
+  fixed_[port] = true;
+  InvalidateTicket(ticket_fixed_inputs_[port], true);
+}
+
+void Context::InvalidateTicket(int ticket, bool counts_as_outside_change) {
+  const internal::Ticket& entry = root_->tickets_[ticket];
+  for (internal::CacheEntry* dependent : entry.dependents) dependent->valid = false;
+  if (counts_as_outside_change && entry.reaches_derivatives) ++root_->derivative_inputs_version_;
+}
+
+void Context::InvalidateContinuousState() { InvalidateTicket(ticket_continuous_, true); }
+
+void Context::InvalidateDiscreteStateOfGroup(int group) {
+  InvalidateTicket(root_->all_groups_[group].owner->ticket_discrete_, true);
+}
+
+}  // namespace rcdpr::systems

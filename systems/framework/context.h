@@ -1,0 +1,194 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "systems/framework/abstract_value.h"
+
+namespace rcdpr::systems {
+
+class Context;
+class InputPort;
+class LeafSystem;
+class OutputPort;
+class System;
+
+namespace internal {
+
+class ContextTreeBuilder;
+
+// One output value of one leaf system in one Context.
+struct CacheEntry {
+  Eigen::VectorXd value;
+  bool valid = false;
+};
+
+// Where an input port of a context takes its value, resolved through every diagram level: the
+// output of an upstream leaf, or else the value fixed on `fixed_owner` (the context where the
+// chain of exports ends).
+struct InputSource {
+  const Context* upstream = nullptr;
+  int upstream_output = -1;
+  Context* fixed_owner = nullptr;
+  int fixed_port = -1;
+};
+
+// Where an output port of a diagram context takes its value: an output of a leaf context.
+struct OutputSource {
+  const Context* leaf = nullptr;
+  int output = -1;
+};
+
+// What a change to one source of data (time, one system's state or parameters, one fixed input)
+// invalidates: the cached outputs downstream of it, and whether it reaches any time derivative.
+struct Ticket {
+  std::vector<CacheEntry*> dependents;
+  bool reaches_derivatives = false;
+};
+
+}  // namespace internal
+
+// All run-time data of one System: time, continuous state, discrete state groups, numeric
+// parameters, abstract state, fixed input values, the random seed and the output cache. A Context
+// of a Diagram is a tree of subcontexts, one per subsystem; state is stored once, contiguously, in
+// the root, and each subcontext views its slice. A System is const and shared; each simulation
+// (each thread) has its own Context.
+//
+// Writes through this class invalidate exactly the cached outputs that depend on what changed
+// (see Prerequisites). Getting mutable access counts as a change.
+class Context {
+ public:
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  ~Context();
+
+  const System& get_system() const { return *system_; }
+  bool is_root() const { return parent_ == nullptr; }
+
+  double get_time() const { return root_->time_; }
+  void SetTime(double time_s);
+
+  int num_continuous_states() const { return continuous_size_; }
+  Eigen::Map<const Eigen::VectorXd> get_continuous_state() const;
+  Eigen::Map<Eigen::VectorXd> get_mutable_continuous_state();
+  void SetContinuousState(const Eigen::Ref<const Eigen::VectorXd>& state);
+  // The integrator's path: sets time and the whole continuous state of this (root) context, and
+  // invalidates what depends on them, without counting as an outside change (see
+  // get_derivative_inputs_version).
+  void SetTimeAndContinuousState(double time_s, const Eigen::Ref<const Eigen::VectorXd>& state);
+
+  int num_discrete_state_groups() const { return static_cast<int>(groups_.size()); }
+  Eigen::Map<const Eigen::VectorXd> get_discrete_state(int group) const;
+  Eigen::Map<Eigen::VectorXd> get_mutable_discrete_state(int group);
+  void SetDiscreteState(int group, const Eigen::Ref<const Eigen::VectorXd>& value);
+
+  // Numeric parameters exist on leaf contexts.
+  int num_numeric_parameters() const { return static_cast<int>(parameters_.size()); }
+  const Eigen::VectorXd& get_numeric_parameter(int index) const;
+  Eigen::VectorXd& get_mutable_numeric_parameter(int index);
+  void SetNumericParameter(int index, const Eigen::Ref<const Eigen::VectorXd>& value);
+
+  // Abstract state exists on leaf contexts. It holds bookkeeping that no output or derivative
+  // depends on (logs, random engines, solver workspaces), so it is never part of caching and is
+  // mutable through a const Context: event callbacks, which see a const Context, update it.
+  int num_abstract_states() const { return static_cast<int>(abstract_states_.size()); }
+  template <class T>
+  const T& get_abstract_state(int index) const {
+    return abstract_state(index).get_value<T>();
+  }
+  template <class T>
+  T& get_mutable_abstract_state(int index) const {
+    return abstract_state(index).get_mutable_value<T>();
+  }
+
+  // The seed from which this context's random systems draw; setting it on a diagram context
+  // derives a distinct seed for every subcontext, then lets each random system re-seed.
+  std::uint64_t get_random_seed() const { return random_seed_; }
+  void SetRandomSeed(std::uint64_t seed);
+
+  int num_subcontexts() const { return static_cast<int>(children_.size()); }
+  const Context& get_subcontext(int index) const;
+  Context& get_mutable_subcontext(int index);
+
+  // Counts the changes, other than the integrator's own writes, that reach a time derivative
+  // (discrete updates that changed a value, parameters, fixed inputs, state set from outside). A
+  // simulator reinitialises its integrator when this moved. Kept on the root.
+  std::uint64_t get_derivative_inputs_version() const { return root_->derivative_inputs_version_; }
+
+  // "system 'plant' (in 'loop')": the system's name with its path, for messages.
+  std::string DescribeSystem() const;
+
+ private:
+  friend class InputPort;
+  friend class OutputPort;
+  friend class System;
+  friend class internal::ContextTreeBuilder;
+
+  explicit Context(const System* system);
+
+  // Abstract state is mutable through a const Context (see above).
+  AbstractValue& abstract_state(int index) const;
+  void CheckGroupIndex(int group, const char* caller) const;
+  void CheckParameterIndex(int index, const char* caller) const;
+
+  const Eigen::VectorXd& EvalInput(int port) const;
+  const Eigen::VectorXd& EvalOutput(int port) const;
+  const Eigen::VectorXd& EvalLeafOutput(int port) const;
+  void FixInput(int port, const Eigen::Ref<const Eigen::VectorXd>& value);
+
+  void InvalidateTicket(int ticket, bool counts_as_outside_change);
+  void InvalidateContinuousState();
+  void InvalidateDiscreteStateOfGroup(int group);
+
+  // Structure (set by ContextTreeBuilder).
+  const System* system_;
+  const LeafSystem* leaf_ = nullptr;  // null for diagram contexts
+  Context* parent_ = nullptr;
+  Context* root_ = this;
+  std::vector<std::unique_ptr<Context>> children_;
+
+  // Data owned by the root and viewed by every context.
+  double time_ = 0.0;
+  Eigen::VectorXd continuous_storage_;
+  Eigen::VectorXd discrete_storage_;
+  struct GroupSlice {
+    int offset;
+    int size;
+    Context* owner;  // the leaf context that declared the group
+  };
+  std::vector<GroupSlice> all_groups_;
+  std::vector<internal::Ticket> tickets_;
+  std::uint64_t derivative_inputs_version_ = 0;
+
+  // This context's view.
+  int continuous_offset_ = 0;
+  int continuous_size_ = 0;
+  std::vector<int> groups_;  // indices into root_->all_groups_
+  std::vector<Context*> leaves_with_continuous_state_;  // in this subtree, in state order
+
+  // Leaf data.
+  std::vector<Eigen::VectorXd> parameters_;
+  std::vector<std::unique_ptr<AbstractValue>> abstract_states_;
+  mutable std::vector<internal::CacheEntry> cache_;
+
+  // Inputs and outputs, resolved through the diagram tree.
+  std::vector<internal::InputSource> input_sources_;
+  std::vector<internal::OutputSource> output_sources_;  // diagram contexts only
+  std::vector<Eigen::VectorXd> fixed_values_;
+  std::vector<char> fixed_;
+  std::vector<char> fixable_;
+
+  // Tickets of this context (indices into root_->tickets_).
+  int ticket_continuous_ = -1;
+  int ticket_discrete_ = -1;
+  int ticket_parameters_ = -1;
+  std::vector<int> ticket_fixed_inputs_;
+
+  std::uint64_t random_seed_ = 0;
+};
+
+}  // namespace rcdpr::systems

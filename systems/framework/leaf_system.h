@@ -1,0 +1,112 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "systems/framework/abstract_value.h"
+#include "systems/framework/periodic_event.h"
+#include "systems/framework/prerequisites.h"
+#include "systems/framework/system.h"
+
+namespace rcdpr::systems {
+
+// The base class of every block users write. In its constructor a subclass declares its ports,
+// state, parameters and events (the Declare* methods, usable only there); it implements the
+// computations as const callbacks that read a Context. Outputs are cached per Context and
+// recomputed only when one of their declared Prerequisites changed.
+class LeafSystem : public System {
+ public:
+  using OutputCalc = std::function<void(const Context&, Eigen::Ref<Eigen::VectorXd>)>;
+
+  int num_continuous_states() const final { return static_cast<int>(default_continuous_state_.size()); }
+  int num_discrete_state_groups() const final { return static_cast<int>(default_discrete_states_.size()); }
+  int num_numeric_parameters() const { return static_cast<int>(default_parameters_.size()); }
+  int num_abstract_states() const { return static_cast<int>(abstract_models_.size()); }
+
+  bool HasDirectFeedthrough(int input, int output) const final;
+
+  // Declarations, as read by contexts and simulators.
+  const Eigen::VectorXd& default_continuous_state() const { return default_continuous_state_; }
+  const Eigen::VectorXd& default_discrete_state(int group) const;
+  const Eigen::VectorXd& default_numeric_parameter(int index) const;
+  const AbstractValue& abstract_state_model(int index) const;
+  const Prerequisites& output_prerequisites(int output) const;
+  const std::vector<PeriodicDiscreteUpdate>& periodic_discrete_updates() const { return discrete_updates_; }
+  const std::vector<PeriodicPublish>& periodic_publishes() const { return periodic_publishes_; }
+  const std::vector<PublishCallback>& per_step_publishes() const { return per_step_publishes_; }
+
+  // Computes output `output` into `value` (sized already). Called by the Context's cache.
+  void CalcOutput(const Context& context, int output, Eigen::Ref<Eigen::VectorXd> value) const;
+  // The hook behind CalcTimeDerivatives; the default throws (for systems with continuous state
+  // that forgot to implement it).
+  virtual void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const;
+  // Re-seeds this system's random engines from context->get_random_seed() and redraws any random
+  // state. Called by Context::SetRandomSeed and SetDefaultContext; the default does nothing.
+  virtual void SetRandomState(Context* context) const;
+
+ protected:
+  explicit LeafSystem(std::string name);
+
+  const InputPort& DeclareVectorInputPort(std::string name, int size);
+  const OutputPort& DeclareVectorOutputPort(std::string name, int size, OutputCalc calc,
+                                            Prerequisites prerequisites = Prerequisites::Everything());
+  template <class S>
+  const OutputPort& DeclareVectorOutputPort(std::string name, int size,
+                                            void (S::*calc)(const Context&, Eigen::Ref<Eigen::VectorXd>) const,
+                                            Prerequisites prerequisites = Prerequisites::Everything()) {
+    const S* self = static_cast<const S*>(this);
+    return DeclareVectorOutputPort(
+        std::move(name), size,
+        [self, calc](const Context& context, Eigen::Ref<Eigen::VectorXd> value) { (self->*calc)(context, value); },
+        std::move(prerequisites));
+  }
+
+  void DeclareContinuousState(int size);
+  void DeclareContinuousState(const Eigen::VectorXd& initial_state);
+  // Returns the index of the new group.
+  int DeclareDiscreteState(int size);
+  int DeclareDiscreteState(const Eigen::VectorXd& initial_state);
+  // Returns the index of the new parameter.
+  int DeclareNumericParameter(const Eigen::VectorXd& default_value);
+  // Returns the index of the new abstract state; each Context starts with a copy of `model`.
+  template <class T>
+  int DeclareAbstractState(T model) {
+    return DeclareAbstractStateValue(std::make_unique<Value<T>>(std::move(model)));
+  }
+
+  // Updates discrete group `group` at offset_s + k * period_s (k = 0, 1, ...). Each group is
+  // updated by one event at most.
+  void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s, int group, DiscreteUpdateCallback update);
+  template <class S>
+  void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s, int group,
+                                     void (S::*update)(const Context&, Eigen::Ref<Eigen::VectorXd>) const) {
+    const S* self = static_cast<const S*>(this);
+    DeclarePeriodicDiscreteUpdate(period_s, offset_s, group,
+                                  [self, update](const Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+                                    (self->*update)(context, next);
+                                  });
+  }
+  void DeclarePeriodicPublish(double period_s, double offset_s, PublishCallback publish);
+  // Publishes at the end of every simulator step (and once at Simulator::Initialize).
+  void DeclarePerStepPublish(PublishCallback publish);
+
+ private:
+  int DeclareAbstractStateValue(std::unique_ptr<AbstractValue> model);
+  void CheckPeriod(double period_s, double offset_s, const char* caller) const;
+
+  Eigen::VectorXd default_continuous_state_;
+  std::vector<Eigen::VectorXd> default_discrete_states_;
+  std::vector<Eigen::VectorXd> default_parameters_;
+  std::vector<std::unique_ptr<AbstractValue>> abstract_models_;
+  std::vector<OutputCalc> output_calcs_;
+  std::vector<Prerequisites> output_prerequisites_;
+  std::vector<PeriodicDiscreteUpdate> discrete_updates_;
+  std::vector<PeriodicPublish> periodic_publishes_;
+  std::vector<PublishCallback> per_step_publishes_;
+};
+
+}  // namespace rcdpr::systems
