@@ -9,6 +9,21 @@ if(RCDPR_SANITIZE)
 endif()
 install(TARGETS rcdpr_compile_options EXPORT rcdprTargets)
 
+# Vector instructions. Eigen's fixed-size types change alignment with the instruction set, so the
+# flags must be the same in every translation unit that shares them: they are PUBLIC (exported)
+# and reach consumers of the package too. AVX2+FMA is used when the build machine runs it.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+  RCDPR_HAVE_AVX2_FMA)
+unset(CMAKE_REQUIRED_FLAGS)
+option(RCDPR_USE_AVX2 "Compile with -mavx2 -mfma (on when the build machine supports it)" ${RCDPR_HAVE_AVX2_FMA})
+add_library(rcdpr_arch INTERFACE)
+if(RCDPR_USE_AVX2)
+  target_compile_options(rcdpr_arch INTERFACE -mavx2 -mfma)
+endif()
+install(TARGETS rcdpr_arch EXPORT rcdprTargets)
+
 # rcdpr_add_library(<name> SOURCES ... HEADERS ... DEPENDS ...)
 # Creates target rcdpr_<name> with alias rcdpr::<name>; headers install under include/ keeping
 # their path from the project root, so "systems/framework/context.h" works both in-tree and installed.
@@ -20,7 +35,7 @@ function(rcdpr_add_library name)
   target_include_directories(rcdpr_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:include>)
-  target_link_libraries(rcdpr_${name} PUBLIC ${ARG_DEPENDS} PRIVATE rcdpr_compile_options)
+  target_link_libraries(rcdpr_${name} PUBLIC ${ARG_DEPENDS} rcdpr_arch PRIVATE rcdpr_compile_options)
   install(TARGETS rcdpr_${name} EXPORT rcdprTargets
     ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
   foreach(header ${ARG_HEADERS})
