@@ -1,7 +1,9 @@
 # Helpers shared by every folder: one library per top-level folder, warnings on, exported as rcdpr::<name>.
 
 add_library(rcdpr_compile_options INTERFACE)
-target_compile_options(rcdpr_compile_options INTERFACE -Wall -Wextra -Wpedantic)
+# -ffp-contract=off: no fused multiply-adds the source did not ask for, so that Debug and Release
+# builds compute the same numbers (Eigen's kernels use FMA explicitly and are unaffected).
+target_compile_options(rcdpr_compile_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
 if(RCDPR_SANITIZE)
   target_compile_options(rcdpr_compile_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

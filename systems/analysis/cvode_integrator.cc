@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -79,6 +80,7 @@ void CvodeIntegrator::Create(const Context& context) {
     jacobian_ = SUNDenseMatrix(size_, size_, sundials_context_);
     linear_solver_ = SUNLinSol_Dense(state_, jacobian_, sundials_context_);
     Check(CVodeSetLinearSolver(cvode_memory_, linear_solver_, jacobian_), "CVodeSetLinearSolver", t0);
+    Check(CVodeSetJacFn(cvode_memory_, &CvodeIntegrator::DifferenceQuotientJacobian), "CVodeSetJacFn", t0);
   } else {
     nonlinear_solver_ = SUNNonlinSol_FixedPoint(state_, 0, sundials_context_);
     Check(CVodeSetNonlinearSolver(cvode_memory_, nonlinear_solver_), "CVodeSetNonlinearSolver", t0);
@@ -116,6 +118,32 @@ long CvodeIntegrator::num_steps() const {
   long steps = 0;
   if (cvode_memory_ != nullptr) CVodeGetNumSteps(cvode_memory_, &steps);
   return steps_before_reset_ + steps;
+}
+
+int CvodeIntegrator::DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian,
+                                                void* user_data, N_Vector perturbed, N_Vector perturbed_derivatives,
+                                                N_Vector /*unused*/) {
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try {
+    const long n = self->size_;
+    const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer(y), n);
+    const Eigen::Map<const Eigen::VectorXd> derivatives(N_VGetArrayPointer(fy), n);
+    Eigen::Map<Eigen::VectorXd> shifted(N_VGetArrayPointer(perturbed), n);
+    Eigen::Map<Eigen::VectorXd> shifted_derivatives(N_VGetArrayPointer(perturbed_derivatives), n);
+    const double root_epsilon = std::sqrt(std::numeric_limits<double>::epsilon());
+    shifted = state;
+    for (long j = 0; j < n; ++j) {
+      const double increment = root_epsilon * std::max(1.0, std::abs(state[j]));
+      shifted[j] = state[j] + increment;
+      self->EvalDerivatives(self->active_context_, t, shifted, shifted_derivatives);
+      Eigen::Map<Eigen::VectorXd>(SM_COLUMN_D(jacobian, j), n) = (shifted_derivatives - derivatives) / increment;
+      shifted[j] = state[j];
+    }
+    return 0;
+  } catch (...) {
+    self->callback_error_ = std::current_exception();
+    return -1;
+  }
 }
 
 void CvodeIntegrator::KeepErrorMessage(int /*code*/, const char* /*module*/, const char* /*function*/, char* message,

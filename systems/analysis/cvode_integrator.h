@@ -15,7 +15,8 @@ namespace rcdpr::systems {
 
 // SUNDIALS CVODE (variable order, variable step) integrating the continuous state of a Context:
 // BDF with Newton iteration and a dense linear solver for stiff systems, or Adams-Moulton with
-// fixed-point iteration for non-stiff ones. Each IntegrateTo stops exactly at its end time
+// fixed-point iteration for non-stiff ones. The BDF Jacobian is a forward difference quotient
+// computed here rather than by SUNDIALS, whose own allocates on every evaluation. Each IntegrateTo stops exactly at its end time
 // (CVodeSetStopTime) and keeps CVODE's history for the next interval unless Reset is called.
 // CVODE failures become std::runtime_error carrying the flag name and the time.
 class CvodeIntegrator final : public Integrator {
@@ -38,6 +39,8 @@ class CvodeIntegrator final : public Integrator {
 
  private:
   static int RightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
+  static int DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
+                                        N_Vector perturbed, N_Vector perturbed_derivatives, N_Vector unused);
   static void KeepErrorMessage(int code, const char* module, const char* function, char* message, void* user_data);
   void Create(const Context& context);
   void Check(int flag, const char* call, double time_s) const;

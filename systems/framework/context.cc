@@ -191,13 +191,13 @@ const Eigen::VectorXd& Context::EvalLeafOutput(int port) const {
 
 void Context::FixInput(int port, const Eigen::Ref<const Eigen::VectorXd>& value) {
   if (!fixable_[port]) {
-    const internal::InputSource& source = input_sources_[port];
-    std::string where = source.upstream != nullptr
-                            ? "it is connected to " +
-                                  source.upstream->system_->get_output_port(source.upstream_output).Describe()
-                            : "it is exported as " +
-                                  source.fixed_owner->system_->get_input_port(source.fixed_port).Describe() +
-                                  "; fix that port instead";
+    // Explain at the level of the diagram that holds this system.
+    const System& parent = *parent_->system_;
+    const SubsystemInputSource source = parent.GetSubsystemInputSource(index_in_parent_, port);
+    const std::string where =
+        source.kind == SubsystemInputSource::Kind::kSubsystemOutput
+            ? "it is connected to " + parent.get_subsystem(source.subsystem).get_output_port(source.port).Describe()
+            : "it is exported as " + parent.get_input_port(source.port).Describe() + "; fix that port instead";
     throw std::logic_error("InputPort::FixValue: cannot fix " + system_->get_input_port(port).Describe() + ": " +
                            where);
   }

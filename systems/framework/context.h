@@ -148,6 +148,7 @@ class Context {
   const System* system_;
   const LeafSystem* leaf_ = nullptr;  // null for diagram contexts
   Context* parent_ = nullptr;
+  int index_in_parent_ = -1;
   Context* root_ = this;
   std::vector<std::unique_ptr<Context>> children_;
 

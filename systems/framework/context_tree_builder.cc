@@ -35,7 +35,6 @@ class ContextTreeBuilder::DependencyGraph {
   Context* root_;
   std::vector<Context*> contexts_;  // pre-order: a subtree's leaves are contiguous
   std::vector<Context*> leaves_;
-  std::unordered_map<const Context*, int> index_in_parent_;
   std::unordered_map<const Context*, int> node_base_;
   std::vector<CacheEntry*> node_entry_;  // null for derivative nodes
   std::vector<std::vector<int>> edges_;
@@ -53,7 +52,7 @@ void ContextTreeBuilder::DependencyGraph::Build() {
 
 void ContextTreeBuilder::DependencyGraph::Collect(Context* context, int index_in_parent) {
   context->root_ = root_;
-  index_in_parent_[context] = index_in_parent;
+  context->index_in_parent_ = index_in_parent;
   contexts_.push_back(context);
   const System& system = *context->system_;
   context->leaf_ = dynamic_cast<const LeafSystem*>(&system);
@@ -123,7 +122,7 @@ void ContextTreeBuilder::DependencyGraph::ResolvePorts() {
       bool fixable = context->parent_ == nullptr;
       if (!fixable) {
         const SubsystemInputSource source =
-            context->parent_->system_->GetSubsystemInputSource(index_in_parent_.at(context), p);
+            context->parent_->system_->GetSubsystemInputSource(context->index_in_parent_, p);
         fixable = source.kind == SubsystemInputSource::Kind::kUnconnected;
       }
       context->fixable_[p] = fixable ? 1 : 0;
@@ -141,7 +140,7 @@ void ContextTreeBuilder::DependencyGraph::ResolvePorts() {
 InputSource ContextTreeBuilder::DependencyGraph::ResolveInput(Context* context, int port) {
   if (context->parent_ != nullptr) {
     Context* parent = context->parent_;
-    const SubsystemInputSource source = parent->system_->GetSubsystemInputSource(index_in_parent_.at(context), port);
+    const SubsystemInputSource source = parent->system_->GetSubsystemInputSource(context->index_in_parent_, port);
     switch (source.kind) {
       case SubsystemInputSource::Kind::kSubsystemOutput: {
         const OutputSource upstream = ResolveOutput(parent->children_[source.subsystem].get(), source.port);

@@ -11,22 +11,10 @@ System::System(std::string name) : name_(std::move(name)) {}
 
 System::~System() = default;
 
-const InputPort& System::get_input_port(int index) const {
-  if (index < 0 || index >= num_input_ports()) {
-    throw std::out_of_range("System::get_input_port: system '" + name_ + "' has " +
-                            std::to_string(num_input_ports()) + " input ports, asked for index " +
-                            std::to_string(index));
-  }
-  return *input_ports_[index];
-}
-
-const OutputPort& System::get_output_port(int index) const {
-  if (index < 0 || index >= num_output_ports()) {
-    throw std::out_of_range("System::get_output_port: system '" + name_ + "' has " +
-                            std::to_string(num_output_ports()) + " output ports, asked for index " +
-                            std::to_string(index));
-  }
-  return *output_ports_[index];
+void System::ThrowBadPortIndex(const char* caller, const char* kind, int index) const {
+  const int count = std::string(kind) == "input" ? num_input_ports() : num_output_ports();
+  throw std::out_of_range("System::" + std::string(caller) + ": system '" + name_ + "' has " + std::to_string(count) +
+                          " " + kind + " ports, asked for index " + std::to_string(index));
 }
 
 const InputPort& System::GetInputPort(const std::string& name) const {
@@ -88,11 +76,9 @@ SubsystemOutputRef System::GetExportedOutputSource(int output) const {
                          "' is not a diagram, asked for output " + std::to_string(output));
 }
 
-void System::ValidateContext(const Context& context, const char* caller) const {
-  if (&context.get_system() != this) {
-    throw std::logic_error(std::string(caller) + ": system '" + name_ + "' was given a context of system '" +
-                           context.get_system().get_name() + "'");
-  }
+void System::ThrowWrongContext(const Context& context, const char* caller) const {
+  throw std::logic_error(std::string(caller) + ": system '" + name_ + "' was given a context of system '" +
+                         context.get_system().get_name() + "'");
 }
 
 std::string System::GetGraphvizString() const {

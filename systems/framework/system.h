@@ -42,8 +42,14 @@ class System {
 
   int num_input_ports() const { return static_cast<int>(input_ports_.size()); }
   int num_output_ports() const { return static_cast<int>(output_ports_.size()); }
-  const InputPort& get_input_port(int index) const;
-  const OutputPort& get_output_port(int index) const;
+  const InputPort& get_input_port(int index) const {
+    if (index < 0 || index >= num_input_ports()) ThrowBadPortIndex("get_input_port", "input", index);
+    return *input_ports_[index];
+  }
+  const OutputPort& get_output_port(int index) const {
+    if (index < 0 || index >= num_output_ports()) ThrowBadPortIndex("get_output_port", "output", index);
+    return *output_ports_[index];
+  }
   // The port named `name`; throws, listing the existing names, when there is none.
   const InputPort& GetInputPort(const std::string& name) const;
   const OutputPort& GetOutputPort(const std::string& name) const;
@@ -73,7 +79,9 @@ class System {
   virtual SubsystemOutputRef GetExportedOutputSource(int output) const;
 
   // Throws std::logic_error unless `context` is a context of this system.
-  void ValidateContext(const Context& context, const char* caller) const;
+  void ValidateContext(const Context& context, const char* caller) const {
+    if (&context.get_system() != this) ThrowWrongContext(context, caller);
+  }
 
   // GraphViz pieces, used by GetGraphvizString and by diagrams drawing their subsystems: the
   // statements drawing this system with node id `id` (unique in the drawing), and the endpoint
@@ -89,6 +97,9 @@ class System {
   const OutputPort& AddOutputPort(std::string name, int size);
 
  private:
+  [[noreturn]] void ThrowBadPortIndex(const char* caller, const char* kind, int index) const;
+  [[noreturn]] void ThrowWrongContext(const Context& context, const char* caller) const;
+
   std::string name_;
   std::vector<std::unique_ptr<InputPort>> input_ports_;
   std::vector<std::unique_ptr<OutputPort>> output_ports_;

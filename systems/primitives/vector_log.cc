@@ -1,5 +1,6 @@
 #include "systems/primitives/vector_log.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -10,7 +11,23 @@ VectorLog::VectorLog(int size, int reserve_samples) : size_(size) {
   Reserve(reserve_samples);
 }
 
+VectorLog::VectorLog(const VectorLog& other) : size_(other.size_) {
+  Reserve(other.reserved_samples_);
+  times_.insert(times_.end(), other.times_.begin(), other.times_.end());
+  values_.insert(values_.end(), other.values_.begin(), other.values_.end());
+}
+
+VectorLog& VectorLog::operator=(const VectorLog& other) {
+  VectorLog copy(other);
+  size_ = copy.size_;
+  reserved_samples_ = copy.reserved_samples_;
+  times_.swap(copy.times_);
+  values_.swap(copy.values_);
+  return *this;
+}
+
 void VectorLog::Reserve(int num_samples) {
+  reserved_samples_ = std::max(reserved_samples_, num_samples);
   times_.reserve(num_samples);
   values_.reserve(static_cast<std::size_t>(num_samples) * size_);
 }

@@ -7,10 +7,12 @@
 namespace rcdpr::systems {
 
 // A time series of fixed-size vectors, as recorded by VectorLogSink. Storage grows only past the
-// reserved capacity.
+// reserved capacity, which copies keep (each Context starts from a copy of the model log).
 class VectorLog {
  public:
   explicit VectorLog(int size = 0, int reserve_samples = 0);
+  VectorLog(const VectorLog& other);
+  VectorLog& operator=(const VectorLog& other);
 
   int size() const { return size_; }
   int num_samples() const { return static_cast<int>(times_.size()); }
@@ -24,6 +26,7 @@ class VectorLog {
 
  private:
   int size_;
+  int reserved_samples_ = 0;
   std::vector<double> times_;
   std::vector<double> values_;
 };

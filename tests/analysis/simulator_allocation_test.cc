@@ -1,0 +1,77 @@
+// Steady-state stepping allocates nothing, as Drake's simulator_limit_malloc_test checks.
+#include <gtest/gtest.h>
+
+#include "diagrams/diagram_builder.h"
+#include "systems/analysis/simulator.h"
+#include "systems/plants/mass_spring_damper.h"
+#include "systems/primitives/adder.h"
+#include "systems/primitives/demultiplexer.h"
+#include "systems/primitives/gain.h"
+#include "systems/primitives/random_source.h"
+#include "systems/primitives/vector_log_sink.h"
+#include "systems/primitives/zero_order_hold.h"
+#include "tests/test_utilities/allocation_counter.h"
+
+namespace rcdpr::systems {
+namespace {
+
+// A plant under noisy sampled state feedback: u = first element of hold(gain .* x + noise), the
+// hold at 1 ms, the noise redrawn every 10 ms, the plant state logged at every step.
+std::unique_ptr<diagrams::Diagram> MakeLoop() {
+  diagrams::DiagramBuilder builder;
+  auto* plant = builder.AddSystem<MassSpringDamper>(1.0, 4.0, 0.4);
+  auto* gain = builder.AddSystem<Gain>(Eigen::Vector2d(-0.5, -0.2));
+  auto* noise = builder.AddSystem<RandomSource>(RandomSource::Distribution::kGaussian, 2, 0.01);
+  auto* sum = builder.AddSystem<Adder>(2, 2);
+  auto* hold = builder.AddSystem<ZeroOrderHold>(0.001, 2);
+  auto* split = builder.AddSystem<Demultiplexer>(std::vector<int>{1, 1});
+  auto* log = builder.AddSystem<VectorLogSink>(2, 0.0, 10000);
+  builder.Connect(*plant, *gain);
+  builder.Connect(gain->get_output_port(0), sum->get_input_port(0));
+  builder.Connect(noise->get_output_port(0), sum->get_input_port(1));
+  builder.Connect(*sum, *hold);
+  builder.Connect(*hold, *split);
+  builder.Connect(split->get_output_port(0), plant->get_input_port(0));
+  builder.Connect(*plant, *log);
+  return builder.Build("loop");
+}
+
+class SimulatorAllocation : public ::testing::TestWithParam<IntegratorType> {};
+
+TEST_P(SimulatorAllocation, SteadyStateAdvanceToDoesNotAllocate) {
+  if (!test::AllocationCounter::Available()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+  auto diagram = MakeLoop();
+  IntegratorConfig config;
+  config.type = GetParam();
+  Simulator simulator(*diagram, nullptr, config);
+  simulator.AdvanceTo(0.5);  // warm up: first-time setup may allocate
+  test::AllocationCounter::Start();
+  simulator.AdvanceTo(1.5);
+  const long allocations = test::AllocationCounter::Stop();
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(simulator.get_statistics().steps, 1000);
+}
+
+TEST(AllocationCounter, SeesAllocations) {
+  if (!test::AllocationCounter::Available()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+  test::AllocationCounter::Start();
+  Eigen::VectorXd v(100);
+  auto p = std::make_unique<int>(3);
+  const long allocations = test::AllocationCounter::Stop();
+  EXPECT_EQ(allocations, 2);
+  EXPECT_EQ(*p + v.size(), 103);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllIntegrators, SimulatorAllocation,
+                         ::testing::Values(IntegratorType::kCvodeBdf, IntegratorType::kCvodeAdams,
+                                           IntegratorType::kRungeKutta4),
+                         [](const auto& info) {
+                           switch (info.param) {
+                             case IntegratorType::kCvodeBdf: return "CvodeBdf";
+                             case IntegratorType::kCvodeAdams: return "CvodeAdams";
+                             default: return "RungeKutta4";
+                           }
+                         });
+
+}  // namespace
+}  // namespace rcdpr::systems

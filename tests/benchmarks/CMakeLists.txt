@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+
+# rcdpr_add_benchmark(<name> <source> <libraries...>): a Google Benchmark program (not run by ctest).
+function(rcdpr_add_benchmark name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark rcdpr_compile_options)
+endfunction()
+
+rcdpr_add_benchmark(framework_bench framework_bench.cc rcdpr::diagrams)

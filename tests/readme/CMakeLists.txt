@@ -1,0 +1,17 @@
+# The README's custom-diagram example must compile and run: extract its first C++ block at
+# configure time, build it, and run it as a test.
+set(readme ${PROJECT_SOURCE_DIR}/README.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${readme})
+file(READ ${readme} readme_text)
+string(FIND "${readme_text}" "```cpp\n" begin)
+if(begin LESS 0)
+  message(FATAL_ERROR "README.md has no ```cpp block for tests/readme to build")
+endif()
+math(EXPR begin "${begin} + 7")
+string(SUBSTRING "${readme_text}" ${begin} -1 rest)
+string(FIND "${rest}" "```" end)
+string(SUBSTRING "${rest}" 0 ${end} snippet)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cc "${snippet}")
+add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cc)
+target_link_libraries(readme_example PRIVATE rcdpr::diagrams rcdpr_compile_options)
+add_test(NAME readme_example COMMAND readme_example)
