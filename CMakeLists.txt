@@ -17,6 +17,7 @@ option(RCDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 include(cmake/RcdprTargets.cmake)
 

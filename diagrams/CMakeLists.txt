@@ -1,4 +1,4 @@
 rcdpr_add_library(diagrams
-  SOURCES diagram.cc diagram_builder.cc
-  HEADERS diagram.h diagram_builder.h
+  SOURCES closed_loop.cc diagram.cc diagram_builder.cc
+  HEADERS closed_loop.h diagram.h diagram_builder.h
   DEPENDS rcdpr::systems)

@@ -24,6 +24,18 @@ rcdpr_add_library(systems
     primitives/vector_log_sink.cc
     primitives/zero_order_hold.cc
     plants/mass_spring_damper.cc
+    config/config_file.cc
+    cdpr/bezier_trajectory.cc
+    cdpr/bezier_trajectory_source.cc
+    cdpr/cdpr_config.cc
+    cdpr/cdpr_model.cc
+    cdpr/cdpr_parameters.cc
+    cdpr/cdpr_plant.cc
+    cdpr/measurement_noise.cc
+    cdpr/pose_quality.cc
+    cdpr/slider_clamp.cc
+    controllers/computed_torque_controller.cc
+    controllers/tension_distribution.cc
   HEADERS
     framework/abstract_value.h
     framework/context.h
@@ -51,4 +63,16 @@ rcdpr_add_library(systems
     primitives/vector_log_sink.h
     primitives/zero_order_hold.h
     plants/mass_spring_damper.h
-  DEPENDS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial)
+    config/config_file.h
+    cdpr/bezier_trajectory.h
+    cdpr/bezier_trajectory_source.h
+    cdpr/cdpr_config.h
+    cdpr/cdpr_model.h
+    cdpr/cdpr_parameters.h
+    cdpr/cdpr_plant.h
+    cdpr/measurement_noise.h
+    cdpr/pose_quality.h
+    cdpr/slider_clamp.h
+    controllers/computed_torque_controller.h
+    controllers/tension_distribution.h
+  DEPENDS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial yaml-cpp)

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "diagrams/diagram.h"
+#include "systems/cdpr/bezier_trajectory_source.h"
+#include "systems/cdpr/cdpr_config.h"
+#include "systems/cdpr/cdpr_plant.h"
+#include "systems/cdpr/measurement_noise.h"
+#include "systems/cdpr/slider_clamp.h"
+#include "systems/primitives/vector_log_sink.h"
+
+namespace rcdpr::diagrams {
+
+// The two swappable controller blocks of the closed loop (DESIGN.md section 6).
+//  - The slider block outputs "slider_command" (4, m), the tension block "tension_command"
+//    (4, N); a block with a single 4-vector output may name it otherwise.
+//  - With no tension block, the slider block must output both (an end-to-end policy).
+//  - A slot left empty becomes a diagram input port of that name (how a learning environment
+//    feeds actions in).
+// Each input port of a block is connected by its name to the closed-loop signal of that name:
+// "desired_pose", "desired_velocity", "desired_acceleration" (3 each, from the trajectory),
+// "measured_pose", "measured_velocity" (3 each, with measurement noise), "realized_sliders" (4,
+// after the speed clamp), "realized_tensions" (4, after the tension limits), and, for the tension
+// block, "slider_command" (4).
+struct ControllerBlocks {
+  std::unique_ptr<systems::System> slider;
+  std::unique_ptr<systems::System> tension;
+};
+
+struct ClosedLoopOptions {
+  bool measurement_noise = true;
+  bool log = true;  // record the LogColumnNames() signals every simulation.log_period_s
+};
+
+// The closed-loop rCDPR diagram: trajectory source -> controller blocks -> slider clamp (eq. 1) and
+// tension limits -> plant (eq. 2) -> measurement noise -> back to the controllers, plus a logger.
+// It exports every signal above, and "pose", "velocity" (true state) and "pose_quality" (kappa,
+// lambda at the true pose) as diagram outputs, so that it can be nested (e.g. in a learning
+// environment). Swapping a block is one argument.
+class ClosedLoop {
+ public:
+  ClosedLoop(const systems::CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options = {});
+
+  const Diagram& diagram() const { return *diagram_; }
+  // Hands the diagram over (to nest it); the accessors below stay valid while it lives.
+  std::unique_ptr<Diagram> ReleaseDiagram() { return std::move(diagram_); }
+
+  // Sets up `context` (of the closed-loop diagram; a root context should first be reset with
+  // SetDefaultContext) for one episode: the random seed (which draws the trajectory and the noise),
+  // the platform at rest at the trajectory's start pose, the sliders at `initial_sliders_m`.
+  void PrepareEpisode(systems::Context* context, std::uint64_t seed, const Eigen::Vector4d& initial_sliders_m) const;
+  double GetDuration(const systems::Context& context) const;
+  // The log (needs options.log).
+  const systems::VectorLog& GetLog(const systems::Context& context) const;
+  // The log's rows, in order (time is the log's sample time).
+  static const std::vector<std::string>& LogColumnNames();
+
+  const systems::CdprConfig& config() const { return config_; }
+  const systems::CdprModel& model() const { return plant_->model(); }
+  const systems::CdprPlant& plant() const { return *plant_; }
+  const systems::BezierTrajectorySource& trajectory() const { return *trajectory_; }
+  const systems::SliderClamp& slider_clamp() const { return *clamp_; }
+  const systems::System* slider_block() const { return slider_block_; }
+  const systems::System* tension_block() const { return tension_block_; }
+
+ private:
+  const systems::Context& Find(const systems::System& subsystem, const systems::Context& context) const;
+
+  systems::CdprConfig config_;
+  std::unique_ptr<Diagram> diagram_;
+  const Diagram* diagram_view_ = nullptr;
+  const systems::CdprPlant* plant_ = nullptr;
+  const systems::BezierTrajectorySource* trajectory_ = nullptr;
+  const systems::SliderClamp* clamp_ = nullptr;
+  const systems::VectorLogSink* log_ = nullptr;
+  const systems::System* slider_block_ = nullptr;
+  const systems::System* tension_block_ = nullptr;
+};
+
+}  // namespace rcdpr::diagrams

@@ -1,0 +1,161 @@
+#include "systems/cdpr/cdpr_config.h"
+
+#include <cmath>
+
+namespace rcdpr::systems {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Vector2d ReadPoint(const ConfigNode& node, const std::string& key) {
+  const auto values = node.GetDoubles(key, 2);
+  return {values[0], values[1]};
+}
+
+double ReadPositive(const ConfigNode& node, const std::string& key, const std::string& unit) {
+  const double value = node.GetDouble(key);
+  if (!(value > 0.0)) node.Fail(key, "a value > 0 " + unit);
+  return value;
+}
+
+double ReadNonNegative(const ConfigNode& node, const std::string& key, const std::string& unit) {
+  const double value = node.GetDouble(key);
+  if (!(value >= 0.0)) node.Fail(key, "a value >= 0 " + unit);
+  return value;
+}
+
+CdprParameters ReadRobot(const ConfigNode& node) {
+  CdprParameters p;
+  p.frame_side_m = node.GetDouble("frame_side_m");
+  const auto travel = node.GetDoubles("slider_travel_m", 2);
+  p.slider_min_m = travel[0];
+  p.slider_max_m = travel[1];
+  const auto cables = node.GetMaps("cables");
+  if (cables.size() != kNumCables) node.Fail("cables", "a list of 4 cables");
+  for (int i = 0; i < kNumCables; ++i) {
+    p.cables[i].rail_origin_m = ReadPoint(cables[i], "rail_origin_m");
+    p.cables[i].rail_angle_rad = cables[i].GetDouble("rail_angle_deg") * kPi / 180.0;
+    p.cables[i].attachment_m = ReadPoint(cables[i], "attachment_m");
+    cables[i].RejectUnreadFields();
+  }
+  p.platform_width_m = node.GetDouble("platform_width_m");
+  p.platform_height_m = node.GetDouble("platform_height_m");
+  p.mass_kg = node.GetDouble("mass_kg");
+  p.inertia_kg_m2 = node.GetDouble("inertia_kg_m2");
+  p.linear_damping_n_s_per_m = node.GetDouble("linear_damping_n_s_per_m");
+  p.angular_damping_n_m_s_per_rad = node.GetDouble("angular_damping_n_m_s_per_rad");
+  p.tension_min_n = node.GetDouble("tension_min_n");
+  p.tension_max_n = node.GetDouble("tension_max_n");
+  p.slider_speed_limit_m_per_s = node.GetDouble("slider_speed_limit_m_per_s");
+  node.RejectUnreadFields();
+  const auto problems = FindParameterProblems(p);
+  if (!problems.empty()) node.Fail(problems.front().field, problems.front().expectation);
+  return p;
+}
+
+// True when `period` is a whole multiple (at least 1) of `step`, up to rounding.
+bool IsMultiple(double period, double step) {
+  const double ratio = period / step;
+  return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-9 * ratio;
+}
+
+SimulationConfig ReadSimulation(const ConfigNode& node) {
+  SimulationConfig s;
+  s.dynamics_period_s = ReadPositive(node, "dynamics_period_s", "s");
+  s.control_period_s = ReadPositive(node, "control_period_s", "s");
+  if (!IsMultiple(s.control_period_s, s.dynamics_period_s)) {
+    node.Fail("control_period_s", "a whole multiple of dynamics_period_s");
+  }
+  s.log_period_s = ReadPositive(node, "log_period_s", "s");
+  if (!IsMultiple(s.log_period_s, s.dynamics_period_s)) node.Fail("log_period_s", "a whole multiple of dynamics_period_s");
+  const std::string integrator = node.GetString("integrator");
+  if (integrator == "rk4") {
+    s.integrator.type = IntegratorType::kRungeKutta4;
+  } else if (integrator == "cvode-bdf") {
+    s.integrator.type = IntegratorType::kCvodeBdf;
+  } else if (integrator == "cvode-adams") {
+    s.integrator.type = IntegratorType::kCvodeAdams;
+  } else {
+    node.Fail("integrator", "one of rk4, cvode-bdf, cvode-adams");
+  }
+  s.integrator.fixed_step_s = s.dynamics_period_s;
+  s.integrator.relative_tolerance = ReadPositive(node, "relative_tolerance", "");
+  s.integrator.absolute_tolerance = ReadPositive(node, "absolute_tolerance", "");
+  node.RejectUnreadFields();
+  return s;
+}
+
+NoiseConfig ReadNoise(const ConfigNode& node) {
+  NoiseConfig n;
+  const double position = ReadNonNegative(node, "position_sigma_m", "m");
+  const double angle = ReadNonNegative(node, "angle_sigma_rad", "rad");
+  const double velocity = ReadNonNegative(node, "velocity_sigma_m_per_s", "m/s");
+  const double rate = ReadNonNegative(node, "angular_velocity_sigma_rad_per_s", "rad/s");
+  n.sigmas << position, position, angle, velocity, velocity, rate;
+  node.RejectUnreadFields();
+  return n;
+}
+
+TrajectoryConfig ReadTrajectory(const ConfigNode& node, const CdprParameters& robot) {
+  TrajectoryConfig t;
+  t.num_waypoints = node.GetInt("waypoints");
+  if (t.num_waypoints < 2) node.Fail("waypoints", "at least 2 waypoints");
+  const auto spacing = node.GetDoubles("waypoint_spacing_m", 2);
+  if (!(spacing[0] > 0.0 && spacing[0] <= spacing[1])) node.Fail("waypoint_spacing_m", "[min, max] with 0 < min <= max (m)");
+  t.spacing_min_m = spacing[0];
+  t.spacing_max_m = spacing[1];
+  t.peak_speed_m_per_s = ReadPositive(node, "peak_speed_m_per_s", "m/s");
+  t.kappa_margin = node.GetDouble("kappa_margin");
+  // Holding the platform at rest needs tensions tau = alpha z within [tension_min, tension_max],
+  // which exist exactly when kappa >= tension_min / tension_max: below it a reference could
+  // pass where no admissible tensions hold the platform.
+  const double static_limit = robot.tension_min_n / robot.tension_max_n;
+  if (!(t.kappa_margin >= static_limit && t.kappa_margin < 1.0)) {
+    node.Fail("kappa_margin", "a margin in [tension_min_n / tension_max_n, 1) = [" + std::to_string(static_limit) +
+                                  ", 1), where the fixed robot can hold the platform at rest");
+  }
+  t.workspace_margin_m = ReadNonNegative(node, "workspace_margin_m", "m");
+  if (!(2.0 * t.workspace_margin_m < robot.frame_side_m)) {
+    node.Fail("workspace_margin_m", "a margin below half of robot.frame_side_m");
+  }
+  t.max_attempts = node.GetInt("max_attempts");
+  if (t.max_attempts < 1) node.Fail("max_attempts", "at least 1 attempt");
+  node.RejectUnreadFields();
+  return t;
+}
+
+ComputedTorqueGains ReadController(const ConfigNode& node) {
+  ComputedTorqueGains g;
+  const auto kp = node.GetDoubles("position_gain_per_s2", 3);
+  const auto kd = node.GetDoubles("velocity_gain_per_s", 3);
+  for (int i = 0; i < 3; ++i) {
+    if (!(kp[i] >= 0.0)) node.Fail("position_gain_per_s2", "gains >= 0 (1/s^2)");
+    if (!(kd[i] >= 0.0)) node.Fail("velocity_gain_per_s", "gains >= 0 (1/s)");
+    g.position_gain_per_s2[i] = kp[i];
+    g.velocity_gain_per_s[i] = kd[i];
+  }
+  node.RejectUnreadFields();
+  return g;
+}
+
+}  // namespace
+
+CdprConfig ReadCdprConfig(const ConfigFile& file) {
+  CdprConfig config;
+  config.source = file.path();
+  config.robot = ReadRobot(file.Section("robot"));
+  config.simulation = ReadSimulation(file.Section("simulation"));
+  config.noise = ReadNoise(file.Section("noise"));
+  config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot);
+  config.controller = ReadController(file.Section("controller"));
+  return config;
+}
+
+CdprConfig LoadCdprConfig(const std::string& path) {
+  const ConfigFile file = ConfigFile::Load(path);
+  CdprConfig config = ReadCdprConfig(file);
+  file.RejectUnreadSections();
+  return config;
+}
+
+}  // namespace rcdpr::systems

@@ -1,0 +1,50 @@
+#include "systems/cdpr/measurement_noise.h"
+
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace rcdpr::systems {
+
+MeasurementNoise::MeasurementNoise(const Eigen::Matrix<double, 6, 1>& sigmas, double sampling_period_s)
+    : LeafSystem("measurement_noise"), sigmas_(sigmas) {
+  for (int i = 0; i < 6; ++i) {
+    if (!(sigmas[i] >= 0.0)) {
+      throw std::invalid_argument("MeasurementNoise: sigma " + std::to_string(i) + " must be >= 0, got " +
+                                  std::to_string(sigmas[i]));
+    }
+  }
+  DeclareVectorInputPort("pose", 3);
+  DeclareVectorInputPort("velocity", 3);
+  const int group = DeclareDiscreteState(6);
+  DeclareAbstractState(std::mt19937_64());
+  for (int channel = 0; channel < 2; ++channel) {
+    DeclareVectorOutputPort(
+        channel == 0 ? "measured_pose" : "measured_velocity", 3,
+        [this, channel](const Context& context, Eigen::Ref<Eigen::VectorXd> y) { CalcMeasured(context, channel, y); },
+        Prerequisites::Input(channel) | Prerequisites::DiscreteState());
+  }
+  DeclarePeriodicDiscreteUpdate(sampling_period_s, sampling_period_s, group, &MeasurementNoise::Draw);
+}
+
+void MeasurementNoise::SetRandomState(Context* context) const {
+  context->get_mutable_abstract_state<std::mt19937_64>(0).seed(context->get_random_seed());
+  Draw(*context, context->get_mutable_discrete_state(0));
+}
+
+void MeasurementNoise::Draw(const Context& context, Eigen::Ref<Eigen::VectorXd> sample) const {
+  auto& engine = context.get_mutable_abstract_state<std::mt19937_64>(0);
+  std::normal_distribution<double> normal;
+  for (int i = 0; i < 6; ++i) sample[i] = normal(engine);
+}
+
+void MeasurementNoise::CalcMeasured(const Context& context, int channel, Eigen::Ref<Eigen::VectorXd> measured) const {
+  measured = get_input_port(channel).Eval(context);
+  const auto sample = context.get_discrete_state(0).segment<3>(3 * channel);
+  for (int i = 0; i < 3; ++i) {
+    const double sigma = sigmas_[3 * channel + i];
+    if (sigma > 0.0) measured[i] += sigma * sample[i];
+  }
+}
+
+}  // namespace rcdpr::systems

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace rcdpr::systems {
+
+// A configuration file is wrong: the message names the file, the line and the field, and says
+// what was expected and what was found.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class ConfigNode;
+
+// A YAML configuration file, parsed once and handed section by section (the top-level mappings)
+// to the modules that own them; once every module has read its sections, RejectUnreadSections
+// reports any section nobody knows.
+class ConfigFile {
+ public:
+  static ConfigFile Load(const std::string& path);
+  // Parses `text` as if read from a file called `name` (for tests and generated configs).
+  static ConfigFile Parse(const std::string& text, const std::string& name);
+
+  const std::string& path() const { return *path_; }
+  bool HasSection(const std::string& name) const;
+  // The top-level mapping `name`; throws ConfigError when it is missing or not a mapping.
+  ConfigNode Section(const std::string& name) const;
+  void RejectUnreadSections() const;
+
+ private:
+  ConfigFile(YAML::Node root, std::string path);
+
+  YAML::Node root_;
+  std::shared_ptr<const std::string> path_;
+  std::shared_ptr<std::set<std::string>> read_sections_;
+};
+
+// One mapping of a configuration file, read field by field. Each read marks the field; after
+// reading, RejectUnreadFields throws for fields that are present but unknown. Every error names
+// "file:line: field 'section.key'".
+class ConfigNode {
+ public:
+  bool Has(const std::string& key) const;
+  double GetDouble(const std::string& key) const;
+  int GetInt(const std::string& key) const;
+  bool GetBool(const std::string& key) const;
+  std::string GetString(const std::string& key) const;
+  // A list of numbers; with expected_size >= 0 it must have exactly that many.
+  std::vector<double> GetDoubles(const std::string& key, int expected_size = -1) const;
+  ConfigNode GetMap(const std::string& key) const;
+  // A list of mappings.
+  std::vector<ConfigNode> GetMaps(const std::string& key) const;
+
+  // Throws ConfigError at `key`'s line: "field 'robot.mass_kg': expected <expectation>, got <value>".
+  [[noreturn]] void Fail(const std::string& key, const std::string& expectation) const;
+  void RejectUnreadFields() const;
+  // The dotted path of `key` in this node ("robot.mass_kg").
+  std::string FieldPath(const std::string& key) const;
+
+ private:
+  friend class ConfigFile;
+  ConfigNode(YAML::Node node, std::string prefix, std::shared_ptr<const std::string> path);
+
+  YAML::Node Find(const std::string& key, const char* kind) const;
+  std::string Where(const YAML::Node& node) const;
+
+  YAML::Node node_;
+  std::string prefix_;
+  std::shared_ptr<const std::string> path_;
+  std::shared_ptr<std::set<std::string>> read_keys_;
+};
+
+}  // namespace rcdpr::systems
