@@ -2,6 +2,7 @@
 # binaries that count allocations).
 add_library(rcdpr_test_systems INTERFACE)
 target_link_libraries(rcdpr_test_systems INTERFACE rcdpr::systems)
+target_compile_definitions(rcdpr_test_systems INTERFACE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_library(rcdpr_allocation_counter STATIC allocation_counter.cc)
 target_include_directories(rcdpr_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR})

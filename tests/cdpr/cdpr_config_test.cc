@@ -1,0 +1,127 @@
+#include "systems/cdpr/cdpr_config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/test_utilities/default_config.h"
+
+namespace rcdpr::systems {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string DefaultText() {
+  std::ifstream file(test::ConfigPath("default.yaml"));
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// The default file with the first occurrence of `from` replaced by `to`.
+std::string Edited(const std::string& from, const std::string& to) {
+  std::string text = DefaultText();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The 1-based line of the first occurrence of `needle` in `text`.
+int LineOf(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    const ConfigFile file = ConfigFile::Parse(text, "robot.yaml");
+    ReadCdprConfig(file);
+    file.RejectUnreadSections();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError";
+  return {};
+}
+
+TEST(CdprConfig, ReadsTheShippedFiles) {
+  const CdprConfig config = test::DefaultConfig();
+  EXPECT_EQ(config.robot.mass_kg, 0.1);
+  EXPECT_NEAR(config.robot.cables[1].rail_angle_rad, 1.5707963267948966, 1e-15);
+  EXPECT_EQ(config.robot.cables[0].attachment_m, Eigen::Vector2d(-0.08, 0.02));
+  EXPECT_EQ(config.simulation.integrator.type, IntegratorType::kRungeKutta4);
+  EXPECT_EQ(config.simulation.integrator.fixed_step_s, 1e-3);
+  EXPECT_EQ(config.noise.sigmas[4], 5e-3);
+  EXPECT_EQ(config.trajectory.num_waypoints, 4);
+  const CdprConfig authors = LoadCdprConfig(test::ConfigPath("authors.yaml"));
+  EXPECT_EQ(authors.robot.cables[0].attachment_m, Eigen::Vector2d(-0.08, -0.02));
+}
+
+TEST(CdprConfig, RejectsNonPositiveMassAtItsLine) {
+  const std::string text = Edited("mass_kg: 0.1", "mass_kg: -0.1");
+  EXPECT_THAT(ErrorOf(text), HasSubstr("robot.yaml:" + std::to_string(LineOf(text, "mass_kg")) +
+                                       ": field 'robot.mass_kg': expected a mass > 0 kg, got '-0.1'"));
+}
+
+TEST(CdprConfig, RejectsNonPositiveInertia) {
+  EXPECT_THAT(ErrorOf(Edited("inertia_kg_m2: 2.2666666666666667e-4", "inertia_kg_m2: 0")),
+              HasSubstr("field 'robot.inertia_kg_m2': expected an inertia > 0 kg m^2, got '0'"));
+}
+
+TEST(CdprConfig, RejectsCrossedTensionLimits) {
+  EXPECT_THAT(ErrorOf(Edited("tension_max_n: 2.0", "tension_max_n: 0.5")),
+              HasSubstr("field 'robot.tension_max_n': expected a maximum tension above tension_min_n, got '0.5'"));
+}
+
+TEST(CdprConfig, RejectsAnEmptySliderRange) {
+  EXPECT_THAT(ErrorOf(Edited("slider_travel_m: [0.0, 0.57]", "slider_travel_m: [0.3, 0.2]")),
+              HasSubstr("field 'robot.slider_travel_m': expected a travel [min, max] with min <= max"));
+}
+
+TEST(CdprConfig, RejectsCoincidentAnchors) {
+  const std::string text = Edited("rail_origin_m: [0.86, 0.145], rail_angle_deg: 90.0",
+                                  "rail_origin_m: [0.145, 0.0], rail_angle_deg: 0.0");
+  EXPECT_THAT(ErrorOf(text), HasSubstr("field 'robot.cables': expected anchors that never coincide, but the rails of "
+                                       "cables 0 and 1 meet"));
+}
+
+TEST(CdprConfig, RejectsAControlPeriodThatIsNoMultipleOfTheDynamicsPeriod) {
+  EXPECT_THAT(ErrorOf(Edited("control_period_s: 0.05", "control_period_s: 0.0505")),
+              HasSubstr("field 'simulation.control_period_s': expected a whole multiple of dynamics_period_s"));
+}
+
+TEST(CdprConfig, RejectsAKappaMarginWhereThePlatformCannotBeHeld) {
+  EXPECT_THAT(ErrorOf(Edited("kappa_margin: 0.3", "kappa_margin: 0.1")),
+              HasSubstr("field 'trajectory.kappa_margin': expected a margin in [tension_min_n / tension_max_n, 1)"));
+}
+
+TEST(CdprConfig, RejectsMissingUnknownAndMistypedFields) {
+  EXPECT_THAT(ErrorOf(Edited("  mass_kg: 0.1\n", "")), HasSubstr("missing field 'robot.mass_kg' (a number)"));
+  const std::string unknown = Edited("  mass_kg: 0.1\n", "  mass_kg: 0.1\n  mass_lb: 0.2\n");
+  EXPECT_THAT(ErrorOf(unknown),
+              HasSubstr("robot.yaml:" + std::to_string(LineOf(unknown, "mass_lb")) + ": unknown field 'robot.mass_lb'"));
+  EXPECT_THAT(ErrorOf(Edited("waypoints: 4", "waypoints: four")),
+              HasSubstr("field 'trajectory.waypoints': expected an integer, got 'four'"));
+  EXPECT_THAT(ErrorOf(Edited("slider_travel_m: [0.0, 0.57]", "slider_travel_m: [0.0]")),
+              HasSubstr("field 'robot.slider_travel_m': expected a list of 2 finite numbers, got 1 entries"));
+  EXPECT_THAT(ErrorOf(Edited("integrator: rk4", "integrator: euler")),
+              HasSubstr("field 'simulation.integrator': expected one of rk4, cvode-bdf, cvode-adams, got 'euler'"));
+  EXPECT_THAT(ErrorOf(Edited("attachment_m: [-0.08, 0.02]}", "attachment_m: [-0.08, 0.02], colour: red}")),
+              HasSubstr("unknown field 'robot.cables[0].colour'"));
+}
+
+TEST(CdprConfig, RejectsUnknownSectionsAndUnreadableFiles) {
+  EXPECT_THAT(ErrorOf(DefaultText() + "\nextras:\n  a: 1\n"), HasSubstr("unknown section(s): 'extras' (line"));
+  EXPECT_THAT(ErrorOf("robot: [1, 2"), HasSubstr("robot.yaml:1: invalid YAML"));
+  try {
+    LoadCdprConfig("/nonexistent/robot.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.yaml: cannot open the configuration file"));
+  }
+}
+
+}  // namespace
+}  // namespace rcdpr::systems

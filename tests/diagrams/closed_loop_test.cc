@@ -1,0 +1,105 @@
+#include "diagrams/closed_loop.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "systems/analysis/simulator.h"
+#include "systems/controllers/computed_torque_controller.h"
+#include "systems/primitives/constant_vector_source.h"
+#include "systems/primitives/pass_through.h"
+#include "tests/test_utilities/default_config.h"
+
+namespace rcdpr::diagrams {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// A slider block with a properly named output and nothing else.
+class ParkedSliders final : public systems::LeafSystem {
+ public:
+  ParkedSliders() : LeafSystem("parked") {
+    DeclareVectorOutputPort(
+        "slider_command", 4, [](const systems::Context&, Eigen::Ref<Eigen::VectorXd> y) { y.setZero(); },
+        systems::Prerequisites::Nothing());
+  }
+};
+
+ControllerBlocks ComputedTorqueWithFixedSliders(const systems::CdprConfig& config) {
+  ControllerBlocks blocks;
+  blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
+  blocks.tension = std::make_unique<systems::ComputedTorqueController>(
+      systems::CdprModel(config.robot), config.controller, config.simulation.control_period_s);
+  return blocks;
+}
+
+double PositionRmseMm(const systems::VectorLog& log) {
+  const Eigen::Map<const Eigen::MatrixXd> data = log.data();
+  const Eigen::MatrixXd error = data.middleRows(0, 2) - data.middleRows(6, 2);
+  return 1e3 * std::sqrt(error.colwise().squaredNorm().mean());
+}
+
+TEST(ClosedLoop, ComputedTorqueTracksUnderHalfAMillimetreWithoutNoise) {
+  const systems::CdprConfig config = test::DefaultConfig();
+  ClosedLoopOptions options;
+  options.measurement_noise = false;
+  ClosedLoop loop(config, ComputedTorqueWithFixedSliders(config), options);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
+    loop.PrepareEpisode(&simulator.get_mutable_context(), seed, Eigen::Vector4d::Zero());
+    const double duration = loop.GetDuration(simulator.get_context());
+    EXPECT_GT(duration, 3.0);
+    simulator.AdvanceTo(duration);
+    const systems::VectorLog& log = loop.GetLog(simulator.get_context());
+    EXPECT_EQ(log.size(), static_cast<int>(ClosedLoop::LogColumnNames().size()));
+    EXPECT_LT(PositionRmseMm(log), 0.5) << "seed " << seed;
+    EXPECT_GT(log.data().row(30).minCoeff(), 0.0) << "kappa stays positive";
+  }
+}
+
+TEST(ClosedLoop, EmptySlotsBecomeDiagramInputs) {
+  const systems::CdprConfig config = test::DefaultConfig();
+  ClosedLoop loop(config, ControllerBlocks{});
+  EXPECT_EQ(loop.diagram().GetInputPort("slider_command").size(), 4);
+  EXPECT_EQ(loop.diagram().GetInputPort("tension_command").size(), 4);
+  EXPECT_EQ(loop.diagram().GetOutputPort("measured_pose").size(), 3);
+  EXPECT_EQ(loop.diagram().GetOutputPort("pose_quality").size(), 2);
+}
+
+TEST(ClosedLoop, SwappingABlockWithWrongSizesGivesTheBuildersError) {
+  const systems::CdprConfig config = test::DefaultConfig();
+  ControllerBlocks blocks = ComputedTorqueWithFixedSliders(config);
+  blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector3d::Zero());
+  EXPECT_THAT([&] { ClosedLoop loop(config, std::move(blocks)); },
+              ThrowsMessage<std::logic_error>(HasSubstr(
+                  "mismatched sizes connecting output port 'y' (size 3) of system 'constant' to input port "
+                  "'commanded' (size 4) of system 'slider_clamp'")));
+}
+
+TEST(ClosedLoop, RejectsBlocksWithUnknownInputsOrMissingOutputs) {
+  const systems::CdprConfig config = test::DefaultConfig();
+  ControllerBlocks unknown_input = ComputedTorqueWithFixedSliders(config);
+  unknown_input.slider = std::make_unique<systems::PassThrough>(4);
+  EXPECT_THAT([&] { ClosedLoop loop(config, std::move(unknown_input)); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "input port 'u' of the slider block 'pass_through' is not a closed-loop signal; it offers: "
+                  "desired_acceleration, desired_pose")));
+  // Alone, a slider block must also command the tensions, and say which output does.
+  EXPECT_THAT(
+      [&] {
+        ControllerBlocks alone;
+        alone.slider = std::make_unique<ParkedSliders>();
+        ClosedLoop loop(config, std::move(alone));
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("the slider block 'parked' has no output port 'tension_command'")));
+  EXPECT_THAT(
+      [&] {
+        ControllerBlocks alone;
+        alone.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
+        ClosedLoop loop(config, std::move(alone));
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("the slider block 'constant' has no output port 'slider_command'")));
+}
+
+}  // namespace
+}  // namespace rcdpr::diagrams
