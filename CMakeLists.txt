@@ -20,6 +20,7 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 include(cmake/RcdprTargets.cmake)
+include(cmake/RcdprSimulationTest.cmake)
 
 add_subdirectory(systems)
 add_subdirectory(diagrams)

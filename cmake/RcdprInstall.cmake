@@ -9,4 +9,5 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rcdprConfigVersion.cmake
 install(FILES
   ${PROJECT_BINARY_DIR}/rcdprConfig.cmake
   ${PROJECT_BINARY_DIR}/rcdprConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/RcdprSimulationTest.cmake
   DESTINATION lib/cmake/rcdpr)

@@ -102,7 +102,6 @@ void CvodeIntegrator::Reset(const Context& context) {
 void CvodeIntegrator::IntegrateTo(Context* context, double end_time_s) {
   if (cvode_memory_ == nullptr) Reset(*context);
   if (end_time_s <= context->get_time()) return;
-  Check(CVodeSetStopTime(cvode_memory_, end_time_s), "CVodeSetStopTime", context->get_time());
   active_context_ = context;
   callback_error_ = nullptr;
   last_cvode_message_.clear();

@@ -15,9 +15,11 @@ namespace rcdpr::systems {
 
 // SUNDIALS CVODE (variable order, variable step) integrating the continuous state of a Context:
 // BDF with Newton iteration and a dense linear solver for stiff systems, or Adams-Moulton with
-// fixed-point iteration for non-stiff ones. The BDF Jacobian is a forward difference quotient
-// computed here rather than by SUNDIALS, whose own allocates on every evaluation. Each IntegrateTo stops exactly at its end time
-// (CVodeSetStopTime) and keeps CVODE's history for the next interval unless Reset is called.
+// fixed-point iteration for non-stiff ones. IntegrateTo lets CVODE step past its end time and
+// interpolates the state there: an event that changes nothing the derivatives see then costs an
+// interpolation rather than a forced step, and one that does change something makes the simulator
+// Reset from the interpolated state (steps past it are discarded). The BDF Jacobian is a forward
+// difference quotient computed here rather than by SUNDIALS, whose own allocates on every use.
 // CVODE failures become std::runtime_error carrying the flag name and the time.
 class CvodeIntegrator final : public Integrator {
  public:

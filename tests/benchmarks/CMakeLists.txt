@@ -7,3 +7,5 @@ function(rcdpr_add_benchmark name source)
 endfunction()
 
 rcdpr_add_benchmark(framework_bench framework_bench.cc rcdpr::diagrams)
+rcdpr_add_benchmark(closed_loop_bench closed_loop_bench.cc rcdpr::diagrams)
+target_compile_definitions(closed_loop_bench PRIVATE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

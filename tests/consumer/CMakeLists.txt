@@ -8,5 +8,5 @@ add_test(NAME consumer_project
     --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/project ${CMAKE_CURRENT_BINARY_DIR}/project
     --build-generator ${CMAKE_GENERATOR}
     --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-    --test-command consumer)
+    --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
 set_tests_properties(consumer_project PROPERTIES FIXTURES_REQUIRED rcdpr_package TIMEOUT 300)

@@ -1,0 +1,101 @@
+#include "examples/rcdpr/trajectory_plot.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "examples/rcdpr/gnuplot.h"
+
+namespace rcdpr::tool {
+namespace {
+
+// Rows of the ClosedLoop log used here.
+constexpr int kPose = 6, kSliders = 22;
+
+// Segments (gnuplot blocks separated by blank lines), in three indices: rails, cables, platform.
+std::string Geometry(const systems::CdprModel& model, const systems::VectorLog& log) {
+  const auto& p = model.parameters();
+  std::ostringstream out;
+  for (int i = 0; i < systems::kNumCables; ++i) {
+    const Eigen::Vector2d a = model.Anchor(i, p.slider_min_m), b = model.Anchor(i, p.slider_max_m);
+    out << a.x() << "," << a.y() << "\n" << b.x() << "," << b.y() << "\n\n";
+  }
+  out << "\n";
+  const auto data = log.data();
+  const int n = static_cast<int>(data.cols());
+  const int instants[3] = {0, n / 2, n - 1};
+  std::ostringstream platform;
+  for (int k : instants) {
+    const Eigen::Vector3d pose = data.col(k).segment<3>(kPose);
+    const Eigen::Vector4d sliders = data.col(k).segment<4>(kSliders);
+    const systems::CableState cables = model.CalcCables(pose, sliders);
+    const auto anchors = model.Anchors(sliders);
+    for (int i = 0; i < systems::kNumCables; ++i) {
+      const Eigen::Vector2d attachment = pose.head<2>() + cables.attachments_m.col(i);
+      out << attachment.x() << "," << attachment.y() << "\n" << anchors(0, i) << "," << anchors(1, i) << "\n\n";
+    }
+    const double c = std::cos(pose[2]), s = std::sin(pose[2]);
+    const double corners[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+    for (const auto& corner : corners) {
+      const double bx = 0.5 * p.platform_width_m * corner[0], by = 0.5 * p.platform_height_m * corner[1];
+      platform << pose[0] + c * bx - s * by << "," << pose[1] + s * bx + c * by << "\n";
+    }
+    platform << "\n";
+  }
+  out << "\n" << platform.str();
+  return out.str();
+}
+
+}  // namespace
+
+void PlotTrajectory(const std::string& log_csv, const std::string& png, const systems::CdprModel& model,
+                    const systems::VectorLog& log, const std::string& title) {
+  const std::string geometry_path = png + ".geometry.tmp";
+  {
+    std::ofstream geometry(geometry_path);
+    geometry << Geometry(model, log);
+  }
+  const std::string data = GnuplotQuote(log_csv), geometry = GnuplotQuote(geometry_path);
+  const double side = model.parameters().frame_side_m;
+  std::ostringstream script;
+  script << "set terminal pngcairo size 1500,900 font ',10'\n"
+         << "set output " << GnuplotQuote(png + ".tmp") << "\n"
+         << "set datafile separator ','\n"
+         << "set key top left font ',8'\nset grid\n"
+         << "set multiplot layout 2,3 title " << GnuplotQuote(title) << "\n"
+         // Columns: 1 time, then ClosedLoop::LogColumnNames from 2.
+         << "set title 'path in the frame (cables at start, middle, end)'\n"
+         << "set size ratio -1\nset xrange [0:" << side << "]\nset yrange [0:" << side << "]\n"
+         << "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+         << "plot " << geometry << " index 0 with lines lw 6 lc 'gray' title 'rails', "
+         << geometry << " index 1 with lines lc 'orange' title 'cables', "
+         << geometry << " index 2 with lines lw 2 lc 'black' title 'platform', \\\n"
+         << "  " << data << " using 2:3 skip 1 with lines dt 2 lw 2 lc 'blue' title 'desired' "
+         << "noautoscale, '' using 8:9 skip 1 with lines lc 'red' title 'actual'\n"
+         << "set size noratio\nset autoscale\nset xlabel 't [s]'\n"
+         << "set title 'position error'\nset ylabel 'mm'\n"
+         << "plot " << data << " using 1:(1000*sqrt(($8-$2)**2+($9-$3)**2)) skip 1 with lines title '|e_x|'\n"
+         << "set title 'realised tensions'\nset ylabel 'N'\n"
+         << "plot for [i=1:4] " << data << " using 1:(column(19+i)) skip 1 with lines title sprintf('tau%d', i)\n"
+         << "set title 'slider positions (dashed: commands)'\nset ylabel 'm'\n"
+         << "set yrange [" << model.parameters().slider_min_m - 0.02 << ":" << model.parameters().slider_max_m + 0.02
+         << "]\n"
+         << "plot for [i=1:4] " << data << " using 1:(column(23+i)) skip 1 with lines lc i title sprintf('l_s%d', i), "
+         << "for [i=1:4] " << data << " using 1:(column(27+i)) skip 1 with lines dt 2 lc i notitle\n"
+         << "set autoscale y\nset title 'pose quality'\nset ylabel ''\n"
+         << "plot " << data << " using 1:32 skip 1 with lines title 'kappa', '' using 1:33 skip 1 with lines title 'lambda'\n"
+         << "set title 'speed'\nset ylabel 'm/s'\n"
+         << "plot " << data << " using 1:(sqrt($5**2+$6**2)) skip 1 with lines dt 2 title 'desired', "
+         << "'' using 1:(sqrt($11**2+$12**2)) skip 1 with lines title 'actual'\n"
+         << "unset multiplot\n";
+  try {
+    RenderWithGnuplot(script.str(), png + ".tmp", png);
+  } catch (...) {
+    std::remove(geometry_path.c_str());
+    throw;
+  }
+  std::remove(geometry_path.c_str());
+}
+
+}  // namespace rcdpr::tool
