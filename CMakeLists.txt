@@ -18,12 +18,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(NLopt REQUIRED)
 
 include(cmake/RcdprTargets.cmake)
 include(cmake/RcdprSimulationTest.cmake)
 
 add_subdirectory(systems)
 add_subdirectory(diagrams)
+add_subdirectory(optim)
 
 if(RCDPR_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -151,11 +151,6 @@ CdprConfig ReadCdprConfig(const ConfigFile& file) {
   return config;
 }
 
-CdprConfig LoadCdprConfig(const std::string& path) {
-  const ConfigFile file = ConfigFile::Load(path);
-  CdprConfig config = ReadCdprConfig(file);
-  file.RejectUnreadSections();
-  return config;
-}
+CdprConfig LoadCdprConfig(const std::string& path) { return ReadCdprConfig(ConfigFile::Load(path)); }
 
 }  // namespace rcdpr::systems

@@ -41,7 +41,9 @@ struct CdprConfig {
 // control or log period that is not a whole multiple of the dynamics period) throw ConfigError
 // naming file, line and field.
 CdprConfig ReadCdprConfig(const ConfigFile& file);
-// Loads `path` and reads it as above; any other section is rejected.
+// Loads `path` and reads it as above. Other sections belong to other modules (the slider priors,
+// learning) and are not checked here; a tool that reads the whole file calls RejectUnreadSections
+// on the ConfigFile after every module read its part.
 CdprConfig LoadCdprConfig(const std::string& path);
 
 }  // namespace rcdpr::systems

@@ -9,27 +9,32 @@
 namespace rcdpr::systems {
 namespace {
 
-// The brute-force answer: scan the null-space coordinate finely; among admissible tensions keep
-// the smallest norm, or, when none is admissible, the least squared violation of the limits.
+// The brute-force answer: scan the null-space coordinate, coarsely over [-20, 20] and then finely
+// around the best coarse point; among admissible tensions keep the smallest norm, or, when none is
+// admissible, the least squared violation of the limits.
 Eigen::Vector4d BruteForce(const CdprModel& model, const TensionInterval& interval, bool* feasible) {
   const double low = model.parameters().tension_min_n, high = model.parameters().tension_max_n;
-  double best_norm = 1e300, best_violation = 1e300, best_alpha_norm = 0.0, best_alpha_violation = 0.0;
-  for (double alpha = -20.0; alpha <= 20.0; alpha += 1e-4) {
+  auto violation = [&](double alpha) {
     const Eigen::Vector4d tau = interval.particular + alpha * interval.null_vector;
-    const double violation =
-        (low - tau.array()).cwiseMax(0.0).square().sum() + (tau.array() - high).cwiseMax(0.0).square().sum();
-    if (violation == 0.0 && tau.norm() < best_norm) {
-      best_norm = tau.norm();
-      best_alpha_norm = alpha;
-    }
-    if (violation < best_violation) {
-      best_violation = violation;
-      best_alpha_violation = alpha;
-    }
+    return (low - tau.array()).cwiseMax(0.0).square().sum() + (tau.array() - high).cwiseMax(0.0).square().sum();
+  };
+  auto norm = [&](double alpha) { return (interval.particular + alpha * interval.null_vector).norm(); };
+  // Ranks alpha by (violation, norm): feasible points by norm, infeasible ones by violation.
+  auto better = [&](double a, double b) {
+    const double va = violation(a), vb = violation(b);
+    if (va == 0.0 && vb == 0.0) return norm(a) < norm(b);
+    return va < vb;
+  };
+  double best = -20.0;
+  for (double alpha = -20.0; alpha <= 20.0; alpha += 1e-2) {
+    if (better(alpha, best)) best = alpha;
   }
-  *feasible = best_norm < 1e300;
-  const double alpha = *feasible ? best_alpha_norm : best_alpha_violation;
-  return (interval.particular + alpha * interval.null_vector).cwiseMax(low).cwiseMin(high);
+  const double centre = best;
+  for (double alpha = centre - 0.02; alpha <= centre + 0.02; alpha += 1e-6) {
+    if (better(alpha, best)) best = alpha;
+  }
+  *feasible = violation(best) == 0.0;
+  return (interval.particular + best * interval.null_vector).cwiseMax(low).cwiseMin(high);
 }
 
 TEST(TensionDistribution, MatchesBruteForceOnRandomWrenchesAndPoses) {
@@ -50,7 +55,7 @@ TEST(TensionDistribution, MatchesBruteForceOnRandomWrenchesAndPoses) {
     const Eigen::Vector4d expected = BruteForce(model, interval, &feasible);
     const TensionSolution solution = distribution.Solve(p, wrench);
     ASSERT_EQ(solution.feasible, feasible) << "trial " << trial;
-    EXPECT_LT((solution.tensions_n - expected).cwiseAbs().maxCoeff(), 2e-4) << "trial " << trial;
+    EXPECT_LT((solution.tensions_n - expected).cwiseAbs().maxCoeff(), 1e-5) << "trial " << trial;
     if (feasible) {
       EXPECT_LT((p * solution.tensions_n - wrench).norm(), 1e-9);
       ++feasible_cases;

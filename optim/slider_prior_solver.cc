@@ -1,0 +1,161 @@
+#include "optim/slider_prior_solver.h"
+
+#include <IpSolveStatistics.hpp>
+
+#include <limits>
+#include <stdexcept>
+
+#include "optim/global_slider_search.h"
+
+namespace rcdpr::optim {
+namespace {
+
+// Initial barrier parameters: Ipopt's default for cold starts, a small one for warm starts.
+constexpr double kColdBarrier = 0.1;
+constexpr double kWarmBarrier = 1e-6;
+
+std::string StatusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "Ipopt status " + std::to_string(static_cast<int>(status));
+  }
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const PriorConfig& config) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> application = IpoptApplicationFactory();
+  Ipopt::OptionsList& options = *application->Options();
+  options.SetStringValue("sb", "yes");  // no banner
+  options.SetIntegerValue("print_level", 0);
+  options.SetNumericValue("tol", config.ipopt_tolerance);
+  options.SetNumericValue("constr_viol_tol", config.ipopt_tolerance);
+  options.SetIntegerValue("max_iter", config.ipopt_max_iterations);
+  // Start close to the given sliders (often at a rail end) rather than pushed 1% inside.
+  options.SetNumericValue("bound_push", 1e-6);
+  options.SetNumericValue("bound_frac", 1e-6);
+  options.SetNumericValue("warm_start_bound_push", 1e-9);
+  options.SetNumericValue("warm_start_bound_frac", 1e-9);
+  options.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  // MUMPS' default 1000% workspace reserve costs more than the tiny factorisations themselves.
+  options.SetIntegerValue("mumps_mem_percent", 5);
+  if (application->Initialize() != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("SliderPriorSolver: Ipopt failed to initialise");
+  }
+  return application;
+}
+
+}  // namespace
+
+SliderPriorSolver::SliderPriorSolver(const systems::CdprModel& model, const PriorConfig& config)
+    : model_(model), config_(config), application_(MakeApplication(config)) {}
+
+SliderPriorSolver::SliderPriorSolver(const SliderPriorSolver& other)
+    : model_(other.model_), config_(other.config_), application_(MakeApplication(other.config_)) {}
+
+SliderPrior SliderPriorSolver::Describe(const SliderQuality& quality, const Eigen::Vector4d& sliders) const {
+  SliderPrior prior;
+  prior.sliders_m = sliders;
+  const systems::PoseQuality q = quality.Quality(sliders);
+  prior.kappa = q.kappa;
+  prior.lambda = q.lambda;
+  prior.objective = quality.weights().kappa * q.kappa + quality.weights().lambda * q.lambda;
+  return prior;
+}
+
+SliderPrior SliderPriorSolver::Polish(const SliderQuality& quality, const Eigen::Vector4d& start, bool warm) {
+  // Require wrench feasibility when the start already has it.
+  const double kappa_bound = quality.Quality(start).kappa > 0.0 ? 0.0 : -1.0;
+  // A warm start reuses the last solve's multipliers and begins with a small barrier parameter, so
+  // that a start near the optimum stays near it (a cold interior-point start would first move away).
+  Ipopt::OptionsList& options = *application_->Options();
+  const bool use_multipliers = warm && last_converged_;
+  options.SetStringValue("warm_start_init_point", use_multipliers ? "yes" : "no");
+  options.SetNumericValue("mu_init", use_multipliers ? kWarmBarrier : kColdBarrier);
+  options.SetStringValue("mu_strategy", use_multipliers ? "monotone" : "adaptive");
+  Ipopt::ApplicationReturnStatus status;
+  if (IsNull(problem_)) {
+    problem_ = new SliderPriorProblem(quality, start, kappa_bound);
+    status = application_->OptimizeTNLP(GetRawPtr(problem_));
+  } else {
+    const SliderPriorProblem::Multipliers previous = problem_->multipliers();
+    problem_->Reset(quality, start, kappa_bound);
+    problem_->SetStartMultipliers(previous);
+    status = application_->ReOptimizeTNLP(GetRawPtr(problem_));
+  }
+  const SliderPriorProblem* problem = GetRawPtr(problem_);
+  const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  last_converged_ = converged;
+  const Eigen::Vector4d sliders = converged ? Eigen::Vector4d(problem->solution().head<4>()) : start;
+  SliderPrior prior = Describe(quality, sliders);
+  prior.converged = converged;
+  prior.status = StatusName(status);
+  const auto statistics = application_->Statistics();
+  prior.ipopt_iterations = IsValid(statistics) ? statistics->IterationCount() : 0;
+  return prior;
+}
+
+SliderPrior SliderPriorSolver::Cold(const SliderQuality& quality) {
+  // Candidates of the global stage at least this far apart (in slider space) lie in different basins.
+  constexpr double kCandidateSeparationM = 0.1;
+  const GlobalSearchResult global =
+      SearchSlidersGlobally(quality, config_.global_evaluations, config_.global_starts, kCandidateSeparationM);
+  SliderPrior best = Describe(quality, global.candidates.front().sliders_m);
+  best.status = "global stage only";
+  for (const auto& candidate : global.candidates) {
+    const SliderPrior polished = Polish(quality, candidate.sliders_m, false);
+    if (polished.converged && polished.objective > best.objective) best = polished;
+  }
+  best.used_global_search = true;
+  best.converged = true;  // the global point stands when no polish improved on it
+  return best;
+}
+
+namespace {
+
+SliderPrior NotFinite() {
+  SliderPrior prior;
+  prior.status = "the desired pose or the warm start is not finite";
+  prior.sliders_m.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return prior;
+}
+
+}  // namespace
+
+SliderPrior SliderPriorSolver::SolveCold(const Eigen::Vector3d& pose) {
+  if (!pose.allFinite()) return NotFinite();
+  const SliderQuality quality(model_, pose, config_.weights);
+  SliderPrior prior = Cold(quality);
+  last_objective_ = prior.objective;
+  warm_solves_since_check_ = 0;
+  return prior;
+}
+
+SliderPrior SliderPriorSolver::SolveWarm(const Eigen::Vector3d& pose, const Eigen::Vector4d& previous_sliders_m) {
+  if (!pose.allFinite() || !previous_sliders_m.allFinite()) return NotFinite();
+  const SliderQuality quality(model_, pose, config_.weights);
+  SliderPrior prior = Polish(quality, previous_sliders_m, true);
+  ++warm_solves_since_check_;
+  const bool dropped = prior.objective < last_objective_ - config_.quality_drop;
+  const bool check_due = config_.global_check_every > 0 && warm_solves_since_check_ >= config_.global_check_every;
+  if (!prior.converged || dropped || check_due) {
+    const SliderPrior global = Cold(quality);
+    if (global.objective > prior.objective || !prior.converged) prior = global;
+    warm_solves_since_check_ = 0;
+  }
+  last_objective_ = prior.objective;
+  return prior;
+}
+
+SliderPrior SliderPriorSolver::Polish(const Eigen::Vector3d& pose, const Eigen::Vector4d& start) {
+  const SliderQuality quality(model_, pose, config_.weights);
+  return Polish(quality, start, false);
+}
+
+}  // namespace rcdpr::optim

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <string>
+
+#include <IpIpoptApplication.hpp>
+
+#include <Eigen/Core>
+
+#include "optim/prior_config.h"
+#include "optim/slider_prior_problem.h"
+#include "systems/cdpr/cdpr_model.h"
+
+namespace rcdpr::optim {
+
+// One slider prior l_s*(x_d) and how it was found.
+struct SliderPrior {
+  Eigen::Vector4d sliders_m = Eigen::Vector4d::Zero();
+  double kappa = -1.0;
+  double lambda = -1.0;
+  double objective = -1e300;  // w_kappa kappa + w_lambda lambda
+  bool converged = false;     // Ipopt reported an (acceptable) optimum; for cold solves, also the global point
+                              // standing when no polish improved on it
+  bool used_global_search = false;
+  int ipopt_iterations = 0;
+  std::string status;         // Ipopt's return status, or why the global point was kept
+};
+
+// Computes slider priors (DESIGN.md section 4): maximises the pose quality of a desired pose over
+// the slider positions. Cold solves run NLopt's global stage (SearchSlidersGlobally) and polish its
+// best point with Ipopt (SliderPriorProblem); warm solves start Ipopt from the previous solution
+// and fall back to the global stage when Ipopt fails, when the objective dropped by more than
+// config.quality_drop, and every config.global_check_every solves; the better point wins. Wrench
+// feasibility (kappa >= 0) is required whenever the starting point or the global stage reaches it.
+// Holds one Ipopt application (not thread-safe): one solver per thread; copies are independent.
+class SliderPriorSolver {
+ public:
+  SliderPriorSolver(const systems::CdprModel& model, const PriorConfig& config);
+  SliderPriorSolver(const SliderPriorSolver& other);
+  SliderPriorSolver& operator=(const SliderPriorSolver&) = delete;
+
+  SliderPrior SolveCold(const Eigen::Vector3d& pose);
+  SliderPrior SolveWarm(const Eigen::Vector3d& pose, const Eigen::Vector4d& previous_sliders_m);
+  // Ipopt alone from `start` (no fallback), for tests and benchmarks.
+  SliderPrior Polish(const Eigen::Vector3d& pose, const Eigen::Vector4d& start);
+
+  const systems::CdprModel& model() const { return model_; }
+  const PriorConfig& config() const { return config_; }
+
+ private:
+  SliderPrior Polish(const SliderQuality& quality, const Eigen::Vector4d& start, bool warm);
+  SliderPrior Cold(const SliderQuality& quality);
+  SliderPrior Describe(const SliderQuality& quality, const Eigen::Vector4d& sliders) const;
+
+  systems::CdprModel model_;
+  PriorConfig config_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> application_;
+  Ipopt::SmartPtr<SliderPriorProblem> problem_;  // created by the first solve, then re-posed
+  bool last_converged_ = false;
+  double last_objective_ = -1e300;
+  int warm_solves_since_check_ = 0;
+};
+
+}  // namespace rcdpr::optim
