@@ -38,6 +38,7 @@ std::string ErrorOf(const std::string& text) {
   try {
     const ConfigFile file = ConfigFile::Parse(text, "robot.yaml");
     ReadCdprConfig(file);
+    if (file.HasSection("prior")) file.Section("prior");  // another module's section
     file.RejectUnreadSections();
   } catch (const ConfigError& e) {
     return e.what();
