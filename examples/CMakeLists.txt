@@ -3,3 +3,7 @@ target_link_libraries(mass_spring_damper PRIVATE rcdpr::diagrams rcdpr_compile_o
 
 add_subdirectory(rcdpr)
 install(DIRECTORY config DESTINATION share/rcdpr)
+
+add_executable(slider_prior_study slider_prior_study.cc)
+target_link_libraries(slider_prior_study PRIVATE rcdpr::optim Threads::Threads rcdpr_compile_options)
+target_compile_definitions(slider_prior_study PRIVATE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

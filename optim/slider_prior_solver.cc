@@ -3,12 +3,21 @@
 #include <IpSolveStatistics.hpp>
 
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include "optim/global_slider_search.h"
 
 namespace rcdpr::optim {
 namespace {
+
+// Ipopt's linear solver, Debian's sequential MUMPS, keeps Fortran module state: two solves at once
+// in one process corrupt it (seen: "Attempt to DEALLOCATE unallocated 'load_flops'"). Every use of
+// an Ipopt application is serialised through this lock; everything else runs in parallel.
+std::mutex& IpoptLock() {
+  static std::mutex lock;
+  return lock;
+}
 
 // Initial barrier parameters: Ipopt's default for cold starts, a small one for warm starts.
 constexpr double kColdBarrier = 0.1;
@@ -30,6 +39,7 @@ std::string StatusName(Ipopt::ApplicationReturnStatus status) {
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const PriorConfig& config) {
+  const std::lock_guard<std::mutex> guard(IpoptLock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> application = IpoptApplicationFactory();
   Ipopt::OptionsList& options = *application->Options();
   options.SetStringValue("sb", "yes");  // no banner
@@ -79,6 +89,7 @@ SliderPrior SliderPriorSolver::Polish(const SliderQuality& quality, const Eigen:
   options.SetStringValue("warm_start_init_point", use_multipliers ? "yes" : "no");
   options.SetNumericValue("mu_init", use_multipliers ? kWarmBarrier : kColdBarrier);
   options.SetStringValue("mu_strategy", use_multipliers ? "monotone" : "adaptive");
+  const std::lock_guard<std::mutex> guard(IpoptLock());
   Ipopt::ApplicationReturnStatus status;
   if (IsNull(problem_)) {
     problem_ = new SliderPriorProblem(quality, start, kappa_bound);

@@ -31,7 +31,9 @@ struct SliderPrior {
 // and fall back to the global stage when Ipopt fails, when the objective dropped by more than
 // config.quality_drop, and every config.global_check_every solves; the better point wins. Wrench
 // feasibility (kappa >= 0) is required whenever the starting point or the global stage reaches it.
-// Holds one Ipopt application (not thread-safe): one solver per thread; copies are independent.
+// Holds one Ipopt application: one solver per thread (copies are independent). Ipopt's linear solver
+// (Debian's sequential MUMPS) has process-wide state, so solves of all solvers in a process are
+// serialised by a lock; the global stage and the rest run in parallel.
 class SliderPriorSolver {
  public:
   SliderPriorSolver(const systems::CdprModel& model, const PriorConfig& config);

@@ -4,6 +4,7 @@
 
 #include "diagrams/closed_loop.h"
 #include "examples/rcdpr/command_line.h"
+#include "examples/rcdpr/tool_config.h"
 #include "examples/rcdpr/tool_paths.h"
 #include "systems/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
@@ -19,7 +20,7 @@ int RunGraph(const std::vector<std::string>& arguments) {
     std::cout << line.Usage();
     return 0;
   }
-  const systems::CdprConfig config = systems::LoadCdprConfig(line.Get("config"));
+  const systems::CdprConfig config = LoadToolConfig(line.Get("config")).cdpr;
   diagrams::ControllerBlocks blocks;
   auto fixed = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
   fixed->set_name("fixed_sliders");

@@ -7,6 +7,7 @@
 
 #include "examples/rcdpr/command_line.h"
 #include "examples/rcdpr/graph_command.h"
+#include "examples/rcdpr/prior_command.h"
 #include "examples/rcdpr/simulate_command.h"
 
 namespace {
@@ -21,6 +22,7 @@ const std::vector<Subcommand>& Subcommands() {
   static const std::vector<Subcommand> subcommands = {
       {"simulate", "run one closed-loop trajectory; CSV, plot and summary", rcdpr::tool::RunSimulate},
       {"graph", "print the closed-loop diagram as GraphViz text", rcdpr::tool::RunGraph},
+      {"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
   };
   return subcommands;
 }

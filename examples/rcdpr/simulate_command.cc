@@ -14,8 +14,10 @@
 #include "examples/rcdpr/gnuplot.h"
 #include "examples/rcdpr/input_replay.h"
 #include "examples/rcdpr/progress.h"
+#include "examples/rcdpr/tool_config.h"
 #include "examples/rcdpr/tool_paths.h"
 #include "examples/rcdpr/trajectory_plot.h"
+#include "optim/slider_prior_block.h"
 #include "systems/analysis/simulator.h"
 #include "systems/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
@@ -37,6 +39,8 @@ CommandLine MakeCommandLine() {
       "without noise. With --expect it exits with status 1, naming each failed bound, unless all hold.",
       {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
        {"controller", "NAME", "computed-torque or open-loop", "computed-torque"},
+       {"sliders", "NAME", "fixed (at 0) or prior (Ipopt slider priors, started at the initial-point optimum)",
+        "fixed"},
        {"seed", "N", "seed of the reference trajectory and the noise", "0"},
        {"out", "DIR", "output directory (created if needed)", "", true},
        {"inputs", "FILE.csv", "inputs to replay (open-loop)", ""},
@@ -50,9 +54,11 @@ struct Run {
   std::unique_ptr<diagrams::ClosedLoop> loop;
   double duration_s = 0.0;
   std::unique_ptr<systems::Simulator> simulator;
+  const optim::SliderPriorBlock* prior_block = nullptr;
 };
 
-Run Prepare(const CommandLine& line, const systems::CdprConfig& config) {
+Run Prepare(const CommandLine& line, const ToolConfig& tool_config) {
+  const systems::CdprConfig& config = tool_config.cdpr;
   const std::string controller = line.Get("controller");
   const std::uint64_t seed = static_cast<std::uint64_t>(line.GetInt("seed"));
   Run run;
@@ -61,19 +67,29 @@ Run Prepare(const CommandLine& line, const systems::CdprConfig& config) {
   options.measurement_noise = !line.GetSwitch("no-noise");
   Eigen::Vector4d initial_sliders = Eigen::Vector4d::Zero();
   CsvTable inputs;
+  const std::string sliders = line.Get("sliders");
+  if (sliders != "fixed" && sliders != "prior") {
+    throw UsageError("rcdpr simulate: --sliders must be fixed or prior, got '" + sliders + "'");
+  }
+  const systems::CdprModel model(config.robot);
   if (controller == "computed-torque") {
     if (line.Has("inputs") || line.Has("initial-pose")) {
       throw UsageError("rcdpr simulate: --inputs and --initial-pose go with --controller open-loop");
     }
-    auto fixed = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-    fixed->set_name("fixed_sliders");
-    blocks.slider = std::move(fixed);
+    if (sliders == "prior") {
+      blocks.slider = std::make_unique<optim::SliderPriorBlock>(model, tool_config.prior, config.simulation.control_period_s);
+    } else {
+      auto fixed = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
+      fixed->set_name("fixed_sliders");
+      blocks.slider = std::move(fixed);
+    }
     blocks.tension = std::make_unique<systems::ComputedTorqueController>(systems::CdprModel(config.robot), config.controller,
                                                                          config.simulation.control_period_s);
   } else if (controller == "open-loop") {
     if (!line.Has("inputs") || !line.Has("initial-pose")) {
       throw UsageError("rcdpr simulate: --controller open-loop needs --inputs FILE.csv and --initial-pose x,y,phi");
     }
+    if (sliders != "fixed") throw UsageError("rcdpr simulate: the open-loop inputs command the sliders themselves");
     inputs = ReadCsv(line.Get("inputs"), kReplayColumns);
     Eigen::MatrixXd commands(inputs.rows.rows(), 8);
     for (int c = 0; c < 8; ++c) commands.col(c) = inputs.rows.col(inputs.Column(kReplayColumns[c + 1]));
@@ -92,6 +108,18 @@ Run Prepare(const CommandLine& line, const systems::CdprConfig& config) {
   run.simulator = std::make_unique<systems::Simulator>(run.loop->diagram(), nullptr, config.simulation.integrator);
   systems::Context& context = run.simulator->get_mutable_context();
   run.loop->PrepareEpisode(&context, seed, initial_sliders);
+  if (sliders == "prior") {
+    // The initial-point optimisation: start the sliders at the prior of the first desired pose.
+    const Eigen::Vector3d start = run.loop->trajectory()
+                                      .GetTrajectory(run.loop->diagram().GetSubsystemContext(run.loop->trajectory(), context))
+                                      .Evaluate(0.0)
+                                      .pose;
+    initial_sliders = optim::InitialPointOptimizer(model, tool_config.prior).Solve(start).sliders_m;
+    run.loop->PrepareEpisode(&context, seed, initial_sliders);
+    run.prior_block = static_cast<const optim::SliderPriorBlock*>(run.loop->slider_block());
+    run.prior_block->SetInitialSolution(&run.loop->diagram().GetMutableSubsystemContext(*run.prior_block, &context),
+                                        initial_sliders);
+  }
   if (controller == "open-loop") {
     const std::vector<double> pose = line.GetDoubles("initial-pose", 3);
     const auto& plant = run.loop->plant();
@@ -125,7 +153,7 @@ int RunSimulate(const std::vector<std::string>& arguments) {
   }
   const std::vector<Expectation> expectations =
       line.Has("expect") ? ParseExpectations(line.Get("expect"), metric_names) : std::vector<Expectation>{};
-  const systems::CdprConfig config = systems::LoadCdprConfig(line.Get("config"));
+  const ToolConfig config = LoadToolConfig(line.Get("config"));
   Run run = Prepare(line, config);
 
   Progress progress("simulate", run.duration_s);
@@ -150,6 +178,12 @@ int RunSimulate(const std::vector<std::string>& arguments) {
   rows.rightCols(names.size()) = log.data().transpose();
   WriteFileAtomically(log_csv, FormatCsv(header, rows));
   PrintSummary(metrics, open_loop);
+  if (run.prior_block != nullptr) {
+    const auto statistics = run.prior_block->GetStatistics(
+        run.loop->diagram().GetSubsystemContext(*run.prior_block, run.simulator->get_context()));
+    std::printf("  slider priors: %ld solves, %ld global searches, %ld failures (kept the last sliders)\n",
+                statistics.solves, statistics.global_searches, statistics.failures);
+  }
   std::printf("wrote %s\n", log_csv.c_str());
   if (!line.GetSwitch("no-plot")) {
     const std::string png = (directory / "trajectory.png").string();

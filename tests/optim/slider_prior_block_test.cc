@@ -62,7 +62,7 @@ diagrams::EpisodeMetrics RunClosedLoop(const systems::CdprConfig& config, bool p
   return diagrams::CalcEpisodeMetrics(loop.GetLog(context));
 }
 
-TEST(SliderPriorBlock, PriorsRaiseKappaInClosedLoopOverFixedSliders) {
+TEST(SliderPriorBlock, PriorsRaiseManipulabilityAndTheWorstKappaInClosedLoop) {
   const systems::CdprConfig config = test::DefaultConfig();
   constexpr int kTrajectories = 12;  // the 100-trajectory figure is in the README (prior_bench)
   diagrams::EpisodeMetrics fixed, priors;
@@ -71,19 +71,22 @@ TEST(SliderPriorBlock, PriorsRaiseKappaInClosedLoopOverFixedSliders) {
     const auto p = RunClosedLoop(config, true, 1000 + seed);
     fixed.mean_kappa += f.mean_kappa / kTrajectories;
     priors.mean_kappa += p.mean_kappa / kTrajectories;
+    fixed.min_kappa += f.min_kappa / kTrajectories;
+    priors.min_kappa += p.min_kappa / kTrajectories;
     fixed.mean_lambda += f.mean_lambda / kTrajectories;
     priors.mean_lambda += p.mean_lambda / kTrajectories;
     fixed.feasible_share += f.feasible_share / kTrajectories;
     priors.feasible_share += p.feasible_share / kTrajectories;
   }
-  std::printf("over %d trajectories, fixed vs priors: mean kappa %.3f vs %.3f, mean lambda %.3f vs %.3f, "
-              "feasible share %.3f vs %.3f\n",
-              kTrajectories, fixed.mean_kappa, priors.mean_kappa, fixed.mean_lambda, priors.mean_lambda,
-              fixed.feasible_share, priors.feasible_share);
-  // With equal weights the sliders buy mostly manipulability near the centre, where kappa of the
-  // fixed robot is already high; both must rise, and wrench feasibility must not suffer.
-  EXPECT_GT(priors.mean_kappa, fixed.mean_kappa);
-  EXPECT_GT(priors.mean_lambda, fixed.mean_lambda + 0.05);
+  std::printf("over %d trajectories, fixed vs priors: mean kappa %.3f vs %.3f, min kappa %.3f vs %.3f, mean lambda "
+              "%.3f vs %.3f, feasible share %.3f vs %.3f\n",
+              kTrajectories, fixed.mean_kappa, priors.mean_kappa, fixed.min_kappa, priors.min_kappa, fixed.mean_lambda,
+              priors.mean_lambda, fixed.feasible_share, priors.feasible_share);
+  // With equal weights the sliders buy mostly manipulability, and lift the worst kappa, while mean
+  // kappa stays where the fixed robot has it (over 100 trajectories: 0.522 vs 0.524, see
+  // examples/slider_prior_study). Wrench feasibility must not suffer.
+  EXPECT_GT(priors.min_kappa, fixed.min_kappa + 0.02);
+  EXPECT_GT(priors.mean_lambda, fixed.mean_lambda + 0.1);
   EXPECT_GE(priors.feasible_share, fixed.feasible_share);
 }
 

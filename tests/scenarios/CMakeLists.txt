@@ -10,3 +10,6 @@ rcdpr_add_simulation_test(NAME scenario_authors_layout CONFIG ${configs}/authors
 rcdpr_add_simulation_test(NAME scenario_open_loop_replay CONFIG ${configs}/default.yaml CONTROLLER open-loop
                           EXPECT "min_kappa>0.8, mean_tension_n<0.7, duration_s>=0.99"
                           ARGS --inputs ${CMAKE_CURRENT_SOURCE_DIR}/replay_inputs.csv --initial-pose 0.43,0.43,0)
+# The model-based controller with the Ipopt slider priors (pi0 of DESIGN.md section 6).
+rcdpr_add_simulation_test(NAME scenario_slider_priors CONFIG ${configs}/default.yaml SEED 5
+                          EXPECT "rmse_mm<1.5, feasible_share>=1, mean_lambda>0.85" ARGS --sliders prior)

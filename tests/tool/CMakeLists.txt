@@ -15,3 +15,10 @@ set_tests_properties(tool_reports_bad_config PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_mass.yaml:[0-9]+: field 'robot.mass_kg': expected a mass > 0 kg, got '0'")
 add_test(NAME tool_graph COMMAND rcdpr graph)
 set_tests_properties(tool_graph PROPERTIES PASS_REGULAR_EXPRESSION "digraph \"closed_loop\"")
+add_test(NAME tool_rejects_unknown_sections
+  COMMAND rcdpr simulate --config ${CMAKE_CURRENT_SOURCE_DIR}/unknown_section.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/u)
+set_tests_properties(tool_rejects_unknown_sections PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown_section.yaml: unknown section\\(s\\): 'extras' \\(line [0-9]+\\)")
+add_test(NAME tool_prior COMMAND rcdpr prior --pose 0.3,0.35,0)
+set_tests_properties(tool_prior PROPERTIES
+  PASS_REGULAR_EXPRESSION "kappa +0\\.5[0-9]+ +\\(fixed sliders: 0\\.36[0-9]+\\)")

@@ -48,3 +48,13 @@ trajectory:
 controller:                  # computed torque (pi0's tension block)
   position_gain_per_s2: [225.0, 225.0, 225.0]  # omega_n = 15 rad/s, critically damped
   velocity_gain_per_s: [30.0, 30.0, 30.0]
+
+prior:                       # the slider priors l_s*(x_d) (Section VI-C.1), by Ipopt after NLopt DIRECT
+  kappa_weight: 1.0          # objective w_kappa kappa + w_lambda lambda
+  lambda_weight: 1.0
+  global_evaluations: 4000   # DIRECT evaluations for a cold solve
+  global_starts: 4           # distinct DIRECT points that Ipopt polishes (multistart)
+  global_check_every: 0      # warm solves between global cross-checks (0: only on a quality drop)
+  quality_drop: 0.05         # a warm solve this much worse than the last one runs the global stage
+  ipopt_tolerance: 1.0e-8
+  ipopt_max_iterations: 200

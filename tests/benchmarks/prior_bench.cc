@@ -1,0 +1,102 @@
+// Slider-prior solve times: warm-started along reference trajectories (every control step), cold
+// (global stage, multistart, Ipopt), and the brute-force grid the tests compare against, each as
+// median and 95th percentile of single solves (counters median_ms and p95_ms).
+#include <algorithm>
+#include <chrono>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "optim/slider_prior_solver.h"
+#include "systems/cdpr/bezier_trajectory_source.h"
+#include "systems/cdpr/cdpr_config.h"
+
+namespace rcdpr {
+namespace {
+
+const systems::CdprConfig& Config() {
+  static const systems::CdprConfig config =
+      systems::LoadCdprConfig(std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml");
+  return config;
+}
+
+void Report(benchmark::State& state, std::vector<double> milliseconds) {
+  std::sort(milliseconds.begin(), milliseconds.end());
+  state.counters["median_ms"] = milliseconds[milliseconds.size() / 2];
+  state.counters["p95_ms"] = milliseconds[static_cast<std::size_t>(0.95 * (milliseconds.size() - 1))];
+  state.counters["solves"] = static_cast<double>(milliseconds.size());
+}
+
+template <class F>
+double TimeMs(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_WarmSolveAlongTrajectories(benchmark::State& state) {
+  const systems::CdprModel model(Config().robot);
+  const systems::BezierTrajectorySource source(model, Config().trajectory);
+  optim::SliderPriorSolver solver(model, optim::PriorConfig{});
+  std::vector<double> times;
+  for (auto _ : state) {
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      const systems::BezierTrajectory trajectory = source.DrawTrajectory(seed);
+      optim::SliderPrior prior = solver.SolveCold(trajectory.Evaluate(0.0).pose);
+      for (double t = 0.05; t <= trajectory.duration_s(); t += Config().simulation.control_period_s) {
+        const Eigen::Vector3d pose = trajectory.Evaluate(t).pose;
+        times.push_back(TimeMs([&] { prior = solver.SolveWarm(pose, prior.sliders_m); }));
+      }
+    }
+  }
+  Report(state, times);
+}
+BENCHMARK(BM_WarmSolveAlongTrajectories)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+std::vector<Eigen::Vector3d> RandomPoses(int count) {
+  std::mt19937_64 engine(7);
+  std::uniform_real_distribution<double> position(0.15, 0.71);
+  std::vector<Eigen::Vector3d> poses;
+  for (int i = 0; i < count; ++i) poses.emplace_back(position(engine), position(engine), 0.0);
+  return poses;
+}
+
+void BM_ColdSolve(benchmark::State& state) {
+  const systems::CdprModel model(Config().robot);
+  optim::SliderPriorSolver solver(model, optim::PriorConfig{});
+  std::vector<double> times;
+  for (auto _ : state) {
+    for (const Eigen::Vector3d& pose : RandomPoses(50)) times.push_back(TimeMs([&] { solver.SolveCold(pose); }));
+  }
+  Report(state, times);
+}
+BENCHMARK(BM_ColdSolve)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_BruteForceGrid(benchmark::State& state) {
+  const systems::CdprModel model(Config().robot);
+  std::vector<double> times;
+  for (auto _ : state) {
+    for (const Eigen::Vector3d& pose : RandomPoses(20)) {
+      const optim::SliderQuality quality(model, pose, {});
+      times.push_back(TimeMs([&] {
+        double best = -1e300;
+        constexpr int kGrid = 13;
+        for (int a = 0; a < kGrid; ++a)
+          for (int b = 0; b < kGrid; ++b)
+            for (int c = 0; c < kGrid; ++c)
+              for (int d = 0; d < kGrid; ++d) {
+                best = std::max(best, quality.Objective(Eigen::Vector4d(a, b, c, d) * 0.57 / (kGrid - 1)));
+              }
+        benchmark::DoNotOptimize(best);
+      }));
+    }
+  }
+  Report(state, times);
+}
+BENCHMARK(BM_BruteForceGrid)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace rcdpr
+
+BENCHMARK_MAIN();
