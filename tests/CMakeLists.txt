@@ -1,12 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# rcdpr_add_test(<name> <source> <libraries...>): one GoogleTest binary per unit, its cases
-# registered with ctest one by one.
+# rcdpr_add_test(<name> <sources> <libraries...> [LABELS <labels...>]): one GoogleTest binary per
+# folder, its cases registered with ctest one by one. Label "slow": long numerical studies, run by
+# the Release suite (the README's test command) and skipped by the sanitizer preset.
 function(rcdpr_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gmock GTest::gtest_main rcdpr_compile_options)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gmock GTest::gtest_main rcdpr_compile_options)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${ARG_LABELS}")
 endfunction()
 
 add_subdirectory(test_utilities)

@@ -13,3 +13,4 @@ rcdpr_add_simulation_test(NAME scenario_open_loop_replay CONFIG ${configs}/defau
 # The model-based controller with the Ipopt slider priors (pi0 of DESIGN.md section 6).
 rcdpr_add_simulation_test(NAME scenario_slider_priors CONFIG ${configs}/default.yaml SEED 5
                           EXPECT "rmse_mm<1.5, feasible_share>=1, mean_lambda>0.85" ARGS --sliders prior)
+set_tests_properties(scenario_slider_priors PROPERTIES LABELS slow)

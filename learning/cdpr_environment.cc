@@ -1,0 +1,156 @@
+#include "learning/cdpr_environment.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "diagrams/diagram_builder.h"
+#include "learning/observation_block.h"
+#include "learning/reward_block.h"
+#include "systems/primitives/constant_vector_source.h"
+#include "systems/primitives/demultiplexer.h"
+
+namespace rcdpr::learning {
+
+using systems::System;
+
+Agent ParseAgent(const std::string& name) {
+  if (name == "tau") return Agent::kTau;
+  if (name == "end-to-end") return Agent::kEndToEnd;
+  if (name == "slider") return Agent::kSlider;
+  if (name == "tension") return Agent::kTension;
+  throw std::invalid_argument("ParseAgent: unknown agent '" + name + "' (expected tau, end-to-end, slider or tension)");
+}
+
+std::string AgentName(Agent agent) {
+  switch (agent) {
+    case Agent::kTau: return "tau";
+    case Agent::kEndToEnd: return "end-to-end";
+    case Agent::kSlider: return "slider";
+    case Agent::kTension: return "tension";
+  }
+  throw std::logic_error("AgentName: unhandled agent");
+}
+
+RewardKind RewardOf(Agent agent) {
+  switch (agent) {
+    case Agent::kTau: return RewardKind::kTensionsOnly;
+    case Agent::kEndToEnd: return RewardKind::kEndToEnd;
+    case Agent::kSlider: return RewardKind::kSlider;
+    case Agent::kTension: return RewardKind::kTension;
+  }
+  throw std::logic_error("RewardOf: unhandled agent");
+}
+
+std::unique_ptr<DiagramEnv> MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvironmentSpec spec) {
+  const auto& robot = config.robot;
+  const std::string agent = AgentName(spec.agent);
+  const bool learns_sliders = spec.agent == Agent::kEndToEnd || spec.agent == Agent::kSlider;
+  const bool learns_tensions = spec.agent != Agent::kSlider;
+  diagrams::ControllerBlocks blocks;
+  if (spec.agent == Agent::kTau) {
+    blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
+    blocks.slider->set_name("fixed_sliders");
+  } else if (spec.agent == Agent::kTension) {
+    if (spec.slider_block == nullptr) throw std::invalid_argument("MakeCdprEnvironment: agent 'tension' needs a slider block");
+    blocks.slider = std::move(spec.slider_block);
+  }
+  if (spec.agent == Agent::kSlider) {
+    if (spec.tension_block == nullptr || spec.prior_block == nullptr) {
+      throw std::invalid_argument("MakeCdprEnvironment: agent 'slider' needs a tension block and a prior block");
+    }
+    blocks.tension = std::move(spec.tension_block);
+  }
+  diagrams::ClosedLoopOptions options;
+  options.measurement_noise = spec.measurement_noise;
+  options.log = false;
+  auto loop = std::make_shared<diagrams::ClosedLoop>(config, std::move(blocks), options);
+
+  diagrams::DiagramBuilder builder;
+  const diagrams::Diagram* closed_loop = builder.AddSystem(loop->ReleaseDiagram());
+  auto signal = [closed_loop](const std::string& name) -> const systems::OutputPort& {
+    return closed_loop->GetOutputPort(name);
+  };
+  auto* observation = builder.AddSystem<ObservationBlock>(
+      loop->model(), MakeObservationScaling(robot, config.trajectory.peak_speed_m_per_s, spec.scales));
+  for (int i = 0; i < observation->num_input_ports(); ++i) {
+    builder.Connect(signal(observation->get_input_port(i).get_name()), observation->get_input_port(i));
+  }
+  RewardScales scales;
+  scales.position_error_m = spec.scales.position_error_scale_m;
+  scales.velocity_error_m_per_s = spec.scales.velocity_error_scale_m_per_s;
+  scales.tension_range_n = robot.tension_max_n - robot.tension_min_n;
+  scales.slider_travel_m = std::max(robot.slider_max_m - robot.slider_min_m, 1e-9);
+  auto* reward = builder.AddSystem<RewardBlock>(RewardOf(spec.agent), spec.weights, scales, robot.tension_min_n);
+  for (int i = 0; i < reward->num_input_ports(); ++i) {
+    const auto& input = reward->get_input_port(i);
+    if (input.get_name() == "slider_prior") continue;
+    builder.Connect(signal(input.get_name()), input);
+  }
+  if (spec.agent == Agent::kSlider) {
+    System* prior = builder.AddSystem(std::move(spec.prior_block));
+    builder.Connect(signal("desired_pose"), prior->GetInputPort("desired_pose"));
+    builder.Connect(prior->get_output_port(0), reward->GetInputPort("slider_prior"));
+  }
+
+  Eigen::VectorXd low, high;
+  const Eigen::Vector4d slider_low = Eigen::Vector4d::Constant(robot.slider_min_m);
+  const Eigen::Vector4d slider_high = Eigen::Vector4d::Constant(robot.slider_max_m);
+  const Eigen::Vector4d tension_low = Eigen::Vector4d::Constant(robot.tension_min_n);
+  const Eigen::Vector4d tension_high = Eigen::Vector4d::Constant(robot.tension_max_n);
+  if (learns_sliders && learns_tensions) {
+    auto* split = builder.AddNamedSystem("action_split", std::make_unique<systems::Demultiplexer>(std::vector<int>{4, 4}));
+    builder.ExportInput(split->get_input_port(0), "action");
+    builder.Connect(split->get_output_port(0), closed_loop->GetInputPort("slider_command"));
+    builder.Connect(split->get_output_port(1), closed_loop->GetInputPort("tension_command"));
+    low.resize(8);
+    high.resize(8);
+    low << slider_low, tension_low;
+    high << slider_high, tension_high;
+  } else if (learns_sliders) {
+    builder.ExportInput(closed_loop->GetInputPort("slider_command"), "action");
+    low = slider_low;
+    high = slider_high;
+  } else {
+    builder.ExportInput(closed_loop->GetInputPort("tension_command"), "action");
+    low = tension_low;
+    high = tension_high;
+  }
+  builder.ExportOutput(observation->get_output_port(0), "observation");
+  builder.ExportOutput(reward->get_output_port(0), "reward");
+  auto environment = builder.Build("environment_" + agent);
+
+  const diagrams::Diagram* environment_view = environment.get();
+  const double period_s = config.simulation.control_period_s;
+  const double side_m = robot.frame_side_m;
+  const double max_error_m = spec.max_position_error_m;
+  DiagramEnv::Hooks hooks;
+  hooks.reset = [loop, environment_view, closed_loop, initial = spec.initial_sliders, on_reset = spec.on_reset](
+                    systems::Context* root, std::uint64_t seed) {
+    systems::Context& context = environment_view->GetMutableSubsystemContext(*closed_loop, root);
+    loop->PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
+    Eigen::Vector4d sliders = Eigen::Vector4d::Zero();
+    if (initial) {
+      const auto& trajectory = loop->trajectory();
+      const Eigen::Vector3d start =
+          trajectory.GetTrajectory(closed_loop->GetSubsystemContext(trajectory, context)).Evaluate(0.0).pose;
+      sliders = initial(start);
+      loop->PrepareEpisode(&context, seed, sliders);
+    }
+    if (on_reset) on_reset(*environment_view, root, sliders);
+  };
+  hooks.terminated = [environment_view, closed_loop, side_m, max_error_m](const systems::Context& root) {
+    const systems::Context& context = environment_view->GetSubsystemContext(*closed_loop, root);
+    const Eigen::Vector3d pose = closed_loop->GetOutputPort("pose").Eval(context);
+    const Eigen::Vector3d desired = closed_loop->GetOutputPort("desired_pose").Eval(context);
+    const bool outside = pose[0] < 0.0 || pose[1] < 0.0 || pose[0] > side_m || pose[1] > side_m;
+    return outside || (desired - pose).head<2>().norm() > max_error_m || !pose.allFinite();
+  };
+  hooks.truncated = [loop, environment_view, closed_loop, period_s](const systems::Context& root, int steps) {
+    const double duration_s = loop->GetDuration(environment_view->GetSubsystemContext(*closed_loop, root));
+    return steps >= static_cast<int>(std::ceil(duration_s / period_s - 1e-9));
+  };
+  return std::make_unique<DiagramEnv>(std::move(environment), period_s, config.simulation.integrator, low, high,
+                                      std::move(hooks));
+}
+
+}  // namespace rcdpr::learning

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "learning/actor_policy.h"
+#include "learning/observation.h"
+#include "learning/observation_input_block.h"
+#include "systems/cdpr/cdpr_model.h"
+
+namespace rcdpr::learning {
+
+// A trained actor as a controller block (DESIGN.md section 5): every control period it forms the
+// eq. (7) observation from its inputs, normalised with the scaling stored in the policy, evaluates
+// the actor (no allocation) and holds the action. The action is split over named outputs, e.g. an
+// end-to-end policy's first four entries to "slider_command" and the last four to "tension_command".
+// Ports: the six inputs of ObservationInputBlock; one output per ActionOutput (no feedthrough).
+// State: discrete group 0, the held action (initially the middle of the action box); abstract state
+// 0, the policy with its inference workspace.
+class PolicyBlock final : public ObservationInputBlock {
+ public:
+  struct ActionOutput {
+    std::string name;
+    int first;  // index of the first action entry
+    int size;
+  };
+
+  // Throws std::invalid_argument when the outputs do not tile the action or the policy's
+  // observation size or scaling metadata do not fit eq. (7).
+  PolicyBlock(const ActorPolicy& policy, const systems::CdprModel& model, std::vector<ActionOutput> outputs,
+              double control_period_s, std::string name = "policy");
+
+  // The observation scaling a policy file carries (metadata vectors "observation_offset" and
+  // "observation_scale"), and how to store it.
+  static ObservationScaling ScalingOf(const ActorPolicy& policy);
+  static void StoreScaling(const ObservationScaling& scaling, CheckpointMetadata* metadata);
+
+ private:
+  struct Workspace {
+    ActorPolicy policy;
+    Eigen::VectorXd observation;
+    Eigen::VectorXd action;
+  };
+
+  void Act(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> held_action) const;
+
+  systems::CdprModel model_;
+  ObservationScaling scaling_;
+};
+
+}  // namespace rcdpr::learning

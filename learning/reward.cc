@@ -1,0 +1,34 @@
+#include "learning/reward.h"
+
+#include <stdexcept>
+
+namespace rcdpr::learning {
+
+RewardKind ParseRewardKind(const std::string& name) {
+  if (name == "tensions-only") return RewardKind::kTensionsOnly;
+  if (name == "end-to-end") return RewardKind::kEndToEnd;
+  if (name == "slider") return RewardKind::kSlider;
+  if (name == "tension") return RewardKind::kTension;
+  throw std::invalid_argument("ParseRewardKind: unknown reward '" + name +
+                              "' (expected tensions-only, end-to-end, slider or tension)");
+}
+
+double CalcReward(RewardKind kind, const RewardWeights& w, const RewardScales& s, const RewardInputs& in) {
+  const double position = in.position_error_m.norm() / s.position_error_m;
+  const double velocity = in.velocity_error_m_per_s.norm() / s.velocity_error_m_per_s;
+  const double tension = ((Eigen::Vector4d::Constant(in.tension_min_n) - in.realized_tensions_n) / s.tension_range_n)
+                             .squaredNorm();
+  switch (kind) {
+    case RewardKind::kTensionsOnly:
+    case RewardKind::kTension:
+      return -w.w1 * position - w.w2 * velocity - w.w3 * tension;
+    case RewardKind::kEndToEnd:
+      return -w.w1 * position - w.w2 * velocity - w.w3 * tension - w.w4 * (1.0 - in.kappa) - w.w5 * (1.0 - in.lambda);
+    case RewardKind::kSlider:
+      return -w.w1 * ((in.slider_prior_m - in.realized_sliders_m) / s.slider_travel_m).squaredNorm() -
+             w.w2 * (1.0 - in.kappa) - w.w3 * (1.0 - in.lambda);
+  }
+  throw std::logic_error("CalcReward: unhandled reward kind");
+}
+
+}  // namespace rcdpr::learning
