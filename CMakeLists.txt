@@ -22,6 +22,7 @@ include(cmake/RcdprTargets.cmake)
 
 add_subdirectory(systems)
 add_subdirectory(diagrams)
+add_subdirectory(learning)
 
 if(RCDPR_BUILD_EXAMPLES)
   add_subdirectory(examples)

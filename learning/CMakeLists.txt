@@ -1,0 +1,32 @@
+rcdpr_add_library(learning
+  SOURCES
+    action_bounds.cc
+    actor_policy.cc
+    adam.cc
+    binary_reader.cc
+    binary_writer.cc
+    checkpoint.cc
+    environment.cc
+    mlp.cc
+    pendulum_env.cc
+    random_generator.cc
+    replay_buffer.cc
+    td3_agent.cc
+    td3_config.cc
+    td3_trainer.cc
+  HEADERS
+    action_bounds.h
+    actor_policy.h
+    adam.h
+    binary_reader.h
+    binary_writer.h
+    checkpoint.h
+    environment.h
+    mlp.h
+    pendulum_env.h
+    random_generator.h
+    replay_buffer.h
+    td3_agent.h
+    td3_config.h
+    td3_trainer.h
+  DEPENDS Eigen3::Eigen)
