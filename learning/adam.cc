@@ -30,14 +30,17 @@ void Adam::Step(Eigen::Ref<Eigen::VectorXf> parameters, const Eigen::Ref<const E
   }
   ++step_count_;
   const double t = static_cast<double>(step_count_);
+  // 1 - beta is formed in double, as PyTorch does: 1.0f - 0.999f loses five digits.
   const auto beta1 = static_cast<float>(options_.beta1);
   const auto beta2 = static_cast<float>(options_.beta2);
+  const auto one_minus_beta1 = static_cast<float>(1.0 - options_.beta1);
+  const auto one_minus_beta2 = static_cast<float>(1.0 - options_.beta2);
   const auto step_size =
       static_cast<float>(options_.learning_rate / (1.0 - std::pow(options_.beta1, t)));
   const auto sqrt_correction2 = static_cast<float>(std::sqrt(1.0 - std::pow(options_.beta2, t)));
   const auto epsilon = static_cast<float>(options_.epsilon);
-  m_ = beta1 * m_ + (1.0f - beta1) * gradient;
-  v_ = beta2 * v_ + (1.0f - beta2) * gradient.cwiseAbs2();
+  m_ = beta1 * m_ + one_minus_beta1 * gradient;
+  v_ = beta2 * v_ + one_minus_beta2 * gradient.cwiseAbs2();
   parameters.array() -= step_size * (m_.array() / (v_.array().sqrt() / sqrt_correction2 + epsilon));
 }
 

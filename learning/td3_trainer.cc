@@ -106,10 +106,9 @@ bool Td3Trainer::Finished() const {
 TrainingSummary Td3Trainer::Train(const Td3TrainerCallbacks& callbacks) {
   const auto start = std::chrono::steady_clock::now();
   TrainingSummary summary;
-  while (!Finished() && !summary.stopped_by_callback) {
-    EpisodeReport episode = RunEpisode();
-    episode.wall_time_s = SecondsSince(start);
-    if (callbacks.on_episode && !callbacks.on_episode(episode)) summary.stopped_by_callback = true;
+  while (!summary.stopped_by_callback) {
+    // A due evaluation runs before the next episode, also right after LoadCheckpoint of a state
+    // saved in on_episode just before it, so a resumed run evaluates exactly where the original did.
     if (config_.evaluation_period_steps > 0 && env_steps_ >= next_evaluation_step_) {
       next_evaluation_step_ = (env_steps_ / config_.evaluation_period_steps + 1) * config_.evaluation_period_steps;
       EvaluationReport evaluation = Evaluate();
@@ -120,7 +119,12 @@ TrainingSummary Td3Trainer::Train(const Td3TrainerCallbacks& callbacks) {
         evaluation.is_best = true;
       }
       if (callbacks.on_evaluation && !callbacks.on_evaluation(evaluation)) summary.stopped_by_callback = true;
+      continue;
     }
+    if (Finished()) break;
+    EpisodeReport episode = RunEpisode();
+    episode.wall_time_s = SecondsSince(start);
+    if (callbacks.on_episode && !callbacks.on_episode(episode)) summary.stopped_by_callback = true;
   }
   summary.episodes_completed = episodes_completed_;
   summary.env_steps = env_steps_;

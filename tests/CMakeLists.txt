@@ -8,3 +8,9 @@ function(rcdpr_add_test name source)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gmock GTest::gtest_main rcdpr_compile_options)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
+
+add_subdirectory(learning)
+
+if(RCDPR_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

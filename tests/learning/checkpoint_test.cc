@@ -1,0 +1,252 @@
+#include "learning/checkpoint.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "learning/actor_policy.h"
+#include "learning/pendulum_env.h"
+#include "learning/td3_trainer.h"
+
+namespace rcdpr::learning {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+namespace fs = std::filesystem;
+
+// A fresh directory per test under the system temporary directory.
+class CheckpointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    directory_ = fs::temp_directory_path() /
+                 ("rcdpr_checkpoint_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(directory_);
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  std::string Path(const std::string& name) const { return (directory_ / name).string(); }
+
+  static std::string ReadBytes(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  }
+  static void WriteBytes(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  }
+
+  // A small trainer on the pendulum, trained for two short episodes.
+  static Td3Config SmallConfig() {
+    Td3Config config;
+    config.actor_hidden_sizes = {8};
+    config.critic_hidden_sizes = {8};
+    config.batch_size = 16;
+    config.buffer_capacity = 300;
+    config.warmup_steps = 100;
+    config.episodes = 2;
+    config.evaluation_period_steps = 0;
+    return config;
+  }
+
+  static ActorPolicy SmallPolicy() {
+    Mlp actor({3, 8, 1}, {Activation::kRelu, Activation::kTanh}, 5);
+    CheckpointMetadata metadata;
+    metadata.strings["agent"] = "tau";
+    metadata.strings["config"] = "a: 1\nb: [2, 3]\n";
+    Eigen::VectorXf scale(3);
+    scale << 1.0f, 0.5f, 0.125f;
+    metadata.vectors["observation_scale"] = scale;
+    return ActorPolicy(actor, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)),
+                       metadata);
+  }
+
+  fs::path directory_;
+};
+
+TEST_F(CheckpointTest, PolicyRoundTrip) {
+  ActorPolicy policy = SmallPolicy();
+  policy.Save(Path("policy.bin"));
+  ActorPolicy loaded = ActorPolicy::Load(Path("policy.bin"));
+  EXPECT_EQ(loaded.actor().parameters(), policy.actor().parameters());
+  EXPECT_EQ(loaded.actor().DescribeShape(), policy.actor().DescribeShape());
+  EXPECT_EQ(loaded.action_bounds().low(), policy.action_bounds().low());
+  EXPECT_EQ(loaded.action_bounds().high(), policy.action_bounds().high());
+  EXPECT_TRUE(loaded.metadata() == policy.metadata());
+  Eigen::VectorXf observation(3), a(1), b(1);
+  observation << 0.1f, -0.7f, 2.0f;
+  policy.CalcAction(observation, a);
+  loaded.CalcAction(observation, b);
+  EXPECT_EQ(a, b);
+  // The policy file is small: header, bounds, shape, 41 parameters, metadata.
+  EXPECT_LT(fs::file_size(Path("policy.bin")), 600u);
+}
+
+TEST_F(CheckpointTest, TrainingCheckpointRoundTrip) {
+  PendulumEnv env;
+  Td3Trainer trainer(&env, SmallConfig());
+  trainer.Train();
+  CheckpointMetadata metadata;
+  metadata.strings["agent"] = "pendulum";
+  trainer.SaveCheckpoint(Path("run.ckpt"), metadata);
+
+  PendulumEnv other_env;
+  Td3Trainer restored(&other_env, SmallConfig());
+  EXPECT_TRUE(restored.LoadCheckpoint(Path("run.ckpt")) == metadata);
+  EXPECT_EQ(restored.env_steps(), 400);
+  EXPECT_EQ(restored.episodes_completed(), 2);
+  const Td3Agent& a = trainer.agent();
+  const Td3Agent& b = restored.agent();
+  EXPECT_EQ(a.actor().parameters(), b.actor().parameters());
+  EXPECT_EQ(a.target_critic2().parameters(), b.target_critic2().parameters());
+  EXPECT_EQ(a.critic1_optimizer().second_moment(), b.critic1_optimizer().second_moment());
+  EXPECT_EQ(a.actor_optimizer().step_count(), b.actor_optimizer().step_count());
+  EXPECT_EQ(a.num_critic_updates(), 300);
+  EXPECT_EQ(b.num_critic_updates(), 300);
+  EXPECT_EQ(a.generator().state(), b.generator().state());
+  EXPECT_EQ(trainer.replay_buffer().size(), restored.replay_buffer().size());
+  EXPECT_EQ(trainer.replay_buffer().next_index(), restored.replay_buffer().next_index());
+  EXPECT_EQ(trainer.replay_buffer().observations(), restored.replay_buffer().observations());
+  EXPECT_EQ(trainer.replay_buffer().generator().state(), restored.replay_buffer().generator().state());
+  EXPECT_EQ(Td3Trainer::ReadCheckpointConfig(Path("run.ckpt")).ToFields(), SmallConfig().ToFields());
+}
+
+TEST_F(CheckpointTest, TruncatedFilesAreRejected) {
+  SmallPolicy().Save(Path("policy.bin"));
+  const std::string bytes = ReadBytes(Path("policy.bin"));
+  for (size_t length : {size_t{0}, size_t{5}, size_t{20}, size_t{31}, bytes.size() / 2, bytes.size() - 1}) {
+    SCOPED_TRACE(length);
+    WriteBytes(Path("cut.bin"), bytes.substr(0, length));
+    EXPECT_THAT([&] { ActorPolicy::Load(Path("cut.bin")); },
+                ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("ActorPolicy::Load: file '" + Path("cut.bin") + "'"),
+                                                        HasSubstr("is truncated"))));
+  }
+}
+
+TEST_F(CheckpointTest, FlippedByteIsACheckSumMismatch) {
+  SmallPolicy().Save(Path("policy.bin"));
+  std::string bytes = ReadBytes(Path("policy.bin"));
+  for (size_t offset : {size_t{30}, bytes.size() / 2, bytes.size() - 9, bytes.size() - 1}) {
+    SCOPED_TRACE(offset);
+    std::string damaged = bytes;
+    damaged[offset] = static_cast<char>(damaged[offset] ^ 0x10);
+    WriteBytes(Path("damaged.bin"), damaged);
+    EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
+                ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(Path("damaged.bin")), HasSubstr("checksum mismatch"))));
+  }
+}
+
+TEST_F(CheckpointTest, WrongMagicVersionAndKindAreNamed) {
+  SmallPolicy().Save(Path("policy.bin"));
+  const std::string bytes = ReadBytes(Path("policy.bin"));
+  std::string magic = bytes;
+  magic[0] = 'X';
+  WriteBytes(Path("magic.bin"), magic);
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("magic.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("is not an rcdpr checkpoint (wrong magic")));
+  std::string version = bytes;
+  version[8] = 2;
+  WriteBytes(Path("version.bin"), version);
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("version.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("unsupported format version (expected 1, got 2)")));
+  PendulumEnv env;
+  Td3Trainer trainer(&env, SmallConfig());
+  EXPECT_THAT([&] { trainer.LoadCheckpoint(Path("policy.bin")); },
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("has the wrong kind (expected a training checkpoint, got a policy file)")));
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("missing.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("missing.bin' cannot be opened (No such file or directory)")));
+}
+
+TEST_F(CheckpointTest, WrongShapeIsNamed) {
+  PendulumEnv env;
+  Td3Trainer small(&env, SmallConfig());
+  small.SaveCheckpoint(Path("small.ckpt"));
+  Td3Config wider = SmallConfig();
+  wider.actor_hidden_sizes = {16};
+  Td3Trainer wide(&env, wider);
+  const Eigen::VectorXf before = wide.agent().actor().parameters();
+  EXPECT_THAT([&] { wide.LoadCheckpoint(Path("small.ckpt")); },
+              ThrowsMessage<std::runtime_error>(AllOf(
+                  HasSubstr("Td3Trainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
+                  HasSubstr("actor [3, 8, 1] relu-tanh"), HasSubstr("expected 3, actor [3, 16, 1] relu-tanh"))));
+  EXPECT_EQ(wide.agent().actor().parameters(), before);
+
+  SmallPolicy().Save(Path("policy.bin"));
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("policy.bin"), 5, 2); },
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("wrong shape: the policy maps 3 observations to 1 actions (expected 5 and 2)")));
+}
+
+TEST_F(CheckpointTest, DifferentConfigurationIsNamedButRunLengthMayChange) {
+  PendulumEnv env;
+  Td3Trainer trainer(&env, SmallConfig());
+  trainer.SaveCheckpoint(Path("run.ckpt"));
+  Td3Config other = SmallConfig();
+  other.batch_size = 32;
+  other.discount = 0.98;
+  Td3Trainer mismatched(&env, other);
+  EXPECT_THAT([&] { mismatched.LoadCheckpoint(Path("run.ckpt")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr(
+                  "configuration differs from the trainer's: discount (expected 0.97999999999999998, got "
+                  "0.98999999999999999), batch_size (expected 32, got 16)")));
+  Td3Config longer = SmallConfig();
+  longer.episodes = 10;
+  longer.max_env_steps = 5000;
+  Td3Trainer extended(&env, longer);
+  EXPECT_NO_THROW(extended.LoadCheckpoint(Path("run.ckpt")));
+  EXPECT_EQ(extended.config().episodes, 10);
+}
+
+TEST_F(CheckpointTest, WritesAreAtomic) {
+  ActorPolicy policy = SmallPolicy();
+  policy.Save(Path("policy.bin"));
+  EXPECT_TRUE(fs::exists(Path("policy.bin")));
+  EXPECT_FALSE(fs::exists(Path("policy.bin.tmp")));
+  // A failed write (here: the temporary cannot be created) leaves the previous file intact.
+  const std::string before = ReadBytes(Path("policy.bin"));
+  fs::create_directory(Path("policy.bin.tmp"));
+  EXPECT_THAT([&] { policy.Save(Path("policy.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("ActorPolicy::Save: cannot open '" + Path("policy.bin.tmp") +
+                                                          "' for writing")));
+  EXPECT_EQ(ReadBytes(Path("policy.bin")), before);
+  EXPECT_NO_THROW(ActorPolicy::Load(Path("policy.bin")));
+  // Nothing at all is created when the directory does not exist.
+  EXPECT_THAT([&] { policy.Save(Path("no_such_dir/policy.bin")); }, ThrowsMessage<std::runtime_error>(HasSubstr("cannot open")));
+  EXPECT_FALSE(fs::exists(Path("no_such_dir")));
+}
+
+TEST_F(CheckpointTest, FailedLoadLeavesTrainerUnchanged) {
+  PendulumEnv env;
+  Td3Trainer trainer(&env, SmallConfig());
+  trainer.Train();
+  trainer.SaveCheckpoint(Path("run.ckpt"));
+  std::string bytes = ReadBytes(Path("run.ckpt"));
+  bytes[bytes.size() / 2] ^= 1;
+  WriteBytes(Path("damaged.ckpt"), bytes);
+  Td3Trainer fresh(&env, SmallConfig());
+  EXPECT_THROW(fresh.LoadCheckpoint(Path("damaged.ckpt")), std::runtime_error);
+  EXPECT_EQ(fresh.env_steps(), 0);
+  EXPECT_EQ(fresh.replay_buffer().size(), 0);
+}
+
+TEST(Fnv1a64, KnownValues) {
+  // Published FNV-1a 64 test vectors.
+  EXPECT_EQ(Fnv1a64("", 0), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(Fnv1a64("a", 1), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(Fnv1a64("foobar", 6), 0x85944171f73967e8ULL);
+}
+
+}  // namespace
+}  // namespace rcdpr::learning

@@ -1,0 +1,294 @@
+#include "learning/td3_trainer.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "learning/pendulum_env.h"
+#include "tests/test_utilities/allocation_counter.h"
+
+namespace rcdpr::learning {
+namespace {
+
+using test::AllocationCounter;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+namespace fs = std::filesystem;
+
+// Small networks and batches so that hundreds of updates take milliseconds.
+Td3Config SmallConfig() {
+  Td3Config config;
+  config.actor_hidden_sizes = {16, 16};
+  config.critic_hidden_sizes = {16, 16};
+  config.batch_size = 32;
+  config.buffer_capacity = 2000;
+  config.warmup_steps = 300;
+  config.episodes = 4;
+  config.evaluation_period_steps = 400;
+  config.evaluation_seeds = {100, 101};
+  config.seed = 7;
+  return config;
+}
+
+// A one-dimensional test MDP: x' = x + a, reward -x^2 (or a poisoned value), terminated when
+// |x| > 5, truncated after `length` steps; records the reset seeds. Observation [x, step].
+class LineEnv final : public Environment {
+ public:
+  explicit LineEnv(int length) : Environment(2, Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)), length_(length) {}
+
+  std::vector<uint64_t> seeds;
+  int poison_step = -1;  // global step whose reward (or observation) is poisoned
+  bool poison_observation = false;
+  double poison_value = std::numeric_limits<double>::quiet_NaN();
+  double drift = 0.0;    // added to x each step
+
+ private:
+  void DoReset(uint64_t seed, Eigen::Ref<Eigen::VectorXd> observation) override {
+    seeds.push_back(seed);
+    x_ = 0.0;
+    step_ = 0;
+    observation << x_, 0.0;
+  }
+  void DoStep(const Eigen::Ref<const Eigen::VectorXd>& action, StepResult* result) override {
+    x_ += action[0] + drift;
+    ++step_;
+    ++global_step_;
+    result->observation << x_, static_cast<double>(step_);
+    result->reward = -x_ * x_;
+    if (global_step_ == poison_step) {
+      if (poison_observation) result->observation[1] = poison_value;
+      else result->reward = poison_value;
+    }
+    result->terminated = std::abs(x_) > 5.0;
+    result->truncated = step_ >= length_;
+  }
+
+  int length_;
+  double x_ = 0.0;
+  int step_ = 0;
+  int global_step_ = 0;
+};
+
+TEST(Td3Trainer, WarmupThenOneUpdatePerStep) {
+  PendulumEnv env;
+  Td3Config config = SmallConfig();
+  config.episodes = 2;
+  config.warmup_steps = 400;
+  Td3Trainer trainer(&env, config);
+  std::vector<EpisodeReport> episodes;
+  trainer.Train({[&](const EpisodeReport& report) { episodes.push_back(report); return true; }, nullptr});
+  EXPECT_EQ(trainer.env_steps(), 400);
+  EXPECT_EQ(trainer.agent().num_critic_updates(), 0);
+  ASSERT_EQ(episodes.size(), 2u);
+  EXPECT_TRUE(episodes[1].warmup);
+
+  Td3Config more = config;
+  more.episodes = 3;
+  more.updates_per_step = 2;
+  Td3Trainer longer(&env, more);
+  longer.Train();
+  EXPECT_EQ(longer.env_steps(), 600);
+  EXPECT_EQ(longer.agent().num_critic_updates(), 400);
+  EXPECT_EQ(longer.agent().num_actor_updates(), 200);
+}
+
+TEST(Td3Trainer, EpisodesUseDerivedSeedsAndReportProgress) {
+  LineEnv env(10);
+  Td3Config config = SmallConfig();
+  config.warmup_steps = 20;
+  config.episodes = 5;
+  config.evaluation_period_steps = 0;
+  Td3Trainer trainer(&env, config);
+  std::vector<EpisodeReport> episodes;
+  trainer.Train({[&](const EpisodeReport& report) { episodes.push_back(report); return true; }, nullptr});
+  ASSERT_EQ(env.seeds.size(), 5u);
+  std::set<uint64_t> distinct(env.seeds.begin(), env.seeds.end());
+  EXPECT_EQ(distinct.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(env.seeds[k], Td3Trainer::EpisodeSeed(7, k));
+    EXPECT_EQ(episodes[k].episode, k);
+    EXPECT_EQ(episodes[k].episode_steps, 10);
+    EXPECT_EQ(episodes[k].env_steps, 10 * (k + 1));
+    EXPECT_EQ(episodes[k].warmup, k < 2);
+    EXPECT_GT(episodes[k].steps_per_second, 0.0);
+  }
+  EXPECT_NE(Td3Trainer::EpisodeSeed(7, 0), Td3Trainer::EpisodeSeed(8, 0));
+}
+
+// Truncation bootstraps (not_done = 1), termination does not (not_done = 0).
+TEST(Td3Trainer, StoresNotDoneOnlyForTermination) {
+  LineEnv truncating(6);
+  Td3Config config = SmallConfig();
+  config.episodes = 3;
+  config.evaluation_period_steps = 0;
+  Td3Trainer trainer(&truncating, config);
+  trainer.Train();
+  EXPECT_EQ(trainer.replay_buffer().size(), 18);
+  EXPECT_EQ(trainer.replay_buffer().not_dones().leftCols(18).minCoeff(), 1.0f);
+
+  LineEnv terminating(1000);
+  terminating.drift = 1.5;  // x grows by 0.5 to 2.5 per step: past 5 within 11 steps
+  Td3Trainer other(&terminating, config);
+  other.Train();
+  const ReplayBuffer& buffer = other.replay_buffer();
+  int terminal = 0;
+  for (int i = 0; i < buffer.size(); ++i) {
+    const bool last = std::abs(buffer.next_observations()(0, i)) > 5.0f;
+    EXPECT_EQ(buffer.not_dones()(0, i), last ? 0.0f : 1.0f) << i;
+    terminal += last;
+  }
+  EXPECT_EQ(terminal, 3);
+}
+
+TEST(Td3Trainer, StopsAtTheStepLimitAndOnCallbackRequest) {
+  LineEnv env(10);
+  Td3Config config = SmallConfig();
+  config.max_env_steps = 25;
+  config.episodes = 100;
+  config.evaluation_period_steps = 0;
+  Td3Trainer trainer(&env, config);
+  const TrainingSummary summary = trainer.Train();
+  EXPECT_EQ(summary.env_steps, 25);
+  EXPECT_EQ(summary.episodes_completed, 3);  // the third one cut at its 5th step
+  EXPECT_FALSE(summary.stopped_by_callback);
+
+  Td3Trainer stopped(&env, SmallConfig());
+  const TrainingSummary early = stopped.Train({[](const EpisodeReport& report) { return report.episode < 1; }, nullptr});
+  EXPECT_TRUE(early.stopped_by_callback);
+  EXPECT_EQ(early.episodes_completed, 2);
+}
+
+TEST(Td3Trainer, EvaluatesPeriodicallyAndKeepsTheBestActor) {
+  PendulumEnv env;
+  Td3Trainer trainer(&env, SmallConfig());
+  std::vector<EvaluationReport> evaluations;
+  std::vector<Eigen::VectorXf> best_actors;
+  trainer.Train({nullptr, [&](const EvaluationReport& report) {
+                   evaluations.push_back(report);
+                   if (report.is_best) best_actors.push_back(trainer.agent().actor().parameters());
+                   return true;
+                 }});
+  ASSERT_EQ(evaluations.size(), 2u);  // after 400 and 800 steps
+  EXPECT_EQ(evaluations[0].env_steps, 400);
+  EXPECT_EQ(evaluations[1].env_steps, 800);
+  ASSERT_EQ(evaluations[0].returns.size(), 2u);
+  EXPECT_NEAR(evaluations[0].mean_return, 0.5 * (evaluations[0].returns[0] + evaluations[0].returns[1]), 1e-9);
+  EXPECT_TRUE(evaluations[0].is_best);
+  EXPECT_TRUE(trainer.has_best());
+  EXPECT_EQ(trainer.best_evaluation_return(), std::max(evaluations[0].mean_return, evaluations[1].mean_return));
+  EXPECT_EQ(trainer.MakeBestPolicy().actor().parameters(), best_actors.back());
+  // Evaluation is deterministic and leaves the training state alone.
+  const auto generator = trainer.agent().generator().state();
+  const EvaluationReport again = trainer.Evaluate();
+  EXPECT_EQ(again.returns, trainer.Evaluate().returns);
+  EXPECT_EQ(trainer.agent().generator().state(), generator);
+  EXPECT_EQ(again.mean_return, evaluations[1].mean_return);
+}
+
+// train(N + M) == train(N), save, load into a fresh trainer, train(M): bit for bit.
+TEST(Td3Trainer, ResumedTrainingIsBitIdentical) {
+  const fs::path path = fs::temp_directory_path() / ("rcdpr_resume_test_" + std::to_string(::getpid()) + ".ckpt");
+  PendulumEnv straight_env;
+  Td3Trainer straight(&straight_env, SmallConfig());
+  straight.Train();
+
+  PendulumEnv first_env;
+  Td3Trainer first(&first_env, SmallConfig());
+  first.Train({[&](const EpisodeReport& report) {
+                 if (report.episode == 1) first.SaveCheckpoint(path.string());
+                 return report.episode < 1;
+               },
+               nullptr});
+  ASSERT_EQ(first.episodes_completed(), 2);
+
+  PendulumEnv second_env;
+  Td3Trainer second(&second_env, SmallConfig());
+  second.LoadCheckpoint(path.string());
+  second.Train();
+  fs::remove(path);
+
+  EXPECT_EQ(second.env_steps(), straight.env_steps());
+  EXPECT_EQ(second.agent().actor().parameters(), straight.agent().actor().parameters());
+  EXPECT_EQ(second.agent().critic1().parameters(), straight.agent().critic1().parameters());
+  EXPECT_EQ(second.agent().critic2().parameters(), straight.agent().critic2().parameters());
+  EXPECT_EQ(second.agent().target_actor().parameters(), straight.agent().target_actor().parameters());
+  EXPECT_EQ(second.agent().target_critic1().parameters(), straight.agent().target_critic1().parameters());
+  EXPECT_EQ(second.replay_buffer().observations(), straight.replay_buffer().observations());
+  EXPECT_EQ(second.best_evaluation_return(), straight.best_evaluation_return());
+  EXPECT_EQ(second.MakeBestPolicy().actor().parameters(), straight.MakeBestPolicy().actor().parameters());
+}
+
+TEST(Td3Trainer, NonFiniteValuesStopTrainingNamingStepAndQuantity) {
+  Td3Config config = SmallConfig();
+  config.warmup_steps = 5;
+  config.evaluation_period_steps = 0;
+  {
+    LineEnv env(10);
+    env.poison_step = 7;
+    Td3Trainer trainer(&env, config);
+    EXPECT_THAT([&] { trainer.Train(); },
+                ThrowsMessage<std::runtime_error>(HasSubstr(
+                    "Td3Trainer::Train: non-finite reward at environment step 7 (episode 0, got nan)")));
+  }
+  {
+    LineEnv env(10);
+    env.poison_step = 13;
+    env.poison_observation = true;
+    env.poison_value = std::numeric_limits<double>::infinity();
+    Td3Trainer trainer(&env, config);
+    EXPECT_THAT([&] { trainer.Train(); },
+                ThrowsMessage<std::runtime_error>(HasSubstr(
+                    "non-finite observation at environment step 13 (episode 1, entry 1 is inf)")));
+  }
+  {
+    // Finite in float, but its square overflows: the critic loss becomes infinite.
+    LineEnv env(10);
+    env.poison_step = 3;
+    env.poison_value = -3e38;
+    Td3Trainer trainer(&env, config);
+    EXPECT_THAT([&] { trainer.Train(); },
+                ThrowsMessage<std::runtime_error>(HasSubstr("non-finite loss at environment step")));
+  }
+}
+
+TEST(Td3Trainer, RejectsMismatchedEvaluationEnvironment) {
+  PendulumEnv pendulum;
+  LineEnv line(5);
+  EXPECT_THAT([&] { Td3Trainer(&pendulum, SmallConfig(), &line); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("the evaluation environment differs")));
+  EXPECT_THAT([] { Td3Trainer(nullptr, SmallConfig()); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("environment is null")));
+}
+
+// Once running, training episodes (acting, stepping, storing, sampling, updating) allocate nothing.
+TEST(Td3Trainer, SteadyStateTrainingAllocatesNothing) {
+  PendulumEnv env;
+  Td3Config config = SmallConfig();
+  config.evaluation_period_steps = 0;
+  config.warmup_steps = 200;
+  Td3Trainer trainer(&env, config);
+  std::unique_ptr<AllocationCounter> counter;
+  int64_t allocations = -1;
+  trainer.Train({[&](const EpisodeReport& report) {
+                   if (report.episode == 1) counter = std::make_unique<AllocationCounter>();
+                   if (report.episode == 3) {
+                     allocations = counter->count();
+                     counter.reset();
+                   }
+                   return true;
+                 },
+                 nullptr});
+  EXPECT_EQ(allocations, 0);
+}
+
+}  // namespace
+}  // namespace rcdpr::learning
