@@ -6,6 +6,7 @@ rcdpr_add_library(learning
     binary_reader.cc
     binary_writer.cc
     checkpoint.cc
+    dense_kernel.cc
     environment.cc
     mlp.cc
     pendulum_env.cc
@@ -21,11 +22,13 @@ rcdpr_add_library(learning
     binary_reader.h
     binary_writer.h
     checkpoint.h
+    dense_kernel.h
     environment.h
     mlp.h
     pendulum_env.h
     random_generator.h
     replay_buffer.h
+    scoped_flush_denormals.h
     td3_agent.h
     td3_config.h
     td3_trainer.h

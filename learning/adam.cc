@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "learning/scoped_flush_denormals.h"
+
 namespace rcdpr::learning {
 
 Adam::Adam(int num_parameters, const Options& options) : options_(options) {
@@ -29,6 +31,7 @@ void Adam::Step(Eigen::Ref<Eigen::VectorXf> parameters, const Eigen::Ref<const E
                                 std::to_string(gradient.size()) + ")");
   }
   ++step_count_;
+  const internal::ScopedFlushDenormals flush_denormals;
   const double t = static_cast<double>(step_count_);
   // 1 - beta is formed in double, as PyTorch does: 1.0f - 0.999f loses five digits.
   const auto beta1 = static_cast<float>(options_.beta1);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "learning/dense_kernel.h"
 #include "learning/random_generator.h"
 
 namespace rcdpr::learning {
@@ -27,6 +28,17 @@ void ApplyActivationDerivative(Activation activation, const Eigen::MatrixXf& y, 
     case Activation::kTanh:
       delta->array() *= 1.0f - y.array().square();
       return;
+  }
+}
+
+// delta_in = W^T delta_out. A single-output layer (the critics' last) makes this an outer
+// product, which Eigen runs as a rank-1 GEMM; scaling W^T column by column is ~3x faster there.
+void PropagateDelta(const Eigen::Map<const Eigen::MatrixXf>& w, const Eigen::MatrixXf& delta_out,
+                    Eigen::MatrixXf* delta_in) {
+  if (w.rows() == 1) {
+    for (Eigen::Index j = 0; j < delta_out.cols(); ++j) delta_in->col(j) = delta_out(0, j) * w.row(0).transpose();
+  } else {
+    delta_in->noalias() = w.transpose() * delta_out;
   }
 }
 
@@ -63,6 +75,9 @@ Mlp::Workspace::Workspace(const Mlp& mlp, int batch_size) : batch_size_(batch_si
     deltas_.emplace_back(Eigen::MatrixXf::Zero(mlp.layer_sizes_[l + 1], batch_size));
   }
   input_gradient_ = Eigen::MatrixXf::Zero(mlp.input_size(), batch_size);
+  for (int l = 0; l < mlp.num_layers(); ++l) {
+    transposed_weights_.emplace_back(Eigen::MatrixXf::Zero(mlp.layer_sizes_[l], mlp.layer_sizes_[l + 1]));
+  }
 }
 
 Mlp::Mlp(std::vector<int> layer_sizes, std::vector<Activation> activations, uint64_t seed)
@@ -134,7 +149,16 @@ const Eigen::MatrixXf& Mlp::Forward(const Eigen::Ref<const Eigen::MatrixXf>& inp
                                               layer_sizes_[l]);
     const Eigen::Map<const Eigen::VectorXf> b(parameters_.data() + bias_offsets_[l], layer_sizes_[l + 1]);
     Eigen::MatrixXf& out = y[l + 1];
+    if (internal::DenseKernelApplies(out.rows())) {
+      const internal::DenseEpilogue epilogue =
+          activations_[l] == Activation::kRelu ? internal::DenseEpilogue::kBiasRelu : internal::DenseEpilogue::kBias;
+      internal::DenseMultiply(w.data(), w.rows(), y[l].data(), 1, y[l].rows(), out.rows(), out.cols(), w.cols(),
+                              epilogue, b.data(), 0, out.data(), out.rows());
+      if (activations_[l] == Activation::kTanh) out = out.array().tanh().matrix();
+      continue;
+    }
     out.noalias() = w * y[l];
+    // Bias and activation in one pass over the product.
     switch (activations_[l]) {
       case Activation::kIdentity:
         out.colwise() += b;
@@ -175,15 +199,31 @@ void Mlp::Backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient, Wor
     if (parameter_gradient) {
       Eigen::Map<Eigen::MatrixXf> dw(gradient_.data() + weight_offsets_[l], rows, cols);
       Eigen::Map<Eigen::VectorXf> db(gradient_.data() + bias_offsets_[l], rows);
-      dw.noalias() = delta[l] * y[l].transpose();
+      if (internal::DenseKernelApplies(rows)) {
+        // dw(i, c) = sum_b delta(i, b) y(c, b): B = y^T, read with row stride y.rows().
+        internal::DenseMultiply(delta[l].data(), rows, y[l].data(), y[l].rows(), 1, rows, cols, delta[l].cols(),
+                                internal::DenseEpilogue::kNone, nullptr, 0, dw.data(), rows);
+      } else {
+        dw.noalias() = delta[l] * y[l].transpose();
+      }
       db.noalias() = delta[l].rowwise().sum();
     }
     const Eigen::Map<const Eigen::MatrixXf> w(parameters_.data() + weight_offsets_[l], rows, cols);
-    if (l > 0) {
-      delta[l - 1].noalias() = w.transpose() * delta[l];
+    if (l > 0 && rows > 1 && internal::DenseKernelApplies(cols)) {
+      // delta[l - 1] = (W^T delta[l]) .* act'(y[l]), through the kernel on a transposed copy of W
+      // (a 64x64 transpose is cheaper than the operand packing of Eigen's transposed product).
+      Eigen::MatrixXf& transposed = workspace->transposed_weights_[l];
+      transposed.noalias() = w.transpose();
+      const bool relu = activations_[l - 1] == Activation::kRelu;
+      internal::DenseMultiply(transposed.data(), cols, delta[l].data(), 1, rows, cols, delta[l].cols(), rows,
+                              relu ? internal::DenseEpilogue::kReluMask : internal::DenseEpilogue::kNone,
+                              relu ? y[l].data() : nullptr, cols, delta[l - 1].data(), cols);
+      if (!relu) ApplyActivationDerivative(activations_[l - 1], y[l], &delta[l - 1]);
+    } else if (l > 0) {
+      PropagateDelta(w, delta[l], &delta[l - 1]);
       ApplyActivationDerivative(activations_[l - 1], y[l], &delta[l - 1]);
     } else if (input_gradient) {
-      workspace->input_gradient_.noalias() = w.transpose() * delta[0];
+      PropagateDelta(w, delta[0], &workspace->input_gradient_);
     }
   }
 }

@@ -55,6 +55,8 @@ class Mlp {
     // deltas_[l]: d(loss)/d(pre-activation of layer l + 1).
     std::vector<Eigen::MatrixXf> deltas_;
     Eigen::MatrixXf input_gradient_;
+    // transposed_weights_[l]: scratch copy of W_l^T for back-propagation.
+    std::vector<Eigen::MatrixXf> transposed_weights_;
   };
 
   // layer_sizes = {input, hidden..., output} (at least two entries, all positive); one activation

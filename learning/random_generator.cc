@@ -68,6 +68,18 @@ double RandomGenerator::Normal() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
 }
 
+void RandomGenerator::FillNormal(float* data, int count) {
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  int i = 0;
+  for (; i + 1 < count; i += 2) {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - Uniform()));
+    const double angle = kTwoPi * Uniform();
+    data[i] = static_cast<float>(radius * std::cos(angle));
+    data[i + 1] = static_cast<float>(radius * std::sin(angle));
+  }
+  if (i < count) data[i] = static_cast<float>(Normal());
+}
+
 void RandomGenerator::set_state(const State& state) {
   if (state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0) {
     throw std::invalid_argument("RandomGenerator::set_state: the all-zero state is invalid for xoshiro256**");

@@ -32,6 +32,9 @@ class RandomGenerator {
   // Standard normal N(0, 1) by Box-Muller, one sample per call (the second one is discarded so the
   // state stays four words).
   double Normal();
+  // Fills data[0, count) with standard normal floats, using both outputs of each Box-Muller
+  // transform (r cos t, r sin t); an odd last entry takes one Normal().
+  void FillNormal(float* data, int count);
 
   const State& state() const { return state_; }
   void set_state(const State& state);

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "learning/scoped_flush_denormals.h"
+
 namespace rcdpr::learning {
 namespace {
 
@@ -94,11 +96,8 @@ void Td3Agent::CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, 
 void Td3Agent::CalcExplorationAction(const Eigen::Ref<const Eigen::VectorXf>& observation,
                                      Eigen::Ref<Eigen::VectorXf> action) {
   CalcAction(observation, action);
-  const auto scale = static_cast<float>(config_.exploration_noise);
-  for (int i = 0; i < action_size(); ++i) {
-    noise_sample_[i] = scale * action_bounds_.half_range()[i] * static_cast<float>(generator_.Normal());
-  }
-  action += noise_sample_;
+  generator_.FillNormal(noise_sample_.data(), action_size());
+  action += static_cast<float>(config_.exploration_noise) * action_bounds_.half_range().cwiseProduct(noise_sample_);
   action_bounds_.Clip(action);
 }
 
@@ -150,8 +149,9 @@ void Td3Agent::CalcCriticTarget(const ReplayBatch& batch, const Eigen::Ref<const
 }
 
 Td3Agent::UpdateResult Td3Agent::Update(const ReplayBatch& batch) {
+  const internal::ScopedFlushDenormals flush_denormals;
   const int b = config_.batch_size;
-  for (int j = 0; j < b * action_size(); ++j) noise_.data()[j] = static_cast<float>(generator_.Normal());
+  generator_.FillNormal(noise_.data(), b * action_size());
   CalcCriticTarget(batch, noise_, critic_target_);
   ++num_critic_updates_;
 

@@ -9,7 +9,9 @@
 //   actor update (every policy_delay-th step): actor forward, critic 1 forward, critic 1 backward to
 //                  its input (every layer), actor backward (weight gradients, deltas but the first);
 //   plus the single-sample exploration forward of the actor per environment step.
-// Counters: "MFLOP/step", "GFLOP/s" and "peak_share" = GFLOP/s over the sgemm rate measured first.
+// Counters: "MFLOP/step", "GFLOP/s" (wall clock) and "peak_share" = that rate over the 512^3 sgemm
+// rate measured first.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
@@ -44,32 +46,46 @@ double FlopsPerStep(const Td3Agent& agent, int batch) {
   return critic_update + actor_update / agent.config().policy_delay + ProductFlops(actor, 1);
 }
 
-// Single-threaded Eigen sgemm rate on 512^3, measured once (flop/s).
+// Single-threaded Eigen sgemm rate on 512^3 (flop/s): the best of five 0.2 s trials, so that
+// the clock ramp-up at program start does not count.
 double PeakFlopsPerSecond() {
   static const double peak = [] {
     constexpr int n = 512;
     const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n);
     const Eigen::MatrixXf b = Eigen::MatrixXf::Random(n, n);
     Eigen::MatrixXf c(n, n);
-    c.noalias() = a * b;
-    int repetitions = 0;
-    const auto start = std::chrono::steady_clock::now();
-    double seconds = 0.0;
-    while (seconds < 0.5) {
-      c.noalias() = a * b;
-      benchmark::DoNotOptimize(c.data());
-      ++repetitions;
-      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double best = 0.0;
+    for (int trial = 0; trial < 5; ++trial) {
+      int repetitions = 0;
+      const auto start = std::chrono::steady_clock::now();
+      double seconds = 0.0;
+      while (seconds < 0.2) {
+        c.noalias() = a * b;
+        benchmark::DoNotOptimize(c.data());
+        ++repetitions;
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+      best = std::max(best, 2.0 * n * n * n * repetitions / seconds);
     }
-    return 2.0 * n * n * n * repetitions / seconds;
+    return best;
   }();
   return peak;
 }
 
-void SetFlopCounters(benchmark::State& state, double flops_per_iteration) {
-  const double total = flops_per_iteration * static_cast<double>(state.iterations());
-  state.counters["GFLOP/s"] = benchmark::Counter(total * 1e-9, benchmark::Counter::kIsRate);
-  state.counters["peak_share"] = benchmark::Counter(total / PeakFlopsPerSecond(), benchmark::Counter::kIsRate);
+// Wall-clock timer around a benchmark's loop, for the FLOP-rate counters.
+class LoopTimer {
+ public:
+  LoopTimer() : start_(std::chrono::steady_clock::now()) {}
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+void SetFlopCounters(benchmark::State& state, const LoopTimer& timer, double flops_per_iteration) {
+  const double rate = flops_per_iteration * static_cast<double>(state.iterations()) / timer.seconds();
+  state.counters["GFLOP/s"] = rate * 1e-9;
+  state.counters["peak_share"] = rate / PeakFlopsPerSecond();
 }
 
 // The sgemm baseline: C (m x n) = A (m x k) * B (k x n).
@@ -80,12 +96,13 @@ void BM_Sgemm(benchmark::State& state) {
   const Eigen::MatrixXf a = Eigen::MatrixXf::Random(m, k);
   const Eigen::MatrixXf b = Eigen::MatrixXf::Random(k, n);
   Eigen::MatrixXf c(m, n);
+  const LoopTimer timer;
   for (auto _ : state) {
     c.noalias() = a * b;
     benchmark::DoNotOptimize(c.data());
     benchmark::ClobberMemory();
   }
-  SetFlopCounters(state, 2.0 * m * k * n);
+  SetFlopCounters(state, timer, 2.0 * m * k * n);
 }
 BENCHMARK(BM_Sgemm)->Args({512, 512, 512})->Args({64, 64, 100})->Args({64, 64, 256})->Args({64, 100, 64});
 
@@ -119,6 +136,7 @@ void BM_Td3PendulumStep(benchmark::State& state) {
     if (result.terminated || result.truncated) observation = environment.Reset(++episode).cast<float>();
   };
   for (int i = 0; i < 1000; ++i) step(true);
+  const LoopTimer timer;
   for (auto _ : state) {
     step(false);
     buffer.Sample(&batch);
@@ -127,7 +145,7 @@ void BM_Td3PendulumStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   const double flops = FlopsPerStep(agent, config.batch_size);
   state.counters["MFLOP/step"] = flops * 1e-6;
-  SetFlopCounters(state, flops);
+  SetFlopCounters(state, timer, flops);
 }
 BENCHMARK(BM_Td3PendulumStep)->Arg(100)->Arg(256)->Unit(benchmark::kMicrosecond);
 
@@ -138,12 +156,13 @@ void BM_ActorInference(benchmark::State& state) {
   Eigen::VectorXf observation(3);
   observation << 0.3f, -0.9f, 1.5f;
   Eigen::VectorXf action(1);
+  const LoopTimer timer;
   for (auto _ : state) {
     policy.CalcAction(observation, action);
     benchmark::DoNotOptimize(action.data());
     benchmark::ClobberMemory();
   }
-  SetFlopCounters(state, ProductFlops(actor.layer_sizes(), 1));
+  SetFlopCounters(state, timer, ProductFlops(actor.layer_sizes(), 1));
 }
 BENCHMARK(BM_ActorInference);
 

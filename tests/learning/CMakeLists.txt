@@ -1,6 +1,7 @@
 rcdpr_add_test(action_bounds_test action_bounds_test.cc rcdpr::learning)
 rcdpr_add_test(adam_test adam_test.cc rcdpr::learning)
 rcdpr_add_test(checkpoint_test checkpoint_test.cc rcdpr::learning)
+rcdpr_add_test(dense_kernel_test dense_kernel_test.cc rcdpr::learning)
 rcdpr_add_test(environment_test environment_test.cc rcdpr::learning)
 rcdpr_add_test(mlp_test mlp_test.cc rcdpr::learning)
 rcdpr_add_test(pendulum_env_test pendulum_env_test.cc rcdpr::learning)

@@ -77,10 +77,14 @@ TEST(Mlp, SingleLayerGradientsMatchFiniteDifferencesForEachActivation) {
   }
 }
 
+// Layer widths that are multiples of 8 take the SIMD kernel path (dense_kernel.h), the others
+// Eigen's products; these nets mix both, with every activation on each path.
 TEST(Mlp, MultiLayerGradientsMatchFiniteDifferences) {
   CheckGradients(Mlp({3, 8, 6, 2}, {Activation::kRelu, Activation::kTanh, Activation::kIdentity}, 5), 7, 31);
   CheckGradients(Mlp({5, 16, 16, 1}, {Activation::kRelu, Activation::kRelu, Activation::kIdentity}, 6), 4, 41);
   CheckGradients(Mlp({3, 16, 16, 2}, {Activation::kRelu, Activation::kRelu, Activation::kTanh}, 8), 3, 51);
+  CheckGradients(Mlp({3, 16, 8, 2}, {Activation::kTanh, Activation::kIdentity, Activation::kIdentity}, 9), 5, 61);
+  CheckGradients(Mlp({8, 24, 16}, {Activation::kRelu, Activation::kTanh}, 10), 4, 71);
 }
 
 TEST(Mlp, InputOnlyBackwardLeavesParameterGradientAndMatchesFullBackward) {

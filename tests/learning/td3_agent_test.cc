@@ -109,7 +109,7 @@ TEST(Td3Agent, UpdateUsesTheGradientsOfTheTd3Losses) {
   const ReplayBatch batch = RandomBatch(4, 5);
   RandomGenerator generator = agent.generator();
   Eigen::MatrixXf eps(1, 4);
-  for (int j = 0; j < 4; ++j) eps(0, j) = static_cast<float>(generator.Normal());
+  generator.FillNormal(eps.data(), 4);
   Eigen::MatrixXf y(1, 4);
   before.CalcCriticTarget(batch, eps, y);
 
