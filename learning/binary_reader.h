@@ -32,7 +32,6 @@ class BinaryReader {
   bool at_end() const { return position_ == bytes_.size(); }
   // Fails unless every byte has been consumed.
   void ExpectEnd();
-  const std::string& context() const { return context_; }
 
   // Throws std::runtime_error(context + ": " + problem).
   [[noreturn]] void Fail(const std::string& problem) const;

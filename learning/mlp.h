@@ -26,8 +26,10 @@ Activation ParseActivation(const std::string& name);
 // vector, layer by layer, each layer as W_l (column-major, out x in) followed by b_l, the order of
 // a PyTorch state_dict, so that Adam, Polyak averaging and checkpoints work on one array.
 // Run-time buffers live in a Workspace sized for one batch size, so a const Mlp can be evaluated
-// at several batch sizes (training batch, single-sample inference) without reallocating; after the
-// first use of a Workspace, Forward and Backward allocate no memory.
+// at several batch sizes (training batch, single-sample inference) and on several threads (one
+// Workspace each); Forward and Backward allocate no memory. Layers whose output width is a multiple
+// of the SIMD width (8 with AVX) run on a register-tiled kernel with fused bias and ReLU
+// (dense_kernel.h), the others on Eigen's products; both are checked against finite differences.
 //
 // Initialisation is PyTorch's default for nn.Linear, as in the TD3 reference implementation:
 // weights and biases uniform on [-1/sqrt(fan_in), 1/sqrt(fan_in)], drawn from `seed`.

@@ -72,7 +72,10 @@ TEST(PendulumEnv, TruncatesAfter200StepsAndNeverTerminates) {
     const StepResult& result = env.Step(Torque(0.3));
     ASSERT_FALSE(result.terminated);
     ASSERT_EQ(result.truncated, i == 200) << i;
+    ASSERT_EQ(env.episode_step(), i);
   }
+  env.Reset(4);
+  EXPECT_EQ(env.episode_step(), 0);
 }
 
 TEST(PendulumEnv, ResetIsSeededAndUniformOnTheGymRanges) {
