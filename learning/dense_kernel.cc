@@ -85,6 +85,34 @@ void Multiply(const float* a, Eigen::Index lda, const float* b, Eigen::Index b_r
 
 bool DenseKernelApplies(Eigen::Index m) { return m > 0 && m % kPacketSize == 0; }
 
+void Transpose(const Eigen::Ref<const Eigen::MatrixXf>& a, Eigen::MatrixXf* transposed) {
+  const Eigen::Index rows = a.rows();
+  const Eigen::Index cols = a.cols();
+  const Eigen::Index block_rows = rows - rows % kPacketSize;
+  const Eigen::Index block_cols = cols - cols % kPacketSize;
+  float* out = transposed->data();
+  const Eigen::Index ld_out = transposed->rows();
+  const float* in = a.data();
+  const Eigen::Index ld_in = a.outerStride();
+  // GCC warns that the vector type's alignment attribute is dropped in the template argument;
+  // Eigen silences the same warning for its own uses of PacketBlock. Alignment is not relied on.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+  Eigen::internal::PacketBlock<Packet, kPacketSize> block;
+#pragma GCC diagnostic pop
+  for (Eigen::Index c = 0; c < block_cols; c += kPacketSize) {
+    for (Eigen::Index r = 0; r < block_rows; r += kPacketSize) {
+      for (int q = 0; q < kPacketSize; ++q) block.packet[q] = Eigen::internal::ploadu<Packet>(in + (c + q) * ld_in + r);
+      Eigen::internal::ptranspose(block);
+      for (int q = 0; q < kPacketSize; ++q) Eigen::internal::pstoreu(out + (r + q) * ld_out + c, block.packet[q]);
+    }
+  }
+  // Edges that do not fill a block.
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    for (Eigen::Index r = c < block_cols ? block_rows : 0; r < rows; ++r) out[r * ld_out + c] = in[c * ld_in + r];
+  }
+}
+
 void DenseMultiply(const float* a, Eigen::Index lda, const float* b, Eigen::Index b_row_stride,
                    Eigen::Index b_col_stride, Eigen::Index m, Eigen::Index n, Eigen::Index k, DenseEpilogue epilogue,
                    const float* extra, Eigen::Index ld_extra, float* c, Eigen::Index ldc) {

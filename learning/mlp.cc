@@ -213,7 +213,7 @@ void Mlp::Backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient, Wor
       // delta[l - 1] = (W^T delta[l]) .* act'(y[l]), through the kernel on a transposed copy of W
       // (a 64x64 transpose is cheaper than the operand packing of Eigen's transposed product).
       Eigen::MatrixXf& transposed = workspace->transposed_weights_[l];
-      transposed.noalias() = w.transpose();
+      internal::Transpose(w, &transposed);
       const bool relu = activations_[l - 1] == Activation::kRelu;
       internal::DenseMultiply(transposed.data(), cols, delta[l].data(), 1, rows, cols, delta[l].cols(), rows,
                               relu ? internal::DenseEpilogue::kReluMask : internal::DenseEpilogue::kNone,

@@ -24,18 +24,22 @@ struct ReplayBatch {
 };
 
 // The TD3 experience replay memory (the reference implementation's ReplayBuffer): a fixed-capacity
-// ring of transitions (observation, action, reward, next observation, not_done) in preallocated
-// float matrices, one transition per column. When full, each new transition overwrites the oldest.
-// Sampling is uniform with replacement over the stored transitions (as np.random.randint in the
-// reference), from the buffer's own seeded generator, into a preallocated ReplayBatch; neither Add
-// nor Sample allocates.
+// ring of transitions (observation, action, reward, next observation, not_done), one transition per
+// column of one preallocated float matrix, laid out [observation; action; next observation;
+// reward; not_done], so that sampling a transition touches one or two cache lines (a 1e6-capacity
+// buffer does not fit in cache). When full, each new transition overwrites the oldest. Sampling is
+// uniform with replacement over the stored transitions (as np.random.randint in the reference),
+// from the buffer's own seeded generator, into a preallocated ReplayBatch; neither Add nor Sample
+// allocates.
 class ReplayBuffer {
  public:
+  using ConstBlock = Eigen::Block<const Eigen::MatrixXf>;
+
   ReplayBuffer(int observation_size, int action_size, int capacity, uint64_t seed);
 
-  int observation_size() const { return static_cast<int>(observations_.rows()); }
-  int action_size() const { return static_cast<int>(actions_.rows()); }
-  int capacity() const { return static_cast<int>(observations_.cols()); }
+  int observation_size() const { return observation_size_; }
+  int action_size() const { return action_size_; }
+  int capacity() const { return static_cast<int>(storage_.cols()); }
   // Number of stored transitions, at most capacity().
   int size() const { return size_; }
   // Column the next Add writes.
@@ -50,12 +54,15 @@ class ReplayBuffer {
   // stored transitions; requires size() > 0.
   void Sample(ReplayBatch* batch);
 
-  // Storage, one transition per column; columns [0, size()) are valid.
-  const Eigen::MatrixXf& observations() const { return observations_; }
-  const Eigen::MatrixXf& actions() const { return actions_; }
-  const Eigen::MatrixXf& rewards() const { return rewards_; }
-  const Eigen::MatrixXf& next_observations() const { return next_observations_; }
-  const Eigen::MatrixXf& not_dones() const { return not_dones_; }
+  // Views of the storage, one transition per column (capacity() columns); columns [0, size()) are
+  // valid.
+  ConstBlock observations() const { return storage_.middleRows(0, observation_size_); }
+  ConstBlock actions() const { return storage_.middleRows(observation_size_, action_size_); }
+  ConstBlock next_observations() const {
+    return storage_.middleRows(observation_size_ + action_size_, observation_size_);
+  }
+  ConstBlock rewards() const { return storage_.middleRows(reward_row_, 1); }
+  ConstBlock not_dones() const { return storage_.middleRows(reward_row_ + 1, 1); }
   const RandomGenerator& generator() const { return generator_; }
 
   // Writes sizes, ring position, generator state and the valid columns.
@@ -65,11 +72,10 @@ class ReplayBuffer {
   void ReadFrom(BinaryReader* reader);
 
  private:
-  Eigen::MatrixXf observations_;
-  Eigen::MatrixXf actions_;
-  Eigen::MatrixXf rewards_;
-  Eigen::MatrixXf next_observations_;
-  Eigen::MatrixXf not_dones_;
+  int observation_size_;
+  int action_size_;
+  int reward_row_;
+  Eigen::MatrixXf storage_;
   int size_ = 0;
   int next_index_ = 0;
   RandomGenerator generator_;

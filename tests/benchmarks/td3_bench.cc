@@ -9,8 +9,8 @@
 //   actor update (every policy_delay-th step): actor forward, critic 1 forward, critic 1 backward to
 //                  its input (every layer), actor backward (weight gradients, deltas but the first);
 //   plus the single-sample exploration forward of the actor per environment step.
-// Counters: "MFLOP/step", "GFLOP/s" (wall clock) and "peak_share" = that rate over the 512^3 sgemm
-// rate measured first.
+// Counters: "MFLOP/step", "GFLOP/s" (wall clock) and "peak_share" = that rate over the best sgemm
+// rate measured first (PeakFlopsPerSecond).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -46,26 +46,28 @@ double FlopsPerStep(const Td3Agent& agent, int batch) {
   return critic_update + actor_update / agent.config().policy_delay + ProductFlops(actor, 1);
 }
 
-// Single-threaded Eigen sgemm rate on 512^3 (flop/s): the best of five 0.2 s trials, so that
-// the clock ramp-up at program start does not count.
+// Single-threaded Eigen sgemm rate (flop/s): the best of three 0.2 s trials at each of n = 512,
+// 768 and 1024. Several sizes because one size alone can hit a bad relative placement of the
+// three matrices in the caches (512^3 ran at half speed in some processes here).
 double PeakFlopsPerSecond() {
   static const double peak = [] {
-    constexpr int n = 512;
-    const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n);
-    const Eigen::MatrixXf b = Eigen::MatrixXf::Random(n, n);
-    Eigen::MatrixXf c(n, n);
     double best = 0.0;
-    for (int trial = 0; trial < 5; ++trial) {
-      int repetitions = 0;
-      const auto start = std::chrono::steady_clock::now();
-      double seconds = 0.0;
-      while (seconds < 0.2) {
-        c.noalias() = a * b;
-        benchmark::DoNotOptimize(c.data());
-        ++repetitions;
-        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (int n : {512, 768, 1024}) {
+      const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n);
+      const Eigen::MatrixXf b = Eigen::MatrixXf::Random(n, n);
+      Eigen::MatrixXf c(n, n);
+      for (int trial = 0; trial < 3; ++trial) {
+        int repetitions = 0;
+        const auto start = std::chrono::steady_clock::now();
+        double seconds = 0.0;
+        while (seconds < 0.2) {
+          c.noalias() = a * b;
+          benchmark::DoNotOptimize(c.data());
+          ++repetitions;
+          seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        best = std::max(best, 2.0 * n * n * n * repetitions / seconds);
       }
-      best = std::max(best, 2.0 * n * n * n * repetitions / seconds);
     }
     return best;
   }();
@@ -104,7 +106,7 @@ void BM_Sgemm(benchmark::State& state) {
   }
   SetFlopCounters(state, timer, 2.0 * m * k * n);
 }
-BENCHMARK(BM_Sgemm)->Args({512, 512, 512})->Args({64, 64, 100})->Args({64, 64, 256})->Args({64, 100, 64});
+BENCHMARK(BM_Sgemm)->Args({512, 512, 512})->Args({768, 768, 768})->Args({64, 64, 100})->Args({64, 64, 256})->Args({64, 100, 64});
 
 // One environment step (exploration action, Pendulum step, replay insert) plus one TD3 update.
 void BM_Td3PendulumStep(benchmark::State& state) {
@@ -172,7 +174,8 @@ BENCHMARK(BM_ActorInference);
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  std::printf("sgemm 512^3 single-threaded peak: %.1f GFLOP/s\n", rcdpr::learning::PeakFlopsPerSecond() * 1e-9);
+  std::printf("Eigen sgemm single-threaded peak (best of 512^3, 768^3, 1024^3): %.1f GFLOP/s\n",
+              rcdpr::learning::PeakFlopsPerSecond() * 1e-9);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -59,5 +59,16 @@ TEST(DenseKernel, HonoursLeadingDimensions) {
   EXPECT_FALSE(DenseKernelApplies(packet + 1) && packet > 1);
 }
 
+TEST(DenseKernel, TransposeMatchesEigen) {
+  for (int rows : {1, 3, 8, 16, 17, 64, 70}) {
+    for (int cols : {1, 5, 8, 24, 64, 65}) {
+      const Eigen::MatrixXf a = Eigen::MatrixXf::Random(rows, cols);
+      Eigen::MatrixXf transposed = Eigen::MatrixXf::Constant(cols, rows, 7.0f);
+      Transpose(a, &transposed);
+      EXPECT_EQ(transposed, a.transpose()) << rows << "x" << cols;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rcdpr::learning::internal
