@@ -31,7 +31,9 @@ namespace rcdpr::learning {
 // [-max_action, max_action] this is the reference's max_action * tanh and max_action-scaled noise.
 //
 // All buffers are sized at construction for config.batch_size and single-sample inference;
-// Update, CalcAction, CalcExplorationAction and CalcRandomAction allocate nothing.
+// Update, CalcAction, CalcExplorationAction and CalcRandomAction allocate nothing. Update runs with
+// denormal floats flushed to zero (internal::ScopedFlushDenormals: no effect on the result beyond
+// values below 1e-38, ~10% faster); acting does not.
 class Td3Agent {
  public:
   // What one Update did.

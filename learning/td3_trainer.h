@@ -62,13 +62,13 @@ struct TrainingSummary {
 //   - a non-finite observation, reward or loss stops training with std::runtime_error naming the
 //     environment step and the quantity.
 // Training ends after config.episodes episodes or config.max_env_steps steps (the episode in which
-// the step limit is reached ends there). Calling Train again continues (e.g. after LoadCheckpoint or
-// with larger limits).
+// the step limit is reached ends there). Calling Train again continues where it stopped (after a
+// callback stopped it, or after LoadCheckpoint into a trainer configured with larger limits).
 //
 // Checkpoints hold everything that determines the continuation (networks, optimisers, replay
 // buffer, generators, counters, best actor, configuration), so train(N) + save + load + train(M)
 // gives bit-identical networks to train(N + M). Environments must be fully determined by
-// Reset(seed). The steady-state loop allocates nothing.
+// Reset(seed). Training episodes allocate nothing once running (an evaluation allocates its report).
 class Td3Trainer {
  public:
   // `environment` (and `evaluation_environment`, which defaults to `environment`) must outlive the
