@@ -6,7 +6,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "learning/td3_agent.h"
 #include "tests/test_utilities/allocation_counter.h"
 #include "tests/test_utilities/reference_mlp.h"
 
@@ -81,31 +80,6 @@ TEST(ActorPolicy, SingleSampleInferenceAllocatesNothing) {
     policy.CalcAction(observation, action);
     policy.CalcAction(observation_double, action_double);
     static_cast<const ActorPolicy&>(policy).CalcAction(observation, action, &workspace);
-  }
-  EXPECT_EQ(counter.count(), 0);
-}
-
-// The agent's acting and learning paths allocate nothing either once constructed.
-TEST(Td3Agent, ActingAndUpdatingAllocateNothing) {
-  Td3Config config;
-  config.batch_size = 32;
-  Td3Agent agent(3, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)), config);
-  ReplayBatch batch(3, 1, 32);
-  batch.observation.setRandom();
-  batch.next_observation.setRandom();
-  batch.action.setRandom();
-  batch.reward.setRandom();
-  batch.not_done.setOnes();
-  Eigen::VectorXf observation = Eigen::VectorXf::Constant(3, 0.5f);
-  Eigen::VectorXf action(1);
-  agent.Update(batch);
-  agent.Update(batch);
-  AllocationCounter counter;
-  for (int i = 0; i < 10; ++i) {
-    agent.CalcAction(observation, action);
-    agent.CalcExplorationAction(observation, action);
-    agent.CalcRandomAction(action);
-    agent.Update(batch);
   }
   EXPECT_EQ(counter.count(), 0);
 }

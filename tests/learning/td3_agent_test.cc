@@ -8,11 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "learning/random_generator.h"
+#include "tests/test_utilities/allocation_counter.h"
 #include "tests/test_utilities/reference_mlp.h"
 
 namespace rcdpr::learning {
 namespace {
 
+using test::AllocationCounter;
 using test::ReferenceForward;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
@@ -288,6 +290,31 @@ TEST(Td3Agent, RejectsMisuse) {
   Eigen::VectorXf action(2);
   EXPECT_THAT([&] { agent.CalcAction(Eigen::VectorXf::Zero(2), action); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("an action of size 1 (got 2 and 2)")));
+}
+
+// Once constructed, the agent's acting and learning paths allocate nothing.
+TEST(Td3Agent, ActingAndUpdatingAllocateNothing) {
+  Td3Config config;
+  config.batch_size = 32;
+  Td3Agent agent(3, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)), config);
+  ReplayBatch batch(3, 1, 32);
+  batch.observation.setRandom();
+  batch.next_observation.setRandom();
+  batch.action.setRandom();
+  batch.reward.setRandom();
+  batch.not_done.setOnes();
+  Eigen::VectorXf observation = Eigen::VectorXf::Constant(3, 0.5f);
+  Eigen::VectorXf action(1);
+  agent.Update(batch);
+  agent.Update(batch);
+  AllocationCounter counter;
+  for (int i = 0; i < 10; ++i) {
+    agent.CalcAction(observation, action);
+    agent.CalcExplorationAction(observation, action);
+    agent.CalcRandomAction(action);
+    agent.Update(batch);
+  }
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace
