@@ -25,6 +25,7 @@ include(cmake/RcdprSimulationTest.cmake)
 
 add_subdirectory(systems)
 add_subdirectory(diagrams)
+add_subdirectory(learning)
 add_subdirectory(optim)
 
 if(RCDPR_BUILD_EXAMPLES)

@@ -13,17 +13,38 @@ install(TARGETS rcdpr_compile_options EXPORT rcdprTargets)
 
 # Vector instructions. Eigen's fixed-size types change alignment with the instruction set, so the
 # flags must be the same in every translation unit that shares them: they are PUBLIC (exported)
-# and reach consumers of the package too. AVX2+FMA is used when the build machine runs it.
+# and reach consumers of the package too. The widest set the build machine runs is used: AVX-512
+# (F, DQ, VL, BW) with FMA, else AVX2 with FMA, else the compiler's default (SSE2).
 include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx512f -mavx512dq -mavx512vl -mavx512bw -mavx2 -mfma")
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512dq\") && __builtin_cpu_supports(\"avx512vl\") && __builtin_cpu_supports(\"avx512bw\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+  RCDPR_HAVE_AVX512)
 set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
   RCDPR_HAVE_AVX2_FMA)
 unset(CMAKE_REQUIRED_FLAGS)
-option(RCDPR_USE_AVX2 "Compile with -mavx2 -mfma (on when the build machine supports it)" ${RCDPR_HAVE_AVX2_FMA})
+if(RCDPR_HAVE_AVX512)
+  set(rcdpr_default_simd avx512)
+elseif(RCDPR_HAVE_AVX2_FMA)
+  set(rcdpr_default_simd avx2)
+else()
+  set(rcdpr_default_simd default)
+endif()
+set(RCDPR_SIMD ${rcdpr_default_simd} CACHE STRING "Vector instructions: avx512, avx2 or default (the widest the build machine runs)")
+set_property(CACHE RCDPR_SIMD PROPERTY STRINGS avx512 avx2 default)
 add_library(rcdpr_arch INTERFACE)
-if(RCDPR_USE_AVX2)
+if(RCDPR_SIMD STREQUAL "avx512")
+  target_compile_options(rcdpr_arch INTERFACE -mavx512f -mavx512dq -mavx512vl -mavx512bw -mavx2 -mfma)
+  # GCC 12's AVX-512 headers leave _mm512_undefined_* values "uninitialised" on purpose, and
+  # -Wuninitialized reports them wherever Eigen's AVX-512 kernels inline (GCC bug 105593, fixed in
+  # GCC 13). Only those two warnings, only there.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(rcdpr_compile_options INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
+elseif(RCDPR_SIMD STREQUAL "avx2")
   target_compile_options(rcdpr_arch INTERFACE -mavx2 -mfma)
 endif()
+message(STATUS "rcdpr: vector instructions ${RCDPR_SIMD}")
 install(TARGETS rcdpr_arch EXPORT rcdprTargets)
 
 # rcdpr_add_library(<name> SOURCES ... HEADERS ... DEPENDS ...)

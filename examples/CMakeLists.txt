@@ -7,3 +7,6 @@ install(DIRECTORY config DESTINATION share/rcdpr)
 add_executable(slider_prior_study slider_prior_study.cc)
 target_link_libraries(slider_prior_study PRIVATE rcdpr::optim Threads::Threads rcdpr_compile_options)
 target_compile_definitions(slider_prior_study PRIVATE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(pendulum_td3 pendulum_td3.cc)
+target_link_libraries(pendulum_td3 PRIVATE rcdpr::learning rcdpr_compile_options)

@@ -35,7 +35,8 @@ void SliderClamp::SetPositions(Context* context, const Eigen::Vector4d& position
 
 void SliderClamp::Step(const Context& context, Eigen::Ref<Eigen::VectorXd> realized) const {
   const Eigen::Vector4d commanded = get_input_port(0).Eval(context).cwiseMax(travel_min_m_).cwiseMin(travel_max_m_);
-  realized += (commanded - realized).cwiseMax(min_step_m_).cwiseMin(max_step_m_);
+  const Eigen::Vector4d current = realized;
+  realized.head<4>() = current + (commanded - current).cwiseMax(min_step_m_).cwiseMin(max_step_m_);
 }
 
 }  // namespace rcdpr::systems

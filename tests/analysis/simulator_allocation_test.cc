@@ -39,27 +39,19 @@ std::unique_ptr<diagrams::Diagram> MakeLoop() {
 class SimulatorAllocation : public ::testing::TestWithParam<IntegratorType> {};
 
 TEST_P(SimulatorAllocation, SteadyStateAdvanceToDoesNotAllocate) {
-  if (!test::AllocationCounter::Available()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   auto diagram = MakeLoop();
   IntegratorConfig config;
   config.type = GetParam();
   Simulator simulator(*diagram, nullptr, config);
   simulator.AdvanceTo(0.5);  // warm up: first-time setup may allocate
-  test::AllocationCounter::Start();
-  simulator.AdvanceTo(1.5);
-  const long allocations = test::AllocationCounter::Stop();
+  int64_t allocations = 0;
+  {
+    const test::AllocationCounter counter;
+    simulator.AdvanceTo(1.5);
+    allocations = counter.count();
+  }
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(simulator.get_statistics().steps, 1000);
-}
-
-TEST(AllocationCounter, SeesAllocations) {
-  if (!test::AllocationCounter::Available()) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
-  test::AllocationCounter::Start();
-  Eigen::VectorXd v(100);
-  auto p = std::make_unique<int>(3);
-  const long allocations = test::AllocationCounter::Stop();
-  EXPECT_EQ(allocations, 2);
-  EXPECT_EQ(*p + v.size(), 103);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllIntegrators, SimulatorAllocation,

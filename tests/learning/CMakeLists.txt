@@ -1,0 +1,10 @@
+rcdpr_add_test(learning_test
+  "action_bounds_test.cc;adam_test.cc;checkpoint_test.cc;dense_kernel_test.cc;environment_test.cc;mlp_test.cc;pendulum_env_test.cc;random_generator_test.cc;replay_buffer_test.cc;td3_config_test.cc"
+  rcdpr::learning)
+
+# These replace operator new/delete and observe malloc, to count allocations.
+rcdpr_add_test(learning_allocation_test "actor_policy_test.cc;td3_agent_test.cc;td3_trainer_test.cc"
+  rcdpr::learning rcdpr_allocation_counter)
+
+# The end-to-end TD3 run on the pendulum: about a second in Release, a minute under the sanitizers.
+rcdpr_add_test(td3_pendulum_test td3_pendulum_test.cc rcdpr::learning LABELS slow)
