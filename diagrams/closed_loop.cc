@@ -97,12 +97,18 @@ ClosedLoop::ClosedLoop(const systems::CdprConfig& config, ControllerBlocks block
   const OutputPort* tension_command = nullptr;
   System* slider_block = nullptr;
   System* tension_block = nullptr;
-  const bool combined = blocks.slider != nullptr && blocks.tension == nullptr;
+  if (blocks.combined != nullptr) {
+    if (blocks.slider != nullptr || blocks.tension != nullptr) {
+      throw std::invalid_argument("ClosedLoop: a combined block takes the place of both the slider and the tension block");
+    }
+    slider_block = tension_block = builder.AddSystem(std::move(blocks.combined));
+    slider_command = &CommandPort(*slider_block, "slider_command", false, "combined");
+    tension_command = &CommandPort(*slider_block, "tension_command", false, "combined");
+  }
   if (blocks.slider != nullptr) {
     slider_block = builder.AddSystem(std::move(blocks.slider));
-    slider_command = &CommandPort(*slider_block, "slider_command", !combined, "slider");
-    if (combined) tension_command = &CommandPort(*slider_block, "tension_command", false, "slider");
-  } else {
+    slider_command = &CommandPort(*slider_block, "slider_command", true, "slider");
+  } else if (slider_command == nullptr) {
     slider_command = &exported_command("slider_command");
   }
   if (blocks.tension != nullptr) {
@@ -113,9 +119,10 @@ ClosedLoop::ClosedLoop(const systems::CdprConfig& config, ControllerBlocks block
   }
   builder.Connect(*slider_command, clamp_->get_input_port(0));
   builder.Connect(*tension_command, limits->get_input_port(0));
-  if (slider_block != nullptr) ConnectInputs(&builder, *slider_block, signals, "slider");
+  if (slider_block != nullptr && slider_block != tension_block) ConnectInputs(&builder, *slider_block, signals, "slider");
+  if (slider_block != nullptr && slider_block == tension_block) ConnectInputs(&builder, *slider_block, signals, "combined");
   signals["slider_command"] = slider_command;
-  if (tension_block != nullptr) ConnectInputs(&builder, *tension_block, signals, "tension");
+  if (tension_block != nullptr && tension_block != slider_block) ConnectInputs(&builder, *tension_block, signals, "tension");
   slider_block_ = slider_block;
   tension_block_ = tension_block;
 

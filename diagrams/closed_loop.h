@@ -20,7 +20,8 @@ namespace rcdpr::diagrams {
 // The two swappable controller blocks of the closed loop (DESIGN.md section 6).
 //  - The slider block outputs "slider_command" (4, m), the tension block "tension_command"
 //    (4, N); a block with a single 4-vector output may name it otherwise.
-//  - With no tension block, the slider block must output both (an end-to-end policy).
+//  - Or one combined block outputs both (an end-to-end policy, a replay of recorded inputs); then
+//    the two other slots stay empty.
 //  - A slot left empty becomes a diagram input port of that name (how a learning environment
 //    feeds actions in).
 // Each input port of a block is connected by its name to the closed-loop signal of that name:
@@ -31,6 +32,7 @@ namespace rcdpr::diagrams {
 struct ControllerBlocks {
   std::unique_ptr<systems::System> slider;
   std::unique_ptr<systems::System> tension;
+  std::unique_ptr<systems::System> combined;
 };
 
 struct ClosedLoopOptions {
@@ -66,6 +68,7 @@ class ClosedLoop {
   const systems::CdprPlant& plant() const { return *plant_; }
   const systems::BezierTrajectorySource& trajectory() const { return *trajectory_; }
   const systems::SliderClamp& slider_clamp() const { return *clamp_; }
+  // The blocks given (a combined block is both); null for an empty slot.
   const systems::System* slider_block() const { return slider_block_; }
   const systems::System* tension_block() const { return tension_block_; }
 

@@ -5,13 +5,21 @@ rcdpr_add_library(learning
     adam.cc
     binary_reader.cc
     binary_writer.cc
+    cdpr_environment.cc
     checkpoint.cc
     dense_kernel.cc
+    diagram_env.cc
     environment.cc
     mlp.cc
+    observation.cc
+    observation_block.cc
+    observation_input_block.cc
     pendulum_env.cc
+    policy_block.cc
     random_generator.cc
     replay_buffer.cc
+    reward.cc
+    reward_block.cc
     td3_agent.cc
     td3_config.cc
     td3_trainer.cc
@@ -21,15 +29,23 @@ rcdpr_add_library(learning
     adam.h
     binary_reader.h
     binary_writer.h
+    cdpr_environment.h
     checkpoint.h
     dense_kernel.h
+    diagram_env.h
     environment.h
     mlp.h
+    observation.h
+    observation_block.h
+    observation_input_block.h
     pendulum_env.h
+    policy_block.h
     random_generator.h
     replay_buffer.h
+    reward.h
+    reward_block.h
     scoped_flush_denormals.h
     td3_agent.h
     td3_config.h
     td3_trainer.h
-  DEPENDS Eigen3::Eigen)
+  DEPENDS rcdpr::diagrams)

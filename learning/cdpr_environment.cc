@@ -8,6 +8,7 @@
 #include "learning/reward_block.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/demultiplexer.h"
+#include "systems/primitives/zero_order_hold.h"
 
 namespace rcdpr::learning {
 
@@ -92,28 +93,32 @@ std::unique_ptr<DiagramEnv> MakeCdprEnvironment(const systems::CdprConfig& confi
     builder.Connect(prior->get_output_port(0), reward->GetInputPort("slider_prior"));
   }
 
+  // Action bounds: the rail travel for sliders, the tension limits for tensions (in a_t's order).
   Eigen::VectorXd low, high;
-  const Eigen::Vector4d slider_low = Eigen::Vector4d::Constant(robot.slider_min_m);
-  const Eigen::Vector4d slider_high = Eigen::Vector4d::Constant(robot.slider_max_m);
-  const Eigen::Vector4d tension_low = Eigen::Vector4d::Constant(robot.tension_min_n);
-  const Eigen::Vector4d tension_high = Eigen::Vector4d::Constant(robot.tension_max_n);
+  auto append = [&low, &high](double lower, double upper) {
+    const Eigen::Index n = low.size();
+    low.conservativeResize(n + 4);
+    high.conservativeResize(n + 4);
+    low.tail(4).setConstant(lower);
+    high.tail(4).setConstant(upper);
+  };
+  if (learns_sliders) append(robot.slider_min_m, robot.slider_max_m);
+  if (learns_tensions) append(robot.tension_min_n, robot.tension_max_n);
+  // The action reaches the closed loop through a hold sampled at each control instant, exactly as
+  // a periodic controller block's output does: updates due at the same instant (the slider clamp)
+  // still see the previous action, so a trained policy deployed as a PolicyBlock reproduces its
+  // training rollouts bit for bit.
+  auto* hold = builder.AddNamedSystem(
+      "action_hold", std::make_unique<systems::ZeroOrderHold>(config.simulation.control_period_s, 0.5 * (low + high)));
+  builder.ExportInput(hold->get_input_port(0), "action");
   if (learns_sliders && learns_tensions) {
     auto* split = builder.AddNamedSystem("action_split", std::make_unique<systems::Demultiplexer>(std::vector<int>{4, 4}));
-    builder.ExportInput(split->get_input_port(0), "action");
+    builder.Connect(*hold, *split);
     builder.Connect(split->get_output_port(0), closed_loop->GetInputPort("slider_command"));
     builder.Connect(split->get_output_port(1), closed_loop->GetInputPort("tension_command"));
-    low.resize(8);
-    high.resize(8);
-    low << slider_low, tension_low;
-    high << slider_high, tension_high;
-  } else if (learns_sliders) {
-    builder.ExportInput(closed_loop->GetInputPort("slider_command"), "action");
-    low = slider_low;
-    high = slider_high;
   } else {
-    builder.ExportInput(closed_loop->GetInputPort("tension_command"), "action");
-    low = tension_low;
-    high = tension_high;
+    builder.Connect(hold->get_output_port(0),
+                    closed_loop->GetInputPort(learns_sliders ? "slider_command" : "tension_command"));
   }
   builder.ExportOutput(observation->get_output_port(0), "observation");
   builder.ExportOutput(reward->get_output_port(0), "reward");

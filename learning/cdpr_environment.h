@@ -48,8 +48,9 @@ struct CdprEnvironmentSpec {
       on_reset;
 };
 
-// The closed loop of DESIGN.md section 6 with the agent's slot left open as the input "action", the
-// eq. (7) observation and the agent's reward. One step is one control period; the episode is
+// The closed loop of DESIGN.md section 6 with the agent's slot fed by the input "action" (through a
+// hold sampled at each control instant, as a PolicyBlock's output is), the eq. (7) observation and
+// the agent's reward. One step is one control period; the episode is
 // truncated when the reference ends and terminated when the position error exceeds
 // spec.max_position_error_m or the platform leaves the frame. Action bounds: the rail travel for
 // sliders, [tension_min, tension_max] for tensions.

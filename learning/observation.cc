@@ -17,6 +17,10 @@ ObservationScaling MakeObservationScaling(const systems::CdprParameters& robot, 
   s.offset.segment<4>(18).setConstant(0.5 * (robot.slider_min_m + robot.slider_max_m));
   // A robot without slider travel (min = max) keeps its sliders at 0 in the observation.
   s.scale.segment<4>(18).setConstant(std::max(0.5 * (robot.slider_max_m - robot.slider_min_m), 1e-9));
+  // Policy files store the scaling in single precision; rounding here makes the training environment
+  // normalise exactly as a deployed policy does.
+  s.offset = s.offset.cast<float>().cast<double>();
+  s.scale = s.scale.cast<float>().cast<double>();
   return s;
 }
 

@@ -12,7 +12,8 @@ constexpr int kObservationSize = 22;
 // The fixed affine normalisation of the eq. (7) state: observation = (raw - offset) ./ scale. Poses
 // are centred on the frame and scaled by its half side (phi by `angle_scale_rad`), velocities by
 // the reference's peak speed, errors by their own scales, tensions and sliders to [-1, 1] over
-// their limits; kappa and lambda are already in [-1, 1]. Policies carry it in their metadata.
+// their limits; kappa and lambda are already in [-1, 1]. Policies carry it in their metadata, in
+// single precision, so its values are rounded to floats.
 struct ObservationScaling {
   Eigen::Matrix<double, kObservationSize, 1> offset = Eigen::Matrix<double, kObservationSize, 1>::Zero();
   Eigen::Matrix<double, kObservationSize, 1> scale = Eigen::Matrix<double, kObservationSize, 1>::Ones();

@@ -98,7 +98,7 @@ Run Prepare(const CommandLine& line, const ToolConfig& tool_config) {
       throw std::runtime_error(line.Get("inputs") + ": the inputs must reach a time t > 0 s");
     }
     initial_sliders = commands.row(0).tail<4>().transpose();
-    blocks.slider = std::make_unique<InputReplay>(times, commands);
+    blocks.combined = std::make_unique<InputReplay>(times, commands);
     options.measurement_noise = false;
     run.duration_s = times[times.size() - 1];
   } else {

@@ -17,7 +17,13 @@ bool SameInstant(double a, double b) {
   return std::abs(a - b) <= kRelativeTimeTolerance * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
-double EventTime(double offset_s, double period_s, long index) { return offset_s + static_cast<double>(index) * period_s; }
+// Event k at offset + k * period, rounded to a whole nanosecond: one instant has one double however
+// it is reached (150 * 1 ms, 3 * 50 ms and 15 * 10 ms differ in their last bits otherwise), so that
+// results do not depend on which events a diagram happens to have.
+double EventTime(double offset_s, double period_s, long index) {
+  const double time_s = offset_s + static_cast<double>(index) * period_s;
+  return std::abs(time_s) < 1e6 ? std::nearbyint(time_s * 1e9) / 1e9 : time_s;
+}
 
 // The first index whose time is not before `time_s` (within the tolerance).
 long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
@@ -130,9 +136,16 @@ void Simulator::DispatchPublishes(double time_s) {
 }
 
 double Simulator::NextEventTime(double end_time_s) const {
+  // An end time that is an event's instant (within the tolerance) ends at the event's own time, so
+  // that a run advanced in pieces integrates exactly the intervals of a run advanced at once.
   double next_s = end_time_s;
+  auto snap = [&](double t) {
+    if (SameInstant(t, end_time_s)) next_s = t;
+  };
+  for (const TimedUpdate& u : updates_) snap(EventTime(u.event->offset_s, u.event->period_s, u.next_index));
+  for (const TimedPublish& p : publishes_) snap(EventTime(p.event->offset_s, p.event->period_s, p.next_index));
   auto consider = [&](double t) {
-    if (t < next_s && !SameInstant(t, end_time_s)) next_s = t;
+    if (t < next_s && !SameInstant(t, next_s)) next_s = t;
   };
   for (const TimedUpdate& u : updates_) consider(EventTime(u.event->offset_s, u.event->period_s, u.next_index));
   for (const TimedPublish& p : publishes_) consider(EventTime(p.event->offset_s, p.event->period_s, p.next_index));

@@ -36,10 +36,13 @@ struct SimulatorStatistics {
 // Advances a System in time. Between event times it integrates the continuous state (CVODE BDF or
 // Adams, or fixed-step RK4); at each event time it runs the periodic discrete updates due then.
 //
-// Timing. Event k of a periodic event fires at offset + k * period, computed from the integer k,
-// so times never drift; two events are simultaneous when their times agree within 1e-12 (relative,
-// absolute below 1 s). AdvanceTo(t) handles events in [now, t) and ends with the state at t before
-// the updates due at t (as Drake does): a 1 ms update fires exactly 10,000 times in AdvanceTo(10).
+// Timing. Event k of a periodic event fires at offset + k * period, computed from the integer k (so
+// times never drift) and rounded to a whole nanosecond (so one instant is one double, whichever
+// events land on it); two times are the same instant when they agree within 1e-12 (relative,
+// absolute below 1 s). AdvanceTo(t) handles events in [now, t) and ends with the state at t, or at
+// the event time that is t's instant, before the updates due then (as Drake does): a 1 ms update
+// fires exactly 10,000 times in AdvanceTo(10), and advancing in pieces integrates exactly the same
+// intervals as advancing at once.
 //
 // Order at one instant. All discrete updates due at the same time read the state from before any
 // of them (simultaneous semantics), then their results are written together; so the result does

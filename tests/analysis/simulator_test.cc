@@ -275,7 +275,7 @@ TEST(Simulator, MonitorSeesInitializeAndEveryStep) {
   std::vector<double> times;
   simulator.set_monitor([&](const Context& context) { times.push_back(context.get_time()); });
   simulator.AdvanceTo(0.35);
-  EXPECT_EQ(times, (std::vector<double>{0.0, 0.1, 0.2, 0.30000000000000004, 0.35}));
+  EXPECT_EQ(times, (std::vector<double>{0.0, 0.1, 0.2, 0.3, 0.35}));  // 3 * 0.1 rounded to the nanosecond
   EXPECT_EQ(simulator.get_statistics().steps, 4);
 }
 

@@ -59,6 +59,9 @@ TEST(ClosedLoop, ComputedTorqueTracksUnderHalfAMillimetreWithoutNoise) {
 
 TEST(ClosedLoop, EmptySlotsBecomeDiagramInputs) {
   const systems::CdprConfig config = test::DefaultConfig();
+  ControllerBlocks sliders_only;
+  sliders_only.slider = std::make_unique<ParkedSliders>();
+  EXPECT_EQ(ClosedLoop(config, std::move(sliders_only)).diagram().GetInputPort("tension_command").size(), 4);
   ClosedLoop loop(config, ControllerBlocks{});
   EXPECT_EQ(loop.diagram().GetInputPort("slider_command").size(), 4);
   EXPECT_EQ(loop.diagram().GetInputPort("tension_command").size(), 4);
@@ -84,21 +87,21 @@ TEST(ClosedLoop, RejectsBlocksWithUnknownInputsOrMissingOutputs) {
               ThrowsMessage<std::invalid_argument>(HasSubstr(
                   "input port 'u' of the slider block 'pass_through' is not a closed-loop signal; it offers: "
                   "desired_acceleration, desired_pose")));
-  // Alone, a slider block must also command the tensions, and say which output does.
+  // A combined block must command both, by name.
   EXPECT_THAT(
       [&] {
-        ControllerBlocks alone;
-        alone.slider = std::make_unique<ParkedSliders>();
-        ClosedLoop loop(config, std::move(alone));
+        ControllerBlocks combined;
+        combined.combined = std::make_unique<ParkedSliders>();
+        ClosedLoop loop(config, std::move(combined));
       },
-      ThrowsMessage<std::invalid_argument>(HasSubstr("the slider block 'parked' has no output port 'tension_command'")));
+      ThrowsMessage<std::invalid_argument>(HasSubstr("the combined block 'parked' has no output port 'tension_command'")));
   EXPECT_THAT(
       [&] {
-        ControllerBlocks alone;
-        alone.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-        ClosedLoop loop(config, std::move(alone));
+        ControllerBlocks both = ComputedTorqueWithFixedSliders(config);
+        both.combined = std::make_unique<ParkedSliders>();
+        ClosedLoop loop(config, std::move(both));
       },
-      ThrowsMessage<std::invalid_argument>(HasSubstr("the slider block 'constant' has no output port 'slider_command'")));
+      ThrowsMessage<std::invalid_argument>(HasSubstr("a combined block takes the place of both")));
 }
 
 }  // namespace
