@@ -10,6 +10,7 @@ rcdpr_add_library(learning
     dense_kernel.cc
     diagram_env.cc
     environment.cc
+    learning_config.cc
     mlp.cc
     observation.cc
     observation_block.cc
@@ -34,6 +35,7 @@ rcdpr_add_library(learning
     dense_kernel.h
     diagram_env.h
     environment.h
+    learning_config.h
     mlp.h
     observation.h
     observation_block.h

@@ -56,3 +56,30 @@ prior:                       # the slider priors l_s*(x_d) (Section VI-C.1), by 
   quality_drop: 0.05         # a warm solve this much worse than the last one runs the global stage
   ipopt_tolerance: 1.0e-8
   ipopt_max_iterations: 200
+
+learning:                    # the TD3 agents of Table I (Sections V-VI)
+  observation:               # eq. (7) normalisation besides the robot's own ranges
+    angle_scale_rad: 0.1
+    angular_velocity_scale_rad_per_s: 1.0
+    position_error_scale_m: 0.01
+    velocity_error_scale_m_per_s: 0.05
+  max_position_error_m: 0.1  # a larger tracking error ends an episode (no bootstrap)
+  evaluation_trajectories: 10
+  first_evaluation_seed: 1000000   # held-out references: 1000000 .. 1000009
+  checkpoint_every_episodes: 50
+  td3:                       # for every agent, over Table I (any Td3Config field)
+    warmup_steps: 2000
+    evaluation_period_steps: 5000
+  agents:                    # rewards: position and velocity errors per 10 mm and 50 mm/s, tensions per 1.5 N
+    tau:                     # A_tau, eq. (9)
+      reward: {w1: 1.0, w2: 0.2, w3: 0.5}
+      td3: {}
+    end-to-end:              # A_{ls,tau}, eq. (8)
+      reward: {w1: 1.0, w2: 0.2, w3: 0.5, w4: 0.5, w5: 0.5}
+      td3: {}
+    slider:                  # dA_ls, eq. (10): slider error per travel
+      reward: {w1: 10.0, w2: 0.5, w3: 0.5}
+      td3: {}
+    tension:                 # dA_tau, eq. (11)
+      reward: {w1: 1.0, w2: 0.2, w3: 0.5}
+      td3: {}

@@ -7,6 +7,7 @@ ToolConfig LoadToolConfig(const std::string& path) {
   ToolConfig config;
   config.cdpr = systems::ReadCdprConfig(file);
   config.prior = optim::ReadPriorConfig(file);
+  config.learning = learning::ReadLearningConfig(file);
   file.RejectUnreadSections();
   return config;
 }

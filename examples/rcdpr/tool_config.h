@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "learning/learning_config.h"
 #include "optim/prior_config.h"
 #include "systems/cdpr/cdpr_config.h"
 
@@ -11,6 +12,7 @@ namespace rcdpr::tool {
 struct ToolConfig {
   systems::CdprConfig cdpr;
   optim::PriorConfig prior;
+  learning::LearningConfig learning;
 };
 
 ToolConfig LoadToolConfig(const std::string& path);

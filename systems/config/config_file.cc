@@ -142,6 +142,24 @@ std::vector<double> ConfigNode::GetDoubles(const std::string& key, int expected_
   return numbers;
 }
 
+std::vector<std::string> ConfigNode::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+  return keys;
+}
+
+std::string ConfigNode::GetText(const std::string& key) const {
+  const YAML::Node value = Find(key, "a value or a list of values");
+  if (value.IsScalar()) return value.Scalar();
+  if (!value.IsSequence()) Fail(key, "a value or a list of values");
+  std::string text;
+  for (const auto& element : value) {
+    if (!element.IsScalar()) Fail(key, "a list of plain values");
+    text += (text.empty() ? "" : ",") + element.Scalar();
+  }
+  return text;
+}
+
 ConfigNode ConfigNode::GetMap(const std::string& key) const {
   const YAML::Node value = Find(key, "a mapping");
   if (!value.IsMap()) Fail(key, "a mapping");

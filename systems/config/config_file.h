@@ -55,6 +55,10 @@ class ConfigNode {
   // A list of numbers; with expected_size >= 0 it must have exactly that many.
   std::vector<double> GetDoubles(const std::string& key, int expected_size = -1) const;
   ConfigNode GetMap(const std::string& key) const;
+  // The keys of this mapping, in file order (for sections whose fields are names, e.g. overrides).
+  std::vector<std::string> Keys() const;
+  // A scalar as written, or a list of scalars joined by commas ("64,64").
+  std::string GetText(const std::string& key) const;
   // A list of mappings.
   std::vector<ConfigNode> GetMaps(const std::string& key) const;
 

@@ -38,7 +38,9 @@ std::string ErrorOf(const std::string& text) {
   try {
     const ConfigFile file = ConfigFile::Parse(text, "robot.yaml");
     ReadCdprConfig(file);
-    if (file.HasSection("prior")) file.Section("prior");  // another module's section
+    for (const char* other : {"prior", "learning"}) {
+      if (file.HasSection(other)) file.Section(other);  // other modules' sections
+    }
     file.RejectUnreadSections();
   } catch (const ConfigError& e) {
     return e.what();

@@ -1,0 +1,99 @@
+#include "learning/learning_config.h"
+
+#include <stdexcept>
+
+namespace rcdpr::learning {
+namespace {
+
+using systems::ConfigNode;
+
+double ReadPositive(const ConfigNode& node, const std::string& key) {
+  const double value = node.GetDouble(key);
+  if (!(value > 0.0)) node.Fail(key, "a value > 0");
+  return value;
+}
+
+// Replaces the fields of `fields` named in `overrides` by their text; unknown names are errors.
+void ApplyOverrides(const ConfigNode& overrides, std::vector<std::pair<std::string, std::string>>* fields) {
+  for (const std::string& key : overrides.Keys()) {
+    bool known = false;
+    for (auto& [name, value] : *fields) {
+      if (name != key) continue;
+      value = overrides.GetText(key);
+      known = true;
+    }
+    if (!known) {
+      std::string names;
+      for (const auto& [name, value] : *fields) names += (names.empty() ? "" : ", ") + name;
+      overrides.Fail(key, "a TD3 hyperparameter (" + names + ")");
+    }
+  }
+}
+
+Td3Config ResolveTd3(const std::string& agent, const ConfigNode& common, const ConfigNode& own) {
+  auto fields = Td3Config::FromTableI(agent).ToFields();
+  ApplyOverrides(common, &fields);
+  ApplyOverrides(own, &fields);
+  try {
+    Td3Config config = Td3Config::FromFields(fields);
+    config.Validate();
+    return config;
+  } catch (const std::invalid_argument& e) {
+    own.Fail(own.Keys().empty() ? "" : own.Keys().front(), std::string("valid TD3 settings for agent '") + agent +
+                                                              "' (" + e.what() + ")");
+  }
+}
+
+RewardWeights ReadWeights(const ConfigNode& node, Agent agent) {
+  RewardWeights w;
+  const int count = agent == Agent::kEndToEnd ? 5 : 3;
+  double* values[5] = {&w.w1, &w.w2, &w.w3, &w.w4, &w.w5};
+  for (int i = 0; i < 5; ++i) *values[i] = 0.0;
+  for (int i = 0; i < count; ++i) {
+    const std::string key = "w" + std::to_string(i + 1);
+    *values[i] = node.GetDouble(key);
+    if (!(*values[i] >= 0.0)) node.Fail(key, "a weight >= 0");
+  }
+  node.RejectUnreadFields();
+  return w;
+}
+
+}  // namespace
+
+LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
+  const ConfigNode node = file.Section("learning");
+  LearningConfig config;
+  const ConfigNode observation = node.GetMap("observation");
+  config.scales.angle_scale_rad = ReadPositive(observation, "angle_scale_rad");
+  config.scales.angular_velocity_scale_rad_per_s = ReadPositive(observation, "angular_velocity_scale_rad_per_s");
+  config.scales.position_error_scale_m = ReadPositive(observation, "position_error_scale_m");
+  config.scales.velocity_error_scale_m_per_s = ReadPositive(observation, "velocity_error_scale_m_per_s");
+  observation.RejectUnreadFields();
+  config.max_position_error_m = ReadPositive(node, "max_position_error_m");
+  config.evaluation_trajectories = node.GetInt("evaluation_trajectories");
+  if (config.evaluation_trajectories < 1) node.Fail("evaluation_trajectories", "at least 1 trajectory");
+  const int first_seed = node.GetInt("first_evaluation_seed");
+  if (first_seed < 0) node.Fail("first_evaluation_seed", "a seed >= 0");
+  config.first_evaluation_seed = static_cast<std::uint64_t>(first_seed);
+  config.checkpoint_every_episodes = node.GetInt("checkpoint_every_episodes");
+  if (config.checkpoint_every_episodes < 1) node.Fail("checkpoint_every_episodes", "at least 1 episode");
+  const ConfigNode common = node.GetMap("td3");
+  const ConfigNode agents = node.GetMap("agents");
+  for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
+    const ConfigNode section = agents.GetMap(AgentName(agent));
+    AgentTrainingConfig training;
+    training.weights = ReadWeights(section.GetMap("reward"), agent);
+    training.td3 = ResolveTd3(AgentName(agent), common, section.GetMap("td3"));
+    training.td3.evaluation_seeds.clear();
+    for (int i = 0; i < config.evaluation_trajectories; ++i) {
+      training.td3.evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
+    }
+    section.RejectUnreadFields();
+    config.agents[agent] = training;
+  }
+  agents.RejectUnreadFields();
+  node.RejectUnreadFields();
+  return config;
+}
+
+}  // namespace rcdpr::learning

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <map>
+
+#include "learning/cdpr_environment.h"
+#include "learning/observation.h"
+#include "learning/reward.h"
+#include "learning/td3_config.h"
+#include "systems/config/config_file.h"
+
+namespace rcdpr::learning {
+
+// How one agent of Table I is trained: its reward weights and its TD3 hyperparameters (Table I's
+// values, then the configuration's overrides for all agents, then its own).
+struct AgentTrainingConfig {
+  RewardWeights weights;
+  Td3Config td3;
+};
+
+// The configuration's "learning" section.
+struct LearningConfig {
+  ObservationScales scales;
+  double max_position_error_m = 0.1;
+  // Held-out evaluation trajectories: seeds first_evaluation_seed, +1, ... (training episodes use
+  // hashed seeds; `rcdpr compare` starts elsewhere, see its --seed).
+  int evaluation_trajectories = 10;
+  std::uint64_t first_evaluation_seed = 1000000;
+  int checkpoint_every_episodes = 50;
+  std::map<Agent, AgentTrainingConfig> agents;
+};
+
+// Reads section "learning": observation scales, termination, evaluation and checkpoint cadence,
+// "td3" overrides for every agent (Td3Config field names, e.g. warmup_steps: 2000), and per agent
+// ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5 and its own "td3" overrides.
+// Errors name file, line and field.
+LearningConfig ReadLearningConfig(const systems::ConfigFile& file);
+
+}  // namespace rcdpr::learning
