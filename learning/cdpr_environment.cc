@@ -42,7 +42,7 @@ RewardKind RewardOf(Agent agent) {
   throw std::logic_error("RewardOf: unhandled agent");
 }
 
-std::unique_ptr<DiagramEnv> MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvironmentSpec spec) {
+CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvironmentSpec spec) {
   const auto& robot = config.robot;
   const std::string agent = AgentName(spec.agent);
   const bool learns_sliders = spec.agent == Agent::kEndToEnd || spec.agent == Agent::kSlider;
@@ -128,9 +128,12 @@ std::unique_ptr<DiagramEnv> MakeCdprEnvironment(const systems::CdprConfig& confi
   const double period_s = config.simulation.control_period_s;
   const double side_m = robot.frame_side_m;
   const double max_error_m = spec.max_position_error_m;
+  auto tracking = std::make_shared<EpisodeTracking>();
   DiagramEnv::Hooks hooks;
-  hooks.reset = [loop, environment_view, closed_loop, initial = spec.initial_sliders, on_reset = spec.on_reset](
-                    systems::Context* root, std::uint64_t seed) {
+  hooks.reset = [loop, environment_view, closed_loop, tracking, initial = spec.initial_sliders,
+                 on_reset = spec.on_reset](systems::Context* root, std::uint64_t seed) {
+    tracking->squared_error_sum_m2 = 0.0;
+    tracking->steps = 0;
     systems::Context& context = environment_view->GetMutableSubsystemContext(*closed_loop, root);
     loop->PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
     Eigen::Vector4d sliders = Eigen::Vector4d::Zero();
@@ -154,8 +157,24 @@ std::unique_ptr<DiagramEnv> MakeCdprEnvironment(const systems::CdprConfig& confi
     const double duration_s = loop->GetDuration(environment_view->GetSubsystemContext(*closed_loop, root));
     return steps >= static_cast<int>(std::ceil(duration_s / period_s - 1e-9));
   };
-  return std::make_unique<DiagramEnv>(std::move(environment), period_s, config.simulation.integrator, low, high,
-                                      std::move(hooks));
+  hooks.termination_reward = [loop, environment_view, closed_loop, period_s,
+                              per_step = spec.termination_reward_per_step](const systems::Context& root, int steps) {
+    const double duration_s = loop->GetDuration(environment_view->GetSubsystemContext(*closed_loop, root));
+    const int total = static_cast<int>(std::ceil(duration_s / period_s - 1e-9));
+    return per_step * std::max(0, total - steps);
+  };
+  hooks.after_step = [environment_view, closed_loop, tracking](const systems::Context& root) {
+    const systems::Context& context = environment_view->GetSubsystemContext(*closed_loop, root);
+    const Eigen::Vector3d error =
+        closed_loop->GetOutputPort("desired_pose").Eval(context) - closed_loop->GetOutputPort("pose").Eval(context);
+    tracking->squared_error_sum_m2 += error.head<2>().squaredNorm();
+    ++tracking->steps;
+    tracking->lifetime_squared_error_sum_m2 += error.head<2>().squaredNorm();
+    ++tracking->lifetime_steps;
+  };
+  return {std::make_unique<DiagramEnv>(std::move(environment), period_s, config.simulation.integrator, low, high,
+                                       std::move(hooks)),
+          tracking};
 }
 
 }  // namespace rcdpr::learning

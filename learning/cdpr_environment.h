@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -33,6 +34,9 @@ struct CdprEnvironmentSpec {
   RewardWeights weights;
   ObservationScales scales;
   double max_position_error_m = 0.1;  // a larger tracking error terminates the episode
+  // A terminated episode also receives this reward for every step its reference had left: the
+  // rewards are costs, and without it ending an episode early would be the best policy.
+  double termination_reward_per_step = -10.0;
   bool measurement_noise = true;
   // The non-learned blocks: for kTension the slider block (priors or a slider policy); for kSlider
   // the tension block and the source of l_s* for eq. (10) (input "desired_pose", one 4-vector output).
@@ -48,12 +52,27 @@ struct CdprEnvironmentSpec {
       on_reset;
 };
 
+// How closely the current (or last) episode tracked: the true position error after every step.
+struct EpisodeTracking {
+  double squared_error_sum_m2 = 0.0;  // this episode
+  int steps = 0;
+  double lifetime_squared_error_sum_m2 = 0.0;  // every episode of the environment
+  long lifetime_steps = 0;
+  double RmseMm() const { return steps > 0 ? 1e3 * std::sqrt(squared_error_sum_m2 / steps) : 0.0; }
+};
+
+// An rCDPR learning environment and its episode statistics.
+struct CdprEnvironment {
+  std::unique_ptr<DiagramEnv> env;
+  std::shared_ptr<const EpisodeTracking> tracking;
+};
+
 // The closed loop of DESIGN.md section 6 with the agent's slot fed by the input "action" (through a
 // hold sampled at each control instant, as a PolicyBlock's output is), the eq. (7) observation and
 // the agent's reward. One step is one control period; the episode is
 // truncated when the reference ends and terminated when the position error exceeds
 // spec.max_position_error_m or the platform leaves the frame. Action bounds: the rail travel for
 // sliders, [tension_min, tension_max] for tensions.
-std::unique_ptr<DiagramEnv> MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvironmentSpec spec);
+CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvironmentSpec spec);
 
 }  // namespace rcdpr::learning

@@ -57,7 +57,9 @@ void DiagramEnv::DoStep(const Eigen::Ref<const Eigen::VectorXd>& action, StepRes
   result->observation = observation_port_->Eval(context);
   result->reward = reward_port_->Eval(context)[0];
   result->terminated = hooks_.terminated(context);
+  if (result->terminated && hooks_.termination_reward) result->reward += hooks_.termination_reward(context, steps_);
   result->truncated = !result->terminated && hooks_.truncated(context, steps_);
+  if (hooks_.after_step) hooks_.after_step(context);
 }
 
 }  // namespace rcdpr::learning

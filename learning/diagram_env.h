@@ -26,6 +26,10 @@ class DiagramEnv final : public Environment {
     std::function<void(systems::Context* root, std::uint64_t seed)> reset;
     std::function<bool(const systems::Context& root)> terminated;
     std::function<bool(const systems::Context& root, int steps)> truncated;
+    // Optional: added to the reward of a step that terminates the episode (a failure's cost).
+    std::function<double(const systems::Context& root, int steps)> termination_reward;
+    // Optional: sees the context after every step (statistics, logging).
+    std::function<void(const systems::Context& root)> after_step;
   };
 
   // Throws std::invalid_argument naming the port when "action", "observation" or "reward" is

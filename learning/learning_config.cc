@@ -70,6 +70,8 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.scales.velocity_error_scale_m_per_s = ReadPositive(observation, "velocity_error_scale_m_per_s");
   observation.RejectUnreadFields();
   config.max_position_error_m = ReadPositive(node, "max_position_error_m");
+  config.termination_reward_per_step = node.GetDouble("termination_reward_per_step");
+  if (!(config.termination_reward_per_step <= 0.0)) node.Fail("termination_reward_per_step", "a reward <= 0 (a cost)");
   config.evaluation_trajectories = node.GetInt("evaluation_trajectories");
   if (config.evaluation_trajectories < 1) node.Fail("evaluation_trajectories", "at least 1 trajectory");
   const int first_seed = node.GetInt("first_evaluation_seed");

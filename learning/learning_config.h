@@ -21,6 +21,7 @@ struct AgentTrainingConfig {
 struct LearningConfig {
   ObservationScales scales;
   double max_position_error_m = 0.1;
+  double termination_reward_per_step = -10.0;
   // Held-out evaluation trajectories: seeds first_evaluation_seed, +1, ... (training episodes use
   // hashed seeds; `rcdpr compare` starts elsewhere, see its --seed).
   int evaluation_trajectories = 10;

@@ -64,12 +64,17 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
     position_error_scale_m: 0.01
     velocity_error_scale_m_per_s: 0.05
   max_position_error_m: 0.1  # a larger tracking error ends an episode (no bootstrap)
+  termination_reward_per_step: -10.0  # charged for every step the reference had left: the position term at 0.1 m
   evaluation_trajectories: 10
   first_evaluation_seed: 1000000   # held-out references: 1000000 .. 1000009
   checkpoint_every_episodes: 50
   td3:                       # for every agent, over Table I (any Td3Config field)
-    warmup_steps: 2000
-    evaluation_period_steps: 5000
+    warmup_steps: 500          # random tensions end an episode within ~7 steps: keep the warm-up short
+    evaluation_period_steps: 2000
+    # Table I's actor learning rate of 1e-3 saturates the tanh actor at the tension floor within 100
+    # episodes here (A_tau: every tension 0.5 N, evaluation RMSE 68 mm); 1e-4 tracks to 8-10 mm in
+    # the same 500 episodes (seeds 0-2).
+    actor_learning_rate: 0.0001
   agents:                    # rewards: position and velocity errors per 10 mm and 50 mm/s, tensions per 1.5 N
     tau:                     # A_tau, eq. (9)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5}

@@ -9,6 +9,7 @@
 #include "examples/rcdpr/graph_command.h"
 #include "examples/rcdpr/prior_command.h"
 #include "examples/rcdpr/simulate_command.h"
+#include "examples/rcdpr/train_command.h"
 
 namespace {
 
@@ -23,6 +24,7 @@ const std::vector<Subcommand>& Subcommands() {
       {"simulate", "run one closed-loop trajectory; CSV, plot and summary", rcdpr::tool::RunSimulate},
       {"graph", "print the closed-loop diagram as GraphViz text", rcdpr::tool::RunGraph},
       {"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
+      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
   };
   return subcommands;
 }

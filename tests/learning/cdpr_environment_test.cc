@@ -38,7 +38,7 @@ TEST(CdprEnvironment, HasTheAgentsActionSpace) {
   const systems::CdprConfig config = test::DefaultConfig();
   for (const auto& [agent, size] : std::vector<std::pair<Agent, int>>{
            {Agent::kTau, 4}, {Agent::kEndToEnd, 8}, {Agent::kSlider, 4}, {Agent::kTension, 4}}) {
-    const auto env = MakeCdprEnvironment(config, Spec(agent, config));
+    const auto env = MakeCdprEnvironment(config, Spec(agent, config)).env;
     EXPECT_EQ(env->observation_size(), kObservationSize);
     ASSERT_EQ(env->action_size(), size) << AgentName(agent);
     const bool sliders_first = agent == Agent::kEndToEnd || agent == Agent::kSlider;
@@ -50,7 +50,7 @@ TEST(CdprEnvironment, HasTheAgentsActionSpace) {
 
 TEST(CdprEnvironment, ResetsDeterministicallyFromTheSeed) {
   const systems::CdprConfig config = test::DefaultConfig();
-  auto env = MakeCdprEnvironment(config, Spec(Agent::kTau, config));
+  auto env = MakeCdprEnvironment(config, Spec(Agent::kTau, config)).env;
   const Eigen::VectorXd first = env->Reset(7);
   env->Step(Eigen::Vector4d::Constant(0.7));
   EXPECT_EQ(env->Reset(7), first);
@@ -60,7 +60,8 @@ TEST(CdprEnvironment, ResetsDeterministicallyFromTheSeed) {
 TEST(CdprEnvironment, TruncatesWhenTheReferenceEnds) {
   const systems::CdprConfig config = test::DefaultConfig();
   // Sliders held at the prior while computed torque tracks: the episode lasts the whole reference.
-  auto env = MakeCdprEnvironment(config, Spec(Agent::kSlider, config));
+  auto environment = MakeCdprEnvironment(config, Spec(Agent::kSlider, config));
+  auto& env = environment.env;
   env->Reset(3);
   int steps = 0;
   bool ended = false;
@@ -83,11 +84,15 @@ TEST(CdprEnvironment, TruncatesWhenTheReferenceEnds) {
   // Sliders at the prior: only the kappa and lambda terms of eq. (10) remain.
   EXPECT_LT(last_reward, 0.0);
   EXPECT_GT(last_reward, -0.2);
+  // Computed torque tracked throughout; the tracking tap saw every step.
+  EXPECT_EQ(environment.tracking->steps, steps);
+  EXPECT_GT(environment.tracking->RmseMm(), 0.0);
+  EXPECT_LT(environment.tracking->RmseMm(), 2.0);
 }
 
 TEST(CdprEnvironment, TerminatesWhenThePlatformStraysFromTheReference) {
   const systems::CdprConfig config = test::DefaultConfig();
-  auto env = MakeCdprEnvironment(config, Spec(Agent::kTau, config));
+  auto env = MakeCdprEnvironment(config, Spec(Agent::kTau, config)).env;
   env->Reset(1);
   bool terminated = false;
   for (int step = 0; step < 100 && !terminated; ++step) {

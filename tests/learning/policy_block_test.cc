@@ -60,7 +60,7 @@ TEST(PolicyBlock, DeployedPolicyReproducesItsTrainingEnvironmentRollout) {
   spec.agent = Agent::kSlider;
   spec.tension_block = std::make_unique<systems::ComputedTorqueController>(model, config.controller, period);
   spec.prior_block = std::make_unique<ConstantPrior>();
-  auto env = MakeCdprEnvironment(config, std::move(spec));
+  auto env = MakeCdprEnvironment(config, std::move(spec)).env;
   std::vector<Eigen::VectorXd> actions;
   Eigen::VectorXd observation = env->Reset(11);
   for (bool ended = false; !ended;) {
