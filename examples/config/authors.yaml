@@ -71,17 +71,16 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
   td3:                       # for every agent, over Table I (any Td3Config field)
     warmup_steps: 500          # random tensions end an episode within ~7 steps: keep the warm-up short
     evaluation_period_steps: 2000
-    # Table I's actor learning rate of 1e-3 saturates the tanh actor at the tension floor within 100
-    # episodes here (A_tau: every tension 0.5 N, evaluation RMSE 68 mm); 1e-4 tracks to 8-10 mm in
-    # the same 500 episodes (seeds 0-2).
-    actor_learning_rate: 0.0001
   agents:                    # rewards: position and velocity errors per 10 mm and 50 mm/s, tensions per 1.5 N
     tau:                     # A_tau, eq. (9)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5}
-      td3: {}
+      # Table I's actor learning rate of 1e-3 saturates the tanh actor at the tension floor within
+      # 100 episodes here (every tension 0.5 N, evaluation RMSE 68 mm); 1e-4 tracks to 8-10 mm in
+      # the same 500 episodes (seeds 0-2).
+      td3: {actor_learning_rate: 0.0001}
     end-to-end:              # A_{ls,tau}, eq. (8)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5, w4: 0.5, w5: 0.5}
-      td3: {}
+      td3: {actor_learning_rate: 0.0001}  # as for tau
     slider:                  # dA_ls, eq. (10): slider error per travel
       reward: {w1: 10.0, w2: 0.5, w3: 0.5}
       td3: {}
