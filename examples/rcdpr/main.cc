@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "examples/rcdpr/command_line.h"
+#include "examples/rcdpr/compare_command.h"
 #include "examples/rcdpr/graph_command.h"
 #include "examples/rcdpr/prior_command.h"
 #include "examples/rcdpr/simulate_command.h"
@@ -25,6 +26,7 @@ const std::vector<Subcommand>& Subcommands() {
       {"graph", "print the closed-loop diagram as GraphViz text", rcdpr::tool::RunGraph},
       {"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
       {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
+      {"compare", "pi0-pi4 on the same random references: table, CSV, Fig. 8", rcdpr::tool::RunCompare},
   };
   return subcommands;
 }

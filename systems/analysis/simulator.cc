@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <time.h>
+
 #include "systems/analysis/cvode_integrator.h"
 #include "systems/analysis/runge_kutta4_integrator.h"
 
@@ -32,6 +34,12 @@ long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
     ++index;
   }
   return index;
+}
+
+double ThreadCpuTime() {
+  timespec now;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 std::unique_ptr<Integrator> MakeIntegrator(const System& system, const IntegratorConfig& config) {
@@ -102,6 +110,22 @@ void Simulator::Initialize() {
   DispatchPublishes(now_s);
 }
 
+std::vector<Simulator::UpdateTiming> Simulator::GetUpdateTimings() const {
+  std::vector<UpdateTiming> timings;
+  for (const TimedUpdate& u : updates_) {
+    if (u.calls == 0) continue;
+    const System* system = &u.leaf->get_system();
+    auto found = std::find_if(timings.begin(), timings.end(), [system](const auto& t) { return t.system == system; });
+    if (found == timings.end()) {
+      timings.push_back({system, 0, 0.0});
+      found = timings.end() - 1;
+    }
+    found->calls += u.calls;
+    found->cpu_time_s += u.cpu_time_s;
+  }
+  return timings;
+}
+
 void Simulator::ApplyDueDiscreteUpdates(double time_s) {
   due_.clear();
   for (TimedUpdate& u : updates_) {
@@ -110,7 +134,12 @@ void Simulator::ApplyDueDiscreteUpdates(double time_s) {
   // Compute every update from the pre-update state, then write them together.
   for (TimedUpdate* u : due_) {
     u->next_value = u->leaf->get_discrete_state(u->event->group);
+    const double start_s = measure_update_time_ ? ThreadCpuTime() : 0.0;
     u->event->update(*u->leaf, u->next_value);
+    if (measure_update_time_) {
+      u->cpu_time_s += ThreadCpuTime() - start_s;
+      ++u->calls;
+    }
     ++statistics_.discrete_updates;
   }
   for (TimedUpdate* u : due_) {

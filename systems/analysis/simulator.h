@@ -55,6 +55,13 @@ struct SimulatorStatistics {
 class Simulator {
  public:
   using Monitor = std::function<void(const Context&)>;
+  // The CPU time one system's discrete updates took (thread CPU time: waiting for a lock, another
+  // thread or the operating system does not count).
+  struct UpdateTiming {
+    const System* system;
+    long calls = 0;
+    double cpu_time_s = 0.0;
+  };
 
   // Simulates `system` (which must outlive the simulator) in `context` (a root context of it),
   // or in a new default context when null.
@@ -76,6 +83,11 @@ class Simulator {
   Context& get_mutable_context() { return *context_; }
   const SimulatorStatistics& get_statistics() const { return statistics_; }
   void ResetStatistics();
+  // Measures the CPU time of every discrete update callback (two clock reads per update; off by
+  // default). Takes effect at the next Initialize.
+  void set_measure_update_time(bool measure) { measure_update_time_ = measure; }
+  // Per leaf system with discrete updates, accumulated since Initialize (empty unless measured).
+  std::vector<UpdateTiming> GetUpdateTimings() const;
 
  private:
   struct TimedUpdate {
@@ -83,6 +95,8 @@ class Simulator {
     const PeriodicDiscreteUpdate* event;
     long next_index;
     Eigen::VectorXd next_value;  // scratch: the value the update computes
+    long calls = 0;
+    double cpu_time_s = 0.0;
   };
   struct TimedPublish {
     const Context* leaf;
@@ -110,6 +124,7 @@ class Simulator {
   std::vector<TimedUpdate*> due_;
   std::uint64_t integrator_inputs_version_ = 0;
   bool initialized_ = false;
+  bool measure_update_time_ = false;
   long integrator_steps_offset_ = 0;
   long derivative_evaluations_offset_ = 0;
   SimulatorStatistics statistics_;

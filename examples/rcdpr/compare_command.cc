@@ -1,0 +1,281 @@
+#include "examples/rcdpr/compare_command.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "diagrams/episode_metrics.h"
+#include "examples/rcdpr/atomic_file.h"
+#include "examples/rcdpr/command_line.h"
+#include "examples/rcdpr/csv_table.h"
+#include "examples/rcdpr/gnuplot.h"
+#include "examples/rcdpr/policy_set.h"
+#include "examples/rcdpr/tool_config.h"
+#include "examples/rcdpr/tool_paths.h"
+#include "examples/rcdpr/trajectory_plot.h"
+#include "optim/slider_prior_block.h"
+#include "systems/analysis/simulator.h"
+
+namespace rcdpr::tool {
+namespace {
+
+CommandLine MakeCommandLine() {
+  return CommandLine(
+      "compare",
+      "Runs the paper's policies (Fig. 8) and the model-based reference on the same seeded random\n"
+      "references, as one closed-loop diagram with the slider and tension blocks swapped:\n"
+      "  pi0  Ipopt slider priors + computed torque (model-based reference)\n"
+      "  pi1  pi_tau (tensions only, sliders fixed at 0)\n"
+      "  pi2  pi_{ls,tau} (end-to-end)\n"
+      "  pi3  dpi_tau o dpi*_ls (tension agent on the Ipopt priors)\n"
+      "  pi4  dpi_tau o dpi_ls (tension agent on the slider agent)\n"
+      "in parallel (one Context per thread; Ipopt solves are serialised, MUMPS is not thread-safe). Prints\n"
+      "mean and SD over the references of each metric and the controller blocks' CPU time per control\n"
+      "step; writes DIR/summary.csv (one row per policy and reference), DIR/figure8.png (bars with SD)\n"
+      "and DIR/trajectory_<policy>.png with its log for the first reference.",
+      {{"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
+       {"policies", "DIR", "trained policies (" + std::to_string(TrainedPolicies::FileNames().size()) + " files)",
+        ShippedPath("policies")},
+       {"trajectories", "N", "number of references", "100"},
+       {"seed", "N", "seed of the first reference (then +1, +2, ...)", "2000000"},
+       {"out", "DIR", "output directory (created if needed)", "out/compare"},
+       {"threads", "N", "worker threads (0: one per core)", "0"},
+       {"only", "LIST", "comma-separated subset of pi0,pi1,pi2,pi3,pi4", "pi0,pi1,pi2,pi3,pi4"},
+       {"no-plot", "", "do not draw the figures", ""}});
+}
+
+// The per-reference results of one policy.
+struct Run {
+  diagrams::EpisodeMetrics metrics;
+  double compute_us_per_step = 0.0;  // CPU time of the controller blocks per control step
+};
+
+// Mean and sample standard deviation.
+std::pair<double, double> MeanAndSd(const std::vector<double>& values) {
+  double mean = 0.0;
+  for (double v : values) mean += v / values.size();
+  double variance = 0.0;
+  for (double v : values) variance += (v - mean) * (v - mean);
+  return {mean, values.size() > 1 ? std::sqrt(variance / (values.size() - 1)) : 0.0};
+}
+
+// The metrics of the comparison table, in order: (CSV column, table heading, value).
+std::vector<std::tuple<std::string, std::string, double>> TableColumns(const Run& run) {
+  const diagrams::EpisodeMetrics& m = run.metrics;
+  return {{"rmse_mm", "pos RMSE mm", m.position_rmse_mm},
+          {"velocity_rmse_mm_per_s", "vel RMSE mm/s", m.velocity_rmse_mm_per_s},
+          {"max_error_mm", "max err mm", m.max_position_error_mm},
+          {"mean_kappa", "mean kappa", m.mean_kappa},
+          {"min_kappa", "min kappa", m.min_kappa},
+          {"mean_lambda", "mean lambda", m.mean_lambda},
+          {"feasible_share", "kappa>0 share", m.feasible_share},
+          {"mean_tension_n", "mean tau N", m.mean_tension_n},
+          {"tension_rate_rms_n_per_s", "tau rate N/s", m.tension_rate_rms_n_per_s},
+          {"compute_us_per_step", "CPU us/step", run.compute_us_per_step}};
+}
+
+// Runs one policy on one reference.
+Run RunOne(const std::string& policy, const PolicyDefinition& definition, const ToolConfig& config,
+           const TrainedPolicies& policies, std::uint64_t seed, optim::InitialPointOptimizer* initial_point,
+           const std::string& log_csv) {
+  const diagrams::ClosedLoop loop(config.cdpr, MakePolicyBlocks(policy, config, policies));
+  systems::Simulator simulator(loop.diagram(), nullptr, config.cdpr.simulation.integrator);
+  simulator.set_measure_update_time(true);
+  systems::Context& context = simulator.get_mutable_context();
+  loop.PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
+  Eigen::Vector4d initial = Eigen::Vector4d::Zero();
+  if (definition.starts_from_initial_point) {
+    const Eigen::Vector3d start =
+        loop.trajectory().GetTrajectory(loop.diagram().GetSubsystemContext(loop.trajectory(), context)).Evaluate(0.0).pose;
+    initial = initial_point->Solve(start).sliders_m;
+  }
+  PrepareEpisode(loop, &context, seed, initial);
+  const double duration_s = loop.GetDuration(context);
+  simulator.AdvanceTo(duration_s);
+  Run run;
+  const systems::VectorLog& log = loop.GetLog(context);
+  run.metrics = diagrams::CalcEpisodeMetrics(log);
+  double cpu_s = 0.0;
+  long steps = 0;
+  for (const auto& timing : simulator.GetUpdateTimings()) {
+    if (timing.system != loop.slider_block() && timing.system != loop.tension_block()) continue;
+    cpu_s += timing.cpu_time_s;
+    steps = std::max(steps, timing.calls);
+  }
+  run.compute_us_per_step = steps > 0 ? 1e6 * cpu_s / steps : 0.0;
+  if (!log_csv.empty()) {
+    std::vector<std::string> header = {"time"};
+    const auto& names = diagrams::ClosedLoop::LogColumnNames();
+    header.insert(header.end(), names.begin(), names.end());
+    Eigen::MatrixXd rows(log.num_samples(), header.size());
+    rows.col(0) = log.sample_times();
+    rows.rightCols(names.size()) = log.data().transpose();
+    WriteFileAtomically(log_csv, FormatCsv(header, rows));
+    if (GnuplotAvailable()) {
+      const std::string png = log_csv.substr(0, log_csv.size() - 4) + ".png";
+      PlotTrajectory(log_csv, png, loop.model(), log, "rcdpr compare: " + policy + " " + definition.description);
+    }
+  }
+  return run;
+}
+
+void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::string>& policies,
+                 const std::vector<std::vector<Run>>& runs) {
+  // One data block per metric: policy, mean, SD.
+  const std::vector<std::pair<std::string, int>> panels = {{"position RMSE [mm]", 0}, {"mean kappa", 3},
+                                                           {"mean lambda", 5},        {"mean tension [N]", 7},
+                                                           {"tension rate RMS [N/s]", 8}, {"CPU per control step [us]", 9}};
+  std::ostringstream data;
+  for (const auto& [title, column] : panels) {
+    for (std::size_t p = 0; p < policies.size(); ++p) {
+      std::vector<double> values;
+      for (const Run& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[column]));
+      const auto [mean, sd] = MeanAndSd(values);
+      data << p << " " << policies[p] << " " << mean << " " << sd << "\n";
+    }
+    data << "\n\n";
+  }
+  const std::string data_path = (directory / "figure8.dat.tmp").string();
+  WriteFileAtomically(data_path, data.str());
+  const std::string png = (directory / "figure8.png").string();
+  std::ostringstream script;
+  script << "set terminal pngcairo size 1500,850 font ',10'\nset output " << GnuplotQuote(png + ".tmp") << "\n"
+         << "set multiplot layout 2,3 title 'rcdpr compare: mean and SD over the references (Fig. 8)'\n"
+         << "set style fill solid 0.6\nset boxwidth 0.6\nset grid ytics\nunset key\nset xrange [-0.6:"
+         << policies.size() - 0.4 << "]\nset yrange [0:*]\n";
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    if (panels[i].second == 9) script << "set logscale y\nset yrange [*:*]\n";
+    script << "set title " << GnuplotQuote(panels[i].first) << "\n"
+           << "plot " << GnuplotQuote(data_path) << " index " << i
+           << " using 1:3:xtic(2) with boxes lc 'steelblue', '' index " << i
+           << " using 1:3:4 with yerrorbars lc 'black' pt 0\n";
+  }
+  script << "unset multiplot\n";
+  RenderWithGnuplot(script.str(), png + ".tmp", png);
+  std::filesystem::remove(data_path);
+}
+
+}  // namespace
+
+int RunCompare(const std::vector<std::string>& arguments) {
+  CommandLine line = MakeCommandLine();
+  if (!line.Parse(arguments)) {
+    std::cout << line.Usage();
+    return 0;
+  }
+  const ToolConfig config = LoadToolConfig(line.Get("config"));
+  const TrainedPolicies policies = TrainedPolicies::Load(line.Get("policies"));
+  const long count = line.GetInt("trajectories");
+  if (count < 1) throw UsageError("rcdpr compare: --trajectories must be at least 1");
+  const std::uint64_t first_seed = static_cast<std::uint64_t>(line.GetInt("seed"));
+  std::vector<std::string> chosen;
+  std::vector<const PolicyDefinition*> definitions;
+  {
+    std::stringstream list(line.Get("only"));
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      const auto& all = PaperPolicies();
+      const auto found = std::find_if(all.begin(), all.end(), [&](const auto& d) { return d.name == name; });
+      if (found == all.end()) throw UsageError("rcdpr compare: --only takes pi0 ... pi4, got '" + name + "'");
+      chosen.push_back(name);
+      definitions.push_back(&*found);
+    }
+  }
+  const std::filesystem::path directory = line.Get("out");
+  std::filesystem::create_directories(directory);
+  const bool plots = !line.GetSwitch("no-plot");
+  if (plots && !GnuplotAvailable()) {
+    std::printf("gnuplot not found: no figures (install gnuplot-nox); the CSV files are complete\n");
+  }
+
+  // Work items: (policy, reference); each thread has its own initial-point optimiser.
+  std::vector<std::vector<Run>> runs(chosen.size(), std::vector<Run>(count));
+  std::atomic<long> next{0};
+  std::mutex error_lock;
+  std::string error;
+  const long total = static_cast<long>(chosen.size()) * count;
+  unsigned threads = static_cast<unsigned>(line.GetInt("threads"));
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> workers;
+  for (unsigned w = 0; w < threads; ++w) {
+    workers.emplace_back([&] {
+      optim::InitialPointOptimizer initial_point(systems::CdprModel(config.cdpr.robot), config.prior);
+      for (long item = next++; item < total; item = next++) {
+        const long p = item / count, t = item % count;
+        try {
+          const std::string log_csv =
+              t == 0 && plots ? (directory / ("trajectory_" + chosen[p] + ".csv")).string() : "";
+          runs[p][t] = RunOne(chosen[p], *definitions[p], config, policies, first_seed + t, &initial_point, log_csv);
+        } catch (const std::exception& e) {
+          const std::lock_guard<std::mutex> guard(error_lock);
+          if (error.empty()) error = chosen[p] + ", reference " + std::to_string(first_seed + t) + ": " + e.what();
+          next = total;
+        }
+      }
+    });
+  }
+  for (auto& worker : workers) worker.join();
+  if (!error.empty()) throw std::runtime_error(error);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // The table: mean +- SD per metric.
+  std::printf("%ld references (seeds %llu..%llu), %u threads, %.1f s\n", count,
+              static_cast<unsigned long long>(first_seed), static_cast<unsigned long long>(first_seed + count - 1),
+              threads, wall_s);
+  std::printf("%-6s", "policy");
+  for (const auto& column : TableColumns(Run{})) std::printf(" %19s", std::get<1>(column).c_str());
+  std::printf("\n");
+  std::vector<double> mean_compute(chosen.size(), 0.0);
+  for (std::size_t p = 0; p < chosen.size(); ++p) {
+    std::printf("%-6s", chosen[p].c_str());
+    const std::size_t columns = TableColumns(Run{}).size();
+    for (std::size_t c = 0; c < columns; ++c) {
+      std::vector<double> values;
+      for (const Run& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[c]));
+      const auto [mean, sd] = MeanAndSd(values);
+      if (c + 1 == columns) mean_compute[p] = mean;
+      std::printf(" %9.4g +- %-7.3g", mean, sd);
+    }
+    std::printf("  %s\n", definitions[p]->description.c_str());
+  }
+  const auto reference = std::find(chosen.begin(), chosen.end(), "pi0");
+  if (reference != chosen.end()) {
+    const double pi0 = mean_compute[reference - chosen.begin()];
+    for (std::size_t p = 0; p < chosen.size(); ++p) {
+      if (chosen[p] == "pi0" || mean_compute[p] <= 0.0) continue;
+      std::printf("compute time per control step: %s %.3g us, pi0 %.3g us: pi0 / %s = %.0f\n", chosen[p].c_str(),
+                  mean_compute[p], pi0, chosen[p].c_str(), pi0 / mean_compute[p]);
+    }
+  }
+
+  std::string csv = "policy,trajectory,seed";
+  for (const auto& column : TableColumns(Run{})) csv += "," + std::get<0>(column);
+  csv += "\n";
+  for (std::size_t p = 0; p < chosen.size(); ++p) {
+    for (long t = 0; t < count; ++t) {
+      csv += chosen[p] + "," + std::to_string(t) + "," + std::to_string(first_seed + t);
+      for (const auto& column : TableColumns(runs[p][t])) {
+        char cell[32];
+        std::snprintf(cell, sizeof(cell), ",%.6g", std::get<2>(column));
+        csv += cell;
+      }
+      csv += "\n";
+    }
+  }
+  WriteFileAtomically((directory / "summary.csv").string(), csv);
+  std::printf("wrote %s\n", (directory / "summary.csv").string().c_str());
+  if (plots && GnuplotAvailable()) {
+    PlotFigure8(directory, chosen, runs);
+    std::printf("wrote %s and trajectory_<policy>.png\n", (directory / "figure8.png").string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace rcdpr::tool
