@@ -30,3 +30,48 @@ set_tests_properties(tool_rejects_unknown_sections PROPERTIES
 add_test(NAME tool_prior COMMAND rcdpr prior --pose 0.3,0.35,0)
 set_tests_properties(tool_prior PROPERTIES
   PASS_REGULAR_EXPRESSION "kappa +0\\.5[0-9]+ +\\(fixed sliders: 0\\.36[0-9]+\\)")
+
+# End to end: train every agent for a few episodes, resume one, gather the policies, compare on three
+# references. A configuration with a small evaluation set keeps it quick.
+string(REPLACE "evaluation_trajectories: 10" "evaluation_trajectories: 2" quick_text "${default_text}")
+string(REPLACE "warmup_steps: 500" "warmup_steps: 50" quick_text "${quick_text}")
+set(quick_config ${CMAKE_CURRENT_BINARY_DIR}/quick_training.yaml)
+file(WRITE ${quick_config} "${quick_text}")
+set(agents_dir ${CMAKE_CURRENT_BINARY_DIR}/agents)
+foreach(agent tau end-to-end slider tension)
+  add_test(NAME tool_train_${agent}
+    COMMAND rcdpr train --agent ${agent} --config ${quick_config} --episodes 3 --seed 1 --out ${agents_dir}/${agent})
+  set_tests_properties(tool_train_${agent} PROPERTIES FIXTURES_SETUP trained_${agent}
+    PASS_REGULAR_EXPRESSION "episodes: 3\nenv_steps: [0-9]+\nwall_time_s")
+endforeach()
+add_test(NAME tool_train_tension_on_slider_policy
+  COMMAND rcdpr train --agent tension --config ${quick_config} --episodes 3 --seed 1
+          --slider-policy ${agents_dir}/slider/best.policy --out ${agents_dir}/tension-slider)
+set_tests_properties(tool_train_tension_on_slider_policy PROPERTIES
+  FIXTURES_REQUIRED trained_slider FIXTURES_SETUP trained_tension_slider)
+add_test(NAME tool_train_resumes
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 5 --seed 1
+          --resume ${agents_dir}/tau/checkpoint.ckpt --out ${agents_dir}/tau-resumed)
+set_tests_properties(tool_train_resumes PROPERTIES FIXTURES_REQUIRED trained_tau PASS_REGULAR_EXPRESSION "episodes: 5")
+add_test(NAME tool_train_rejects_a_corrupt_checkpoint
+  COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
+set_tests_properties(tool_train_rejects_a_corrupt_checkpoint PROPERTIES PASS_REGULAR_EXPRESSION "quick_training.yaml")
+add_test(NAME tool_gather_policies
+  COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${CMAKE_CURRENT_BINARY_DIR}/policies
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
+set_tests_properties(tool_gather_policies PROPERTIES FIXTURES_SETUP gathered_policies
+  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider")
+add_test(NAME tool_compare
+  COMMAND rcdpr compare --config ${quick_config} --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --trajectories 3
+          --out ${CMAKE_CURRENT_BINARY_DIR}/compare --no-plot)
+set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared
+  PASS_REGULAR_EXPRESSION "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 ")
+add_test(NAME tool_compare_csv_schema
+  COMMAND ${CMAKE_COMMAND} -DCSV=${CMAKE_CURRENT_BINARY_DIR}/compare/summary.csv -DROWS=15
+          "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,compute_us_per_step"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
+set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
+add_test(NAME tool_compare_names_missing_policies
+  COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies --trajectories 1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+set_tests_properties(tool_compare_names_missing_policies PROPERTIES
+  PASS_REGULAR_EXPRESSION "no_policies/tau.policy: no such policy file")

@@ -1,0 +1,11 @@
+# Fails unless CSV's first line is HEADER and it has ROWS data lines.
+file(STRINGS ${CSV} lines)
+list(GET lines 0 header)
+if(NOT header STREQUAL HEADER)
+  message(FATAL_ERROR "${CSV}: header\n  ${header}\nexpected\n  ${HEADER}")
+endif()
+list(LENGTH lines count)
+math(EXPR rows "${count} - 1")
+if(NOT rows EQUAL ROWS)
+  message(FATAL_ERROR "${CSV}: ${rows} data rows, expected ${ROWS}")
+endif()
