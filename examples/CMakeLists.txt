@@ -2,7 +2,7 @@ add_executable(mass_spring_damper mass_spring_damper.cc)
 target_link_libraries(mass_spring_damper PRIVATE rcdpr::diagrams rcdpr_compile_options)
 
 add_subdirectory(rcdpr)
-install(DIRECTORY config DESTINATION share/rcdpr)
+install(DIRECTORY config policies DESTINATION share/rcdpr)
 
 add_executable(slider_prior_study slider_prior_study.cc)
 target_link_libraries(slider_prior_study PRIVATE rcdpr::optim Threads::Threads rcdpr_compile_options)

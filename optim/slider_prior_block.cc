@@ -36,21 +36,25 @@ SliderPriorBlock::Statistics SliderPriorBlock::GetStatistics(const systems::Cont
 
 void SliderPriorBlock::Update(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> state) const {
   Workspace& workspace = context.get_mutable_abstract_state<Workspace>(0);
-  const Eigen::Vector3d pose = get_input_port(0).Eval(context);
+  Step(workspace.solver.get(), get_input_port(0).Eval(context), state, &workspace.statistics);
+}
+
+void SliderPriorBlock::Step(SliderPriorSolver* solver, const Eigen::Vector3d& desired_pose,
+                            Eigen::Ref<Eigen::VectorXd> state, Statistics* statistics) {
   const bool has_solution = state[4] > 0.5;
-  ++workspace.statistics.solves;
+  ++statistics->solves;
   try {
-    const SliderPrior prior = has_solution ? workspace.solver->SolveWarm(pose, state.head<4>())
-                                           : workspace.solver->SolveCold(pose);
-    if (prior.used_global_search) ++workspace.statistics.global_searches;
+    const SliderPrior prior = has_solution ? solver->SolveWarm(desired_pose, state.head<4>())
+                                           : solver->SolveCold(desired_pose);
+    if (prior.used_global_search) ++statistics->global_searches;
     if (!prior.sliders_m.allFinite() || (!prior.converged && has_solution)) {
-      ++workspace.statistics.failures;
+      ++statistics->failures;
       return;
     }
     state.head<4>() = prior.sliders_m;
     state[4] = 1.0;
   } catch (const std::exception&) {
-    ++workspace.statistics.failures;
+    ++statistics->failures;
   }
 }
 

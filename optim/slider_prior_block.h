@@ -31,6 +31,11 @@ class SliderPriorBlock final : public systems::LeafSystem {
   void SetInitialSolution(systems::Context* context, const Eigen::Vector4d& sliders_m) const;
   Statistics GetStatistics(const systems::Context& context) const;
 
+  // One update of the block: the prior for `desired_pose`, warm-started from `state` = [l_s* (4),
+  // has_solution] when it has a solution; a failed solve keeps the last good sliders.
+  static void Step(SliderPriorSolver* solver, const Eigen::Vector3d& desired_pose, Eigen::Ref<Eigen::VectorXd> state,
+                   Statistics* statistics);
+
  private:
   struct Workspace {
     std::shared_ptr<SliderPriorSolver> solver;  // the copy constructor below gives each copy its own

@@ -6,6 +6,7 @@ rcdpr_add_library(systems
     framework/input_port.cc
     framework/leaf_system.cc
     framework/output_port.cc
+    framework/periodic_event.cc
     framework/prerequisites.cc
     framework/system.cc
     analysis/cvode_integrator.cc
@@ -20,6 +21,7 @@ rcdpr_add_library(systems
     primitives/pass_through.cc
     primitives/random_source.cc
     primitives/saturation.cc
+    primitives/sequence_source.cc
     primitives/vector_log.cc
     primitives/vector_log_sink.cc
     primitives/zero_order_hold.cc
@@ -59,6 +61,7 @@ rcdpr_add_library(systems
     primitives/pass_through.h
     primitives/random_source.h
     primitives/saturation.h
+    primitives/sequence_source.h
     primitives/vector_log.h
     primitives/vector_log_sink.h
     primitives/zero_order_hold.h

@@ -78,14 +78,18 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5}
       # Table I's actor learning rate of 1e-3 saturates the tanh actor at the tension floor within
       # 100 episodes here (every tension 0.5 N, evaluation RMSE 68 mm); 1e-4 tracks to 8-10 mm in
-      # the same 500 episodes (seeds 0-2).
-      td3: {actor_learning_rate: 0.0001}
+      # the same 500 episodes (seeds 0-2). A shorter horizon (discount 0.9: about 10 steps, 0.5 s,
+      # several closed-loop time constants) sharpens the critic: 4.1-6.2 mm; two updates per
+      # environment step: 3.0-4.1 mm (seeds 0-2, evaluation RMSE of the best actor).
+      td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}
     end-to-end:              # A_{ls,tau}, eq. (8)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5, w4: 0.5, w5: 0.5}
-      td3: {actor_learning_rate: 0.0001}  # as for tau
+      td3: {actor_learning_rate: 0.0001, discount: 0.9}  # as for tau (one update per step: time)
     slider:                  # dA_ls, eq. (10): slider error per travel
       reward: {w1: 10.0, w2: 0.5, w3: 0.5}
       td3: {}
     tension:                 # dA_tau, eq. (11)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5}
+      # Table I as is: with the actor learning rate of 1e-5 the discount of 0.99 tracks better
+      # than 0.9 (seed 0 on the slider agent's sliders: 4.1 against 7.7 mm).
       td3: {}

@@ -1,14 +1,17 @@
 #include "examples/rcdpr/compare_command.h"
 
 #include <algorithm>
-#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "diagrams/episode_metrics.h"
 #include "examples/rcdpr/atomic_file.h"
@@ -19,8 +22,11 @@
 #include "examples/rcdpr/tool_config.h"
 #include "examples/rcdpr/tool_paths.h"
 #include "examples/rcdpr/trajectory_plot.h"
+#include "examples/rcdpr/worker_processes.h"
 #include "optim/slider_prior_block.h"
+#include "optim/slider_prior_schedule.h"
 #include "systems/analysis/simulator.h"
+#include "systems/primitives/sequence_source.h"
 
 namespace rcdpr::tool {
 namespace {
@@ -35,7 +41,10 @@ CommandLine MakeCommandLine() {
       "  pi2  pi_{ls,tau} (end-to-end)\n"
       "  pi3  dpi_tau o dpi*_ls (tension agent on the Ipopt priors)\n"
       "  pi4  dpi_tau o dpi_ls (tension agent on the slider agent)\n"
-      "in parallel (one Context per thread; Ipopt solves are serialised, MUMPS is not thread-safe). Prints\n"
+      "in parallel (worker processes, each with its own Contexts: Debian's sequential MUMPS is not\n"
+      "thread-safe, so Ipopt solves run in parallel only in separate processes). pi0 and pi3 share one\n"
+      "solve of the priors per reference (they depend on the reference only) and are each charged its\n"
+      "CPU time. Prints\n"
       "mean and SD over the references of each metric and the controller blocks' CPU time per control\n"
       "step; writes DIR/summary.csv (one row per policy and reference), DIR/figure8.png (bars with SD)\n"
       "and DIR/trajectory_<policy>.png with its log for the first reference.",
@@ -45,7 +54,7 @@ CommandLine MakeCommandLine() {
        {"trajectories", "N", "number of references", "100"},
        {"seed", "N", "seed of the first reference (then +1, +2, ...)", "2000000"},
        {"out", "DIR", "output directory (created if needed)", "out/compare"},
-       {"threads", "N", "worker threads (0: one per core)", "0"},
+       {"workers", "N", "worker processes (0: one per core)", "0"},
        {"only", "LIST", "comma-separated subset of pi0,pi1,pi2,pi3,pi4", "pi0,pi1,pi2,pi3,pi4"},
        {"no-plot", "", "do not draw the figures", ""}});
 }
@@ -58,8 +67,9 @@ struct Run {
 
 // Mean and sample standard deviation.
 std::pair<double, double> MeanAndSd(const std::vector<double>& values) {
-  double mean = 0.0;
-  for (double v : values) mean += v / values.size();
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  const double mean = sum / values.size();
   double variance = 0.0;
   for (double v : values) variance += (v - mean) * (v - mean);
   return {mean, values.size() > 1 ? std::sqrt(variance / (values.size() - 1)) : 0.0};
@@ -80,28 +90,73 @@ std::vector<std::tuple<std::string, std::string, double>> TableColumns(const Run
           {"compute_us_per_step", "CPU us/step", run.compute_us_per_step}};
 }
 
+// One reference as every policy sees it: its seeded trajectory and duration, the initial-point
+// sliders (the cold prior at the start pose) and the Ipopt priors along it, each computed on first
+// use. pi0 and pi3 share the priors: they depend on the desired poses only, so both policies would
+// solve the same problems, and played back by a SequenceSource they give the online
+// SliderPriorBlock's simulation exactly (optim_test pins this).
+class SharedReference {
+ public:
+  SharedReference(const ToolConfig& config, const diagrams::ClosedLoop& probe, std::uint64_t seed,
+                  optim::InitialPointOptimizer* initial_point)
+      : config_(config), seed_(seed), initial_point_(initial_point) {
+    auto context = probe.diagram().CreateDefaultContext();
+    probe.PrepareEpisode(context.get(), seed, Eigen::Vector4d::Zero());
+    reference_ = probe.trajectory().GetTrajectory(probe.diagram().GetSubsystemContext(probe.trajectory(), *context));
+    duration_s_ = probe.GetDuration(*context);
+  }
+
+  std::uint64_t seed() const { return seed_; }
+  double duration_s() const { return duration_s_; }
+  const Eigen::Vector4d& InitialSliders() {
+    if (!initial_sliders_) initial_sliders_ = initial_point_->Solve(reference_->Evaluate(0.0).pose).sliders_m;
+    return *initial_sliders_;
+  }
+  const optim::SliderPriorSchedule& Priors() {
+    if (!priors_) {
+      priors_ = optim::ComputeSliderPriorSchedule(systems::CdprModel(config_.cdpr.robot), config_.prior, *reference_,
+                                                  config_.cdpr.simulation.control_period_s, duration_s_,
+                                                  InitialSliders());
+    }
+    return *priors_;
+  }
+
+ private:
+  const ToolConfig& config_;
+  std::uint64_t seed_;
+  optim::InitialPointOptimizer* initial_point_;
+  std::optional<systems::BezierTrajectory> reference_;
+  double duration_s_ = 0.0;
+  std::optional<Eigen::Vector4d> initial_sliders_;
+  std::optional<optim::SliderPriorSchedule> priors_;
+};
+
 // Runs one policy on one reference.
 Run RunOne(const std::string& policy, const PolicyDefinition& definition, const ToolConfig& config,
-           const TrainedPolicies& policies, std::uint64_t seed, optim::InitialPointOptimizer* initial_point,
-           const std::string& log_csv) {
-  const diagrams::ClosedLoop loop(config.cdpr, MakePolicyBlocks(policy, config, policies));
+           const TrainedPolicies& policies, SharedReference* reference, const std::string& log_csv) {
+  diagrams::ControllerBlocks blocks = MakePolicyBlocks(policy, config, policies);
+  const Eigen::Vector4d initial =
+      definition.starts_from_initial_point ? reference->InitialSliders() : Eigen::Vector4d::Zero();
+  const optim::SliderPriorSchedule* priors = nullptr;
+  if (dynamic_cast<const optim::SliderPriorBlock*>(blocks.slider.get()) != nullptr) {
+    if (!definition.starts_from_initial_point) {
+      throw std::logic_error("rcdpr compare: " + policy + " runs on the priors but does not start from the initial point");
+    }
+    priors = &reference->Priors();
+    blocks.slider = std::make_unique<systems::SequenceSource>("slider_command", priors->sliders_m,
+                                                              config.cdpr.simulation.control_period_s, initial);
+    blocks.slider->set_name("slider_prior");
+  }
+  const diagrams::ClosedLoop loop(config.cdpr, std::move(blocks));
   systems::Simulator simulator(loop.diagram(), nullptr, config.cdpr.simulation.integrator);
   simulator.set_measure_update_time(true);
   systems::Context& context = simulator.get_mutable_context();
-  loop.PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
-  Eigen::Vector4d initial = Eigen::Vector4d::Zero();
-  if (definition.starts_from_initial_point) {
-    const Eigen::Vector3d start =
-        loop.trajectory().GetTrajectory(loop.diagram().GetSubsystemContext(loop.trajectory(), context)).Evaluate(0.0).pose;
-    initial = initial_point->Solve(start).sliders_m;
-  }
-  PrepareEpisode(loop, &context, seed, initial);
-  const double duration_s = loop.GetDuration(context);
-  simulator.AdvanceTo(duration_s);
+  PrepareEpisode(loop, &context, reference->seed(), initial);
+  simulator.AdvanceTo(reference->duration_s());
   Run run;
   const systems::VectorLog& log = loop.GetLog(context);
   run.metrics = diagrams::CalcEpisodeMetrics(log);
-  double cpu_s = 0.0;
+  double cpu_s = priors != nullptr ? priors->solve_cpu_s : 0.0;
   long steps = 0;
   for (const auto& timing : simulator.GetUpdateTimings()) {
     if (timing.system != loop.slider_block() && timing.system != loop.tension_block()) continue;
@@ -194,41 +249,56 @@ int RunCompare(const std::vector<std::string>& arguments) {
     std::printf("gnuplot not found: no figures (install gnuplot-nox); the CSV files are complete\n");
   }
 
-  // Work items: (policy, reference); each thread has its own initial-point optimiser.
+  // Each worker process takes every workers-th reference and runs every chosen policy on it.
   std::vector<std::vector<Run>> runs(chosen.size(), std::vector<Run>(count));
-  std::atomic<long> next{0};
-  std::mutex error_lock;
-  std::string error;
-  const long total = static_cast<long>(chosen.size()) * count;
-  unsigned threads = static_cast<unsigned>(line.GetInt("threads"));
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  struct Record {
+    std::int64_t policy, reference;
+    Run run;
+  };
+  static_assert(std::is_trivially_copyable_v<Record>, "records travel between processes as bytes");
+  long workers = line.GetInt("workers");
+  if (workers < 0) throw UsageError("rcdpr compare: --workers must be 0 (one per core) or more");
+  if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
+  workers = std::min(workers, count);
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::thread> workers;
-  for (unsigned w = 0; w < threads; ++w) {
-    workers.emplace_back([&] {
-      optim::InitialPointOptimizer initial_point(systems::CdprModel(config.cdpr.robot), config.prior);
-      for (long item = next++; item < total; item = next++) {
-        const long p = item / count, t = item % count;
-        try {
-          const std::string log_csv =
-              t == 0 && plots ? (directory / ("trajectory_" + chosen[p] + ".csv")).string() : "";
-          runs[p][t] = RunOne(chosen[p], *definitions[p], config, policies, first_seed + t, &initial_point, log_csv);
-        } catch (const std::exception& e) {
-          const std::lock_guard<std::mutex> guard(error_lock);
-          if (error.empty()) error = chosen[p] + ", reference " + std::to_string(first_seed + t) + ": " + e.what();
-          next = total;
+  long received = 0;
+  RunInWorkerProcesses(
+      static_cast<int>(workers),
+      [&](int worker, const EmitRecord& emit) {
+        optim::InitialPointOptimizer initial_point(systems::CdprModel(config.cdpr.robot), config.prior);
+        const diagrams::ClosedLoop probe(config.cdpr, diagrams::ControllerBlocks{}, {true, false});
+        for (long t = worker; t < count; t += workers) {
+          SharedReference reference(config, probe, first_seed + t, &initial_point);
+          for (std::size_t p = 0; p < chosen.size(); ++p) {
+            const std::string log_csv =
+                t == 0 && plots ? (directory / ("trajectory_" + chosen[p] + ".csv")).string() : "";
+            Record record{static_cast<std::int64_t>(p), t, {}};
+            try {
+              record.run = RunOne(chosen[p], *definitions[p], config, policies, &reference, log_csv);
+            } catch (const std::exception& e) {
+              throw std::runtime_error(chosen[p] + ", reference " + std::to_string(first_seed + t) + ": " + e.what());
+            }
+            emit(std::string(reinterpret_cast<const char*>(&record), sizeof(record)));
+          }
         }
-      }
-    });
+      },
+      [&](int, const std::string& bytes) {
+        Record record;
+        if (bytes.size() != sizeof(record)) throw std::runtime_error("rcdpr compare: a worker sent a malformed record");
+        std::memcpy(&record, bytes.data(), sizeof(record));
+        runs.at(record.policy).at(record.reference) = record.run;
+        ++received;
+      });
+  if (received != static_cast<long>(chosen.size()) * count) {
+    throw std::runtime_error("rcdpr compare: the workers returned " + std::to_string(received) + " of " +
+                             std::to_string(static_cast<long>(chosen.size()) * count) + " runs");
   }
-  for (auto& worker : workers) worker.join();
-  if (!error.empty()) throw std::runtime_error(error);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // The table: mean +- SD per metric.
-  std::printf("%ld references (seeds %llu..%llu), %u threads, %.1f s\n", count,
+  std::printf("%ld references (seeds %llu..%llu), %ld worker processes, %.1f s\n", count,
               static_cast<unsigned long long>(first_seed), static_cast<unsigned long long>(first_seed + count - 1),
-              threads, wall_s);
+              workers, wall_s);
   std::printf("%-6s", "policy");
   for (const auto& column : TableColumns(Run{})) std::printf(" %19s", std::get<1>(column).c_str());
   std::printf("\n");

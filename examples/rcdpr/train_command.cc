@@ -47,7 +47,9 @@ std::string Join(const std::vector<std::string>& arguments) {
   return text;
 }
 
-// The training outputs, kept as text and rewritten atomically.
+// The training outputs, kept as text and rewritten atomically. The record travels in the checkpoint
+// too, so a resumed run continues the learning curve, the best metrics and the wall time exactly
+// where the checkpoint left them.
 class TrainingRecord {
  public:
   explicit TrainingRecord(std::filesystem::path directory) : directory_(std::move(directory)) {}
@@ -55,7 +57,7 @@ class TrainingRecord {
   void AddEpisode(const learning::EpisodeReport& r, double rmse_mm) {
     char row[256];
     std::snprintf(row, sizeof(row), "%d,%lld,%.6g,%.6g,%d,%.6g,%.6g\n", r.episode, static_cast<long long>(r.env_steps),
-                  r.episode_return, rmse_mm, r.episode_steps, r.steps_per_second, r.wall_time_s);
+                  r.episode_return, rmse_mm, r.episode_steps, r.steps_per_second, earlier_wall_time_s_ + r.wall_time_s);
     episodes_ += row;
   }
   void AddEvaluation(const learning::EvaluationReport& r, double rmse_mm) {
@@ -76,15 +78,42 @@ class TrainingRecord {
     WriteFileAtomically((directory_ / "evaluations.csv").string(),
                         "episodes,env_steps,mean_return,mean_rmse_mm,is_best\n" + evaluations_);
   }
+  // `wall_time_s`: this process's training time so far.
+  void StoreIn(double wall_time_s, learning::CheckpointMetadata* metadata) const {
+    metadata->strings["record.episodes"] = episodes_;
+    metadata->strings["record.evaluations"] = evaluations_;
+    metadata->strings["record.numbers"] = FormatNumbers(
+        {earlier_wall_time_s_ + wall_time_s, best_return_, best_rmse_mm_, last_evaluation_return_, last_evaluation_rmse_mm_});
+  }
+  // Continues the record stored in a checkpoint (none in one written by another program: then the
+  // record starts empty, as before).
+  void RestoreFrom(const learning::CheckpointMetadata& metadata) {
+    const auto numbers = metadata.strings.find("record.numbers");
+    if (numbers == metadata.strings.end()) return;
+    episodes_ = metadata.strings.at("record.episodes");
+    evaluations_ = metadata.strings.at("record.evaluations");
+    std::istringstream in(numbers->second);
+    in >> earlier_wall_time_s_ >> best_return_ >> best_rmse_mm_ >> last_evaluation_return_ >> last_evaluation_rmse_mm_;
+    if (!in) throw std::runtime_error("rcdpr train: --resume: the checkpoint's training record is malformed");
+  }
+  double total_wall_time_s(double wall_time_s) const { return earlier_wall_time_s_ + wall_time_s; }
   double best_return() const { return best_return_; }
   double best_rmse_mm() const { return best_rmse_mm_; }
   double last_evaluation_return() const { return last_evaluation_return_; }
   double last_evaluation_rmse_mm() const { return last_evaluation_rmse_mm_; }
 
  private:
+  static std::string FormatNumbers(std::initializer_list<double> values) {
+    std::ostringstream out;
+    out.precision(17);
+    for (double value : values) out << value << ' ';
+    return out.str();
+  }
+
   std::filesystem::path directory_;
   std::string episodes_;
   std::string evaluations_;
+  double earlier_wall_time_s_ = 0.0;
   double best_return_ = 0.0, best_rmse_mm_ = 0.0, last_evaluation_return_ = 0.0, last_evaluation_rmse_mm_ = 0.0;
 };
 
@@ -129,9 +158,11 @@ int RunTrain(const std::vector<std::string>& arguments) {
   learning::CdprEnvironment training = MakeAgentEnvironment(config, agent, slider_policy);
   learning::CdprEnvironment evaluation = MakeAgentEnvironment(config, agent, slider_policy);
   learning::Td3Trainer trainer(training.env.get(), td3, evaluation.env.get());
-  if (line.Has("resume")) trainer.LoadCheckpoint(line.Get("resume"));
-
   const std::filesystem::path directory = line.Get("out");
+  TrainingRecord record(directory);
+  if (line.Has("resume")) record.RestoreFrom(trainer.LoadCheckpoint(line.Get("resume")));
+  const int first_episode = trainer.episodes_completed();
+
   std::filesystem::create_directories(directory);
   learning::CheckpointMetadata metadata;
   metadata.strings["agent"] = learning::AgentName(agent);
@@ -142,14 +173,16 @@ int RunTrain(const std::vector<std::string>& arguments) {
       learning::MakeObservationScaling(config.cdpr.robot, config.cdpr.trajectory.peak_speed_m_per_s,
                                        config.learning.scales),
       &metadata);
-  TrainingRecord record(directory);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto save = [&] {
-    trainer.SaveCheckpoint((directory / "checkpoint.ckpt").string(), metadata);
+    learning::CheckpointMetadata checkpoint_metadata = metadata;
+    record.StoreIn(elapsed_s(), &checkpoint_metadata);
+    trainer.SaveCheckpoint((directory / "checkpoint.ckpt").string(), checkpoint_metadata);
     trainer.MakePolicy(metadata).Save((directory / "policy.policy").string());
     record.Write();
   };
 
-  const auto start = std::chrono::steady_clock::now();
   double rmse_sum = 0.0;
   int rmse_count = 0;
   learning::Td3TrainerCallbacks callbacks;
@@ -160,8 +193,7 @@ int RunTrain(const std::vector<std::string>& arguments) {
     ++rmse_count;
     const int done = report.episode + 1;
     if (done % 10 == 0 || done == td3.episodes) {
-      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double eta_s = elapsed_s * (td3.episodes - done) / std::max(1, done);
+      const double eta_s = elapsed_s() * (td3.episodes - done) / std::max(1, done - first_episode);
       std::fprintf(stderr, "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %.0f s\n",
                    learning::AgentName(agent).c_str(), done, td3.episodes, report.episode_return, rmse_sum / rmse_count,
                    rmse_count, report.steps_per_second, eta_s);
@@ -194,7 +226,7 @@ int RunTrain(const std::vector<std::string>& arguments) {
   std::ostringstream text;
   text << "command: " << Join(arguments) << "\nagent: " << learning::AgentName(agent) << "\nseed: " << td3.seed
        << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps
-       << "\nwall_time_s: " << summary.wall_time_s << "\nbest_evaluation_return: " << record.best_return()
+       << "\nwall_time_s: " << record.total_wall_time_s(summary.wall_time_s) << "\nbest_evaluation_return: " << record.best_return()
        << "\nbest_evaluation_rmse_mm: " << record.best_rmse_mm()
        << "\nfinal_evaluation_return: " << record.last_evaluation_return()
        << "\nfinal_evaluation_rmse_mm: " << record.last_evaluation_rmse_mm() << "\n";

@@ -13,26 +13,14 @@
 namespace rcdpr::systems {
 namespace {
 
-constexpr double kRelativeTimeTolerance = 1e-12;
-
-bool SameInstant(double a, double b) {
-  return std::abs(a - b) <= kRelativeTimeTolerance * std::max({1.0, std::abs(a), std::abs(b)});
-}
-
-// Event k at offset + k * period, rounded to a whole nanosecond: one instant has one double however
-// it is reached (150 * 1 ms, 3 * 50 ms and 15 * 10 ms differ in their last bits otherwise), so that
-// results do not depend on which events a diagram happens to have.
-double EventTime(double offset_s, double period_s, long index) {
-  const double time_s = offset_s + static_cast<double>(index) * period_s;
-  return std::abs(time_s) < 1e6 ? std::nearbyint(time_s * 1e9) / 1e9 : time_s;
-}
-
 // The first index whose time is not before `time_s` (within the tolerance).
 long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
   long index = std::max(0L, static_cast<long>(std::floor((time_s - offset_s) / period_s)) - 1);
-  while (EventTime(offset_s, period_s, index) < time_s && !SameInstant(EventTime(offset_s, period_s, index), time_s)) {
-    ++index;
-  }
+  auto before = [&](long i) {
+    const double event_s = PeriodicEventTime(offset_s, period_s, i);
+    return event_s < time_s && !SameInstant(event_s, time_s);
+  };
+  while (before(index)) ++index;
   return index;
 }
 
@@ -129,7 +117,7 @@ std::vector<Simulator::UpdateTiming> Simulator::GetUpdateTimings() const {
 void Simulator::ApplyDueDiscreteUpdates(double time_s) {
   due_.clear();
   for (TimedUpdate& u : updates_) {
-    if (SameInstant(EventTime(u.event->offset_s, u.event->period_s, u.next_index), time_s)) due_.push_back(&u);
+    if (SameInstant(PeriodicEventTime(u.event->offset_s, u.event->period_s, u.next_index), time_s)) due_.push_back(&u);
   }
   // Compute every update from the pre-update state, then write them together.
   for (TimedUpdate* u : due_) {
@@ -152,7 +140,7 @@ void Simulator::ApplyDueDiscreteUpdates(double time_s) {
 
 void Simulator::DispatchPublishes(double time_s) {
   for (TimedPublish& p : publishes_) {
-    if (!SameInstant(EventTime(p.event->offset_s, p.event->period_s, p.next_index), time_s)) continue;
+    if (!SameInstant(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index), time_s)) continue;
     p.event->publish(*p.leaf);
     ++p.next_index;
     ++statistics_.publishes;
@@ -171,13 +159,13 @@ double Simulator::NextEventTime(double end_time_s) const {
   auto snap = [&](double t) {
     if (SameInstant(t, end_time_s)) next_s = t;
   };
-  for (const TimedUpdate& u : updates_) snap(EventTime(u.event->offset_s, u.event->period_s, u.next_index));
-  for (const TimedPublish& p : publishes_) snap(EventTime(p.event->offset_s, p.event->period_s, p.next_index));
+  for (const TimedUpdate& u : updates_) snap(PeriodicEventTime(u.event->offset_s, u.event->period_s, u.next_index));
+  for (const TimedPublish& p : publishes_) snap(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index));
   auto consider = [&](double t) {
     if (t < next_s && !SameInstant(t, next_s)) next_s = t;
   };
-  for (const TimedUpdate& u : updates_) consider(EventTime(u.event->offset_s, u.event->period_s, u.next_index));
-  for (const TimedPublish& p : publishes_) consider(EventTime(p.event->offset_s, p.event->period_s, p.next_index));
+  for (const TimedUpdate& u : updates_) consider(PeriodicEventTime(u.event->offset_s, u.event->period_s, u.next_index));
+  for (const TimedPublish& p : publishes_) consider(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index));
   return next_s;
 }
 

@@ -29,4 +29,13 @@ struct PeriodicPublish {
   PublishCallback publish;
 };
 
+// The time of event k, offset + k * period rounded to a whole nanosecond: one instant has one
+// double however it is reached (150 * 1 ms, 3 * 50 ms and 15 * 10 ms differ in their last bits
+// otherwise), so that results do not depend on which events a diagram happens to have. The
+// Simulator fires events at exactly these times.
+double PeriodicEventTime(double offset_s, double period_s, long index);
+
+// Whether two times are one instant for the Simulator (relative tolerance 1e-12, absolute below 1 s).
+bool SameInstant(double a_s, double b_s);
+
 }  // namespace rcdpr::systems

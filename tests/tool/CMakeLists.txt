@@ -7,7 +7,7 @@ file(READ ${default_config} default_text)
 string(REPLACE "mass_kg: 0.1" "mass_kg: 0" bad_mass_text "${default_text}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_mass.yaml "${bad_mass_text}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/unknown_section.yaml "${default_text}\nextras:\n  colour: red\n")
-rcdpr_add_test(tool_test "command_line_test.cc;csv_table_test.cc;expectations_test.cc;input_replay_test.cc"
+rcdpr_add_test(tool_test "command_line_test.cc;csv_table_test.cc;expectations_test.cc;input_replay_test.cc;worker_processes_test.cc"
                rcdpr_tool rcdpr_test_systems)
 
 add_test(NAME tool_rejects_unknown_flags COMMAND rcdpr simulate --out ${CMAKE_CURRENT_BINARY_DIR}/x --colour red)
@@ -52,7 +52,14 @@ set_tests_properties(tool_train_tension_on_slider_policy PROPERTIES
 add_test(NAME tool_train_resumes
   COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 5 --seed 1
           --resume ${agents_dir}/tau/checkpoint.ckpt --out ${agents_dir}/tau-resumed)
-set_tests_properties(tool_train_resumes PROPERTIES FIXTURES_REQUIRED trained_tau PASS_REGULAR_EXPRESSION "episodes: 5")
+set_tests_properties(tool_train_resumes PROPERTIES FIXTURES_REQUIRED trained_tau FIXTURES_SETUP resumed_tau
+  PASS_REGULAR_EXPRESSION "episodes: 5")
+# The resumed run's learning curve continues the checkpoint's: episodes 0-4, not only 3-4.
+add_test(NAME tool_train_resume_keeps_the_learning_curve
+  COMMAND ${CMAKE_COMMAND} -DCSV=${agents_dir}/tau-resumed/learning_curve.csv -DROWS=5
+          "-DHEADER=episode,env_steps,return,rmse_mm,steps,steps_per_s,wall_time_s"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
+set_tests_properties(tool_train_resume_keeps_the_learning_curve PROPERTIES FIXTURES_REQUIRED resumed_tau)
 add_test(NAME tool_train_rejects_a_corrupt_checkpoint
   COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
 set_tests_properties(tool_train_rejects_a_corrupt_checkpoint PROPERTIES PASS_REGULAR_EXPRESSION "quick_training.yaml")
@@ -71,6 +78,10 @@ add_test(NAME tool_compare_csv_schema
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,compute_us_per_step"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
+add_test(NAME tool_compare_rejects_negative_workers
+  COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --workers -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+set_tests_properties(tool_compare_rejects_negative_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
+  PASS_REGULAR_EXPRESSION "--workers must be 0 \\(one per core\\) or more")
 add_test(NAME tool_compare_names_missing_policies
   COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies --trajectories 1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
 set_tests_properties(tool_compare_names_missing_policies PROPERTIES
