@@ -78,6 +78,18 @@ add_test(NAME tool_compare_csv_schema
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,compute_us_per_step"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
+# The results do not depend on how the references are spread over worker processes (all columns
+# but the CPU time).
+add_test(NAME tool_compare_with_three_workers
+  COMMAND rcdpr compare --config ${quick_config} --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --trajectories 3
+          --workers 3 --out ${CMAKE_CURRENT_BINARY_DIR}/compare3 --no-plot)
+set_tests_properties(tool_compare_with_three_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
+  FIXTURES_SETUP compared3)
+add_test(NAME tool_compare_results_do_not_depend_on_workers
+  COMMAND ${CMAKE_COMMAND} -DA=${CMAKE_CURRENT_BINARY_DIR}/compare/summary.csv
+          -DB=${CMAKE_CURRENT_BINARY_DIR}/compare3/summary.csv -DCOLUMNS=12
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
+set_tests_properties(tool_compare_results_do_not_depend_on_workers PROPERTIES FIXTURES_REQUIRED "compared;compared3")
 add_test(NAME tool_compare_rejects_negative_workers
   COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --workers -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
 set_tests_properties(tool_compare_rejects_negative_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
