@@ -124,7 +124,7 @@ void PlotLearningCurve(const std::filesystem::path& directory, const std::string
   std::ostringstream script;
   script << "set terminal pngcairo size 1200,800 font ',10'\nset output " << GnuplotQuote(png + ".tmp") << "\n"
          << "set datafile separator ','\nset grid\nset key top left\n"
-         << "set multiplot layout 2,1 title " << GnuplotQuote("rcdpr train: " + agent) << "\n"
+         << "set multiplot layout 2,1 title " << GnuplotQuote("rcdpr train: " + agent) << " noenhanced\n"
          << "set ylabel 'return'\nset xlabel 'episode'\n"
          << "plot " << curve << " using 1:3 skip 1 with lines lc 'gray' title 'training episodes', " << evaluations
          << " using 1:3 skip 1 with linespoints lw 2 lc 'blue' title 'evaluation (held-out references)'\n"

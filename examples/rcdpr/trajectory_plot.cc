@@ -63,7 +63,7 @@ void PlotTrajectory(const std::string& log_csv, const std::string& png, const sy
          << "set output " << GnuplotQuote(png + ".tmp") << "\n"
          << "set datafile separator ','\n"
          << "set key top left font ',8'\nset grid\n"
-         << "set multiplot layout 2,3 title " << GnuplotQuote(title) << "\n"
+         << "set multiplot layout 2,3 title " << GnuplotQuote(title) << " noenhanced\n"
          // Columns: 1 time, then ClosedLoop::LogColumnNames from 2.
          << "set title 'path in the frame (cables at start, middle, end)'\n"
          << "set size ratio -1\nset xrange [0:" << side << "]\nset yrange [0:" << side << "]\n"
