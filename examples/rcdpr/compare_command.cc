@@ -8,25 +8,19 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 #include <sstream>
 #include <thread>
 #include <type_traits>
 
-#include "diagrams/episode_metrics.h"
 #include "examples/rcdpr/atomic_file.h"
 #include "examples/rcdpr/command_line.h"
-#include "examples/rcdpr/csv_table.h"
 #include "examples/rcdpr/gnuplot.h"
+#include "examples/rcdpr/policy_run.h"
 #include "examples/rcdpr/policy_set.h"
 #include "examples/rcdpr/tool_config.h"
 #include "examples/rcdpr/tool_paths.h"
-#include "examples/rcdpr/trajectory_plot.h"
 #include "examples/rcdpr/worker_processes.h"
 #include "optim/slider_prior_block.h"
-#include "optim/slider_prior_schedule.h"
-#include "systems/analysis/simulator.h"
-#include "systems/primitives/sequence_source.h"
 
 namespace rcdpr::tool {
 namespace {
@@ -59,12 +53,6 @@ CommandLine MakeCommandLine() {
        {"no-plot", "", "do not draw the figures", ""}});
 }
 
-// The per-reference results of one policy.
-struct Run {
-  diagrams::EpisodeMetrics metrics;
-  double compute_us_per_step = 0.0;  // CPU time of the controller blocks per control step
-};
-
 // Mean and sample standard deviation.
 std::pair<double, double> MeanAndSd(const std::vector<double>& values) {
   double sum = 0.0;
@@ -76,7 +64,7 @@ std::pair<double, double> MeanAndSd(const std::vector<double>& values) {
 }
 
 // The metrics of the comparison table, in order: (CSV column, table heading, value).
-std::vector<std::tuple<std::string, std::string, double>> TableColumns(const Run& run) {
+std::vector<std::tuple<std::string, std::string, double>> TableColumns(const PolicyRun& run) {
   const diagrams::EpisodeMetrics& m = run.metrics;
   return {{"rmse_mm", "pos RMSE mm", m.position_rmse_mm},
           {"velocity_rmse_mm_per_s", "vel RMSE mm/s", m.velocity_rmse_mm_per_s},
@@ -90,98 +78,8 @@ std::vector<std::tuple<std::string, std::string, double>> TableColumns(const Run
           {"compute_us_per_step", "CPU us/step", run.compute_us_per_step}};
 }
 
-// One reference as every policy sees it: its seeded trajectory and duration, the initial-point
-// sliders (the cold prior at the start pose) and the Ipopt priors along it, each computed on first
-// use. pi0 and pi3 share the priors: they depend on the desired poses only, so both policies would
-// solve the same problems, and played back by a SequenceSource they give the online
-// SliderPriorBlock's simulation exactly (optim_test pins this).
-class SharedReference {
- public:
-  SharedReference(const ToolConfig& config, const diagrams::ClosedLoop& probe, std::uint64_t seed,
-                  optim::InitialPointOptimizer* initial_point)
-      : config_(config), seed_(seed), initial_point_(initial_point) {
-    auto context = probe.diagram().CreateDefaultContext();
-    probe.PrepareEpisode(context.get(), seed, Eigen::Vector4d::Zero());
-    reference_ = probe.trajectory().GetTrajectory(probe.diagram().GetSubsystemContext(probe.trajectory(), *context));
-    duration_s_ = probe.GetDuration(*context);
-  }
-
-  std::uint64_t seed() const { return seed_; }
-  double duration_s() const { return duration_s_; }
-  const Eigen::Vector4d& InitialSliders() {
-    if (!initial_sliders_) initial_sliders_ = initial_point_->Solve(reference_->Evaluate(0.0).pose).sliders_m;
-    return *initial_sliders_;
-  }
-  const optim::SliderPriorSchedule& Priors() {
-    if (!priors_) {
-      priors_ = optim::ComputeSliderPriorSchedule(systems::CdprModel(config_.cdpr.robot), config_.prior, *reference_,
-                                                  config_.cdpr.simulation.control_period_s, duration_s_,
-                                                  InitialSliders());
-    }
-    return *priors_;
-  }
-
- private:
-  const ToolConfig& config_;
-  std::uint64_t seed_;
-  optim::InitialPointOptimizer* initial_point_;
-  std::optional<systems::BezierTrajectory> reference_;
-  double duration_s_ = 0.0;
-  std::optional<Eigen::Vector4d> initial_sliders_;
-  std::optional<optim::SliderPriorSchedule> priors_;
-};
-
-// Runs one policy on one reference.
-Run RunOne(const std::string& policy, const PolicyDefinition& definition, const ToolConfig& config,
-           const TrainedPolicies& policies, SharedReference* reference, const std::string& log_csv) {
-  diagrams::ControllerBlocks blocks = MakePolicyBlocks(policy, config, policies);
-  const Eigen::Vector4d initial =
-      definition.starts_from_initial_point ? reference->InitialSliders() : Eigen::Vector4d::Zero();
-  const optim::SliderPriorSchedule* priors = nullptr;
-  if (dynamic_cast<const optim::SliderPriorBlock*>(blocks.slider.get()) != nullptr) {
-    if (!definition.starts_from_initial_point) {
-      throw std::logic_error("rcdpr compare: " + policy + " runs on the priors but does not start from the initial point");
-    }
-    priors = &reference->Priors();
-    blocks.slider = std::make_unique<systems::SequenceSource>("slider_command", priors->sliders_m,
-                                                              config.cdpr.simulation.control_period_s, initial);
-    blocks.slider->set_name("slider_prior");
-  }
-  const diagrams::ClosedLoop loop(config.cdpr, std::move(blocks));
-  systems::Simulator simulator(loop.diagram(), nullptr, config.cdpr.simulation.integrator);
-  simulator.set_measure_update_time(true);
-  systems::Context& context = simulator.get_mutable_context();
-  PrepareEpisode(loop, &context, reference->seed(), initial);
-  simulator.AdvanceTo(reference->duration_s());
-  Run run;
-  const systems::VectorLog& log = loop.GetLog(context);
-  run.metrics = diagrams::CalcEpisodeMetrics(log);
-  double cpu_s = priors != nullptr ? priors->solve_cpu_s : 0.0;
-  long steps = 0;
-  for (const auto& timing : simulator.GetUpdateTimings()) {
-    if (timing.system != loop.slider_block() && timing.system != loop.tension_block()) continue;
-    cpu_s += timing.cpu_time_s;
-    steps = std::max(steps, timing.calls);
-  }
-  run.compute_us_per_step = steps > 0 ? 1e6 * cpu_s / steps : 0.0;
-  if (!log_csv.empty()) {
-    std::vector<std::string> header = {"time"};
-    const auto& names = diagrams::ClosedLoop::LogColumnNames();
-    header.insert(header.end(), names.begin(), names.end());
-    Eigen::MatrixXd rows(log.num_samples(), header.size());
-    rows.col(0) = log.sample_times();
-    rows.rightCols(names.size()) = log.data().transpose();
-    WriteFileAtomically(log_csv, FormatCsv(header, rows));
-    if (GnuplotAvailable()) {
-      const std::string png = log_csv.substr(0, log_csv.size() - 4) + ".png";
-      PlotTrajectory(log_csv, png, loop.model(), log, "rcdpr compare: " + policy + " " + definition.description);
-    }
-  }
-  return run;
-}
-
 void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::string>& policies,
-                 const std::vector<std::vector<Run>>& runs) {
+                 const std::vector<std::vector<PolicyRun>>& runs) {
   // One data block per metric: policy, mean, SD.
   const std::vector<std::pair<std::string, int>> panels = {{"position RMSE [mm]", 0}, {"mean kappa", 3},
                                                            {"mean lambda", 5},        {"mean tension [N]", 7},
@@ -190,7 +88,7 @@ void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::
   for (const auto& [title, column] : panels) {
     for (std::size_t p = 0; p < policies.size(); ++p) {
       std::vector<double> values;
-      for (const Run& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[column]));
+      for (const PolicyRun& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[column]));
       const auto [mean, sd] = MeanAndSd(values);
       data << p << " " << policies[p] << " " << mean << " " << sd << "\n";
     }
@@ -250,10 +148,10 @@ int RunCompare(const std::vector<std::string>& arguments) {
   }
 
   // Each worker process takes every workers-th reference and runs every chosen policy on it.
-  std::vector<std::vector<Run>> runs(chosen.size(), std::vector<Run>(count));
+  std::vector<std::vector<PolicyRun>> runs(chosen.size(), std::vector<PolicyRun>(count));
   struct Record {
     std::int64_t policy, reference;
-    Run run;
+    PolicyRun run;
   };
   static_assert(std::is_trivially_copyable_v<Record>, "records travel between processes as bytes");
   long workers = line.GetInt("workers");
@@ -274,7 +172,7 @@ int RunCompare(const std::vector<std::string>& arguments) {
                 t == 0 && plots ? (directory / ("trajectory_" + chosen[p] + ".csv")).string() : "";
             Record record{static_cast<std::int64_t>(p), t, {}};
             try {
-              record.run = RunOne(chosen[p], *definitions[p], config, policies, &reference, log_csv);
+              record.run = RunPolicy(chosen[p], *definitions[p], config, policies, &reference, log_csv);
             } catch (const std::exception& e) {
               throw std::runtime_error(chosen[p] + ", reference " + std::to_string(first_seed + t) + ": " + e.what());
             }
@@ -300,15 +198,15 @@ int RunCompare(const std::vector<std::string>& arguments) {
               static_cast<unsigned long long>(first_seed), static_cast<unsigned long long>(first_seed + count - 1),
               workers, wall_s);
   std::printf("%-6s", "policy");
-  for (const auto& column : TableColumns(Run{})) std::printf(" %19s", std::get<1>(column).c_str());
+  for (const auto& column : TableColumns(PolicyRun{})) std::printf(" %19s", std::get<1>(column).c_str());
   std::printf("\n");
   std::vector<double> mean_compute(chosen.size(), 0.0);
   for (std::size_t p = 0; p < chosen.size(); ++p) {
     std::printf("%-6s", chosen[p].c_str());
-    const std::size_t columns = TableColumns(Run{}).size();
+    const std::size_t columns = TableColumns(PolicyRun{}).size();
     for (std::size_t c = 0; c < columns; ++c) {
       std::vector<double> values;
-      for (const Run& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[c]));
+      for (const PolicyRun& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[c]));
       const auto [mean, sd] = MeanAndSd(values);
       if (c + 1 == columns) mean_compute[p] = mean;
       std::printf(" %9.4g +- %-7.3g", mean, sd);
@@ -326,7 +224,7 @@ int RunCompare(const std::vector<std::string>& arguments) {
   }
 
   std::string csv = "policy,trajectory,seed";
-  for (const auto& column : TableColumns(Run{})) csv += "," + std::get<0>(column);
+  for (const auto& column : TableColumns(PolicyRun{})) csv += "," + std::get<0>(column);
   csv += "\n";
   for (std::size_t p = 0; p < chosen.size(); ++p) {
     for (long t = 0; t < count; ++t) {

@@ -1,0 +1,86 @@
+#include "examples/rcdpr/policy_run.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "examples/rcdpr/atomic_file.h"
+#include "examples/rcdpr/csv_table.h"
+#include "examples/rcdpr/gnuplot.h"
+#include "examples/rcdpr/trajectory_plot.h"
+#include "systems/analysis/simulator.h"
+#include "systems/primitives/sequence_source.h"
+
+namespace rcdpr::tool {
+
+SharedReference::SharedReference(const ToolConfig& config, const diagrams::ClosedLoop& probe, std::uint64_t seed,
+                                 optim::InitialPointOptimizer* initial_point)
+    : config_(config), seed_(seed), initial_point_(initial_point) {
+  auto context = probe.diagram().CreateDefaultContext();
+  probe.PrepareEpisode(context.get(), seed, Eigen::Vector4d::Zero());
+  reference_ = probe.trajectory().GetTrajectory(probe.diagram().GetSubsystemContext(probe.trajectory(), *context));
+  duration_s_ = probe.GetDuration(*context);
+}
+
+const Eigen::Vector4d& SharedReference::InitialSliders() {
+  if (!initial_sliders_) initial_sliders_ = initial_point_->Solve(reference_->Evaluate(0.0).pose).sliders_m;
+  return *initial_sliders_;
+}
+
+const optim::SliderPriorSchedule& SharedReference::Priors() {
+  if (!priors_) {
+    priors_ = optim::ComputeSliderPriorSchedule(systems::CdprModel(config_.cdpr.robot), config_.prior, *reference_,
+                                                config_.cdpr.simulation.control_period_s, duration_s_,
+                                                InitialSliders());
+  }
+  return *priors_;
+}
+
+PolicyRun RunPolicy(const std::string& policy, const PolicyDefinition& definition, const ToolConfig& config,
+                    const TrainedPolicies& policies, SharedReference* reference, const std::string& log_csv) {
+  diagrams::ControllerBlocks blocks = MakePolicyBlocks(policy, config, policies);
+  const Eigen::Vector4d initial =
+      definition.starts_from_initial_point ? reference->InitialSliders() : Eigen::Vector4d::Zero();
+  const optim::SliderPriorSchedule* priors = nullptr;
+  if (dynamic_cast<const optim::SliderPriorBlock*>(blocks.slider.get()) != nullptr) {
+    if (!definition.starts_from_initial_point) {
+      throw std::logic_error("rcdpr compare: " + policy + " runs on the priors but does not start from the initial point");
+    }
+    priors = &reference->Priors();
+    blocks.slider = std::make_unique<systems::SequenceSource>("slider_command", priors->sliders_m,
+                                                              config.cdpr.simulation.control_period_s, initial);
+    blocks.slider->set_name("slider_prior");
+  }
+  const diagrams::ClosedLoop loop(config.cdpr, std::move(blocks));
+  systems::Simulator simulator(loop.diagram(), nullptr, config.cdpr.simulation.integrator);
+  simulator.set_measure_update_time(true);
+  systems::Context& context = simulator.get_mutable_context();
+  PrepareEpisode(loop, &context, reference->seed(), initial);
+  simulator.AdvanceTo(reference->duration_s());
+  PolicyRun run;
+  const systems::VectorLog& log = loop.GetLog(context);
+  run.metrics = diagrams::CalcEpisodeMetrics(log);
+  double cpu_s = priors != nullptr ? priors->solve_cpu_s : 0.0;
+  long steps = 0;
+  for (const auto& timing : simulator.GetUpdateTimings()) {
+    if (timing.system != loop.slider_block() && timing.system != loop.tension_block()) continue;
+    cpu_s += timing.cpu_time_s;
+    steps = std::max(steps, timing.calls);
+  }
+  run.compute_us_per_step = steps > 0 ? 1e6 * cpu_s / steps : 0.0;
+  if (!log_csv.empty()) {
+    std::vector<std::string> header = {"time"};
+    const auto& names = diagrams::ClosedLoop::LogColumnNames();
+    header.insert(header.end(), names.begin(), names.end());
+    Eigen::MatrixXd rows(log.num_samples(), header.size());
+    rows.col(0) = log.sample_times();
+    rows.rightCols(names.size()) = log.data().transpose();
+    WriteFileAtomically(log_csv, FormatCsv(header, rows));
+    if (GnuplotAvailable()) {
+      const std::string png = log_csv.substr(0, log_csv.size() - 4) + ".png";
+      PlotTrajectory(log_csv, png, loop.model(), log, "rcdpr compare: " + policy + " " + definition.description);
+    }
+  }
+  return run;
+}
+
+}  // namespace rcdpr::tool
