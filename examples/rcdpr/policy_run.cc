@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "examples/rcdpr/atomic_file.h"
-#include "examples/rcdpr/csv_table.h"
 #include "examples/rcdpr/gnuplot.h"
 #include "examples/rcdpr/trajectory_plot.h"
 #include "systems/analysis/simulator.h"
@@ -68,13 +66,7 @@ PolicyRun RunPolicy(const std::string& policy, const PolicyDefinition& definitio
   }
   run.compute_us_per_step = steps > 0 ? 1e6 * cpu_s / steps : 0.0;
   if (!log_csv.empty()) {
-    std::vector<std::string> header = {"time"};
-    const auto& names = diagrams::ClosedLoop::LogColumnNames();
-    header.insert(header.end(), names.begin(), names.end());
-    Eigen::MatrixXd rows(log.num_samples(), header.size());
-    rows.col(0) = log.sample_times();
-    rows.rightCols(names.size()) = log.data().transpose();
-    WriteFileAtomically(log_csv, FormatCsv(header, rows));
+    WriteClosedLoopLog(log_csv, log);
     if (GnuplotAvailable()) {
       const std::string png = log_csv.substr(0, log_csv.size() - 4) + ".png";
       PlotTrajectory(log_csv, png, loop.model(), log, "rcdpr compare: " + policy + " " + definition.description);

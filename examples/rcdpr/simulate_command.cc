@@ -7,7 +7,6 @@
 
 #include "diagrams/closed_loop.h"
 #include "diagrams/episode_metrics.h"
-#include "examples/rcdpr/atomic_file.h"
 #include "examples/rcdpr/command_line.h"
 #include "examples/rcdpr/csv_table.h"
 #include "examples/rcdpr/expectations.h"
@@ -170,13 +169,7 @@ int RunSimulate(const std::vector<std::string>& arguments) {
   const std::filesystem::path directory = line.Get("out");
   std::filesystem::create_directories(directory);
   const std::string log_csv = (directory / "log.csv").string();
-  std::vector<std::string> header = {"time"};
-  const auto& names = diagrams::ClosedLoop::LogColumnNames();
-  header.insert(header.end(), names.begin(), names.end());
-  Eigen::MatrixXd rows(log.num_samples(), header.size());
-  rows.col(0) = log.sample_times();
-  rows.rightCols(names.size()) = log.data().transpose();
-  WriteFileAtomically(log_csv, FormatCsv(header, rows));
+  WriteClosedLoopLog(log_csv, log);
   PrintSummary(metrics, open_loop);
   if (run.prior_block != nullptr) {
     const auto statistics = run.prior_block->GetStatistics(

@@ -5,9 +5,22 @@
 #include <fstream>
 #include <sstream>
 
+#include "diagrams/closed_loop.h"
+#include "examples/rcdpr/atomic_file.h"
+#include "examples/rcdpr/csv_table.h"
 #include "examples/rcdpr/gnuplot.h"
 
 namespace rcdpr::tool {
+
+void WriteClosedLoopLog(const std::string& log_csv, const systems::VectorLog& log) {
+  std::vector<std::string> header = {"time"};
+  const auto& names = diagrams::ClosedLoop::LogColumnNames();
+  header.insert(header.end(), names.begin(), names.end());
+  Eigen::MatrixXd rows(log.num_samples(), header.size());
+  rows.col(0) = log.sample_times();
+  rows.rightCols(names.size()) = log.data().transpose();
+  WriteFileAtomically(log_csv, FormatCsv(header, rows));
+}
 namespace {
 
 // Rows of the ClosedLoop log used here.

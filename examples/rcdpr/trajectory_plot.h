@@ -7,6 +7,9 @@
 
 namespace rcdpr::tool {
 
+// Writes a ClosedLoop log as CSV (time, then ClosedLoop::LogColumnNames()), atomically.
+void WriteClosedLoopLog(const std::string& log_csv, const systems::VectorLog& log);
+
 // The figure of one closed-loop run (Fig. 4-7 of the paper, for one trajectory): the path in the
 // frame with rails, cables and platform drawn at a few instants; position error; tensions; slider
 // positions and commands; kappa and lambda. Reads `log_csv` (the ClosedLoop log as written by
