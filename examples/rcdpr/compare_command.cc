@@ -123,7 +123,6 @@ int RunCompare(const std::vector<std::string>& arguments) {
     return 0;
   }
   const ToolConfig config = LoadToolConfig(line.Get("config"));
-  const TrainedPolicies policies = TrainedPolicies::Load(line.Get("policies"));
   const long count = line.GetInt("trajectories");
   if (count < 1) throw UsageError("rcdpr compare: --trajectories must be at least 1");
   const std::uint64_t first_seed = static_cast<std::uint64_t>(line.GetInt("seed"));
@@ -139,7 +138,9 @@ int RunCompare(const std::vector<std::string>& arguments) {
       chosen.push_back(name);
       definitions.push_back(&*found);
     }
+    if (chosen.empty()) throw UsageError("rcdpr compare: --only lists no policy");
   }
+  const TrainedPolicies policies = TrainedPolicies::Load(line.Get("policies"), chosen);
   const std::filesystem::path directory = line.Get("out");
   std::filesystem::create_directories(directory);
   const bool plots = !line.GetSwitch("no-plot");

@@ -1,5 +1,6 @@
 #include "examples/rcdpr/policy_set.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -19,7 +20,7 @@ const std::vector<std::string>& TrainedPolicies::FileNames() {
   return names;
 }
 
-TrainedPolicies TrainedPolicies::Load(const std::string& directory) {
+TrainedPolicies TrainedPolicies::Load(const std::string& directory, const std::vector<std::string>& policies) {
   auto load = [&directory](const std::string& name, int actions) {
     const std::string path = (std::filesystem::path(directory) / name).string();
     if (!std::filesystem::exists(path)) {
@@ -31,13 +32,18 @@ TrainedPolicies TrainedPolicies::Load(const std::string& directory) {
     return std::make_shared<const learning::ActorPolicy>(
         learning::ActorPolicy::Load(path, learning::kObservationSize, actions));
   };
-  TrainedPolicies policies;
-  policies.tau = load("tau.policy", 4);
-  policies.end_to_end = load("end-to-end.policy", 8);
-  policies.slider = load("slider.policy", 4);
-  policies.tension_priors = load("tension-priors.policy", 4);
-  policies.tension_slider = load("tension-slider.policy", 4);
-  return policies;
+  auto runs = [&policies](const char* name) {
+    return std::find(policies.begin(), policies.end(), name) != policies.end();
+  };
+  TrainedPolicies trained;
+  if (runs("pi1")) trained.tau = load("tau.policy", 4);
+  if (runs("pi2")) trained.end_to_end = load("end-to-end.policy", 8);
+  if (runs("pi3")) trained.tension_priors = load("tension-priors.policy", 4);
+  if (runs("pi4")) {
+    trained.slider = load("slider.policy", 4);
+    trained.tension_slider = load("tension-slider.policy", 4);
+  }
+  return trained;
 }
 
 const std::vector<PolicyDefinition>& PaperPolicies() {
@@ -54,8 +60,11 @@ diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const Too
                                             const TrainedPolicies& policies) {
   const systems::CdprModel model(config.cdpr.robot);
   const double period = config.cdpr.simulation.control_period_s;
-  auto actor = [&](const learning::ActorPolicy& trained, Agent agent, const std::string& name) {
-    return std::make_unique<learning::PolicyBlock>(trained, model, ActionOutputsOf(agent), period, name);
+  auto actor = [&](const std::shared_ptr<const learning::ActorPolicy>& trained, Agent agent, const std::string& name) {
+    if (trained == nullptr) {
+      throw std::logic_error("MakePolicyBlocks: " + policy + " needs an actor that TrainedPolicies::Load did not load");
+    }
+    return std::make_unique<learning::PolicyBlock>(*trained, model, ActionOutputsOf(agent), period, name);
   };
   auto priors = [&] { return std::make_unique<optim::SliderPriorBlock>(model, config.prior, period); };
   diagrams::ControllerBlocks blocks;
@@ -65,15 +74,15 @@ diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const Too
   } else if (policy == "pi1") {
     blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
     blocks.slider->set_name("fixed_sliders");
-    blocks.tension = actor(*policies.tau, Agent::kTau, "tau_policy");
+    blocks.tension = actor(policies.tau, Agent::kTau, "tau_policy");
   } else if (policy == "pi2") {
-    blocks.combined = actor(*policies.end_to_end, Agent::kEndToEnd, "end_to_end_policy");
+    blocks.combined = actor(policies.end_to_end, Agent::kEndToEnd, "end_to_end_policy");
   } else if (policy == "pi3") {
     blocks.slider = priors();
-    blocks.tension = actor(*policies.tension_priors, Agent::kTension, "tension_policy");
+    blocks.tension = actor(policies.tension_priors, Agent::kTension, "tension_policy");
   } else if (policy == "pi4") {
-    blocks.slider = actor(*policies.slider, Agent::kSlider, "slider_policy");
-    blocks.tension = actor(*policies.tension_slider, Agent::kTension, "tension_policy");
+    blocks.slider = actor(policies.slider, Agent::kSlider, "slider_policy");
+    blocks.tension = actor(policies.tension_slider, Agent::kTension, "tension_policy");
   } else {
     throw std::invalid_argument("MakePolicyBlocks: unknown policy '" + policy + "' (expected pi0 ... pi4)");
   }

@@ -17,9 +17,9 @@ namespace rcdpr::tool {
 // tau.policy (A_tau), end-to-end.policy (A_{ls,tau}), slider.policy (dA_ls), tension-priors.policy
 // (dA_tau trained with the Ipopt priors) and tension-slider.policy (dA_tau trained with dA_ls).
 struct TrainedPolicies {
-  // Loads every file, checking each one's sizes; throws std::runtime_error naming a missing or
-  // mismatched file.
-  static TrainedPolicies Load(const std::string& directory);
+  // Loads the files that the named policies (pi0 ... pi4) run, checking each one's sizes; throws
+  // std::runtime_error naming a missing or mismatched file. The others stay null.
+  static TrainedPolicies Load(const std::string& directory, const std::vector<std::string>& policies);
   static const std::vector<std::string>& FileNames();
 
   std::shared_ptr<const learning::ActorPolicy> tau, end_to_end, slider, tension_priors, tension_slider;

@@ -94,6 +94,11 @@ add_test(NAME tool_compare_rejects_negative_workers
   COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --workers -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
 set_tests_properties(tool_compare_rejects_negative_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
   PASS_REGULAR_EXPRESSION "--workers must be 0 \\(one per core\\) or more")
+# The model-based reference alone needs no trained actors.
+add_test(NAME tool_compare_pi0_without_policies
+  COMMAND rcdpr compare --config ${quick_config} --only pi0 --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies
+          --trajectories 1 --out ${CMAKE_CURRENT_BINARY_DIR}/compare_pi0 --no-plot)
+set_tests_properties(tool_compare_pi0_without_policies PROPERTIES PASS_REGULAR_EXPRESSION "\npi0 +0\\.[0-9]+ ")
 add_test(NAME tool_compare_names_missing_policies
   COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies --trajectories 1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
 set_tests_properties(tool_compare_names_missing_policies PROPERTIES
