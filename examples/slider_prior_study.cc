@@ -13,6 +13,7 @@
 
 #include "diagrams/closed_loop.h"
 #include "diagrams/episode_metrics.h"
+#include "optim/prior_episode.h"
 #include "optim/slider_prior_block.h"
 #include "systems/analysis/simulator.h"
 #include "systems/controllers/computed_torque_controller.h"
@@ -42,15 +43,12 @@ Result Run(const systems::CdprConfig& config, const optim::PriorConfig& prior_co
   const diagrams::ClosedLoop loop(config, std::move(blocks));
   systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
   systems::Context& context = simulator.get_mutable_context();
-  loop.PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
+  Eigen::Vector4d initial = Eigen::Vector4d::Zero();
   if (priors) {
-    const Eigen::Vector3d start =
-        loop.trajectory().GetTrajectory(loop.diagram().GetSubsystemContext(loop.trajectory(), context)).Evaluate(0.0).pose;
-    const Eigen::Vector4d initial = optim::InitialPointOptimizer(model, prior_config).Solve(start).sliders_m;
-    loop.PrepareEpisode(&context, seed, initial);
-    const auto& block = static_cast<const optim::SliderPriorBlock&>(*loop.slider_block());
-    block.SetInitialSolution(&loop.diagram().GetMutableSubsystemContext(block, &context), initial);
+    optim::InitialPointOptimizer initial_point(model, prior_config);
+    initial = optim::SolveInitialPoint(loop, seed, &initial_point);
   }
+  optim::PrepareEpisode(loop, &context, seed, initial);
   simulator.AdvanceTo(loop.GetDuration(context));
   const systems::VectorLog& log = loop.GetLog(context);
   Result result{diagrams::CalcEpisodeMetrics(log)};

@@ -5,6 +5,7 @@
 
 #include "examples/rcdpr/gnuplot.h"
 #include "examples/rcdpr/trajectory_plot.h"
+#include "optim/prior_episode.h"
 #include "systems/analysis/simulator.h"
 #include "systems/primitives/sequence_source.h"
 
@@ -52,7 +53,7 @@ PolicyRun RunPolicy(const std::string& policy, const PolicyDefinition& definitio
   systems::Simulator simulator(loop.diagram(), nullptr, config.cdpr.simulation.integrator);
   simulator.set_measure_update_time(true);
   systems::Context& context = simulator.get_mutable_context();
-  PrepareEpisode(loop, &context, reference->seed(), initial);
+  optim::PrepareEpisode(loop, &context, reference->seed(), initial);
   simulator.AdvanceTo(reference->duration_s());
   PolicyRun run;
   const systems::VectorLog& log = loop.GetLog(context);

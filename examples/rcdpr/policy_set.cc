@@ -89,12 +89,4 @@ diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const Too
   return blocks;
 }
 
-void PrepareEpisode(const diagrams::ClosedLoop& loop, systems::Context* context, std::uint64_t seed,
-                    const Eigen::Vector4d& initial_sliders) {
-  loop.PrepareEpisode(context, seed, initial_sliders);
-  if (const auto* prior = dynamic_cast<const optim::SliderPriorBlock*>(loop.slider_block())) {
-    prior->SetInitialSolution(&loop.diagram().GetMutableSubsystemContext(*prior, context), initial_sliders);
-  }
-}
-
 }  // namespace rcdpr::tool

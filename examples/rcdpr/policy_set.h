@@ -38,9 +38,4 @@ const std::vector<PolicyDefinition>& PaperPolicies();
 diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const ToolConfig& config,
                                             const TrainedPolicies& policies);
 
-// Starts an episode of a closed loop built from MakePolicyBlocks: the seed, and the sliders at
-// `initial_sliders` (also handed to any slider-prior block, so that its first solve is warm).
-void PrepareEpisode(const diagrams::ClosedLoop& loop, systems::Context* context, std::uint64_t seed,
-                    const Eigen::Vector4d& initial_sliders);
-
 }  // namespace rcdpr::tool

@@ -16,6 +16,7 @@
 #include "examples/rcdpr/tool_config.h"
 #include "examples/rcdpr/tool_paths.h"
 #include "examples/rcdpr/trajectory_plot.h"
+#include "optim/prior_episode.h"
 #include "optim/slider_prior_block.h"
 #include "systems/analysis/simulator.h"
 #include "systems/controllers/computed_torque_controller.h"
@@ -106,19 +107,12 @@ Run Prepare(const CommandLine& line, const ToolConfig& tool_config) {
   run.loop = std::make_unique<diagrams::ClosedLoop>(config, std::move(blocks), options);
   run.simulator = std::make_unique<systems::Simulator>(run.loop->diagram(), nullptr, config.simulation.integrator);
   systems::Context& context = run.simulator->get_mutable_context();
-  run.loop->PrepareEpisode(&context, seed, initial_sliders);
   if (sliders == "prior") {
-    // The initial-point optimisation: start the sliders at the prior of the first desired pose.
-    const Eigen::Vector3d start = run.loop->trajectory()
-                                      .GetTrajectory(run.loop->diagram().GetSubsystemContext(run.loop->trajectory(), context))
-                                      .Evaluate(0.0)
-                                      .pose;
-    initial_sliders = optim::InitialPointOptimizer(model, tool_config.prior).Solve(start).sliders_m;
-    run.loop->PrepareEpisode(&context, seed, initial_sliders);
+    optim::InitialPointOptimizer initial_point(model, tool_config.prior);
+    initial_sliders = optim::SolveInitialPoint(*run.loop, seed, &initial_point);
     run.prior_block = static_cast<const optim::SliderPriorBlock*>(run.loop->slider_block());
-    run.prior_block->SetInitialSolution(&run.loop->diagram().GetMutableSubsystemContext(*run.prior_block, &context),
-                                        initial_sliders);
   }
+  optim::PrepareEpisode(*run.loop, &context, seed, initial_sliders);
   if (controller == "open-loop") {
     const std::vector<double> pose = line.GetDoubles("initial-pose", 3);
     const auto& plant = run.loop->plant();

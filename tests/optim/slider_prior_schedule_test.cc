@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "diagrams/closed_loop.h"
+#include "optim/prior_episode.h"
 #include "systems/analysis/simulator.h"
 #include "systems/controllers/computed_torque_controller.h"
 #include "systems/primitives/sequence_source.h"
@@ -37,10 +38,7 @@ TEST(SliderPriorSchedule, PlayedBackItGivesTheBlocksSimulationExactly) {
     const diagrams::ClosedLoop loop(config, std::move(blocks));
     systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
     systems::Context& context = simulator.get_mutable_context();
-    loop.PrepareEpisode(&context, kSeed, initial);
-    if (const auto* block = dynamic_cast<const SliderPriorBlock*>(loop.slider_block())) {
-      block->SetInitialSolution(&loop.diagram().GetMutableSubsystemContext(*block, &context), initial);
-    }
+    PrepareEpisode(loop, &context, kSeed, initial);
     result.reference = loop.trajectory().GetTrajectory(loop.diagram().GetSubsystemContext(loop.trajectory(), context));
     result.duration_s = loop.GetDuration(context);
     simulator.AdvanceTo(result.duration_s);

@@ -8,6 +8,7 @@
 
 #include "diagrams/closed_loop.h"
 #include "diagrams/episode_metrics.h"
+#include "optim/prior_episode.h"
 #include "optim/slider_prior_block.h"
 #include "optim/slider_prior_solver.h"
 #include "systems/analysis/simulator.h"
@@ -94,14 +95,10 @@ diagrams::EpisodeMetrics RunClosedLoop(const systems::CdprConfig& config, bool p
   systems::Context& context = simulator.get_mutable_context();
   Eigen::Vector4d initial = Eigen::Vector4d::Zero();
   if (priors) {
-    context.SetRandomSeed(seed);
-    const Eigen::Vector3d start = loop.trajectory().DrawTrajectory(
-        context.get_subcontext(0).get_random_seed()).Evaluate(0.0).pose;
-    initial = InitialPointOptimizer(model, PriorConfig{}).Solve(start).sliders_m;
-    const auto& block = static_cast<const SliderPriorBlock&>(*loop.slider_block());
-    block.SetInitialSolution(&loop.diagram().GetMutableSubsystemContext(block, &context), initial);
+    InitialPointOptimizer initial_point(model, PriorConfig{});
+    initial = SolveInitialPoint(loop, seed, &initial_point);
   }
-  loop.PrepareEpisode(&context, seed, initial);
+  PrepareEpisode(loop, &context, seed, initial);
   simulator.AdvanceTo(loop.GetDuration(context));
   return diagrams::CalcEpisodeMetrics(loop.GetLog(context));
 }
