@@ -1,5 +1,6 @@
 #include "diagrams/closed_loop.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -55,6 +56,13 @@ const std::vector<std::string>& ClosedLoop::LogColumnNames() {
       "x_m", "y_m", "phi_m", "vx_m", "vy_m", "wphi_m", "tau1", "tau2", "tau3", "tau4", "ls1", "ls2",
       "ls3", "ls4", "ls_cmd1", "ls_cmd2", "ls_cmd3", "ls_cmd4", "kappa", "lambda"};
   return names;
+}
+
+int ClosedLoop::LogRow(const std::string& column) {
+  const auto& names = LogColumnNames();
+  const auto found = std::find(names.begin(), names.end(), column);
+  if (found == names.end()) throw std::invalid_argument("ClosedLoop::LogRow: no log column '" + column + "'");
+  return static_cast<int>(found - names.begin());
 }
 
 ClosedLoop::ClosedLoop(const systems::CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options)

@@ -62,6 +62,9 @@ class ClosedLoop {
   const systems::VectorLog& GetLog(const systems::Context& context) const;
   // The log's rows, in order (time is the log's sample time).
   static const std::vector<std::string>& LogColumnNames();
+  // The log row of a column of LogColumnNames() (e.g. "x", "tau1", "ls_cmd1", "kappa"); throws
+  // std::invalid_argument for another name. Read rows through it, never by number.
+  static int LogRow(const std::string& column);
 
   const systems::CdprConfig& config() const { return config_; }
   const systems::CdprModel& model() const { return plant_->model(); }

@@ -8,9 +8,10 @@
 namespace rcdpr::diagrams {
 namespace {
 
-// Rows of the ClosedLoop log (see ClosedLoop::LogColumnNames).
-constexpr int kDesiredPose = 0, kDesiredVelocity = 3, kPose = 6, kVelocity = 9, kTensions = 18, kKappa = 30,
-              kLambda = 31;
+// Rows of the ClosedLoop log.
+const int kDesiredPose = ClosedLoop::LogRow("x_d"), kDesiredVelocity = ClosedLoop::LogRow("vx_d"),
+          kPose = ClosedLoop::LogRow("x"), kVelocity = ClosedLoop::LogRow("vx"), kTensions = ClosedLoop::LogRow("tau1"),
+          kKappa = ClosedLoop::LogRow("kappa"), kLambda = ClosedLoop::LogRow("lambda");
 
 }  // namespace
 

@@ -54,12 +54,13 @@ Result Run(const systems::CdprConfig& config, const optim::PriorConfig& prior_co
   Result result{diagrams::CalcEpisodeMetrics(log)};
   const auto data = log.data();
   for (Eigen::Index k = 0; k < data.cols(); ++k) {
-    // Rows 0-2: desired pose; 26-29: slider commands (ClosedLoop::LogColumnNames).
-    const systems::PoseQuality q = model.CalcPoseQuality(data.col(k).head<3>(), data.col(k).segment<4>(26));
+    const Eigen::Vector3d desired = data.col(k).segment<3>(diagrams::ClosedLoop::LogRow("x_d"));
+    const systems::PoseQuality q =
+        model.CalcPoseQuality(desired, data.col(k).segment<4>(diagrams::ClosedLoop::LogRow("ls_cmd1")));
     result.reference_kappa += q.kappa / data.cols();
     result.reference_lambda += q.lambda / data.cols();
-    // Rows 22-25: realised sliders.
-    result.clamped_kappa += model.CalcPoseQuality(data.col(k).head<3>(), data.col(k).segment<4>(22)).kappa / data.cols();
+    result.clamped_kappa +=
+        model.CalcPoseQuality(desired, data.col(k).segment<4>(diagrams::ClosedLoop::LogRow("ls1"))).kappa / data.cols();
   }
   return result;
 }

@@ -130,7 +130,10 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
   const double max_error_m = spec.max_position_error_m;
   auto tracking = std::make_shared<EpisodeTracking>();
   DiagramEnv::Hooks hooks;
-  hooks.reset = [loop, environment_view, closed_loop, tracking, initial = spec.initial_sliders,
+  // Resolved once: the hooks run every step.
+  const systems::OutputPort* pose_port = &closed_loop->GetOutputPort("pose");
+  const systems::OutputPort* desired_port = &closed_loop->GetOutputPort("desired_pose");
+  hooks.reset = [loop, environment_view, closed_loop, tracking, period_s, initial = spec.initial_sliders,
                  on_reset = spec.on_reset](systems::Context* root, std::uint64_t seed) {
     tracking->squared_error_sum_m2 = 0.0;
     tracking->steps = 0;
@@ -144,32 +147,28 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
       sliders = initial(start);
       loop->PrepareEpisode(&context, seed, sliders);
     }
+    tracking->reference_steps = static_cast<int>(std::ceil(loop->GetDuration(context) / period_s - 1e-9));
     if (on_reset) on_reset(*environment_view, root, sliders);
   };
-  hooks.terminated = [environment_view, closed_loop, side_m, max_error_m](const systems::Context& root) {
+  hooks.terminated = [environment_view, closed_loop, pose_port, desired_port, side_m,
+                      max_error_m](const systems::Context& root) {
     const systems::Context& context = environment_view->GetSubsystemContext(*closed_loop, root);
-    const Eigen::Vector3d pose = closed_loop->GetOutputPort("pose").Eval(context);
-    const Eigen::Vector3d desired = closed_loop->GetOutputPort("desired_pose").Eval(context);
+    const Eigen::Vector3d pose = pose_port->Eval(context);
+    const Eigen::Vector3d desired = desired_port->Eval(context);
     const bool outside = pose[0] < 0.0 || pose[1] < 0.0 || pose[0] > side_m || pose[1] > side_m;
     return outside || (desired - pose).head<2>().norm() > max_error_m || !pose.allFinite();
   };
-  hooks.truncated = [loop, environment_view, closed_loop, period_s](const systems::Context& root, int steps) {
-    const double duration_s = loop->GetDuration(environment_view->GetSubsystemContext(*closed_loop, root));
-    return steps >= static_cast<int>(std::ceil(duration_s / period_s - 1e-9));
+  hooks.truncated = [tracking](const systems::Context&, int steps) { return steps >= tracking->reference_steps; };
+  hooks.termination_reward = [tracking, per_step = spec.termination_reward_per_step](const systems::Context&,
+                                                                                    int steps) {
+    return per_step * std::max(0, tracking->reference_steps - steps);
   };
-  hooks.termination_reward = [loop, environment_view, closed_loop, period_s,
-                              per_step = spec.termination_reward_per_step](const systems::Context& root, int steps) {
-    const double duration_s = loop->GetDuration(environment_view->GetSubsystemContext(*closed_loop, root));
-    const int total = static_cast<int>(std::ceil(duration_s / period_s - 1e-9));
-    return per_step * std::max(0, total - steps);
-  };
-  hooks.after_step = [environment_view, closed_loop, tracking](const systems::Context& root) {
+  hooks.after_step = [environment_view, closed_loop, pose_port, desired_port, tracking](const systems::Context& root) {
     const systems::Context& context = environment_view->GetSubsystemContext(*closed_loop, root);
-    const Eigen::Vector3d error =
-        closed_loop->GetOutputPort("desired_pose").Eval(context) - closed_loop->GetOutputPort("pose").Eval(context);
-    tracking->squared_error_sum_m2 += error.head<2>().squaredNorm();
+    const double squared_error = (desired_port->Eval(context) - pose_port->Eval(context)).head<2>().squaredNorm();
+    tracking->squared_error_sum_m2 += squared_error;
     ++tracking->steps;
-    tracking->lifetime_squared_error_sum_m2 += error.head<2>().squaredNorm();
+    tracking->lifetime_squared_error_sum_m2 += squared_error;
     ++tracking->lifetime_steps;
   };
   return {std::make_unique<DiagramEnv>(std::move(environment), period_s, config.simulation.integrator, low, high,

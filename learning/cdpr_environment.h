@@ -56,6 +56,7 @@ struct CdprEnvironmentSpec {
 struct EpisodeTracking {
   double squared_error_sum_m2 = 0.0;  // this episode
   int steps = 0;
+  int reference_steps = 0;  // control periods the episode's reference lasts (the truncation)
   double lifetime_squared_error_sum_m2 = 0.0;  // every episode of the environment
   long lifetime_steps = 0;
   double RmseMm() const { return steps > 0 ? 1e3 * std::sqrt(squared_error_sum_m2 / steps) : 0.0; }

@@ -24,7 +24,7 @@ void WriteClosedLoopLog(const std::string& log_csv, const systems::VectorLog& lo
 namespace {
 
 // Rows of the ClosedLoop log used here.
-constexpr int kPose = 6, kSliders = 22;
+const int kPose = diagrams::ClosedLoop::LogRow("x"), kSliders = diagrams::ClosedLoop::LogRow("ls1");
 
 // Segments (gnuplot blocks separated by blank lines), in three indices: rails, cables, platform.
 std::string Geometry(const systems::CdprModel& model, const systems::VectorLog& log) {

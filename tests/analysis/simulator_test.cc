@@ -139,7 +139,7 @@ TEST(Simulator, DiscreteSystemMatchesPowersOfA) {
     expected *= kA;
     EXPECT_EQ(simulator.get_context().get_discrete_state(0)[0], expected) << "k = " << k;
   }
-  EXPECT_NEAR(expected, 2.0 * std::pow(kA, 30), 1e-14);
+  EXPECT_NEAR(simulator.get_context().get_discrete_state(0)[0], 2.0 * std::pow(kA, 30), 1e-14);  // closed form
 }
 
 TEST(Simulator, HybridClosedLoopMatchesStepByStepHandComputation) {

@@ -35,7 +35,7 @@ ControllerBlocks ComputedTorqueWithFixedSliders(const systems::CdprConfig& confi
 
 double PositionRmseMm(const systems::VectorLog& log) {
   const Eigen::Map<const Eigen::MatrixXd> data = log.data();
-  const Eigen::MatrixXd error = data.middleRows(0, 2) - data.middleRows(6, 2);
+  const Eigen::MatrixXd error = data.middleRows(ClosedLoop::LogRow("x_d"), 2) - data.middleRows(ClosedLoop::LogRow("x"), 2);
   return 1e3 * std::sqrt(error.colwise().squaredNorm().mean());
 }
 
@@ -53,8 +53,14 @@ TEST(ClosedLoop, ComputedTorqueTracksUnderHalfAMillimetreWithoutNoise) {
     const systems::VectorLog& log = loop.GetLog(simulator.get_context());
     EXPECT_EQ(log.size(), static_cast<int>(ClosedLoop::LogColumnNames().size()));
     EXPECT_LT(PositionRmseMm(log), 0.5) << "seed " << seed;
-    EXPECT_GT(log.data().row(30).minCoeff(), 0.0) << "kappa stays positive";
+    EXPECT_GT(log.data().row(ClosedLoop::LogRow("kappa")).minCoeff(), 0.0) << "kappa stays positive";
   }
+}
+
+TEST(ClosedLoop, LogRowsAreFoundByNameAndUnknownNamesRejected) {
+  const auto& names = ClosedLoop::LogColumnNames();
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ClosedLoop::LogRow(names[i]), static_cast<int>(i));
+  EXPECT_THROW(ClosedLoop::LogRow("tau5"), std::invalid_argument);
 }
 
 TEST(ClosedLoop, EmptySlotsBecomeDiagramInputs) {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "diagrams/closed_loop.h"
 #include "systems/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/default_config.h"
@@ -73,14 +74,13 @@ TEST(CdprEnvironment, TruncatesWhenTheReferenceEnds) {
     last_reward = result.reward;
     ++steps;
   }
-  const double duration_s = systems::BezierTrajectorySource(systems::CdprModel(config.robot), config.trajectory)
-                                .DrawTrajectory(3)
-                                .duration_s();
-  // The closed loop's trajectory is drawn from the episode seed passed through the diagram tree;
-  // its length in control periods bounds the episode.
-  EXPECT_GE(steps, 60);
-  EXPECT_LE(steps, static_cast<int>(std::ceil(10.0 / config.simulation.control_period_s)));
-  EXPECT_GT(duration_s, 0.0);
+  // The episode lasts exactly the reference a closed loop draws for the seed, in control periods.
+  const diagrams::ClosedLoop probe(config, diagrams::ControllerBlocks{}, {true, false});
+  auto probe_context = probe.diagram().CreateDefaultContext();
+  probe.PrepareEpisode(probe_context.get(), 3, Eigen::Vector4d::Zero());
+  const double duration_s = probe.GetDuration(*probe_context);
+  EXPECT_GT(duration_s, 3.0);
+  EXPECT_EQ(steps, static_cast<int>(std::ceil(duration_s / config.simulation.control_period_s - 1e-9)));
   // Sliders at the prior: only the kappa and lambda terms of eq. (10) remain.
   EXPECT_LT(last_reward, 0.0);
   EXPECT_GT(last_reward, -0.2);

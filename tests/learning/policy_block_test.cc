@@ -86,7 +86,7 @@ TEST(PolicyBlock, DeployedPolicyReproducesItsTrainingEnvironmentRollout) {
   const int samples_per_step = static_cast<int>(std::lround(period / config.simulation.log_period_s));
   for (std::size_t k = 0; k < actions.size(); ++k) {
     // Slider commands (rows 26-29) just after the update at step k: the same, bit for bit.
-    const Eigen::Vector4d commanded = log.data().col(k * samples_per_step + 1).segment<4>(26);
+    const Eigen::Vector4d commanded = log.data().col(k * samples_per_step + 1).segment<4>(diagrams::ClosedLoop::LogRow("ls_cmd1"));
     ASSERT_EQ(commanded, Eigen::Vector4d(actions[k])) << "step " << k;
   }
 }

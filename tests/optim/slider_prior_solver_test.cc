@@ -41,14 +41,20 @@ TEST(SliderPriorSolver, WarmSolvesAreContinuousAlongATrajectoryWhereTheOptimumIs
 
 TEST(SliderPriorSolver, WarmStartFallsBackToTheGlobalStageWhenQualityDrops) {
   const systems::CdprModel model(test::DefaultConfig().robot);
-  SliderPriorSolver solver(model, PriorConfig{});
-  const Eigen::Vector3d pose(0.3, 0.35, 0.0);
-  const SliderPrior cold = solver.SolveCold(pose);
-  // A bad warm start (all sliders at the far end of their rails) leads Ipopt to a poorer optimum or
-  // none; the drop in quality sends the solver back to the global stage.
-  const SliderPrior warm = solver.SolveWarm(pose, Eigen::Vector4d::Constant(0.57));
-  EXPECT_GE(warm.objective, cold.objective - 1e-6);
-  EXPECT_TRUE(warm.used_global_search || warm.objective >= cold.objective - 1e-6);
+  const PriorConfig config;
+  // From the middle of the workspace to a pose near its corner, where the best objective is lower
+  // by more than config.quality_drop: the warm solve must run the global stage.
+  const Eigen::Vector3d middle(0.43, 0.43, 0.0), corner(0.18, 0.18, 0.0);
+  const double best_at_corner = SliderPriorSolver(model, config).SolveCold(corner).objective;
+  SliderPriorSolver solver(model, config);
+  const SliderPrior first = solver.SolveCold(middle);
+  ASSERT_LT(best_at_corner, first.objective - config.quality_drop) << "the premise: quality drops";
+  const SliderPrior warm = solver.SolveWarm(corner, first.sliders_m);
+  EXPECT_TRUE(warm.used_global_search);
+  EXPECT_GE(warm.objective, best_at_corner - 1e-6);
+  // A small step keeps the quality: no global stage.
+  const SliderPrior next = solver.SolveWarm(corner + Eigen::Vector3d(1e-3, 0.0, 0.0), warm.sliders_m);
+  EXPECT_FALSE(next.used_global_search);
 }
 
 TEST(SliderPriorSolver, RequiresWrenchFeasibilityWhereTheFixedRobotLacksIt) {

@@ -62,7 +62,8 @@ add_test(NAME tool_train_resume_keeps_the_learning_curve
 set_tests_properties(tool_train_resume_keeps_the_learning_curve PROPERTIES FIXTURES_REQUIRED resumed_tau)
 add_test(NAME tool_train_rejects_a_corrupt_checkpoint
   COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
-set_tests_properties(tool_train_rejects_a_corrupt_checkpoint PROPERTIES PASS_REGULAR_EXPRESSION "quick_training.yaml")
+set_tests_properties(tool_train_rejects_a_corrupt_checkpoint PROPERTIES
+  PASS_REGULAR_EXPRESSION "rcdpr train: error: .*quick_training.yaml' is not an rcdpr checkpoint")
 add_test(NAME tool_gather_policies
   COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${CMAKE_CURRENT_BINARY_DIR}/policies
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
