@@ -4,15 +4,6 @@
 
 namespace rcdpr::learning {
 
-RewardKind ParseRewardKind(const std::string& name) {
-  if (name == "tensions-only") return RewardKind::kTensionsOnly;
-  if (name == "end-to-end") return RewardKind::kEndToEnd;
-  if (name == "slider") return RewardKind::kSlider;
-  if (name == "tension") return RewardKind::kTension;
-  throw std::invalid_argument("ParseRewardKind: unknown reward '" + name +
-                              "' (expected tensions-only, end-to-end, slider or tension)");
-}
-
 double CalcReward(RewardKind kind, const RewardWeights& w, const RewardScales& s, const RewardInputs& in) {
   const double position = in.position_error_m.norm() / s.position_error_m;
   const double velocity = in.velocity_error_m_per_s.norm() / s.velocity_error_m_per_s;

@@ -14,9 +14,6 @@ enum class RewardKind {
   kTension,       // eq. (11): dA_tau
 };
 
-// Parses "tensions-only", "end-to-end", "slider", "tension"; throws std::invalid_argument otherwise.
-RewardKind ParseRewardKind(const std::string& name);
-
 // The weights w_1..w_5 of eqs. (8)-(11), in the order the equations use them, and the scales that
 // make the terms dimensionless: errors are divided by the observation's error scales, tensions by
 // the tension range, slider errors by the slider travel.

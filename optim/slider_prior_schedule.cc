@@ -1,19 +1,9 @@
 #include "optim/slider_prior_schedule.h"
 
-#include <time.h>
-
+#include "systems/analysis/thread_cpu_time.h"
 #include "systems/framework/periodic_event.h"
 
 namespace rcdpr::optim {
-namespace {
-
-double ThreadCpuTime() {
-  timespec now;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-}  // namespace
 
 SliderPriorSchedule ComputeSliderPriorSchedule(const systems::CdprModel& model, const PriorConfig& config,
                                                const systems::BezierTrajectory& reference, double control_period_s,
@@ -22,14 +12,14 @@ SliderPriorSchedule ComputeSliderPriorSchedule(const systems::CdprModel& model, 
   SliderPriorSolver solver(model, config);
   Eigen::VectorXd state(5);
   state << initial_sliders_m, 1.0;
-  const double start_s = ThreadCpuTime();
+  const double start_s = systems::ThreadCpuTime();
   for (long k = 0;; ++k) {
     const double time_s = systems::PeriodicEventTime(0.0, control_period_s, k);
     if (time_s > duration_s || systems::SameInstant(time_s, duration_s)) break;
     SliderPriorBlock::Step(&solver, reference.Evaluate(time_s).pose, state, &schedule.statistics);
     schedule.sliders_m.push_back(state.head<4>());
   }
-  schedule.solve_cpu_s = ThreadCpuTime() - start_s;
+  schedule.solve_cpu_s = systems::ThreadCpuTime() - start_s;
   return schedule;
 }
 

@@ -13,6 +13,7 @@ rcdpr_add_library(systems
     analysis/integrator.cc
     analysis/runge_kutta4_integrator.cc
     analysis/simulator.cc
+    analysis/thread_cpu_time.cc
     primitives/adder.cc
     primitives/constant_vector_source.cc
     primitives/demultiplexer.cc
@@ -53,6 +54,7 @@ rcdpr_add_library(systems
     analysis/integrator.h
     analysis/runge_kutta4_integrator.h
     analysis/simulator.h
+    analysis/thread_cpu_time.h
     primitives/adder.h
     primitives/constant_vector_source.h
     primitives/demultiplexer.h

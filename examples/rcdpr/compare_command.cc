@@ -125,6 +125,8 @@ int RunCompare(const std::vector<std::string>& arguments) {
   const ToolConfig config = LoadToolConfig(line.Get("config"));
   const long count = line.GetInt("trajectories");
   if (count < 1) throw UsageError("rcdpr compare: --trajectories must be at least 1");
+  long workers = line.GetInt("workers");
+  if (workers < 0) throw UsageError("rcdpr compare: --workers must be 0 (one per core) or more");
   const std::uint64_t first_seed = static_cast<std::uint64_t>(line.GetInt("seed"));
   std::vector<std::string> chosen;
   std::vector<const PolicyDefinition*> definitions;
@@ -155,8 +157,6 @@ int RunCompare(const std::vector<std::string>& arguments) {
     PolicyRun run;
   };
   static_assert(std::is_trivially_copyable_v<Record>, "records travel between processes as bytes");
-  long workers = line.GetInt("workers");
-  if (workers < 0) throw UsageError("rcdpr compare: --workers must be 0 (one per core) or more");
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
   workers = std::min(workers, count);
   const auto start = std::chrono::steady_clock::now();

@@ -5,10 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <time.h>
-
 #include "systems/analysis/cvode_integrator.h"
 #include "systems/analysis/runge_kutta4_integrator.h"
+#include "systems/analysis/thread_cpu_time.h"
 
 namespace rcdpr::systems {
 namespace {
@@ -22,12 +21,6 @@ long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
   };
   while (before(index)) ++index;
   return index;
-}
-
-double ThreadCpuTime() {
-  timespec now;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 std::unique_ptr<Integrator> MakeIntegrator(const System& system, const IntegratorConfig& config) {

@@ -71,8 +71,10 @@ Eigen::Vector4d CdprModel::CalcCableLengths(const Eigen::Vector3d& pose, const E
   return CalcCables(pose, sliders_m).lengths_m;
 }
 
-PullingMap CdprModel::CalcPullingMap(const Eigen::Vector3d& pose, const Eigen::Vector4d& sliders_m) const {
-  const CableState cables = CalcCables(pose, sliders_m);
+namespace {
+
+// The columns [u_i; r_i x u_i] of the cables' unit directions u_i and attachments r_i.
+PullingMap PullingMapOf(const CableState& cables) {
   PullingMap pulling_map;
   for (int i = 0; i < kNumCables; ++i) {
     pulling_map.block<2, 1>(0, i) = cables.directions.col(i);
@@ -81,9 +83,15 @@ PullingMap CdprModel::CalcPullingMap(const Eigen::Vector3d& pose, const Eigen::V
   return pulling_map;
 }
 
+}  // namespace
+
+PullingMap CdprModel::CalcPullingMap(const Eigen::Vector3d& pose, const Eigen::Vector4d& sliders_m) const {
+  return PullingMapOf(CalcCables(pose, sliders_m));
+}
+
 PoseQuality CdprModel::CalcPoseQuality(const Eigen::Vector3d& pose, const Eigen::Vector4d& sliders_m) const {
   const CableState cables = CalcCables(pose, sliders_m);
-  PoseQuality quality = systems::CalcPoseQuality(CalcPullingMap(pose, sliders_m));
+  PoseQuality quality = systems::CalcPoseQuality(PullingMapOf(cables));
   if (cables.degenerate) {
     quality.degenerate = true;
     quality.null_vector.setZero();

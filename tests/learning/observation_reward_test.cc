@@ -50,7 +50,6 @@ TEST(Reward, EquationsEightToElevenByHand) {
   EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kTension, w, s, in), tracking);
   EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kEndToEnd, w, s, in), tracking - 0.2 * 0.4 - 0.1 * 0.2);
   EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kSlider, w, s, in), -1.0 * 1.0 - 0.5 * 0.4 - 0.25 * 0.2);
-  EXPECT_THROW(ParseRewardKind("bonus"), std::invalid_argument);
 }
 
 }  // namespace

@@ -92,8 +92,8 @@ add_test(NAME tool_compare_results_do_not_depend_on_workers
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
 set_tests_properties(tool_compare_results_do_not_depend_on_workers PROPERTIES FIXTURES_REQUIRED "compared;compared3")
 add_test(NAME tool_compare_rejects_negative_workers
-  COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --workers -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
-set_tests_properties(tool_compare_rejects_negative_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
+  COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies --workers -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+set_tests_properties(tool_compare_rejects_negative_workers PROPERTIES
   PASS_REGULAR_EXPRESSION "--workers must be 0 \\(one per core\\) or more")
 # The model-based reference alone needs no trained actors.
 add_test(NAME tool_compare_pi0_without_policies
