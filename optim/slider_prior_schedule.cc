@@ -9,6 +9,7 @@ SliderPriorSchedule ComputeSliderPriorSchedule(const systems::CdprModel& model, 
                                                const systems::BezierTrajectory& reference, double control_period_s,
                                                double duration_s, const Eigen::Vector4d& initial_sliders_m) {
   SliderPriorSchedule schedule;
+  schedule.initial_sliders_m = initial_sliders_m;
   SliderPriorSolver solver(model, config);
   Eigen::VectorXd state(5);
   state << initial_sliders_m, 1.0;

@@ -14,6 +14,7 @@ namespace rcdpr::optim {
 // and pi3 in `rcdpr compare`) can solve them once per reference. Played back by a
 // systems::SequenceSource, they give the same simulation as the block, to the last bit (tested).
 struct SliderPriorSchedule {
+  Eigen::Vector4d initial_sliders_m = Eigen::Vector4d::Zero();  // before the first update
   std::vector<Eigen::VectorXd> sliders_m;  // the block's sliders after its update k
   double solve_cpu_s = 0.0;                 // thread CPU time of all the solves
   SliderPriorBlock::Statistics statistics;

@@ -1,13 +1,11 @@
 #include "examples/rcdpr/policy_run.h"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "examples/rcdpr/gnuplot.h"
 #include "examples/rcdpr/trajectory_plot.h"
 #include "optim/prior_episode.h"
 #include "systems/analysis/simulator.h"
-#include "systems/primitives/sequence_source.h"
 
 namespace rcdpr::tool {
 
@@ -36,20 +34,10 @@ const optim::SliderPriorSchedule& SharedReference::Priors() {
 
 PolicyRun RunPolicy(const std::string& policy, const PolicyDefinition& definition, const ToolConfig& config,
                     const TrainedPolicies& policies, SharedReference* reference, const std::string& log_csv) {
-  diagrams::ControllerBlocks blocks = MakePolicyBlocks(policy, config, policies);
   const Eigen::Vector4d initial =
       definition.starts_from_initial_point ? reference->InitialSliders() : Eigen::Vector4d::Zero();
-  const optim::SliderPriorSchedule* priors = nullptr;
-  if (dynamic_cast<const optim::SliderPriorBlock*>(blocks.slider.get()) != nullptr) {
-    if (!definition.starts_from_initial_point) {
-      throw std::logic_error("rcdpr compare: " + policy + " runs on the priors but does not start from the initial point");
-    }
-    priors = &reference->Priors();
-    blocks.slider = std::make_unique<systems::SequenceSource>("slider_command", priors->sliders_m,
-                                                              config.cdpr.simulation.control_period_s, initial);
-    blocks.slider->set_name("slider_prior");
-  }
-  const diagrams::ClosedLoop loop(config.cdpr, std::move(blocks));
+  const optim::SliderPriorSchedule* priors = definition.runs_on_priors ? &reference->Priors() : nullptr;
+  const diagrams::ClosedLoop loop(config.cdpr, MakePolicyBlocks(policy, config, policies, priors));
   systems::Simulator simulator(loop.diagram(), nullptr, config.cdpr.simulation.integrator);
   simulator.set_measure_update_time(true);
   systems::Context& context = simulator.get_mutable_context();

@@ -9,6 +9,7 @@
 #include "optim/slider_prior_block.h"
 #include "systems/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
+#include "systems/primitives/sequence_source.h"
 
 namespace rcdpr::tool {
 
@@ -48,16 +49,16 @@ TrainedPolicies TrainedPolicies::Load(const std::string& directory, const std::v
 
 const std::vector<PolicyDefinition>& PaperPolicies() {
   static const std::vector<PolicyDefinition> policies = {
-      {"pi0", "Ipopt priors + computed torque (model-based reference)", true},
+      {"pi0", "Ipopt priors + computed torque (model-based reference)", true, true},
       {"pi1", "pi_tau: tensions only, sliders fixed at 0", false},
       {"pi2", "pi_{ls,tau}: end-to-end", true},
-      {"pi3", "dpi_tau o dpi*_ls: tension agent on the Ipopt priors", true},
+      {"pi3", "dpi_tau o dpi*_ls: tension agent on the Ipopt priors", true, true},
       {"pi4", "dpi_tau o dpi_ls: tension agent on the slider agent", true}};
   return policies;
 }
 
 diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const ToolConfig& config,
-                                            const TrainedPolicies& policies) {
+                                            const TrainedPolicies& policies, const optim::SliderPriorSchedule* priors) {
   const systems::CdprModel model(config.cdpr.robot);
   const double period = config.cdpr.simulation.control_period_s;
   auto actor = [&](const std::shared_ptr<const learning::ActorPolicy>& trained, Agent agent, const std::string& name) {
@@ -66,10 +67,16 @@ diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const Too
     }
     return std::make_unique<learning::PolicyBlock>(*trained, model, ActionOutputsOf(agent), period, name);
   };
-  auto priors = [&] { return std::make_unique<optim::SliderPriorBlock>(model, config.prior, period); };
+  auto prior_block = [&]() -> std::unique_ptr<systems::System> {
+    if (priors == nullptr) return std::make_unique<optim::SliderPriorBlock>(model, config.prior, period);
+    auto playback =
+        std::make_unique<systems::SequenceSource>("slider_command", priors->sliders_m, period, priors->initial_sliders_m);
+    playback->set_name("slider_prior");
+    return playback;
+  };
   diagrams::ControllerBlocks blocks;
   if (policy == "pi0") {
-    blocks.slider = priors();
+    blocks.slider = prior_block();
     blocks.tension = std::make_unique<systems::ComputedTorqueController>(model, config.cdpr.controller, period);
   } else if (policy == "pi1") {
     blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
@@ -78,7 +85,7 @@ diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const Too
   } else if (policy == "pi2") {
     blocks.combined = actor(policies.end_to_end, Agent::kEndToEnd, "end_to_end_policy");
   } else if (policy == "pi3") {
-    blocks.slider = priors();
+    blocks.slider = prior_block();
     blocks.tension = actor(policies.tension_priors, Agent::kTension, "tension_policy");
   } else if (policy == "pi4") {
     blocks.slider = actor(policies.slider, Agent::kSlider, "slider_policy");

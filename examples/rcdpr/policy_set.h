@@ -9,6 +9,7 @@
 #include "diagrams/closed_loop.h"
 #include "examples/rcdpr/tool_config.h"
 #include "learning/actor_policy.h"
+#include "optim/slider_prior_schedule.h"
 #include "systems/framework/context.h"
 
 namespace rcdpr::tool {
@@ -30,12 +31,16 @@ struct PolicyDefinition {
   std::string name;         // "pi0" ...
   std::string description;  // e.g. "dpi_tau o dpi*_ls"
   bool starts_from_initial_point = true;  // sliders start at the first pose's prior (else at 0)
+  bool runs_on_priors = false;            // the slider slot holds the Ipopt priors
 };
 
 const std::vector<PolicyDefinition>& PaperPolicies();
 
-// The controller blocks of `policy` (by name) for the closed loop.
+// The controller blocks of `policy` (by name) for the closed loop. The slider priors of pi0 and pi3
+// are played back from `priors` when given (a SequenceSource named "slider_prior"), else solved
+// online by a SliderPriorBlock.
 diagrams::ControllerBlocks MakePolicyBlocks(const std::string& policy, const ToolConfig& config,
-                                            const TrainedPolicies& policies);
+                                            const TrainedPolicies& policies,
+                                            const optim::SliderPriorSchedule* priors = nullptr);
 
 }  // namespace rcdpr::tool
