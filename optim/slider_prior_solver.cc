@@ -5,6 +5,7 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include "optim/global_slider_search.h"
 
@@ -79,53 +80,63 @@ SliderPrior SliderPriorSolver::Describe(const SliderQuality& quality, const Eige
   return prior;
 }
 
-SliderPrior SliderPriorSolver::Polish(const SliderQuality& quality, const Eigen::Vector4d& start, bool warm) {
+SliderPriorSolver::Polished SliderPriorSolver::Polish(const SliderQuality& quality, const Eigen::Vector4d& start,
+                                                      const SliderPriorProblem::Multipliers* warm_start) {
   // Require wrench feasibility when the start already has it.
   const double kappa_bound = quality.Quality(start).kappa > 0.0 ? 0.0 : -1.0;
-  // A warm start reuses the last solve's multipliers and begins with a small barrier parameter, so
-  // that a start near the optimum stays near it (a cold interior-point start would first move away).
+  // A warm start reuses the multipliers of the solution it starts from and begins with a small
+  // barrier parameter, so that a start near the optimum stays near it (a cold interior-point start
+  // would first move away).
   Ipopt::OptionsList& options = *application_->Options();
-  const bool use_multipliers = warm && last_converged_;
-  options.SetStringValue("warm_start_init_point", use_multipliers ? "yes" : "no");
-  options.SetNumericValue("mu_init", use_multipliers ? kWarmBarrier : kColdBarrier);
-  options.SetStringValue("mu_strategy", use_multipliers ? "monotone" : "adaptive");
+  const bool warm = warm_start != nullptr;
+  options.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+  options.SetNumericValue("mu_init", warm ? kWarmBarrier : kColdBarrier);
+  options.SetStringValue("mu_strategy", warm ? "monotone" : "adaptive");
   const std::lock_guard<std::mutex> guard(IpoptLock());
   Ipopt::ApplicationReturnStatus status;
   if (IsNull(problem_)) {
     problem_ = new SliderPriorProblem(quality, start, kappa_bound);
+    if (warm) problem_->SetStartMultipliers(*warm_start);
     status = application_->OptimizeTNLP(GetRawPtr(problem_));
   } else {
-    const SliderPriorProblem::Multipliers previous = problem_->multipliers();
     problem_->Reset(quality, start, kappa_bound);
-    problem_->SetStartMultipliers(previous);
+    if (warm) problem_->SetStartMultipliers(*warm_start);
     status = application_->ReOptimizeTNLP(GetRawPtr(problem_));
   }
   const SliderPriorProblem* problem = GetRawPtr(problem_);
   const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  last_converged_ = converged;
   const Eigen::Vector4d sliders = converged ? Eigen::Vector4d(problem->solution().head<4>()) : start;
-  SliderPrior prior = Describe(quality, sliders);
-  prior.converged = converged;
-  prior.status = StatusName(status);
+  Polished polished;
+  polished.prior = Describe(quality, sliders);
+  polished.prior.converged = converged;
+  polished.prior.status = StatusName(status);
   const auto statistics = application_->Statistics();
-  prior.ipopt_iterations = IsValid(statistics) ? statistics->IterationCount() : 0;
-  return prior;
+  polished.prior.ipopt_iterations = IsValid(statistics) ? statistics->IterationCount() : 0;
+  if (converged) polished.multipliers = problem->multipliers();
+  return polished;
 }
 
-SliderPrior SliderPriorSolver::Cold(const SliderQuality& quality) {
+SliderPriorSolver::Polished SliderPriorSolver::Cold(const SliderQuality& quality) {
   // Candidates of the global stage at least this far apart (in slider space) lie in different basins.
   constexpr double kCandidateSeparationM = 0.1;
   const GlobalSearchResult global =
       SearchSlidersGlobally(quality, config_.global_evaluations, config_.global_starts, kCandidateSeparationM);
-  SliderPrior best = Describe(quality, global.candidates.front().sliders_m);
-  best.status = "global stage only";
+  Polished best;
+  best.prior = Describe(quality, global.candidates.front().sliders_m);
+  best.prior.status = "global stage only";
   for (const auto& candidate : global.candidates) {
-    const SliderPrior polished = Polish(quality, candidate.sliders_m, false);
-    if (polished.converged && polished.objective > best.objective) best = polished;
+    Polished polished = Polish(quality, candidate.sliders_m, nullptr);
+    if (polished.prior.converged && polished.prior.objective > best.prior.objective) best = std::move(polished);
   }
-  best.used_global_search = true;
-  best.converged = true;  // the global point stands when no polish improved on it
+  best.prior.used_global_search = true;
+  best.prior.converged = true;  // the global point stands when no polish improved on it
   return best;
+}
+
+SliderPrior SliderPriorSolver::Return(Polished solved) {
+  warm_start_ = std::move(solved.multipliers);
+  last_objective_ = solved.prior.objective;
+  return std::move(solved.prior);
 }
 
 namespace {
@@ -142,31 +153,28 @@ SliderPrior NotFinite() {
 SliderPrior SliderPriorSolver::SolveCold(const Eigen::Vector3d& pose) {
   if (!pose.allFinite()) return NotFinite();
   const SliderQuality quality(model_, pose, config_.weights);
-  SliderPrior prior = Cold(quality);
-  last_objective_ = prior.objective;
   warm_solves_since_check_ = 0;
-  return prior;
+  return Return(Cold(quality));
 }
 
 SliderPrior SliderPriorSolver::SolveWarm(const Eigen::Vector3d& pose, const Eigen::Vector4d& previous_sliders_m) {
   if (!pose.allFinite() || !previous_sliders_m.allFinite()) return NotFinite();
   const SliderQuality quality(model_, pose, config_.weights);
-  SliderPrior prior = Polish(quality, previous_sliders_m, true);
+  Polished solved = Polish(quality, previous_sliders_m, warm_start_ ? &*warm_start_ : nullptr);
   ++warm_solves_since_check_;
-  const bool dropped = prior.objective < last_objective_ - config_.quality_drop;
+  const bool dropped = solved.prior.objective < last_objective_ - config_.quality_drop;
   const bool check_due = config_.global_check_every > 0 && warm_solves_since_check_ >= config_.global_check_every;
-  if (!prior.converged || dropped || check_due) {
-    const SliderPrior global = Cold(quality);
-    if (global.objective > prior.objective || !prior.converged) prior = global;
+  if (!solved.prior.converged || dropped || check_due) {
+    Polished global = Cold(quality);
+    if (global.prior.objective > solved.prior.objective || !solved.prior.converged) solved = std::move(global);
     warm_solves_since_check_ = 0;
   }
-  last_objective_ = prior.objective;
-  return prior;
+  return Return(std::move(solved));
 }
 
 SliderPrior SliderPriorSolver::Polish(const Eigen::Vector3d& pose, const Eigen::Vector4d& start) {
   const SliderQuality quality(model_, pose, config_.weights);
-  return Polish(quality, start, false);
+  return Polish(quality, start, nullptr).prior;
 }
 
 }  // namespace rcdpr::optim

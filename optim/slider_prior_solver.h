@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <IpIpoptApplication.hpp>
@@ -49,15 +50,25 @@ class SliderPriorSolver {
   const PriorConfig& config() const { return config_; }
 
  private:
-  SliderPrior Polish(const SliderQuality& quality, const Eigen::Vector4d& start, bool warm);
-  SliderPrior Cold(const SliderQuality& quality);
+  // A solve's prior and, when Ipopt converged, the multipliers of its solution.
+  struct Polished {
+    SliderPrior prior;
+    std::optional<SliderPriorProblem::Multipliers> multipliers;
+  };
+  // Ipopt from `start`; warm (small barrier, given multipliers) when `warm_start` is set.
+  Polished Polish(const SliderQuality& quality, const Eigen::Vector4d& start,
+                  const SliderPriorProblem::Multipliers* warm_start);
+  Polished Cold(const SliderQuality& quality);
+  // Records what the next warm solve starts from (the returned solution's multipliers) and returns its prior.
+  SliderPrior Return(Polished solved);
   SliderPrior Describe(const SliderQuality& quality, const Eigen::Vector4d& sliders) const;
 
   systems::CdprModel model_;
   PriorConfig config_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> application_;
   Ipopt::SmartPtr<SliderPriorProblem> problem_;  // created by the first solve, then re-posed
-  bool last_converged_ = false;
+  // The multipliers of the solution last returned; unset when it was no converged Ipopt solve.
+  std::optional<SliderPriorProblem::Multipliers> warm_start_;
   double last_objective_ = -1e300;
   int warm_solves_since_check_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "optim/slider_prior_solver.h"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -55,6 +56,28 @@ TEST(SliderPriorSolver, WarmStartFallsBackToTheGlobalStageWhenQualityDrops) {
   // A small step keeps the quality: no global stage.
   const SliderPrior next = solver.SolveWarm(corner + Eigen::Vector3d(1e-3, 0.0, 0.0), warm.sliders_m);
   EXPECT_FALSE(next.used_global_search);
+}
+
+TEST(SliderPriorSolver, WarmSolveStartsFromTheMultipliersOfTheReturnedSolution) {
+  // A cold solve polishes several global candidates; the warm solve after it must start from the
+  // multipliers of the candidate it returned, not of the one polished last. Re-solving the same
+  // pose from the returned sliders then stays there and needs only a few Ipopt iterations.
+  const systems::CdprModel model(test::DefaultConfig().robot);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.2, 0.66);
+  int most_iterations = 0;
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector3d pose(coordinate(random), coordinate(random), 0.0);
+    SliderPriorSolver solver(model, PriorConfig{});
+    const SliderPrior cold = solver.SolveCold(pose);
+    const SliderPrior warm = solver.SolveWarm(pose, cold.sliders_m);
+    ASSERT_TRUE(warm.converged) << "pose " << pose.transpose() << ": " << warm.status;
+    EXPECT_FALSE(warm.used_global_search) << "pose " << pose.transpose();
+    EXPECT_LT((warm.sliders_m - cold.sliders_m).norm(), 1e-6) << "pose " << pose.transpose();
+    most_iterations = std::max(most_iterations, warm.ipopt_iterations);
+  }
+  // With the multipliers of the candidate polished last, two of these poses took 6 and 8.
+  EXPECT_LE(most_iterations, 5);
 }
 
 TEST(SliderPriorSolver, RequiresWrenchFeasibilityWhereTheFixedRobotLacksIt) {
