@@ -1,6 +1,7 @@
 #include "learning/learning_config.h"
 
 #include <stdexcept>
+#include <vector>
 
 namespace rcdpr::learning {
 namespace {
@@ -30,18 +31,26 @@ void ApplyOverrides(const ConfigNode& overrides, std::vector<std::pair<std::stri
   }
 }
 
-Td3Config ResolveTd3(const std::string& agent, const ConfigNode& common, const ConfigNode& own) {
+// Table I's values for `agent`, then each of `overrides` in turn. The settings are validated after
+// each layer, so that an error names the field of the layer that made them invalid.
+Td3Config ResolveTd3(const std::string& agent, const std::vector<ConfigNode>& overrides) {
   auto fields = Td3Config::FromTableI(agent).ToFields();
-  ApplyOverrides(common, &fields);
-  ApplyOverrides(own, &fields);
-  try {
-    Td3Config config = Td3Config::FromFields(fields);
-    config.Validate();
-    return config;
-  } catch (const std::invalid_argument& e) {
-    own.Fail(own.Keys().empty() ? "" : own.Keys().front(), std::string("valid TD3 settings for agent '") + agent +
-                                                              "' (" + e.what() + ")");
+  Td3Config config;
+  for (const ConfigNode& node : overrides) {
+    ApplyOverrides(node, &fields);
+    try {
+      config = Td3Config::FromFields(fields);
+      config.Validate();
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      std::string key = node.Keys().empty() ? "" : node.Keys().front();
+      for (const std::string& candidate : node.Keys()) {
+        if (message.find(" " + candidate + " ") != std::string::npos) key = candidate;
+      }
+      node.Fail(key, "valid TD3 settings for agent '" + agent + "' (" + message + ")");
+    }
   }
+  return config;
 }
 
 RewardWeights ReadWeights(const ConfigNode& node, Agent agent) {
@@ -81,14 +90,25 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   if (config.checkpoint_every_episodes < 1) node.Fail("checkpoint_every_episodes", "at least 1 episode");
   const ConfigNode common = node.GetMap("td3");
   const ConfigNode agents = node.GetMap("agents");
+  std::vector<std::uint64_t> evaluation_seeds;
+  for (int i = 0; i < config.evaluation_trajectories; ++i) {
+    evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
+  }
   for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
     const ConfigNode section = agents.GetMap(AgentName(agent));
     AgentTrainingConfig training;
     training.weights = ReadWeights(section.GetMap("reward"), agent);
-    training.td3 = ResolveTd3(AgentName(agent), common, section.GetMap("td3"));
-    training.td3.evaluation_seeds.clear();
-    for (int i = 0; i < config.evaluation_trajectories; ++i) {
-      training.td3.evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
+    const ConfigNode own = section.GetMap("td3");
+    training.td3 = ResolveTd3(AgentName(agent), {common, own});
+    training.td3.evaluation_seeds = evaluation_seeds;
+    if (agent == Agent::kTension) {
+      config.tension_on_priors = training;
+      if (section.Has("on_priors")) {
+        const ConfigNode on_priors = section.GetMap("on_priors");
+        config.tension_on_priors.td3 = ResolveTd3(AgentName(agent), {common, own, on_priors.GetMap("td3")});
+        config.tension_on_priors.td3.evaluation_seeds = evaluation_seeds;
+        on_priors.RejectUnreadFields();
+      }
     }
     section.RejectUnreadFields();
     config.agents[agent] = training;

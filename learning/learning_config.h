@@ -28,11 +28,21 @@ struct LearningConfig {
   std::uint64_t first_evaluation_seed = 1000000;
   int checkpoint_every_episodes = 50;
   std::map<Agent, AgentTrainingConfig> agents;
+  // The tension agent trains in two settings: agents[kTension] is the one on a slider policy (pi4),
+  // this the one on the Ipopt priors (pi3): agents[kTension] with the "td3" overrides of the
+  // optional subsection "on_priors" on top.
+  AgentTrainingConfig tension_on_priors;
+
+  // The training configuration of `agent`; `on_priors` selects tension_on_priors for kTension.
+  const AgentTrainingConfig& For(Agent agent, bool on_priors) const {
+    return agent == Agent::kTension && on_priors ? tension_on_priors : agents.at(agent);
+  }
 };
 
 // Reads section "learning": observation scales, termination, evaluation and checkpoint cadence,
 // "td3" overrides for every agent (Td3Config field names, e.g. warmup_steps: 2000), and per agent
-// ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5 and its own "td3" overrides.
+// ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5 and its own "td3" overrides,
+// for "tension" also "on_priors: {td3: {...}}" (pi3's settings over pi4's).
 // Errors name file, line and field.
 LearningConfig ReadLearningConfig(const systems::ConfigFile& file);
 

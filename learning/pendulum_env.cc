@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "learning/random_generator.h"
+#include "systems/math/constants.h"
 
 namespace rcdpr::learning {
 namespace {
 
-constexpr double kPi = 3.141592653589793238462643383279502884;
+using systems::kPi;
 
 // Python's ((x + pi) % (2 pi)) - pi, whose % takes the sign of the divisor.
 double NormalizeAngle(double x) {

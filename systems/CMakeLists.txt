@@ -40,6 +40,7 @@ rcdpr_add_library(systems
     controllers/computed_torque_controller.cc
     controllers/tension_distribution.cc
   HEADERS
+    math/constants.h
     framework/abstract_value.h
     framework/context.h
     framework/context_tree_builder.h

@@ -28,7 +28,7 @@ learning::CdprEnvironment MakeAgentEnvironment(const ToolConfig& config, Agent a
   const double period = cdpr.simulation.control_period_s;
   learning::CdprEnvironmentSpec spec;
   spec.agent = agent;
-  spec.weights = config.learning.agents.at(agent).weights;
+  spec.weights = config.learning.For(agent, slider_policy.empty()).weights;
   spec.scales = config.learning.scales;
   spec.max_position_error_m = config.learning.max_position_error_m;
   spec.termination_reward_per_step = config.learning.termination_reward_per_step;

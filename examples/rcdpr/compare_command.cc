@@ -25,7 +25,7 @@
 namespace rcdpr::tool {
 namespace {
 
-CommandLine MakeCommandLine() {
+CommandLine MakeCompareCommandLine() {
   return CommandLine(
       "compare",
       "Runs the paper's policies (Fig. 8) and the model-based reference on the same seeded random\n"
@@ -117,7 +117,7 @@ void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::
 }  // namespace
 
 int RunCompare(const std::vector<std::string>& arguments) {
-  CommandLine line = MakeCommandLine();
+  CommandLine line = MakeCompareCommandLine();
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;

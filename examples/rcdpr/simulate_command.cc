@@ -29,7 +29,7 @@ const std::vector<std::string> kReplayColumns = {"t", "tau1", "tau2", "tau3", "t
 // Metrics that compare against the reference; meaningless when replaying recorded inputs.
 const std::vector<std::string> kTrackingMetrics = {"rmse_mm", "velocity_rmse_mm_per_s", "max_error_mm"};
 
-CommandLine MakeCommandLine() {
+CommandLine MakeSimulateCommandLine() {
   return CommandLine(
       "simulate",
       "Runs one closed-loop trajectory of the rCDPR and writes DIR/log.csv (time, desired, true and measured\n"
@@ -133,7 +133,7 @@ void PrintSummary(const std::vector<std::pair<std::string, double>>& metrics, bo
 }  // namespace
 
 int RunSimulate(const std::vector<std::string>& arguments) {
-  CommandLine line = MakeCommandLine();
+  CommandLine line = MakeSimulateCommandLine();
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;

@@ -19,7 +19,7 @@ namespace {
 
 using learning::Agent;
 
-CommandLine MakeCommandLine() {
+CommandLine MakeTrainCommandLine() {
   return CommandLine(
       "train",
       "Trains one TD3 agent of Table I on random references (a new seeded trajectory every episode):\n"
@@ -138,7 +138,7 @@ void PlotLearningCurve(const std::filesystem::path& directory, const std::string
 }  // namespace
 
 int RunTrain(const std::vector<std::string>& arguments) {
-  CommandLine line = MakeCommandLine();
+  CommandLine line = MakeTrainCommandLine();
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
@@ -149,7 +149,7 @@ int RunTrain(const std::vector<std::string>& arguments) {
     throw UsageError("rcdpr train: --slider-policy goes with --agent tension");
   }
   const ToolConfig config = LoadToolConfig(line.Get("config"));
-  learning::Td3Config td3 = config.learning.agents.at(agent).td3;
+  learning::Td3Config td3 = config.learning.For(agent, slider_policy.empty()).td3;
   td3.seed = static_cast<std::uint64_t>(line.GetInt("seed"));
   if (line.Has("episodes")) {
     td3.episodes = static_cast<int>(line.GetInt("episodes"));

@@ -5,12 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "systems/math/constants.h"
+
 namespace rcdpr::systems {
 namespace {
 
 constexpr double kPathCheckSpacingM = 0.002;
 constexpr int kTriesPerWaypoint = 100;
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

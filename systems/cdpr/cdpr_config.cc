@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "systems/math/constants.h"
+
 namespace rcdpr::systems {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector2d ReadPoint(const ConfigNode& node, const std::string& key) {
   const auto values = node.GetDoubles(key, 2);

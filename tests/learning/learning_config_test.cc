@@ -1,0 +1,89 @@
+#include "learning/learning_config.h"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/test_utilities/default_config.h"
+
+namespace rcdpr::learning {
+namespace {
+
+std::string ShippedText() {
+  std::ifstream file(test::ConfigPath("default.yaml"));
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// The shipped configuration with its pi3 overrides replaced by `on_priors` (empty: removed).
+std::string WithOnPriors(const std::string& on_priors) {
+  std::string text = ShippedText();
+  const std::string shipped = "      on_priors:\n        td3: {actor_learning_rate: 0.0001, episodes: 1500}\n";
+  const auto at = text.find(shipped);
+  EXPECT_NE(at, std::string::npos) << "the shipped configuration changed: update this test";
+  if (at != std::string::npos) text.replace(at, shipped.size(), on_priors);
+  return text;
+}
+
+TEST(LearningConfig, ResolvesTableIThenTheCommonThenTheAgentOverrides) {
+  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
+  const Td3Config& tau = config.agents.at(Agent::kTau).td3;
+  EXPECT_EQ(tau.episodes, 500);                 // Table I
+  EXPECT_EQ(tau.batch_size, 512);               // Table I
+  EXPECT_EQ(tau.warmup_steps, 500);             // learning.td3
+  EXPECT_DOUBLE_EQ(tau.actor_learning_rate, 1e-4);  // learning.agents.tau.td3
+  EXPECT_DOUBLE_EQ(tau.discount, 0.9);
+  EXPECT_EQ(tau.evaluation_seeds.size(), 10u);
+  EXPECT_EQ(tau.evaluation_seeds.front(), 1000000u);
+  EXPECT_DOUBLE_EQ(config.agents.at(Agent::kEndToEnd).weights.w5, 0.5);
+  EXPECT_DOUBLE_EQ(config.agents.at(Agent::kTau).weights.w4, 0.0);  // eq. (9) has three terms
+}
+
+TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
+  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
+  const AgentTrainingConfig& on_slider_policy = config.For(Agent::kTension, false);
+  const AgentTrainingConfig& on_priors = config.For(Agent::kTension, true);
+  EXPECT_DOUBLE_EQ(on_slider_policy.td3.actor_learning_rate, 1e-5);  // Table I
+  EXPECT_EQ(on_slider_policy.td3.episodes, 1000);
+  EXPECT_DOUBLE_EQ(on_priors.td3.actor_learning_rate, 1e-4);
+  EXPECT_EQ(on_priors.td3.episodes, 1500);
+  EXPECT_EQ(on_priors.td3.batch_size, 2048);  // Table I, shared
+  EXPECT_EQ(on_priors.td3.warmup_steps, 500);  // learning.td3, shared
+  EXPECT_DOUBLE_EQ(on_priors.weights.w2, on_slider_policy.weights.w2);
+  EXPECT_EQ(on_priors.td3.evaluation_seeds, on_slider_policy.td3.evaluation_seeds);
+  // Other agents ignore the flag.
+  EXPECT_EQ(&config.For(Agent::kSlider, true), &config.agents.at(Agent::kSlider));
+}
+
+TEST(LearningConfig, WithoutOnPriorsBothTensionSettingsAreTheSame) {
+  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Parse(WithOnPriors(""), "no_on_priors.yaml"));
+  EXPECT_EQ(config.For(Agent::kTension, true).td3.ToFields(), config.For(Agent::kTension, false).td3.ToFields());
+}
+
+TEST(LearningConfig, ErrorsInOnPriorsNameTheField) {
+  const auto error_of = [](const std::string& on_priors) -> std::string {
+    try {
+      ReadLearningConfig(systems::ConfigFile::Parse(WithOnPriors(on_priors), "bad.yaml"));
+    } catch (const systems::ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_THAT(error_of("      on_priors:\n        td3: {actor_rate: 0.1}\n"),
+              testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.actor_rate'"));
+  EXPECT_THAT(error_of("      on_priors:\n        td3: {batch_size: 0}\n"),
+              testing::AllOf(testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.batch_size'"),
+                             testing::HasSubstr("batch_size is invalid (expected >= 1, got 0)")));
+  // The field that made the settings invalid, not the first of its mapping.
+  EXPECT_THAT(error_of("      on_priors:\n        td3: {discount: 0.9, tau: 2.0}\n"),
+              testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.tau'"));
+  EXPECT_THAT(error_of("      on_priors:\n        reward: {w1: 1.0}\n        td3: {}\n"),
+              testing::HasSubstr("learning.agents.tension.on_priors.reward"));
+}
+
+}  // namespace
+}  // namespace rcdpr::learning
