@@ -28,9 +28,11 @@ CommandLine MakeTrainCommandLine() {
       "  slider      dA_ls: sliders imitating the Ipopt priors, reward eq. (10), tensions by computed torque\n"
       "  tension     dA_tau: tensions, reward eq. (11), sliders from the priors or from --slider-policy\n"
       "Table I's episodes, learning rates, buffer and batch are the defaults; the configuration's learning\n"
-      "section overrides any TD3 field. Writes to DIR: checkpoint.ckpt (resumable), policy.policy (latest\n"
-      "actor), best.policy (best on the held-out evaluation references), learning_curve.csv,\n"
-      "evaluations.csv, learning_curve.png and training.txt; checkpoints every\n"
+      "section overrides any TD3 field (learning.td3 for all agents, then learning.agents.NAME.td3, and for\n"
+      "the tension agent on the priors learning.agents.tension.on_priors.td3 on top). Writes to DIR:\n"
+      "checkpoint.ckpt (resumable), policy.policy (latest actor), best.policy (best on the held-out\n"
+      "evaluation references), learning_curve.csv, evaluations.csv, learning_curve.png and\n"
+      "training.txt; checkpoints every\n"
       "learning.checkpoint_every_episodes episodes and at the end, atomically. Progress on stderr.",
       {{"agent", "NAME", "tau, end-to-end, slider or tension", "", true},
        {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
