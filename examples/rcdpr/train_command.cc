@@ -32,8 +32,8 @@ CommandLine MakeTrainCommandLine() {
       "the tension agent on the priors learning.agents.tension.on_priors.td3 on top). Writes to DIR:\n"
       "checkpoint.ckpt (resumable), policy.policy (latest actor), best.policy (best on the held-out\n"
       "evaluation references), learning_curve.csv, evaluations.csv, learning_curve.png and\n"
-      "training.txt; checkpoints every\n"
-      "learning.checkpoint_every_episodes episodes and at the end, atomically. Progress on stderr.",
+      "training.txt; checkpoints every learning.checkpoint_every_episodes episodes and at the end,\n"
+      "atomically. Progress on stderr.",
       {{"agent", "NAME", "tau, end-to-end, slider or tension", "", true},
        {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"out", "DIR", "output directory (created if needed)", "", true},
