@@ -112,13 +112,7 @@ TrainingSummary Td3Trainer::Train(const Td3TrainerCallbacks& callbacks) {
     // saved in on_episode just before it, so a resumed run evaluates exactly where the original did.
     if (config_.evaluation_period_steps > 0 && env_steps_ >= next_evaluation_step_) {
       next_evaluation_step_ = (env_steps_ / config_.evaluation_period_steps + 1) * config_.evaluation_period_steps;
-      EvaluationReport evaluation = Evaluate();
-      if (!has_best_ || evaluation.mean_return > best_evaluation_return_) {
-        has_best_ = true;
-        best_evaluation_return_ = evaluation.mean_return;
-        best_actor_parameters_ = agent_.actor().parameters();
-        evaluation.is_best = true;
-      }
+      const EvaluationReport evaluation = EvaluateAndKeepBest();
       if (callbacks.on_evaluation && !callbacks.on_evaluation(evaluation)) summary.stopped_by_callback = true;
       continue;
     }
@@ -194,6 +188,17 @@ void Td3Trainer::CheckFinite(const Eigen::VectorXd& observation, double reward, 
     throw std::runtime_error("Td3Trainer::Train: non-finite reward at environment step " + std::to_string(env_steps_) +
                              " (episode " + std::to_string(episodes_completed_) + ", got " + Describe(reward) + ")");
   }
+}
+
+EvaluationReport Td3Trainer::EvaluateAndKeepBest() {
+  EvaluationReport evaluation = Evaluate();
+  if (!has_best_ || evaluation.mean_return > best_evaluation_return_) {
+    has_best_ = true;
+    best_evaluation_return_ = evaluation.mean_return;
+    best_actor_parameters_ = agent_.actor().parameters();
+    evaluation.is_best = true;
+  }
+  return evaluation;
 }
 
 EvaluationReport Td3Trainer::Evaluate() {

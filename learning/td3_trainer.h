@@ -83,6 +83,10 @@ class Td3Trainer {
   // Evaluates the current noise-free actor on config.evaluation_seeds (is_best is left false). Does
   // not change the training state.
   EvaluationReport Evaluate();
+  // Evaluate, and keep the current actor as the best one when its mean return is the best so far
+  // (then is_best is set), as the periodic evaluations of Train do: e.g. for a last evaluation at
+  // the end of training.
+  EvaluationReport EvaluateAndKeepBest();
 
   // Writes a training checkpoint atomically; valid between episodes (in particular in a callback).
   void SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata = {}) const;

@@ -221,7 +221,7 @@ int RunTrain(const std::vector<std::string>& arguments) {
     return true;
   };
   const learning::TrainingSummary summary = trainer.Train(callbacks);
-  const learning::EvaluationReport final_evaluation = trainer.Evaluate();
+  const learning::EvaluationReport final_evaluation = trainer.EvaluateAndKeepBest();
   callbacks.on_evaluation(final_evaluation);
   save();
   if (!std::filesystem::exists(directory / "best.policy")) trainer.MakeBestPolicy(metadata).Save((directory / "best.policy").string());

@@ -194,6 +194,26 @@ TEST(Td3Trainer, EvaluatesPeriodicallyAndKeepsTheBestActor) {
   EXPECT_EQ(again.mean_return, evaluations[1].mean_return);
 }
 
+TEST(Td3Trainer, AFinalEvaluationCanBecomeTheBest) {
+  PendulumEnv env;
+  Td3Config config = SmallConfig();
+  config.evaluation_period_steps = 0;  // no periodic evaluations: the first one is the best so far
+  Td3Trainer trainer(&env, config);
+  trainer.Train();
+  ASSERT_FALSE(trainer.has_best());
+  const EvaluationReport first = trainer.EvaluateAndKeepBest();
+  EXPECT_TRUE(first.is_best);
+  EXPECT_TRUE(trainer.has_best());
+  EXPECT_EQ(trainer.best_evaluation_return(), first.mean_return);
+  EXPECT_EQ(trainer.MakeBestPolicy().actor().parameters(), trainer.agent().actor().parameters());
+  // The same actor again is not better than itself.
+  EXPECT_FALSE(trainer.EvaluateAndKeepBest().is_best);
+  // Evaluate alone never changes the best.
+  const double best_before = trainer.best_evaluation_return();
+  trainer.Evaluate();
+  EXPECT_EQ(trainer.best_evaluation_return(), best_before);
+}
+
 // train(N + M) == train(N), save, load into a fresh trainer, train(M): bit for bit.
 TEST(Td3Trainer, ResumedTrainingIsBitIdentical) {
   const fs::path path = fs::temp_directory_path() / ("rcdpr_resume_test_" + std::to_string(::getpid()) + ".ckpt");
