@@ -94,7 +94,8 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # the discount of 0.99 tracks better than 0.9 (seed 0: 4.1 against 7.7 mm).
       td3: {}
       # On the Ipopt priors (pi3), over the above. Table I's 1e-5 ends its 1000 episodes in a
-      # tension limit cycle (9.2 mm); 1e-4 tracks to 6.4 mm at 1000 episodes, still improving,
-      # and to 4.4 mm at episode 1256, after which it drifts (5.5-7 mm up to 2000; seed 0).
+      # tension limit cycle (9.2 mm); 1e-4 tracked to 6.4 mm at 1000 episodes, still improving,
+      # and to 4.4 mm at episode 1256, then drifted (5.5-9 mm up to 2000). The shipped run of
+      # these settings: 2.9 mm at episode 1177 (seed 0); seed 1: 2.9 mm.
       on_priors:
         td3: {actor_learning_rate: 0.0001, episodes: 1500}
