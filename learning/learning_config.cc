@@ -1,5 +1,6 @@
 #include "learning/learning_config.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -41,13 +42,11 @@ Td3Config ResolveTd3(const std::string& agent, const std::vector<ConfigNode>& ov
     try {
       config = Td3Config::FromFields(fields);
       config.Validate();
-    } catch (const std::invalid_argument& e) {
-      const std::string message = e.what();
-      std::string key = node.Keys().empty() ? "" : node.Keys().front();
-      for (const std::string& candidate : node.Keys()) {
-        if (message.find(" " + candidate + " ") != std::string::npos) key = candidate;
-      }
-      node.Fail(key, "valid TD3 settings for agent '" + agent + "' (" + message + ")");
+    } catch (const Td3FieldError& e) {
+      const std::vector<std::string> keys = node.Keys();
+      const bool named_here = std::find(keys.begin(), keys.end(), e.field()) != keys.end();
+      node.Fail(named_here ? e.field() : (keys.empty() ? "" : keys.front()),
+                "valid TD3 settings for agent '" + agent + "' (" + e.what() + ")");
     }
   }
   return config;
@@ -94,19 +93,22 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   for (int i = 0; i < config.evaluation_trajectories; ++i) {
     evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
   }
+  const auto resolve = [&](Agent agent, const std::vector<ConfigNode>& layers) {
+    Td3Config td3 = ResolveTd3(AgentName(agent), layers);
+    td3.evaluation_seeds = evaluation_seeds;
+    return td3;
+  };
   for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
     const ConfigNode section = agents.GetMap(AgentName(agent));
     AgentTrainingConfig training;
     training.weights = ReadWeights(section.GetMap("reward"), agent);
     const ConfigNode own = section.GetMap("td3");
-    training.td3 = ResolveTd3(AgentName(agent), {common, own});
-    training.td3.evaluation_seeds = evaluation_seeds;
+    training.td3 = resolve(agent, {common, own});
     if (agent == Agent::kTension) {
       config.tension_on_priors = training;
       if (section.Has("on_priors")) {
         const ConfigNode on_priors = section.GetMap("on_priors");
-        config.tension_on_priors.td3 = ResolveTd3(AgentName(agent), {common, own, on_priors.GetMap("td3")});
-        config.tension_on_priors.td3.evaluation_seeds = evaluation_seeds;
+        config.tension_on_priors.td3 = resolve(agent, {common, own, on_priors.GetMap("td3")});
         on_priors.RejectUnreadFields();
       }
     }

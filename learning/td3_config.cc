@@ -13,8 +13,8 @@ namespace rcdpr::learning {
 namespace {
 
 [[noreturn]] void Malformed(const std::string& name, const std::string& text, const char* expected) {
-  throw std::invalid_argument("Td3Config::FromFields: field '" + name + "' is malformed (expected " + expected +
-                              ", got '" + text + "')");
+  throw Td3FieldError(name, "Td3Config::FromFields: field '" + name + "' is malformed (expected " + expected +
+                                ", got '" + text + "')");
 }
 
 std::string Format(double value) {
@@ -125,8 +125,8 @@ const std::vector<Field>& Fields() {
 
 void Require(bool condition, const char* field, const char* expectation, const std::string& got) {
   if (!condition) {
-    throw std::invalid_argument(std::string("Td3Config::Validate: ") + field + " is invalid (expected " + expectation +
-                                ", got " + got + ")");
+    throw Td3FieldError(field, std::string("Td3Config::Validate: ") + field + " is invalid (expected " + expectation +
+                                   ", got " + got + ")");
   }
 }
 

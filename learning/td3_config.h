@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -8,6 +9,17 @@
 #include "learning/mlp.h"
 
 namespace rcdpr::learning {
+
+// A Td3Config field is invalid (Validate) or malformed (FromFields); field() names it.
+class Td3FieldError : public std::invalid_argument {
+ public:
+  Td3FieldError(std::string field, const std::string& message)
+      : std::invalid_argument(message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
 
 // Every hyperparameter of a TD3 agent (Fujimoto, van Hoof and Meger 2018) and of its training loop.
 // Defaults are those of the authors' reference implementation (TD3.py and main.py), except the
@@ -19,7 +31,7 @@ struct Td3Config {
   // batch_size; every other field keeps its default. Throws std::invalid_argument for another name.
   static Td3Config FromTableI(const std::string& agent);
 
-  // Throws std::invalid_argument naming the first invalid field and the expectation.
+  // Throws Td3FieldError naming the first invalid field and the expectation.
   void Validate() const;
 
   // The configuration as (name, value) text pairs in a fixed order, exact for every value (doubles

@@ -81,6 +81,8 @@ TEST(LearningConfig, ErrorsInOnPriorsNameTheField) {
   // The field that made the settings invalid, not the first of its mapping.
   EXPECT_THAT(error_of("      on_priors:\n        td3: {discount: 0.9, tau: 2.0}\n"),
               testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.tau'"));
+  EXPECT_THAT(error_of("      on_priors:\n        td3: {discount: 0.9, batch_size: many}\n"),
+              testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.batch_size'"));
   EXPECT_THAT(error_of("      on_priors:\n        reward: {w1: 1.0}\n        td3: {}\n"),
               testing::HasSubstr("learning.agents.tension.on_priors.reward"));
 }
