@@ -8,6 +8,7 @@
 
 #include "learning/adam.h"
 #include "learning/random_generator.h"
+#include "systems/math/constants.h"
 #include "tests/test_utilities/reference_mlp.h"
 
 namespace rcdpr::learning {
@@ -144,7 +145,7 @@ TEST(Mlp, WorkspacesOfDifferentBatchSizesGiveTheSameColumns) {
 // A small tanh network fitted to sin(x) on [-pi, pi] with full-batch Adam must reach MSE < 1e-3.
 TEST(Mlp, FitsSineWithAdam) {
   constexpr int kPoints = 64;
-  constexpr double kPi = 3.14159265358979323846;
+  using systems::kPi;
   Eigen::MatrixXf x(1, kPoints), y(1, kPoints);
   for (int j = 0; j < kPoints; ++j) {
     x(0, j) = static_cast<float>(-kPi + 2.0 * kPi * j / (kPoints - 1));

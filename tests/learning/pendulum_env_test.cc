@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "systems/math/constants.h"
+
 namespace rcdpr::learning {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using systems::kPi;
 
 Eigen::VectorXd Torque(double u) { return Eigen::VectorXd::Constant(1, u); }
 
