@@ -93,16 +93,15 @@ SliderPriorSolver::Polished SliderPriorSolver::Polish(const SliderQuality& quali
   options.SetNumericValue("mu_init", warm ? kWarmBarrier : kColdBarrier);
   options.SetStringValue("mu_strategy", warm ? "monotone" : "adaptive");
   const std::lock_guard<std::mutex> guard(IpoptLock());
-  Ipopt::ApplicationReturnStatus status;
-  if (IsNull(problem_)) {
+  const bool first_solve = IsNull(problem_);
+  if (first_solve) {
     problem_ = new SliderPriorProblem(quality, start, kappa_bound);
-    if (warm) problem_->SetStartMultipliers(*warm_start);
-    status = application_->OptimizeTNLP(GetRawPtr(problem_));
   } else {
     problem_->Reset(quality, start, kappa_bound);
-    if (warm) problem_->SetStartMultipliers(*warm_start);
-    status = application_->ReOptimizeTNLP(GetRawPtr(problem_));
   }
+  if (warm) problem_->SetStartMultipliers(*warm_start);
+  const Ipopt::ApplicationReturnStatus status = first_solve ? application_->OptimizeTNLP(GetRawPtr(problem_))
+                                                            : application_->ReOptimizeTNLP(GetRawPtr(problem_));
   const SliderPriorProblem* problem = GetRawPtr(problem_);
   const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   const Eigen::Vector4d sliders = converged ? Eigen::Vector4d(problem->solution().head<4>()) : start;
