@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <type_traits>
 
@@ -78,18 +79,42 @@ std::vector<std::tuple<std::string, std::string, double>> TableColumns(const Pol
           {"compute_us_per_step", "CPU us/step", run.compute_us_per_step}};
 }
 
-void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::string>& policies,
-                 const std::vector<std::vector<PolicyRun>>& runs) {
-  // One data block per metric: policy, mean, SD.
-  const std::vector<std::pair<std::string, int>> panels = {{"position RMSE [mm]", 0}, {"mean kappa", 3},
-                                                           {"mean lambda", 5},        {"mean tension [N]", 7},
-                                                           {"tension rate RMS [N/s]", 8}, {"CPU per control step [us]", 9}};
-  std::ostringstream data;
-  for (const auto& [title, column] : panels) {
-    for (std::size_t p = 0; p < policies.size(); ++p) {
+// The position of the table column with CSV name `name`.
+std::size_t ColumnIndex(const std::string& name) {
+  const auto columns = TableColumns(PolicyRun{});
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (std::get<0>(columns[c]) == name) return c;
+  }
+  throw std::logic_error("compare: no table column '" + name + "'");
+}
+
+// Mean and SD over the references of every table column: [policy][column].
+using ColumnStatistics = std::vector<std::vector<std::pair<double, double>>>;
+ColumnStatistics CalcColumnStatistics(const std::vector<std::vector<PolicyRun>>& runs) {
+  const std::size_t columns = TableColumns(PolicyRun{}).size();
+  ColumnStatistics statistics(runs.size());
+  for (std::size_t p = 0; p < runs.size(); ++p) {
+    for (std::size_t c = 0; c < columns; ++c) {
       std::vector<double> values;
-      for (const PolicyRun& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[column]));
-      const auto [mean, sd] = MeanAndSd(values);
+      for (const PolicyRun& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[c]));
+      statistics[p].push_back(MeanAndSd(values));
+    }
+  }
+  return statistics;
+}
+
+void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::string>& policies,
+                 const ColumnStatistics& statistics) {
+  // One data block per metric: policy, mean, SD.
+  const std::vector<std::pair<std::string, std::string>> panels = {
+      {"position RMSE [mm]", "rmse_mm"},           {"mean kappa", "mean_kappa"},
+      {"mean lambda", "mean_lambda"},              {"mean tension [N]", "mean_tension_n"},
+      {"tension rate RMS [N/s]", "tension_rate_rms_n_per_s"}, {"CPU per control step [us]", "compute_us_per_step"}};
+  std::ostringstream data;
+  for (const auto& panel : panels) {
+    const std::size_t column = ColumnIndex(panel.second);
+    for (std::size_t p = 0; p < policies.size(); ++p) {
+      const auto [mean, sd] = statistics[p][column];
       data << p << " " << policies[p] << " " << mean << " " << sd << "\n";
     }
     data << "\n\n";
@@ -103,7 +128,7 @@ void PlotFigure8(const std::filesystem::path& directory, const std::vector<std::
          << "set style fill solid 0.6\nset boxwidth 0.6\nset grid ytics\nunset key\nset xrange [-0.6:"
          << policies.size() - 0.4 << "]\nset yrange [0:*]\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    if (panels[i].second == 9) script << "set logscale y\nset yrange [*:*]\n";
+    if (panels[i].second == "compute_us_per_step") script << "set logscale y\nset yrange [*:*]\n";
     script << "set title " << GnuplotQuote(panels[i].first) << "\n"
            << "plot " << GnuplotQuote(data_path) << " index " << i
            << " using 1:3:xtic(2) with boxes lc 'steelblue', '' index " << i
@@ -201,26 +226,21 @@ int RunCompare(const std::vector<std::string>& arguments) {
   std::printf("%-6s", "policy");
   for (const auto& column : TableColumns(PolicyRun{})) std::printf(" %19s", std::get<1>(column).c_str());
   std::printf("\n");
-  std::vector<double> mean_compute(chosen.size(), 0.0);
+  const ColumnStatistics statistics = CalcColumnStatistics(runs);
   for (std::size_t p = 0; p < chosen.size(); ++p) {
     std::printf("%-6s", chosen[p].c_str());
-    const std::size_t columns = TableColumns(PolicyRun{}).size();
-    for (std::size_t c = 0; c < columns; ++c) {
-      std::vector<double> values;
-      for (const PolicyRun& run : runs[p]) values.push_back(std::get<2>(TableColumns(run)[c]));
-      const auto [mean, sd] = MeanAndSd(values);
-      if (c + 1 == columns) mean_compute[p] = mean;
-      std::printf(" %9.4g +- %-7.3g", mean, sd);
-    }
+    for (const auto& [mean, sd] : statistics[p]) std::printf(" %9.4g +- %-7.3g", mean, sd);
     std::printf("  %s\n", definitions[p]->description.c_str());
   }
+  const std::size_t compute = ColumnIndex("compute_us_per_step");
+  const auto mean_compute = [&](std::size_t p) { return statistics[p][compute].first; };
   const auto reference = std::find(chosen.begin(), chosen.end(), "pi0");
   if (reference != chosen.end()) {
-    const double pi0 = mean_compute[reference - chosen.begin()];
+    const double pi0 = mean_compute(reference - chosen.begin());
     for (std::size_t p = 0; p < chosen.size(); ++p) {
-      if (chosen[p] == "pi0" || mean_compute[p] <= 0.0) continue;
+      if (chosen[p] == "pi0" || mean_compute(p) <= 0.0) continue;
       std::printf("compute time per control step: %s %.3g us, pi0 %.3g us: pi0 / %s = %.0f\n", chosen[p].c_str(),
-                  mean_compute[p], pi0, chosen[p].c_str(), pi0 / mean_compute[p]);
+                  mean_compute(p), pi0, chosen[p].c_str(), pi0 / mean_compute(p));
     }
   }
 
@@ -241,7 +261,7 @@ int RunCompare(const std::vector<std::string>& arguments) {
   WriteFileAtomically((directory / "summary.csv").string(), csv);
   std::printf("wrote %s\n", (directory / "summary.csv").string().c_str());
   if (plots && GnuplotAvailable()) {
-    PlotFigure8(directory, chosen, runs);
+    PlotFigure8(directory, chosen, statistics);
     std::printf("wrote %s and trajectory_<policy>.png\n", (directory / "figure8.png").string().c_str());
   }
   return 0;
