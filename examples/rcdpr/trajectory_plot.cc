@@ -26,6 +26,11 @@ namespace {
 // Rows of the ClosedLoop log used here.
 const int kPose = diagrams::ClosedLoop::LogRow("x"), kSliders = diagrams::ClosedLoop::LogRow("ls1");
 
+// The gnuplot column of a log signal in the CSV of WriteClosedLoopLog (1: time), as a number ...
+std::string Column(const std::string& name) { return std::to_string(diagrams::ClosedLoop::LogRow(name) + 2); }
+// ... and as a value in a gnuplot expression.
+std::string Value(const std::string& name) { return "$" + Column(name); }
+
 // Segments (gnuplot blocks separated by blank lines), in three indices: rails, cables, platform.
 std::string Geometry(const systems::CdprModel& model, const systems::VectorLog& log) {
   const auto& p = model.parameters();
@@ -77,30 +82,33 @@ void PlotTrajectory(const std::string& log_csv, const std::string& png, const sy
          << "set datafile separator ','\n"
          << "set key top left font ',8'\nset grid\n"
          << "set multiplot layout 2,3 title " << GnuplotQuote(title) << " noenhanced\n"
-         // Columns: 1 time, then ClosedLoop::LogColumnNames from 2.
          << "set title 'path in the frame (cables at start, middle, end)'\n"
          << "set size ratio -1\nset xrange [0:" << side << "]\nset yrange [0:" << side << "]\n"
          << "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
          << "plot " << geometry << " index 0 with lines lw 6 lc 'gray' title 'rails', "
          << geometry << " index 1 with lines lc 'orange' title 'cables', "
          << geometry << " index 2 with lines lw 2 lc 'black' title 'platform', \\\n"
-         << "  " << data << " using 2:3 skip 1 with lines dt 2 lw 2 lc 'blue' title 'desired' "
-         << "noautoscale, '' using 8:9 skip 1 with lines lc 'red' title 'actual'\n"
+         << "  " << data << " using " << Column("x_d") << ":" << Column("y_d")
+         << " skip 1 with lines dt 2 lw 2 lc 'blue' title 'desired' noautoscale, '' using " << Column("x") << ":"
+         << Column("y") << " skip 1 with lines lc 'red' title 'actual'\n"
          << "set size noratio\nset autoscale\nset xlabel 't [s]'\n"
          << "set title 'position error'\nset ylabel 'mm'\n"
-         << "plot " << data << " using 1:(1000*sqrt(($8-$2)**2+($9-$3)**2)) skip 1 with lines title '|e_x|'\n"
+         << "plot " << data << " using 1:(1000*sqrt((" << Value("x") << "-" << Value("x_d") << ")**2+(" << Value("y")
+         << "-" << Value("y_d") << ")**2)) skip 1 with lines title '|e_x|'\n"
          << "set title 'realised tensions'\nset ylabel 'N'\n"
-         << "plot for [i=1:4] " << data << " using 1:(column(19+i)) skip 1 with lines title sprintf('tau%d', i)\n"
+         << "plot for [i=1:4] " << data << " using 1:(column(" << Column("tau1") << "-1+i)) skip 1 with lines title sprintf('tau%d', i)\n"
          << "set title 'slider positions (dashed: commands)'\nset ylabel 'm'\n"
          << "set yrange [" << model.parameters().slider_min_m - 0.02 << ":" << model.parameters().slider_max_m + 0.02
          << "]\n"
-         << "plot for [i=1:4] " << data << " using 1:(column(23+i)) skip 1 with lines lc i title sprintf('l_s%d', i), "
-         << "for [i=1:4] " << data << " using 1:(column(27+i)) skip 1 with lines dt 2 lc i notitle\n"
+         << "plot for [i=1:4] " << data << " using 1:(column(" << Column("ls1") << "-1+i)) skip 1 with lines lc i title sprintf('l_s%d', i), "
+         << "for [i=1:4] " << data << " using 1:(column(" << Column("ls_cmd1") << "-1+i)) skip 1 with lines dt 2 lc i notitle\n"
          << "set autoscale y\nset title 'pose quality'\nset ylabel ''\n"
-         << "plot " << data << " using 1:32 skip 1 with lines title 'kappa', '' using 1:33 skip 1 with lines title 'lambda'\n"
+         << "plot " << data << " using 1:" << Column("kappa") << " skip 1 with lines title 'kappa', '' using 1:"
+         << Column("lambda") << " skip 1 with lines title 'lambda'\n"
          << "set title 'speed'\nset ylabel 'm/s'\n"
-         << "plot " << data << " using 1:(sqrt($5**2+$6**2)) skip 1 with lines dt 2 title 'desired', "
-         << "'' using 1:(sqrt($11**2+$12**2)) skip 1 with lines title 'actual'\n"
+         << "plot " << data << " using 1:(sqrt(" << Value("vx_d") << "**2+" << Value("vy_d")
+         << "**2)) skip 1 with lines dt 2 title 'desired', '' using 1:(sqrt(" << Value("vx") << "**2+" << Value("vy")
+         << "**2)) skip 1 with lines title 'actual'\n"
          << "unset multiplot\n";
   try {
     RenderWithGnuplot(script.str(), png + ".tmp", png);
