@@ -21,12 +21,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(NLopt REQUIRED)
 
 include(cmake/RcdprTargets.cmake)
+# The shipped configurations and trained policies, as the installed package names them.
+set(RCDPR_CONFIG_DIR ${PROJECT_SOURCE_DIR}/examples/config)
+set(RCDPR_POLICY_DIR ${PROJECT_SOURCE_DIR}/examples/policies)
 include(cmake/RcdprSimulationTest.cmake)
 
 add_subdirectory(systems)
 add_subdirectory(diagrams)
 add_subdirectory(learning)
 add_subdirectory(optim)
+add_subdirectory(experiments)
 
 if(RCDPR_BUILD_EXAMPLES)
   add_subdirectory(examples)

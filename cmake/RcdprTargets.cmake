@@ -9,7 +9,7 @@ if(RCDPR_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(rcdpr_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
-install(TARGETS rcdpr_compile_options EXPORT rcdprTargets)
+install(TARGETS rcdpr_compile_options EXPORT rcdpr_commonTargets)
 
 # Vector instructions. Eigen's fixed-size types change alignment with the instruction set, so the
 # flags must be the same in every translation unit that shares them: they are PUBLIC (exported)
@@ -45,11 +45,12 @@ elseif(RCDPR_SIMD STREQUAL "avx2")
   target_compile_options(rcdpr_arch INTERFACE -mavx2 -mfma)
 endif()
 message(STATUS "rcdpr: vector instructions ${RCDPR_SIMD}")
-install(TARGETS rcdpr_arch EXPORT rcdprTargets)
+install(TARGETS rcdpr_arch EXPORT rcdpr_commonTargets)
 
 # rcdpr_add_library(<name> SOURCES ... HEADERS ... DEPENDS ...)
 # Creates target rcdpr_<name> with alias rcdpr::<name>; headers install under include/ keeping
 # their path from the project root, so "systems/framework/context.h" works both in-tree and installed.
+# Each library is its own export set (rcdpr_<name>Targets): the package's components.
 function(rcdpr_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
   add_library(rcdpr_${name} ${ARG_SOURCES} ${ARG_HEADERS})
@@ -59,8 +60,9 @@ function(rcdpr_add_library name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(rcdpr_${name} PUBLIC ${ARG_DEPENDS} rcdpr_arch PRIVATE rcdpr_compile_options)
-  install(TARGETS rcdpr_${name} EXPORT rcdprTargets
+  install(TARGETS rcdpr_${name} EXPORT rcdpr_${name}Targets
     ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+  install(EXPORT rcdpr_${name}Targets NAMESPACE rcdpr:: DESTINATION lib/cmake/rcdpr)
   foreach(header ${ARG_HEADERS})
     file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${header})
     get_filename_component(directory ${relative} DIRECTORY)

@@ -48,17 +48,25 @@ EpisodeMetrics CalcEpisodeMetrics(const systems::VectorLog& log) {
   return m;
 }
 
-std::vector<std::pair<std::string, double>> NamedMetrics(const EpisodeMetrics& m) {
-  return {{"duration_s", m.duration_s},
-          {"rmse_mm", m.position_rmse_mm},
-          {"velocity_rmse_mm_per_s", m.velocity_rmse_mm_per_s},
-          {"max_error_mm", m.max_position_error_mm},
-          {"mean_kappa", m.mean_kappa},
-          {"min_kappa", m.min_kappa},
-          {"mean_lambda", m.mean_lambda},
-          {"feasible_share", m.feasible_share},
-          {"mean_tension_n", m.mean_tension_n},
-          {"tension_rate_rms_n_per_s", m.tension_rate_rms_n_per_s}};
+const std::vector<EpisodeMetricInfo>& EpisodeMetricList() {
+  static const std::vector<EpisodeMetricInfo> list = {
+      {"duration_s", "", &EpisodeMetrics::duration_s, false},
+      {"rmse_mm", "pos RMSE mm", &EpisodeMetrics::position_rmse_mm, true},
+      {"velocity_rmse_mm_per_s", "vel RMSE mm/s", &EpisodeMetrics::velocity_rmse_mm_per_s, true},
+      {"max_error_mm", "max err mm", &EpisodeMetrics::max_position_error_mm, true},
+      {"mean_kappa", "mean kappa", &EpisodeMetrics::mean_kappa, false},
+      {"min_kappa", "min kappa", &EpisodeMetrics::min_kappa, false},
+      {"mean_lambda", "mean lambda", &EpisodeMetrics::mean_lambda, false},
+      {"feasible_share", "kappa>0 share", &EpisodeMetrics::feasible_share, false},
+      {"mean_tension_n", "mean tau N", &EpisodeMetrics::mean_tension_n, false},
+      {"tension_rate_rms_n_per_s", "tau rate N/s", &EpisodeMetrics::tension_rate_rms_n_per_s, false}};
+  return list;
+}
+
+std::vector<std::pair<std::string, double>> NamedMetrics(const EpisodeMetrics& metrics) {
+  std::vector<std::pair<std::string, double>> named;
+  for (const EpisodeMetricInfo& info : EpisodeMetricList()) named.emplace_back(info.name, metrics.*info.member);
+  return named;
 }
 
 }  // namespace rcdpr::diagrams

@@ -26,7 +26,20 @@ struct EpisodeMetrics {
 // Throws std::invalid_argument when the log is not a ClosedLoop log or has fewer than 2 samples.
 EpisodeMetrics CalcEpisodeMetrics(const systems::VectorLog& log);
 
-// The metrics by name (the names `rcdpr simulate --expect` and the CSV files use), in a fixed order.
+// One metric of EpisodeMetrics as the tools name and show it: the name that `--expect` bounds and
+// CSV columns use, the heading of a comparison table (empty: not a column there) and the member.
+struct EpisodeMetricInfo {
+  const char* name;
+  const char* heading;
+  double EpisodeMetrics::*member;
+  bool tracking;  // compares against the reference (meaningless when replaying recorded inputs)
+};
+
+// Every metric, in a fixed order: the one list that simulate's summary, `--expect`, the comparison
+// table and the CSV files derive theirs from.
+const std::vector<EpisodeMetricInfo>& EpisodeMetricList();
+
+// The metrics by name (EpisodeMetricList's names and order).
 std::vector<std::pair<std::string, double>> NamedMetrics(const EpisodeMetrics& metrics);
 
 }  // namespace rcdpr::diagrams

@@ -42,6 +42,21 @@ RewardKind RewardOf(Agent agent) {
   throw std::logic_error("RewardOf: unhandled agent");
 }
 
+int ActionSizeOf(Agent agent) { return agent == Agent::kEndToEnd ? 8 : 4; }
+
+std::vector<PolicyBlock::ActionOutput> ActionOutputsOf(Agent agent) {
+  switch (agent) {
+    case Agent::kTau:
+    case Agent::kTension:
+      return {{"tension_command", 0, 4}};
+    case Agent::kSlider:
+      return {{"slider_command", 0, 4}};
+    case Agent::kEndToEnd:
+      return {{"slider_command", 0, 4}, {"tension_command", 4, 4}};
+  }
+  throw std::logic_error("ActionOutputsOf: unhandled agent");
+}
+
 CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvironmentSpec spec) {
   const auto& robot = config.robot;
   const std::string agent = AgentName(spec.agent);

@@ -10,6 +10,7 @@
 #include "diagrams/closed_loop.h"
 #include "learning/diagram_env.h"
 #include "learning/observation.h"
+#include "learning/policy_block.h"
 #include "learning/reward.h"
 #include "systems/cdpr/cdpr_config.h"
 
@@ -27,6 +28,12 @@ enum class Agent {
 Agent ParseAgent(const std::string& name);
 std::string AgentName(Agent agent);
 RewardKind RewardOf(Agent agent);
+// The actions of `agent` (a_t of eq. (6) is sliders, then tensions): 4, or 8 for kEndToEnd ...
+int ActionSizeOf(Agent agent);
+// ... and the PolicyBlock outputs that carry them to the closed loop's commands: "slider_command"
+// (entries 0-3 of kEndToEnd and kSlider) and "tension_command" (entries 4-7 of kEndToEnd, 0-3 of
+// kTau and kTension).
+std::vector<PolicyBlock::ActionOutput> ActionOutputsOf(Agent agent);
 
 // What an rCDPR learning environment is made of, beyond the robot's configuration.
 struct CdprEnvironmentSpec {

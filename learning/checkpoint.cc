@@ -1,14 +1,13 @@
 #include "learning/checkpoint.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+
+#include "systems/io/atomic_file.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -103,43 +102,7 @@ void WriteCheckpointFile(const std::string& path, CheckpointKind kind, const std
   bytes += payload;
   Store<uint64_t>(Fnv1a64(bytes.data(), bytes.size()), &bytes);
 
-  const std::string temporary = path + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw std::runtime_error(caller + ": cannot open '" + temporary + "' for writing (" + ErrnoText() + ")");
-  }
-  const auto fail = [&](const std::string& what) {
-    const std::string reason = ErrnoText();
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(caller + ": " + what + " '" + temporary + "' failed (" + reason + ")");
-  };
-  size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail("writing");
-    written += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) fail("fsync of");
-  if (::close(fd) != 0) {
-    const std::string reason = ErrnoText();
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(caller + ": closing '" + temporary + "' failed (" + reason + ")");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = ErrnoText();
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(caller + ": renaming '" + temporary + "' to '" + path + "' failed (" + reason + ")");
-  }
-  // Make the rename itself durable; a failure here leaves a complete file, so it is not an error.
-  const size_t slash = path.find_last_of('/');
-  const std::string directory = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const int directory_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (directory_fd >= 0) {
-    ::fsync(directory_fd);
-    ::close(directory_fd);
-  }
+  systems::WriteFileAtomically(path, bytes, caller);
 }
 
 std::string ReadCheckpointFile(const std::string& path, CheckpointKind kind, const std::string& caller) {

@@ -19,11 +19,11 @@
 //         24   P bytes  payload (BinaryWriter encoding, little-endian)
 //     24 + P   u64      FNV-1a 64 checksum of bytes [0, 24 + P)
 //
-// Writes are atomic: the file is written to "<path>.tmp" in the same directory, fsync'ed, closed
-// and renamed over `path` (then the directory is fsync'ed), so a reader sees the old file or the
-// new one, never a partial one. Reads check, in this order, that the file opens, is long enough,
-// has the magic, the version, the kind, the exact length and the checksum, and throw
-// std::runtime_error naming the file and the problem otherwise.
+// Writes are atomic (systems::WriteFileAtomically: a temporary file beside `path`, fsync'ed, then
+// renamed over it), so a reader sees the old file or the new one, never a partial one. Reads
+// check, in this order, that the file opens, is long enough, has the magic, the version, the
+// kind, the exact length and the checksum, and throw std::runtime_error naming the file and the
+// problem otherwise.
 namespace rcdpr::learning {
 
 enum class CheckpointKind : uint32_t { kTraining = 1, kPolicy = 2 };

@@ -208,7 +208,7 @@ EvaluationReport Td3Trainer::Evaluate() {
   for (uint64_t seed : config_.evaluation_seeds) {
     const Eigen::VectorXd& first = evaluation_environment_->Reset(seed);
     observation_ = first.cast<float>();
-    double episode_return = 0.0;
+    double episode_return = 0.0, discounted_return = 0.0, weight = 1.0;
     while (true) {
       agent_.CalcAction(observation_, action_);
       action_double_ = action_.cast<double>();
@@ -219,13 +219,20 @@ EvaluationReport Td3Trainer::Evaluate() {
                                  " training steps)");
       }
       episode_return += step.reward;
+      discounted_return += weight * step.reward;
+      weight *= config_.discount;
       observation_ = step.observation.cast<float>();
       if (step.terminated || step.truncated) break;
     }
     report.returns.push_back(episode_return);
+    report.discounted_returns.push_back(discounted_return);
     report.mean_return += episode_return;
+    report.mean_discounted_return += discounted_return;
   }
-  if (!report.returns.empty()) report.mean_return /= static_cast<double>(report.returns.size());
+  if (!report.returns.empty()) {
+    report.mean_return /= static_cast<double>(report.returns.size());
+    report.mean_discounted_return /= static_cast<double>(report.returns.size());
+  }
   return report;
 }
 

@@ -27,12 +27,16 @@ struct EpisodeReport {
   double wall_time_s = 0.0;   // since the current Train call started
 };
 
-// One evaluation of the noise-free actor, one episode per evaluation seed.
+// One evaluation of the noise-free actor, one episode per evaluation seed: the undiscounted return
+// (the sum of the episode's rewards, what the best actor is chosen by) and the discounted return
+// sum_k discount^k r_k from the episode's first step (what TD3's critics estimate).
 struct EvaluationReport {
   int64_t env_steps = 0;
   int episodes_completed = 0;
   std::vector<double> returns;
+  std::vector<double> discounted_returns;
   double mean_return = 0.0;
+  double mean_discounted_return = 0.0;
   bool is_best = false;  // the best mean return so far (the best actor was just updated)
 };
 

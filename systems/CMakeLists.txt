@@ -28,12 +28,15 @@ rcdpr_add_library(systems
     primitives/zero_order_hold.cc
     plants/mass_spring_damper.cc
     config/config_file.cc
+    io/atomic_file.cc
+    io/csv_file.cc
     cdpr/bezier_trajectory.cc
     cdpr/bezier_trajectory_source.cc
     cdpr/cdpr_config.cc
     cdpr/cdpr_model.cc
     cdpr/cdpr_parameters.cc
     cdpr/cdpr_plant.cc
+    cdpr/input_replay.cc
     cdpr/measurement_noise.cc
     cdpr/pose_quality.cc
     cdpr/slider_clamp.cc
@@ -70,12 +73,15 @@ rcdpr_add_library(systems
     primitives/zero_order_hold.h
     plants/mass_spring_damper.h
     config/config_file.h
+    io/atomic_file.h
+    io/csv_file.h
     cdpr/bezier_trajectory.h
     cdpr/bezier_trajectory_source.h
     cdpr/cdpr_config.h
     cdpr/cdpr_model.h
     cdpr/cdpr_parameters.h
     cdpr/cdpr_plant.h
+    cdpr/input_replay.h
     cdpr/measurement_noise.h
     cdpr/pose_quality.h
     cdpr/slider_clamp.h

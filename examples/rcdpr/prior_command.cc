@@ -4,27 +4,27 @@
 #include <cstdio>
 #include <iostream>
 
-#include "examples/rcdpr/command_line.h"
-#include "examples/rcdpr/tool_config.h"
-#include "examples/rcdpr/tool_paths.h"
+#include "experiments/command_line.h"
+#include "experiments/experiment_config.h"
+#include "experiments/shipped_files.h"
 #include "optim/slider_prior_solver.h"
 
 namespace rcdpr::tool {
 
-int RunPrior(const std::vector<std::string>& arguments) {
-  CommandLine line("prior",
+int RunPrior(const std::string& program, const std::vector<std::string>& arguments) {
+  experiments::CommandLine line(program + " prior",
                    "Computes the slider prior l_s*(x_d) of one desired pose: the slider positions that maximise\n"
                    "kappa_weight * kappa + lambda_weight * lambda (Section IV) within the rail travel, by the\n"
                    "global stage and Ipopt (cold), or by Ipopt from --warm-start. Prints the sliders, kappa,\n"
                    "lambda, the solver status and the time, next to the fixed robot's (sliders at 0).",
-                   {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
+                   {{"config", "FILE", "robot configuration (YAML)", experiments::ShippedPath("config/default.yaml")},
                     {"pose", "x,y,phi", "desired pose, m and rad", "", true},
                     {"warm-start", "l1,l2,l3,l4", "start Ipopt from these sliders (m) instead of a cold solve", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
   }
-  const ToolConfig config = LoadToolConfig(line.Get("config"));
+  const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(line.Get("config"));
   const std::vector<double> p = line.GetDoubles("pose", 3);
   const Eigen::Vector3d pose(p[0], p[1], p[2]);
   const systems::CdprModel model(config.cdpr.robot);

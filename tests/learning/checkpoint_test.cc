@@ -15,6 +15,7 @@
 #include "learning/actor_policy.h"
 #include "learning/pendulum_env.h"
 #include "learning/td3_trainer.h"
+#include "systems/io/atomic_file.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -213,12 +214,12 @@ TEST_F(CheckpointTest, WritesAreAtomic) {
   ActorPolicy policy = SmallPolicy();
   policy.Save(Path("policy.bin"));
   EXPECT_TRUE(fs::exists(Path("policy.bin")));
-  EXPECT_FALSE(fs::exists(Path("policy.bin.tmp")));
+  EXPECT_FALSE(fs::exists(systems::TemporaryPathFor(Path("policy.bin"))));
   // A failed write (here: the temporary cannot be created) leaves the previous file intact.
   const std::string before = ReadBytes(Path("policy.bin"));
-  fs::create_directory(Path("policy.bin.tmp"));
+  fs::create_directory(systems::TemporaryPathFor(Path("policy.bin")));
   EXPECT_THAT([&] { policy.Save(Path("policy.bin")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("ActorPolicy::Save: cannot open '" + Path("policy.bin.tmp") +
+              ThrowsMessage<std::runtime_error>(HasSubstr("ActorPolicy::Save: cannot open '" + systems::TemporaryPathFor(Path("policy.bin")) +
                                                           "' for writing")));
   EXPECT_EQ(ReadBytes(Path("policy.bin")), before);
   EXPECT_NO_THROW(ActorPolicy::Load(Path("policy.bin")));

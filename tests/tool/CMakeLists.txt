@@ -1,4 +1,5 @@
-# The rcdpr tool: its pieces as unit tests, its command line as process tests.
+# The rcdpr tool's command line as process tests: each checks the exit status it documents (0
+# success, 1 bad data or a failed bound, 2 bad usage) and the output (rcdpr_add_command_test).
 
 # Broken configurations, made from the shipped one at configure time so that they stay current.
 set(default_config ${PROJECT_SOURCE_DIR}/examples/config/default.yaml)
@@ -7,100 +8,119 @@ file(READ ${default_config} default_text)
 string(REPLACE "mass_kg: 0.1" "mass_kg: 0" bad_mass_text "${default_text}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_mass.yaml "${bad_mass_text}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/unknown_section.yaml "${default_text}\nextras:\n  colour: red\n")
-rcdpr_add_test(tool_test "command_line_test.cc;csv_table_test.cc;expectations_test.cc;input_replay_test.cc;worker_processes_test.cc"
-               rcdpr_tool rcdpr_test_systems)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
 
-add_test(NAME tool_rejects_unknown_flags COMMAND rcdpr simulate --out ${CMAKE_CURRENT_BINARY_DIR}/x --colour red)
-set_tests_properties(tool_rejects_unknown_flags PROPERTIES
-  PASS_REGULAR_EXPRESSION "rcdpr simulate: unknown flag '--colour'")
-add_test(NAME tool_names_a_failed_bound
-  COMMAND rcdpr simulate --out ${CMAKE_CURRENT_BINARY_DIR}/bound --no-plot --expect "rmse_mm<0.001")
-set_tests_properties(tool_names_a_failed_bound PROPERTIES
-  PASS_REGULAR_EXPRESSION "bound failed: rmse_mm < 0.001: [0-9.]+ \\(FAILED\\)")
-add_test(NAME tool_reports_bad_config
-  COMMAND rcdpr simulate --config ${CMAKE_CURRENT_BINARY_DIR}/bad_mass.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
-set_tests_properties(tool_reports_bad_config PROPERTIES
-  PASS_REGULAR_EXPRESSION "bad_mass.yaml:[0-9]+: field 'robot.mass_kg': expected a mass > 0 kg, got '0'")
-add_test(NAME tool_graph COMMAND rcdpr graph)
-set_tests_properties(tool_graph PROPERTIES PASS_REGULAR_EXPRESSION "digraph \"closed_loop\"")
-add_test(NAME tool_rejects_unknown_sections
-  COMMAND rcdpr simulate --config ${CMAKE_CURRENT_BINARY_DIR}/unknown_section.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/u)
-set_tests_properties(tool_rejects_unknown_sections PROPERTIES
-  PASS_REGULAR_EXPRESSION "unknown_section.yaml: unknown section\\(s\\): 'extras' \\(line [0-9]+\\)")
-add_test(NAME tool_prior COMMAND rcdpr prior --pose 0.3,0.35,0)
-set_tests_properties(tool_prior PROPERTIES
-  PASS_REGULAR_EXPRESSION "kappa +0\\.5[0-9]+ +\\(fixed sliders: 0\\.36[0-9]+\\)")
+rcdpr_add_command_test(NAME tool_rejects_unknown_flags EXIT_CODE 2 MATCH "rcdpr simulate: unknown flag '--colour'"
+                       COMMAND rcdpr simulate --out ${out}/x --colour red)
+rcdpr_add_command_test(NAME tool_names_a_failed_bound EXIT_CODE 1
+                       MATCH "rcdpr simulate: bound failed: rmse_mm < 0.001: [0-9.]+ \\(FAILED\\)"
+                       COMMAND rcdpr simulate --out ${out}/bound --no-plot --expect "rmse_mm<0.001")
+rcdpr_add_command_test(NAME tool_reports_bad_config EXIT_CODE 1
+                       MATCH "bad_mass.yaml:[0-9]+: field 'robot.mass_kg': expected a mass > 0 kg, got '0'"
+                       COMMAND rcdpr simulate --config ${out}/bad_mass.yaml --out ${out}/bad)
+rcdpr_add_command_test(NAME tool_graph MATCH "digraph \"closed_loop\".*computed_torque" COMMAND rcdpr graph)
+rcdpr_add_command_test(NAME tool_graph_of_a_learned_controller MATCH "slider_policy.*tension_policy"
+                       COMMAND rcdpr graph --controller pi4)
+rcdpr_add_command_test(NAME tool_rejects_unknown_sections EXIT_CODE 1
+                       MATCH "unknown_section.yaml: unknown section\\(s\\): 'extras' \\(line [0-9]+\\)"
+                       COMMAND rcdpr simulate --config ${out}/unknown_section.yaml --out ${out}/u)
+rcdpr_add_command_test(NAME tool_prior MATCH "kappa +0\\.5[0-9]+ +\\(fixed sliders: 0\\.36[0-9]+\\)"
+                       COMMAND rcdpr prior --pose 0.3,0.35,0)
+rcdpr_add_command_test(NAME tool_lists_its_commands MATCH "simulate.*graph.*prior.*train.*compare"
+                       COMMAND rcdpr --help)
+rcdpr_add_command_test(NAME tool_rejects_unknown_commands EXIT_CODE 2 MATCH "rcdpr: unknown command 'fly'"
+                       COMMAND rcdpr fly)
+
+# Any registered controller runs in simulate, learned ones with the shipped policies.
+rcdpr_add_command_test(NAME tool_simulates_a_learned_controller MATCH "expect rmse_mm < 5: [0-9.]+ \\(ok\\)"
+                       COMMAND rcdpr simulate --controller pi3 --seed 1 --expect "rmse_mm<5" --out ${out}/pi3 --no-plot)
+rcdpr_add_command_test(NAME tool_rejects_unknown_controllers EXIT_CODE 2
+                       MATCH "--controller: no controller 'pi9' \\(registered: pi0, pi1, pi2, pi3, pi4, computed-torque"
+                       COMMAND rcdpr simulate --controller pi9 --out ${out}/x)
+rcdpr_add_command_test(NAME tool_swaps_the_sliders_of_a_combined_block EXIT_CODE 1
+                       MATCH "controller 'pi2' commands its sliders from one combined block"
+                       COMMAND rcdpr simulate --controller pi2 --sliders prior --out ${out}/x --no-plot)
+rcdpr_add_command_test(NAME tool_rejects_negative_seeds EXIT_CODE 2
+                       MATCH "'--seed' expects an integer in \\[0, 18446744073709551615\\], got '-1'"
+                       COMMAND rcdpr simulate --seed -1 --out ${out}/x)
 
 # End to end: train every agent for a few episodes, resume one, gather the policies, compare on three
 # references. A configuration with a small evaluation set keeps it quick.
 string(REPLACE "evaluation_trajectories: 10" "evaluation_trajectories: 2" quick_text "${default_text}")
 string(REPLACE "warmup_steps: 500" "warmup_steps: 50" quick_text "${quick_text}")
-set(quick_config ${CMAKE_CURRENT_BINARY_DIR}/quick_training.yaml)
+set(quick_config ${out}/quick_training.yaml)
 file(WRITE ${quick_config} "${quick_text}")
-set(agents_dir ${CMAKE_CURRENT_BINARY_DIR}/agents)
+set(agents_dir ${out}/agents)
 foreach(agent tau end-to-end slider tension)
-  add_test(NAME tool_train_${agent}
+  rcdpr_add_command_test(NAME tool_train_${agent} MATCH "episodes: 3\nenv_steps: [0-9]+\nwall_time_s"
     COMMAND rcdpr train --agent ${agent} --config ${quick_config} --episodes 3 --seed 1 --out ${agents_dir}/${agent})
-  set_tests_properties(tool_train_${agent} PROPERTIES FIXTURES_SETUP trained_${agent}
-    PASS_REGULAR_EXPRESSION "episodes: 3\nenv_steps: [0-9]+\nwall_time_s")
+  set_tests_properties(tool_train_${agent} PROPERTIES FIXTURES_SETUP trained_${agent})
 endforeach()
-add_test(NAME tool_train_tension_on_slider_policy
+rcdpr_add_command_test(NAME tool_train_tension_on_slider_policy MATCH "episodes: 3"
   COMMAND rcdpr train --agent tension --config ${quick_config} --episodes 3 --seed 1
           --slider-policy ${agents_dir}/slider/best.policy --out ${agents_dir}/tension-slider)
 set_tests_properties(tool_train_tension_on_slider_policy PROPERTIES
   FIXTURES_REQUIRED trained_slider FIXTURES_SETUP trained_tension_slider)
-add_test(NAME tool_train_resumes
+rcdpr_add_command_test(NAME tool_train_resumes MATCH "episodes: 5"
   COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 5 --seed 1
           --resume ${agents_dir}/tau/checkpoint.ckpt --out ${agents_dir}/tau-resumed)
-set_tests_properties(tool_train_resumes PROPERTIES FIXTURES_REQUIRED trained_tau FIXTURES_SETUP resumed_tau
-  PASS_REGULAR_EXPRESSION "episodes: 5")
+set_tests_properties(tool_train_resumes PROPERTIES FIXTURES_REQUIRED trained_tau FIXTURES_SETUP resumed_tau)
 # The resumed run's learning curve continues the checkpoint's: episodes 0-4, not only 3-4.
 add_test(NAME tool_train_resume_keeps_the_learning_curve
   COMMAND ${CMAKE_COMMAND} -DCSV=${agents_dir}/tau-resumed/learning_curve.csv -DROWS=5
           "-DHEADER=episode,env_steps,return,rmse_mm,steps,steps_per_s,wall_time_s"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_train_resume_keeps_the_learning_curve PROPERTIES FIXTURES_REQUIRED resumed_tau)
-add_test(NAME tool_train_rejects_a_corrupt_checkpoint
+add_test(NAME tool_train_evaluations_schema
+  COMMAND ${CMAKE_COMMAND} -DCSV=${agents_dir}/tau-resumed/evaluations.csv -DROWS=2
+          "-DHEADER=episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
+set_tests_properties(tool_train_evaluations_schema PROPERTIES FIXTURES_REQUIRED resumed_tau)
+rcdpr_add_command_test(NAME tool_train_rejects_a_corrupt_checkpoint EXIT_CODE 1
+  MATCH "rcdpr train: error: .*quick_training.yaml' is not an rcdpr checkpoint"
   COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
-set_tests_properties(tool_train_rejects_a_corrupt_checkpoint PROPERTIES
-  PASS_REGULAR_EXPRESSION "rcdpr train: error: .*quick_training.yaml' is not an rcdpr checkpoint")
+rcdpr_add_command_test(NAME tool_train_checks_the_range_of_episodes EXIT_CODE 2
+  MATCH "'--episodes' expects an integer in \\[1, 10000000\\], got '4294967297'"
+  COMMAND rcdpr train --agent tau --episodes 4294967297 --out ${agents_dir}/never)
 add_test(NAME tool_gather_policies
-  COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${CMAKE_CURRENT_BINARY_DIR}/policies
+  COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${out}/policies
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
 set_tests_properties(tool_gather_policies PROPERTIES FIXTURES_SETUP gathered_policies
   FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider")
-add_test(NAME tool_compare
-  COMMAND rcdpr compare --config ${quick_config} --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --trajectories 3
-          --out ${CMAKE_CURRENT_BINARY_DIR}/compare --no-plot)
-set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared
-  PASS_REGULAR_EXPRESSION "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 ")
+rcdpr_add_command_test(NAME tool_compare
+  MATCH "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 "
+  COMMAND rcdpr compare --config ${quick_config} --policies ${out}/policies --trajectories 3
+          --out ${out}/compare --no-plot)
+set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
-  COMMAND ${CMAKE_COMMAND} -DCSV=${CMAKE_CURRENT_BINARY_DIR}/compare/summary.csv -DROWS=15
+  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=15
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,compute_us_per_step"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
 # The results do not depend on how the references are spread over worker processes (all columns
-# but the CPU time).
-add_test(NAME tool_compare_with_three_workers
-  COMMAND rcdpr compare --config ${quick_config} --policies ${CMAKE_CURRENT_BINARY_DIR}/policies --trajectories 3
-          --workers 3 --out ${CMAKE_CURRENT_BINARY_DIR}/compare3 --no-plot)
+# but the CPU time, to the last bit: summary.csv holds every double exactly).
+rcdpr_add_command_test(NAME tool_compare_with_three_workers
+  COMMAND rcdpr compare --config ${quick_config} --policies ${out}/policies --trajectories 3
+          --workers 3 --out ${out}/compare3 --no-plot)
 set_tests_properties(tool_compare_with_three_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
   FIXTURES_SETUP compared3)
 add_test(NAME tool_compare_results_do_not_depend_on_workers
-  COMMAND ${CMAKE_COMMAND} -DA=${CMAKE_CURRENT_BINARY_DIR}/compare/summary.csv
-          -DB=${CMAKE_CURRENT_BINARY_DIR}/compare3/summary.csv -DCOLUMNS=12
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/compare/summary.csv -DB=${out}/compare3/summary.csv -DCOLUMNS=12
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
 set_tests_properties(tool_compare_results_do_not_depend_on_workers PROPERTIES FIXTURES_REQUIRED "compared;compared3")
-add_test(NAME tool_compare_rejects_negative_workers
-  COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies --workers -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
-set_tests_properties(tool_compare_rejects_negative_workers PROPERTIES
-  PASS_REGULAR_EXPRESSION "--workers must be 0 \\(one per core\\) or more")
+rcdpr_add_command_test(NAME tool_compare_rejects_negative_workers EXIT_CODE 2
+  MATCH "'--workers' expects an integer in \\[0, 4096\\], got '-1'"
+  COMMAND rcdpr compare --policies ${out}/no_policies --workers -1 --out ${out}/x)
+rcdpr_add_command_test(NAME tool_compare_checks_the_number_of_references EXIT_CODE 2
+  MATCH "'--trajectories' expects an integer in \\[1, 1000000\\], got '2147483649'"
+  COMMAND rcdpr compare --trajectories 2147483649 --out ${out}/x)
+rcdpr_add_command_test(NAME tool_compare_rejects_unknown_controllers EXIT_CODE 2
+  MATCH "--only: no controller 'pi7'"
+  COMMAND rcdpr compare --only pi0,pi7 --out ${out}/x)
 # The model-based reference alone needs no trained actors.
-add_test(NAME tool_compare_pi0_without_policies
-  COMMAND rcdpr compare --config ${quick_config} --only pi0 --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies
-          --trajectories 1 --out ${CMAKE_CURRENT_BINARY_DIR}/compare_pi0 --no-plot)
-set_tests_properties(tool_compare_pi0_without_policies PROPERTIES PASS_REGULAR_EXPRESSION "\npi0 +0\\.[0-9]+ ")
-add_test(NAME tool_compare_names_missing_policies
-  COMMAND rcdpr compare --policies ${CMAKE_CURRENT_BINARY_DIR}/no_policies --trajectories 1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
-set_tests_properties(tool_compare_names_missing_policies PROPERTIES
-  PASS_REGULAR_EXPRESSION "no_policies/tau.policy: no such policy file")
+rcdpr_add_command_test(NAME tool_compare_pi0_without_policies MATCH "\npi0 +0\\.[0-9]+ "
+  COMMAND rcdpr compare --config ${quick_config} --only pi0 --policies ${out}/no_policies
+          --trajectories 1 --out ${out}/compare_pi0 --no-plot)
+rcdpr_add_command_test(NAME tool_compare_names_missing_policies EXIT_CODE 1
+  MATCH "no_policies/tau.policy: no such policy file \\(the chosen controllers need tau.policy, end-to-end.policy"
+  COMMAND rcdpr compare --policies ${out}/no_policies --trajectories 1 --out ${out}/missing)

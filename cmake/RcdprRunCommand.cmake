@@ -1,0 +1,32 @@
+# Runs a command as a test and checks its exit status and its output (ctest's
+# PASS_REGULAR_EXPRESSION alone ignores the exit status):
+#   cmake -DEXIT_CODE=<n> [-DMATCH=<regex>] [-DNO_MATCH=<regex>] -P RcdprRunCommand.cmake -- <command> [<arg>...]
+# Fails unless the command exits with status EXIT_CODE (default 0), its standard output and error
+# together match MATCH (when given) and do not match NO_MATCH (when given). Prints the output.
+if(NOT DEFINED EXIT_CODE)
+  set(EXIT_CODE 0)
+endif()
+set(command)
+set(after_separator FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE ${last})
+  if(after_separator)
+    list(APPEND command "${CMAKE_ARGV${i}}")
+  elseif(CMAKE_ARGV${i} STREQUAL "--")
+    set(after_separator TRUE)
+  endif()
+endforeach()
+if(NOT command)
+  message(FATAL_ERROR "RcdprRunCommand: no command after --")
+endif()
+execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+message("${output}")
+if(NOT status STREQUAL "${EXIT_CODE}")
+  message(FATAL_ERROR "RcdprRunCommand: '${command}' exited with status ${status}, expected ${EXIT_CODE}")
+endif()
+if(DEFINED MATCH AND NOT output MATCHES "${MATCH}")
+  message(FATAL_ERROR "RcdprRunCommand: the output of '${command}' does not match '${MATCH}'")
+endif()
+if(DEFINED NO_MATCH AND output MATCHES "${NO_MATCH}")
+  message(FATAL_ERROR "RcdprRunCommand: the output of '${command}' matches '${NO_MATCH}'")
+endif()

@@ -1,0 +1,61 @@
+# Experiments: the controller registry (pi0-pi4 and users' own), runs on seeded references, the
+# comparison and its report, simulate/graph/compare as commands of any program, agent training.
+rcdpr_add_library(experiments
+  SOURCES
+    agent_environment.cc
+    agent_training.cc
+    built_in_controllers.cc
+    closed_loop_log.cc
+    command_line.cc
+    compare_command.cc
+    comparison.cc
+    comparison_report.cc
+    controller_registry.cc
+    controller_resources.cc
+    controller_run.cc
+    expectations.cc
+    experiment_config.cc
+    experiment_main.cc
+    gnuplot.cc
+    graph_command.cc
+    progress.cc
+    shared_reference.cc
+    shipped_files.cc
+    simulate_command.cc
+    slider_swap.cc
+    text_format.cc
+    trained_actors.cc
+    training_record.cc
+    trajectory_figure.cc
+    worker_processes.cc
+  HEADERS
+    agent_environment.h
+    agent_training.h
+    built_in_controllers.h
+    closed_loop_log.h
+    command_line.h
+    compare_command.h
+    comparison.h
+    comparison_report.h
+    controller_registry.h
+    controller_resources.h
+    controller_run.h
+    expectations.h
+    experiment_config.h
+    experiment_main.h
+    gnuplot.h
+    graph_command.h
+    progress.h
+    shared_reference.h
+    shipped_files.h
+    simulate_command.h
+    slider_swap.h
+    text_format.h
+    trained_actors.h
+    training_record.h
+    trajectory_figure.h
+    worker_processes.h
+  DEPENDS rcdpr::optim rcdpr::learning)
+# Where the shipped configurations and policies are found by default (experiments::ShippedPath).
+set_source_files_properties(shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
+  "RCDPR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";RCDPR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rcdpr\"")

@@ -1,0 +1,53 @@
+#include "experiments/agent_environment.h"
+
+#include <memory>
+
+#include "optim/slider_prior_block.h"
+#include "systems/controllers/computed_torque_controller.h"
+
+namespace rcdpr::experiments {
+
+using learning::Agent;
+
+learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent agent, const std::string& slider_policy) {
+  const systems::CdprConfig& cdpr = config.cdpr;
+  const systems::CdprModel model(cdpr.robot);
+  const double period = cdpr.simulation.control_period_s;
+  learning::CdprEnvironmentSpec spec;
+  spec.agent = agent;
+  spec.weights = config.learning.For(agent, slider_policy.empty()).weights;
+  spec.scales = config.learning.scales;
+  spec.max_position_error_m = config.learning.max_position_error_m;
+  spec.termination_reward_per_step = config.learning.termination_reward_per_step;
+  if (agent != Agent::kTau) {
+    auto optimizer = std::make_shared<optim::InitialPointOptimizer>(model, config.prior);
+    spec.initial_sliders = [optimizer](const Eigen::Vector3d& start) { return optimizer->Solve(start).sliders_m; };
+  }
+  const optim::SliderPriorBlock* prior = nullptr;
+  if (agent == Agent::kSlider) {
+    spec.tension_block = std::make_unique<systems::ComputedTorqueController>(model, cdpr.controller, period);
+    auto block = std::make_unique<optim::SliderPriorBlock>(model, config.prior, period);
+    prior = block.get();
+    spec.prior_block = std::move(block);
+  }
+  if (agent == Agent::kTension) {
+    if (slider_policy.empty()) {
+      auto block = std::make_unique<optim::SliderPriorBlock>(model, config.prior, period);
+      prior = block.get();
+      spec.slider_block = std::move(block);
+    } else {
+      spec.slider_block = std::make_unique<learning::PolicyBlock>(
+          learning::ActorPolicy::Load(slider_policy, learning::kObservationSize, learning::ActionSizeOf(Agent::kSlider)), model,
+          learning::ActionOutputsOf(Agent::kSlider), period, "slider_policy");
+    }
+  }
+  if (prior != nullptr) {
+    // The priors start warm from the initial-point optimum.
+    spec.on_reset = [prior](const diagrams::Diagram& environment, systems::Context* root, const Eigen::Vector4d& sliders) {
+      prior->SetInitialSolution(&environment.GetMutableSubsystemContext(*prior, root), sliders);
+    };
+  }
+  return learning::MakeCdprEnvironment(cdpr, std::move(spec));
+}
+
+}  // namespace rcdpr::experiments

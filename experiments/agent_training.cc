@@ -1,0 +1,137 @@
+#include "experiments/agent_training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "experiments/agent_environment.h"
+#include "experiments/gnuplot.h"
+#include "experiments/text_format.h"
+#include "experiments/training_record.h"
+#include "learning/td3_trainer.h"
+#include "systems/io/atomic_file.h"
+
+namespace rcdpr::experiments {
+std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& spec,
+                       const std::function<void(const std::string& line)>& report) {
+  using learning::Agent;
+  if (!spec.slider_policy.empty() && spec.agent != Agent::kTension) {
+    throw std::invalid_argument("TrainAgent: a slider policy goes with the tension agent");
+  }
+  const std::string agent_name = learning::AgentName(spec.agent);
+  learning::Td3Config td3 = config.learning.For(spec.agent, spec.slider_policy.empty()).td3;
+  td3.seed = spec.seed;
+  if (spec.episodes) td3.episodes = *spec.episodes;
+  learning::CdprEnvironment training = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
+  learning::CdprEnvironment evaluation = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
+  learning::Td3Trainer trainer(training.env.get(), td3, evaluation.env.get());
+  const std::filesystem::path directory = spec.out_dir;
+  TrainingRecord record;
+  if (!spec.resume.empty()) {
+    const learning::CheckpointMetadata stored = trainer.LoadCheckpoint(spec.resume);
+    try {
+      record.RestoreFrom(stored);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(spec.resume + ": " + e.what());
+    }
+  }
+  const int first_episode = trainer.episodes_completed();
+
+  std::filesystem::create_directories(directory);
+  learning::CheckpointMetadata metadata;
+  metadata.strings["agent"] = agent_name;
+  metadata.strings["config"] = spec.config_path;
+  metadata.strings["seed"] = std::to_string(spec.seed);
+  metadata.strings["slider_policy"] = spec.slider_policy;
+  learning::PolicyBlock::StoreScaling(
+      learning::MakeObservationScaling(config.cdpr.robot, config.cdpr.trajectory.peak_speed_m_per_s,
+                                       config.learning.scales),
+      &metadata);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto path = [&](const char* name) { return (directory / name).string(); };
+  auto save = [&] {
+    learning::CheckpointMetadata checkpoint_metadata = metadata;
+    record.StoreIn(elapsed_s(), &checkpoint_metadata);
+    trainer.SaveCheckpoint(path("checkpoint.ckpt"), checkpoint_metadata);
+    trainer.MakePolicy(metadata).Save(path("policy.policy"));
+    record.Write(directory.string());
+  };
+
+  double rmse_sum = 0.0;
+  int rmse_count = 0;
+  learning::Td3TrainerCallbacks callbacks;
+  callbacks.on_episode = [&](const learning::EpisodeReport& episode) {
+    const double rmse_mm = training.tracking->RmseMm();
+    record.AddEpisode(episode, rmse_mm);
+    rmse_sum += rmse_mm;
+    ++rmse_count;
+    const int done = episode.episode + 1;
+    if (done % 10 == 0 || done == td3.episodes) {
+      const double eta_s = elapsed_s() * (td3.episodes - done) / std::max(1, done - first_episode);
+      report(StringPrintf("rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %.0f s",
+                    agent_name.c_str(), done, td3.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
+                    episode.steps_per_second, eta_s));
+      rmse_sum = 0.0;
+      rmse_count = 0;
+    }
+    if (done % config.learning.checkpoint_every_episodes == 0) save();
+    return true;
+  };
+  learning::EpisodeTracking before_evaluation = *evaluation.tracking;
+  callbacks.on_evaluation = [&](const learning::EvaluationReport& evaluated) {
+    const learning::EpisodeTracking& after = *evaluation.tracking;
+    const double steps = static_cast<double>(after.lifetime_steps - before_evaluation.lifetime_steps);
+    const double squared_mm2 = after.lifetime_squared_error_sum_m2 - before_evaluation.lifetime_squared_error_sum_m2;
+    const double rmse_mm = steps > 0 ? 1e3 * std::sqrt(squared_mm2 / steps) : 0.0;
+    before_evaluation = after;
+    record.AddEvaluation(evaluated, rmse_mm);
+    if (evaluated.is_best) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
+    report(StringPrintf("rcdpr train %s: evaluation after %lld steps: mean return %.2f, rmse %.2f mm%s", agent_name.c_str(),
+                  static_cast<long long>(evaluated.env_steps), evaluated.mean_return, rmse_mm,
+                  evaluated.is_best ? " (best so far)" : ""));
+    return true;
+  };
+  const learning::TrainingSummary summary = trainer.Train(callbacks);
+  callbacks.on_evaluation(trainer.EvaluateAndKeepBest());
+  save();
+  if (!std::filesystem::exists(path("best.policy"))) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
+  std::ostringstream text;
+  text << "command: " << spec.command << "\nagent: " << agent_name << "\nseed: " << td3.seed
+       << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps
+       << "\nwall_time_s: " << record.total_wall_time_s(summary.wall_time_s)
+       << "\nbest_evaluation_return: " << record.best_return() << "\nbest_evaluation_rmse_mm: " << record.best_rmse_mm()
+       << "\nfinal_evaluation_return: " << record.last_evaluation_return()
+       << "\nfinal_evaluation_rmse_mm: " << record.last_evaluation_rmse_mm() << "\n";
+  systems::WriteFileAtomically(path("training.txt"), text.str(), "TrainAgent");
+  if (GnuplotAvailable()) {
+    PlotLearningCurve(directory.string(), "rcdpr train: " + agent_name);
+  } else {
+    report("gnuplot not found: no learning_curve.png (install gnuplot-nox); the CSV files are complete");
+  }
+  return text.str();
+}
+
+void PlotLearningCurve(const std::string& directory, const std::string& title) {
+  const std::filesystem::path folder = directory;
+  const std::string curve = GnuplotQuote((folder / "learning_curve.csv").string());
+  const std::string evaluations = GnuplotQuote((folder / "evaluations.csv").string());
+  const std::string png = (folder / "learning_curve.png").string();
+  std::ostringstream script;
+  script << "set terminal pngcairo size 1200,800 font ',10'\nset output " << GnuplotQuote(png + ".tmp") << "\n"
+         << "set datafile separator ','\nset grid\nset key top left\n"
+         << "set multiplot layout 2,1 title " << GnuplotQuote(title) << " noenhanced\n"
+         << "set ylabel 'return'\nset xlabel 'episode'\n"
+         << "plot " << curve << " using 1:3 skip 1 with lines lc 'gray' title 'training episodes', " << evaluations
+         << " using 1:3 skip 1 with linespoints lw 2 lc 'blue' title 'evaluation (held-out references)'\n"
+         << "set ylabel 'position RMSE [mm]'\nset logscale y\n"
+         << "plot " << curve << " using 1:4 skip 1 with lines lc 'gray' title 'training episodes', " << evaluations
+         << " using 1:4 skip 1 with linespoints lw 2 lc 'blue' title 'evaluation'\n"
+         << "unset multiplot\n";
+  RenderWithGnuplot(script.str(), png + ".tmp", png);
+}
+
+}  // namespace rcdpr::experiments

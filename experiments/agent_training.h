@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "experiments/experiment_config.h"
+#include "learning/cdpr_environment.h"
+
+namespace rcdpr::experiments {
+
+// One training run of an agent of Table I (rcdpr train).
+struct AgentTrainingSpec {
+  learning::Agent agent = learning::Agent::kTau;
+  // Tension agent: sliders from this slider policy (pi4) instead of the Ipopt priors (pi3).
+  std::string slider_policy;
+  std::uint64_t seed = 0;          // networks, exploration, replay sampling, episode references
+  std::optional<int> episodes;     // default: Table I's, or the configuration's override
+  std::string resume;              // a checkpoint to continue from (same configuration)
+  std::string out_dir;
+  std::string config_path;         // recorded in the checkpoint and the policies
+  std::string command;             // the command line, recorded in training.txt
+};
+
+// Trains `spec.agent` with TD3 (learning::Td3Trainer) on its environment (MakeAgentEnvironment)
+// and the agent's settings of config.learning, evaluating on the held-out references, and writes
+// into spec.out_dir: checkpoint.ckpt (resumable; every learning.checkpoint_every_episodes episodes
+// and at the end), policy.policy (the latest actor), best.policy (the best on the held-out
+// references, the last evaluation at the end of training included), learning_curve.csv and
+// evaluations.csv (TrainingRecord, continued across resumes), learning_curve.png (with gnuplot)
+// and training.txt, all atomically. `report` receives a progress line every 10 episodes and after
+// every evaluation. Returns the text of training.txt.
+std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& spec,
+                       const std::function<void(const std::string& line)>& report);
+
+// learning_curve.png in `directory` from its learning_curve.csv and evaluations.csv (gnuplot).
+void PlotLearningCurve(const std::string& directory, const std::string& title);
+
+}  // namespace rcdpr::experiments

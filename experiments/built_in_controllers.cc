@@ -1,0 +1,62 @@
+#include "experiments/built_in_controllers.h"
+
+#include "experiments/controller_resources.h"
+
+namespace rcdpr::experiments {
+
+using learning::Agent;
+
+ControllerRegistry BuiltInControllers() {
+  ControllerRegistry registry;
+  registry.Register({"pi0", "Ipopt priors + computed torque (model-based reference)",
+                     {{}, true, SliderStart::kInitialPoint}, [](const ControllerResources& r) {
+                       diagrams::ControllerBlocks blocks;
+                       blocks.slider = r.MakeSliderPriors();
+                       blocks.tension = r.MakeComputedTorque();
+                       return blocks;
+                     }});
+  registry.Register({"pi1", "pi_tau: tensions only, sliders fixed at 0",
+                     {{{"tau.policy", Agent::kTau}}, false, SliderStart::kZero}, [](const ControllerResources& r) {
+                       diagrams::ControllerBlocks blocks;
+                       blocks.slider = r.MakeFixedSliders();
+                       blocks.tension = r.MakePolicyBlock("tau.policy", "tau_policy");
+                       return blocks;
+                     }});
+  registry.Register({"pi2", "pi_{ls,tau}: end-to-end",
+                     {{{"end-to-end.policy", Agent::kEndToEnd}}, false, SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
+                       diagrams::ControllerBlocks blocks;
+                       blocks.combined = r.MakePolicyBlock("end-to-end.policy", "end_to_end_policy");
+                       return blocks;
+                     }});
+  registry.Register({"pi3", "dpi_tau o dpi*_ls: tension agent on the Ipopt priors",
+                     {{{"tension-priors.policy", Agent::kTension}}, true, SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
+                       diagrams::ControllerBlocks blocks;
+                       blocks.slider = r.MakeSliderPriors();
+                       blocks.tension = r.MakePolicyBlock("tension-priors.policy", "tension_policy");
+                       return blocks;
+                     }});
+  registry.Register({"pi4", "dpi_tau o dpi_ls: tension agent on the slider agent",
+                     {{{"slider.policy", Agent::kSlider}, {"tension-slider.policy", Agent::kTension}},
+                      false,
+                      SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
+                       diagrams::ControllerBlocks blocks;
+                       blocks.slider = r.MakePolicyBlock("slider.policy", "slider_policy");
+                       blocks.tension = r.MakePolicyBlock("tension-slider.policy", "tension_policy");
+                       return blocks;
+                     }});
+  ControllerDefinition computed_torque{"computed-torque", "computed torque with the sliders fixed at 0",
+                                       {{}, false, SliderStart::kZero}, [](const ControllerResources& r) {
+                                         diagrams::ControllerBlocks blocks;
+                                         blocks.slider = r.MakeFixedSliders();
+                                         blocks.tension = r.MakeComputedTorque();
+                                         return blocks;
+                                       }};
+  computed_torque.compared_by_default = false;
+  registry.Register(std::move(computed_torque));
+  return registry;
+}
+
+}  // namespace rcdpr::experiments

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rcdpr::experiments {
+
+// The command line is wrong; a program prints the message and points at the command's --help
+// (exit status 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The flags of one command ("--name value" or "--name=value", and switches "--name"), with their
+// help text. Unknown flags, missing values, flags given twice and missing required flags are usage
+// errors; every message starts with the command ("rcdpr compare: ...").
+class CommandLine {
+ public:
+  struct Flag {
+    std::string name;        // without the dashes
+    std::string value_name;  // empty for a switch
+    std::string help;
+    std::string default_value;  // empty: none
+    bool required = false;
+  };
+
+  // `command`: how the command is invoked, e.g. "rcdpr compare" or "my_program simulate".
+  CommandLine(std::string command, std::string summary, std::vector<Flag> flags);
+
+  // Returns false when --help was given (the caller prints Usage() and exits 0).
+  bool Parse(const std::vector<std::string>& arguments);
+  std::string Usage() const;
+  const std::string& command() const { return command_; }
+
+  bool Has(const std::string& name) const;  // given, or with a default
+  bool GetSwitch(const std::string& name) const;
+  std::string Get(const std::string& name) const;
+  // An integer within [min, max] (decimal digits with an optional sign, nothing else).
+  long long GetInt(const std::string& name, long long min, long long max) const;
+  // A non-negative integer up to `max` (a seed: a leading '-' is an error, not a wrap-around).
+  std::uint64_t GetUnsigned(const std::string& name, std::uint64_t max = UINT64_MAX) const;
+  double GetDouble(const std::string& name) const;
+  // A comma-separated list of exactly `count` numbers ("x,y,phi").
+  std::vector<double> GetDoubles(const std::string& name, int count) const;
+  // A comma-separated list of names ("pi0,pi3"); empty items are an error.
+  std::vector<std::string> GetList(const std::string& name) const;
+
+ private:
+  const Flag& Find(const std::string& name) const;
+  [[noreturn]] void Fail(const std::string& name, const std::string& expectation, const std::string& text) const;
+
+  std::string command_;
+  std::string summary_;
+  std::vector<Flag> flags_;
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace rcdpr::experiments

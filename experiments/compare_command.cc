@@ -1,0 +1,91 @@
+#include "experiments/compare_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "experiments/command_line.h"
+#include "experiments/comparison.h"
+#include "experiments/comparison_report.h"
+#include "experiments/gnuplot.h"
+#include "experiments/shipped_files.h"
+#include "experiments/text_format.h"
+
+namespace rcdpr::experiments {
+namespace {
+
+
+CommandLine MakeCompareCommandLine(const std::string& command, const ControllerRegistry& registry) {
+  std::string controllers;
+  for (const ControllerDefinition& definition : registry.definitions()) {
+    std::string name = "  " + definition.name;
+    name.resize(std::max<std::size_t>(name.size() + 1, 7), ' ');
+    controllers += name + definition.description + (definition.compared_by_default ? "" : " (only with --only)") + "\n";
+  }
+  return CommandLine(
+      command,
+      "Runs controllers on the same seeded random references, each as one closed-loop diagram with its\n"
+      "slider and tension blocks in the slots (Fig. 8 of the paper for pi0-pi4):\n" +
+          controllers +
+          "in parallel (worker processes, each with its own Contexts: Debian's sequential MUMPS is not\n"
+          "thread-safe, so Ipopt solves run in parallel only in separate processes). Controllers that use\n"
+          "the slider priors share one solve of them per reference (they depend on the reference only) and\n"
+          "are each charged its CPU time. Prints mean and SD over the references of each metric and the\n"
+          "controller blocks' CPU time per control step; writes DIR/summary.csv (one row per controller and\n"
+          "reference), DIR/figure8.png (bars with SD) and DIR/trajectory_<controller>.png with its log for\n"
+          "the first reference.",
+      {{"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
+       {"policies", "DIR", "trained policies (the files the controllers declare)", ShippedPath("policies")},
+       {"trajectories", "N", "number of references", "100"},
+       {"seed", "N", "seed of the first reference (then +1, +2, ...)", "2000000"},
+       {"out", "DIR", "output directory (created if needed)", "out/compare"},
+       {"workers", "N", "worker processes (0: one per core)", "0"},
+       {"only", "LIST", "comma-separated controllers, in table order", Join(registry.DefaultComparison(), ",")},
+       {"baseline", "NAME", "the controller whose compute time the others' is compared with", "pi0"},
+       {"no-plot", "", "do not draw the figures", ""}});
+}
+
+}  // namespace
+
+int RunCompareCommand(const std::string& program, const ControllerRegistry& registry,
+                      const std::vector<std::string>& arguments) {
+  CommandLine line = MakeCompareCommandLine(program + " compare", registry);
+  if (!line.Parse(arguments)) {
+    std::cout << line.Usage();
+    return 0;
+  }
+  const std::string& command = line.command();
+  ComparisonSpec spec;
+  spec.references = static_cast<long>(line.GetInt("trajectories", 1, 1000000));
+  spec.workers = static_cast<int>(line.GetInt("workers", 0, 4096));
+  spec.first_seed = line.GetUnsigned("seed", UINT64_MAX - 1000000);
+  for (const std::string& name : line.GetList("only")) {
+    if (!registry.Has(name)) {
+      throw UsageError(command + ": --only: no controller '" + name + "' (registered: " + Join(registry.Names(), ",") + ")");
+    }
+    spec.controllers.push_back(name);
+  }
+  spec.policies_dir = line.Get("policies");
+  spec.figure_title_prefix = command;
+  const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
+  const std::filesystem::path directory = line.Get("out");
+  const bool plots = !line.GetSwitch("no-plot");
+  if (plots) spec.trajectory_dir = directory.string();
+  if (plots && !GnuplotAvailable()) {
+    std::printf("gnuplot not found: no figures (install gnuplot-nox); the CSV files are complete\n");
+  }
+  const ComparisonResult result = RunComparison(registry, config, spec);
+  const ComparisonStatistics statistics = CalcComparisonStatistics(result);
+  std::fputs(FormatComparisonTable(result, statistics, line.Get("baseline")).c_str(), stdout);
+  std::filesystem::create_directories(directory);
+  const std::string summary = (directory / "summary.csv").string();
+  WriteComparisonCsv(result, summary);
+  std::printf("wrote %s\n", summary.c_str());
+  if (plots && GnuplotAvailable()) {
+    PlotFigure8(result, statistics, directory.string());
+    std::printf("wrote %s and trajectory_<policy>.png\n", (directory / "figure8.png").string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace rcdpr::experiments

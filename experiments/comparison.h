@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiments/controller_registry.h"
+#include "experiments/controller_run.h"
+#include "experiments/experiment_config.h"
+
+namespace rcdpr::experiments {
+
+// What a comparison runs: the controllers (by registry name, in table order) on the same seeded
+// references first_seed, first_seed + 1, ...
+struct ComparisonSpec {
+  std::vector<std::string> controllers;
+  std::string policies_dir;  // the trained actors the controllers declare
+  long references = 100;
+  std::uint64_t first_seed = 2000000;
+  int workers = 0;  // worker processes; 0: one per core
+  // The first reference's closed-loop logs, trajectory_<controller>.csv (and .png with gnuplot),
+  // go to this folder; empty: none.
+  std::string trajectory_dir;
+  std::string figure_title_prefix = "rcdpr compare";  // "<prefix>: <controller> <description>"
+};
+
+// Every run of a comparison.
+struct ComparisonResult {
+  std::vector<std::string> controllers;
+  std::vector<std::string> descriptions;
+  std::vector<std::uint64_t> seeds;               // of the references
+  std::vector<std::vector<ControllerRun>> runs;   // [controller][reference]
+  int workers = 0;
+  double wall_time_s = 0.0;
+};
+
+// Runs every controller on every reference. Worker process w takes references w, w + workers, ...
+// and runs all controllers on each (each run in its own Context; Debian's sequential MUMPS, Ipopt's
+// linear solver, is not thread-safe, so Ipopt solves run in parallel only in separate processes):
+// the results do not depend on the number of workers. Controllers that declare the slider priors
+// share one solve per reference, each charged its CPU time; the trained actors are loaded once,
+// before the workers start. Throws std::invalid_argument for an unknown controller or a bad count
+// (UsageError-worthy input is the caller's to check), std::runtime_error naming the controller and
+// the reference when a run fails.
+ComparisonResult RunComparison(const ControllerRegistry& registry, const ExperimentConfig& config,
+                               const ComparisonSpec& spec);
+
+}  // namespace rcdpr::experiments
