@@ -33,18 +33,13 @@ const OutputPort& CommandPort(const System& block, const std::string& name, bool
 }
 
 // Connects every input port of `block` to the closed-loop signal of the same name.
-void ConnectInputs(DiagramBuilder* builder, const System& block, const std::map<std::string, const OutputPort*>& signals,
+void ConnectInputs(DiagramBuilder* builder, const System& block, const DiagramBuilder::Signals& signals,
                    const char* role) {
-  for (int i = 0; i < block.num_input_ports(); ++i) {
-    const auto& input = block.get_input_port(i);
-    const auto found = signals.find(input.get_name());
-    if (found == signals.end()) {
-      std::string offered;
-      for (const auto& [name, port] : signals) offered += (offered.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("ClosedLoop: input port '" + input.get_name() + "' of the " + role + " block '" +
-                                  block.get_name() + "' is not a closed-loop signal; it offers: " + offered);
-    }
-    builder->Connect(*found->second, input);
+  try {
+    builder->ConnectInputsByName(block, signals);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("ClosedLoop: the " + std::string(role) + " block '" + block.get_name() +
+                                "' takes an input that is not a closed-loop signal (" + e.what() + ")");
   }
 }
 
@@ -79,6 +74,7 @@ ClosedLoop::ClosedLoop(const systems::CdprConfig& config, ControllerBlocks block
   auto* limits = builder.AddNamedSystem(
       "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(kCables, robot.tension_min_n),
                                                               Eigen::VectorXd::Constant(kCables, robot.tension_max_n)));
+  tension_limits_ = limits;
   const Eigen::Matrix<double, 6, 1> sigmas =
       options.measurement_noise ? config.noise.sigmas : Eigen::Matrix<double, 6, 1>::Zero();
   auto* noise = builder.AddSystem<systems::MeasurementNoise>(sigmas, simulation.control_period_s);
@@ -87,7 +83,7 @@ ClosedLoop::ClosedLoop(const systems::CdprConfig& config, ControllerBlocks block
   builder.Connect(clamp_->get_output_port(0), plant_->GetInputPort("sliders"));
   builder.Connect(limits->get_output_port(0), plant_->GetInputPort("tensions"));
 
-  std::map<std::string, const OutputPort*> signals = {
+  DiagramBuilder::Signals signals = {
       {"desired_pose", &trajectory_->GetOutputPort("pose")},
       {"desired_velocity", &trajectory_->GetOutputPort("velocity")},
       {"desired_acceleration", &trajectory_->GetOutputPort("acceleration")},

@@ -42,9 +42,15 @@ struct ClosedLoopOptions {
 
 // The closed-loop rCDPR diagram: trajectory source -> controller blocks -> slider clamp (eq. 1) and
 // tension limits -> plant (eq. 2) -> measurement noise -> back to the controllers, plus a logger.
+// Between the tension block and the plant sits a Saturation named "tension_limits" that clips
+// every commanded tension into [robot.tension_min_n, robot.tension_max_n]: a controller never
+// drives the plant outside the limits, and the log's tau1..tau4 (like "realized_tensions") are
+// the clipped values. The slider commands go through the SliderClamp (speed limit and travel).
 // It exports every signal above, and "pose", "velocity" (true state) and "pose_quality" (kappa,
 // lambda at the true pose) as diagram outputs, so that it can be nested (e.g. in a learning
-// environment). Swapping a block is one argument.
+// environment). Swapping a block is one argument. Subsystem names: "trajectory", "plant",
+// "slider_clamp", "tension_limits", "measurement_noise", the blocks' own names, "log_signals" and
+// "log".
 class ClosedLoop {
  public:
   ClosedLoop(const systems::CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options = {});
@@ -71,6 +77,7 @@ class ClosedLoop {
   const systems::CdprPlant& plant() const { return *plant_; }
   const systems::BezierTrajectorySource& trajectory() const { return *trajectory_; }
   const systems::SliderClamp& slider_clamp() const { return *clamp_; }
+  const systems::System& tension_limits() const { return *tension_limits_; }
   // The blocks given (a combined block is both); null for an empty slot.
   const systems::System* slider_block() const { return slider_block_; }
   const systems::System* tension_block() const { return tension_block_; }
@@ -84,6 +91,7 @@ class ClosedLoop {
   const systems::CdprPlant* plant_ = nullptr;
   const systems::BezierTrajectorySource* trajectory_ = nullptr;
   const systems::SliderClamp* clamp_ = nullptr;
+  const systems::System* tension_limits_ = nullptr;
   const systems::VectorLogSink* log_ = nullptr;
   const systems::System* slider_block_ = nullptr;
   const systems::System* tension_block_ = nullptr;

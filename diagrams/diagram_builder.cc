@@ -27,15 +27,57 @@ void DiagramBuilder::Connect(const OutputPort& output, const InputPort& input) {
   connections_.push_back({&output, &input});
 }
 
+namespace {
+
+const OutputPort& OnlyOutputPort(const System& source, const std::string& other_end) {
+  if (source.num_output_ports() != 1) {
+    throw std::invalid_argument("DiagramBuilder::Connect: connecting system '" + source.get_name() + "' to " + other_end +
+                                " needs one output port on it (it has " + std::to_string(source.num_output_ports()) +
+                                "); connect a port instead");
+  }
+  return source.get_output_port(0);
+}
+
+const InputPort& OnlyInputPort(const System& destination, const std::string& other_end) {
+  if (destination.num_input_ports() != 1) {
+    throw std::invalid_argument("DiagramBuilder::Connect: connecting " + other_end + " to system '" +
+                                destination.get_name() + "' needs one input port on it (it has " +
+                                std::to_string(destination.num_input_ports()) + "); connect a port instead");
+  }
+  return destination.get_input_port(0);
+}
+
+}  // namespace
+
 void DiagramBuilder::Connect(const System& source, const System& destination) {
   CheckNotBuilt("DiagramBuilder::Connect");
-  if (source.num_output_ports() != 1 || destination.num_input_ports() != 1) {
-    throw std::invalid_argument("DiagramBuilder::Connect: connecting systems needs one output port on '" +
-                                source.get_name() + "' (it has " + std::to_string(source.num_output_ports()) +
-                                ") and one input port on '" + destination.get_name() + "' (it has " +
-                                std::to_string(destination.num_input_ports()) + "); connect ports instead");
+  const OutputPort& output = OnlyOutputPort(source, "system '" + destination.get_name() + "'");
+  Connect(output, OnlyInputPort(destination, "system '" + source.get_name() + "'"));
+}
+
+void DiagramBuilder::Connect(const System& source, const InputPort& input) {
+  CheckNotBuilt("DiagramBuilder::Connect");
+  Connect(OnlyOutputPort(source, input.Describe()), input);
+}
+
+void DiagramBuilder::Connect(const OutputPort& output, const System& destination) {
+  CheckNotBuilt("DiagramBuilder::Connect");
+  Connect(output, OnlyInputPort(destination, output.Describe()));
+}
+
+void DiagramBuilder::ConnectInputsByName(const System& block, const Signals& signals) {
+  CheckNotBuilt("DiagramBuilder::ConnectInputsByName");
+  for (int i = 0; i < block.num_input_ports(); ++i) {
+    const InputPort& input = block.get_input_port(i);
+    const auto found = signals.find(input.get_name());
+    if (found == signals.end()) {
+      std::string offered;
+      for (const auto& [name, port] : signals) offered += (offered.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("DiagramBuilder::ConnectInputsByName: " + input.Describe() +
+                                  " has no signal of its name; the signals are: " + offered);
+    }
+    Connect(*found->second, input);
   }
-  Connect(source.get_output_port(0), destination.get_input_port(0));
 }
 
 int DiagramBuilder::ExportInput(const InputPort& input, const std::string& name) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -44,8 +45,19 @@ class DiagramBuilder {
   }
 
   void Connect(const systems::OutputPort& output, const systems::InputPort& input);
-  // Connects the only output port of `source` to the only input port of `destination`.
+  // The same with a system in place of a port: its only output port (as the source) or its only
+  // input port (as the destination). Throws std::invalid_argument, naming the system and how many
+  // ports it has, when it has not exactly one.
   void Connect(const systems::System& source, const systems::System& destination);
+  void Connect(const systems::System& source, const systems::InputPort& input);
+  void Connect(const systems::OutputPort& output, const systems::System& destination);
+  // Output ports by name, e.g. {"measured_pose", &noise->GetOutputPort("measured_pose")}: the
+  // signals of a loop that blocks take by the names of their input ports.
+  using Signals = std::map<std::string, const systems::OutputPort*>;
+  // Connects every input port of `block` to the signal of the same name (how ClosedLoop wires its
+  // controller blocks). Throws std::invalid_argument naming the input port, the block and the
+  // signals there are, when a port has no signal of its name.
+  void ConnectInputsByName(const systems::System& block, const Signals& signals);
   // Exports `input` as a diagram input named `name`. Exporting several inputs under one name makes
   // one diagram input that feeds all of them. Returns the diagram input index.
   int ExportInput(const systems::InputPort& input, const std::string& name);

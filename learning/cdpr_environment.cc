@@ -139,7 +139,6 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
   builder.ExportOutput(reward->get_output_port(0), "reward");
   auto environment = builder.Build("environment_" + agent);
 
-  const diagrams::Diagram* environment_view = environment.get();
   const double period_s = config.simulation.control_period_s;
   const double side_m = robot.frame_side_m;
   const double max_error_m = spec.max_position_error_m;
@@ -148,11 +147,11 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
   // Resolved once: the hooks run every step.
   const systems::OutputPort* pose_port = &closed_loop->GetOutputPort("pose");
   const systems::OutputPort* desired_port = &closed_loop->GetOutputPort("desired_pose");
-  hooks.reset = [loop, environment_view, closed_loop, tracking, period_s, initial = spec.initial_sliders,
-                 on_reset = spec.on_reset](systems::Context* root, std::uint64_t seed) {
+  hooks.reset = [loop, closed_loop, tracking, period_s, initial = spec.initial_sliders, on_reset = spec.on_reset](
+                    const diagrams::Diagram& environment, systems::Context* root, std::uint64_t seed) {
     tracking->squared_error_sum_m2 = 0.0;
     tracking->steps = 0;
-    systems::Context& context = environment_view->GetMutableSubsystemContext(*closed_loop, root);
+    systems::Context& context = environment.GetMutableSubsystemContext(*closed_loop, root);
     loop->PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
     Eigen::Vector4d sliders = Eigen::Vector4d::Zero();
     if (initial) {
@@ -163,23 +162,26 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
       loop->PrepareEpisode(&context, seed, sliders);
     }
     tracking->reference_steps = static_cast<int>(std::ceil(loop->GetDuration(context) / period_s - 1e-9));
-    if (on_reset) on_reset(*environment_view, root, sliders);
+    if (on_reset) on_reset(environment, root, sliders);
   };
-  hooks.terminated = [environment_view, closed_loop, pose_port, desired_port, side_m,
-                      max_error_m](const systems::Context& root) {
-    const systems::Context& context = environment_view->GetSubsystemContext(*closed_loop, root);
+  hooks.terminated = [closed_loop, pose_port, desired_port, side_m, max_error_m](const diagrams::Diagram& environment,
+                                                                                  const systems::Context& root) {
+    const systems::Context& context = environment.GetSubsystemContext(*closed_loop, root);
     const Eigen::Vector3d pose = pose_port->Eval(context);
     const Eigen::Vector3d desired = desired_port->Eval(context);
     const bool outside = pose[0] < 0.0 || pose[1] < 0.0 || pose[0] > side_m || pose[1] > side_m;
     return outside || (desired - pose).head<2>().norm() > max_error_m || !pose.allFinite();
   };
-  hooks.truncated = [tracking](const systems::Context&, int steps) { return steps >= tracking->reference_steps; };
-  hooks.termination_reward = [tracking, per_step = spec.termination_reward_per_step](const systems::Context&,
-                                                                                    int steps) {
+  hooks.truncated = [tracking](const diagrams::Diagram&, const systems::Context&, int steps) {
+    return steps >= tracking->reference_steps;
+  };
+  hooks.termination_reward = [tracking, per_step = spec.termination_reward_per_step](
+                                 const diagrams::Diagram&, const systems::Context&, int steps) {
     return per_step * std::max(0, tracking->reference_steps - steps);
   };
-  hooks.after_step = [environment_view, closed_loop, pose_port, desired_port, tracking](const systems::Context& root) {
-    const systems::Context& context = environment_view->GetSubsystemContext(*closed_loop, root);
+  hooks.after_step = [closed_loop, pose_port, desired_port, tracking](const diagrams::Diagram& environment,
+                                                                      const systems::Context& root) {
+    const systems::Context& context = environment.GetSubsystemContext(*closed_loop, root);
     const double squared_error = (desired_port->Eval(context) - pose_port->Eval(context)).head<2>().squaredNorm();
     tracking->squared_error_sum_m2 += squared_error;
     ++tracking->steps;

@@ -42,7 +42,7 @@ void DiagramEnv::DoReset(uint64_t seed, Eigen::Ref<Eigen::VectorXd> observation)
   diagram_->SetDefaultContext(&context);
   // Hold the middle of the action box until the first step sets an action.
   action_port_->FixValue(&context, 0.5 * (action_low() + action_high()));
-  hooks_.reset(&context, seed);
+  hooks_.reset(*diagram_, &context, seed);
   simulator_->Initialize();
   steps_ = 0;
   observation = observation_port_->Eval(context);
@@ -56,10 +56,12 @@ void DiagramEnv::DoStep(const Eigen::Ref<const Eigen::VectorXd>& action, StepRes
   simulator_->AdvanceTo(steps_ * step_period_s_);
   result->observation = observation_port_->Eval(context);
   result->reward = reward_port_->Eval(context)[0];
-  result->terminated = hooks_.terminated(context);
-  if (result->terminated && hooks_.termination_reward) result->reward += hooks_.termination_reward(context, steps_);
-  result->truncated = !result->terminated && hooks_.truncated(context, steps_);
-  if (hooks_.after_step) hooks_.after_step(context);
+  result->terminated = hooks_.terminated(*diagram_, context);
+  if (result->terminated && hooks_.termination_reward) {
+    result->reward += hooks_.termination_reward(*diagram_, context, steps_);
+  }
+  result->truncated = !result->terminated && hooks_.truncated(*diagram_, context, steps_);
+  if (hooks_.after_step) hooks_.after_step(*diagram_, context);
 }
 
 }  // namespace rcdpr::learning

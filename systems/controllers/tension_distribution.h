@@ -18,7 +18,7 @@ struct TensionSolution {
 // the optimum is the point of the feasible interval of alpha closest to 0 (closed form).
 // When no alpha is feasible it takes the alpha that minimises the squared violation of the limits,
 // clips the tensions into them, and reports feasible = false; a degenerate P gives the minimum
-// tensions, infeasible.
+// tensions, infeasible. It keeps its own copy of the model (a block may hold one by value).
 class TensionDistribution {
  public:
   explicit TensionDistribution(const CdprModel& model) : model_(model) {}
@@ -26,7 +26,7 @@ class TensionDistribution {
   TensionSolution Solve(const PullingMap& pulling_map, const Eigen::Vector3d& wrench) const;
 
  private:
-  const CdprModel& model_;
+  CdprModel model_;
 };
 
 }  // namespace rcdpr::systems

@@ -91,8 +91,9 @@ TEST(ClosedLoop, RejectsBlocksWithUnknownInputsOrMissingOutputs) {
   unknown_input.slider = std::make_unique<systems::PassThrough>(4);
   EXPECT_THAT([&] { ClosedLoop loop(config, std::move(unknown_input)); },
               ThrowsMessage<std::invalid_argument>(HasSubstr(
-                  "input port 'u' of the slider block 'pass_through' is not a closed-loop signal; it offers: "
-                  "desired_acceleration, desired_pose")));
+                  "the slider block 'pass_through' takes an input that is not a closed-loop signal "
+                  "(DiagramBuilder::ConnectInputsByName: input port 'u' of system 'pass_through' has no signal of its "
+                  "name; the signals are: desired_acceleration, desired_pose")));
   // A combined block must command both, by name.
   EXPECT_THAT(
       [&] {

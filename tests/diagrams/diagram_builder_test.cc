@@ -52,6 +52,34 @@ TEST(DiagramBuilder, RejectsAnInputConnectedTwice) {
                         "and by output port 'y' of system 'b' and by diagram input 'external'"));
 }
 
+// A system stands for its only port on either end of a connection.
+TEST(DiagramBuilder, ConnectsASystemToAPortAndAPortToASystem) {
+  DiagramBuilder builder;
+  auto* source = builder.AddNamedSystem("source", std::make_unique<PassThrough>(1));
+  auto* adder = builder.AddNamedSystem("adder", std::make_unique<Adder>(2, 1));
+  auto* gain = builder.AddNamedSystem("gain", std::make_unique<Gain>(3.0, 1));
+  builder.Connect(*source, adder->get_input_port(0));
+  builder.Connect(*source, adder->get_input_port(1));
+  builder.Connect(adder->get_output_port(0), *gain);
+  builder.ExportInput(source->get_input_port(0), "u");
+  builder.ExportOutput(gain->get_output_port(0), "y");
+  auto diagram = builder.Build("mixed");
+  auto context = diagram->CreateDefaultContext();
+  diagram->get_input_port(0).FixValue(context.get(), Eigen::VectorXd::Constant(1, 2.0));
+  EXPECT_EQ(diagram->get_output_port(0).Eval(*context)[0], 12.0);  // 3 (2 + 2)
+}
+
+TEST(DiagramBuilder, NamesTheSystemWithoutASinglePort) {
+  DiagramBuilder builder;
+  auto* adder = builder.AddNamedSystem("adder", std::make_unique<Adder>(2, 1));
+  auto* gain = builder.AddNamedSystem("gain", std::make_unique<Gain>(3.0, 1));
+  EXPECT_THAT([&] { builder.Connect(gain->get_output_port(0), *adder); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "connecting output port 'y' of system 'gain' to system 'adder' needs one input port on it (it has 2)")));
+  EXPECT_THAT([&] { builder.Connect(*gain, *adder); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("connecting system 'gain' to system 'adder' needs one input port on it (it has 2)")));
+}
+
 TEST(DiagramBuilder, RejectsForeignSystems) {
   PassThrough foreign(1);
   foreign.set_name("stranger");

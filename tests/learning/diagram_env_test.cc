@@ -42,11 +42,15 @@ std::unique_ptr<diagrams::Diagram> IntegratorDiagram() {
 
 DiagramEnv::Hooks Hooks(int steps) {
   DiagramEnv::Hooks hooks;
-  hooks.reset = [](systems::Context* root, std::uint64_t seed) {
-    root->get_mutable_subcontext(0).SetContinuousState(Eigen::VectorXd::Constant(1, 0.1 * seed));
+  // The hooks reach the subsystems through the diagram they are given.
+  hooks.reset = [](const diagrams::Diagram& diagram, systems::Context* root, std::uint64_t seed) {
+    const systems::System& integrator = diagram.GetSubsystemByName("integrator");
+    diagram.GetMutableSubsystemContext(integrator, root).SetContinuousState(Eigen::VectorXd::Constant(1, 0.1 * seed));
   };
-  hooks.terminated = [](const systems::Context& root) { return root.get_continuous_state()[0] > 1.0; };
-  hooks.truncated = [steps](const systems::Context&, int step) { return step >= steps; };
+  hooks.terminated = [](const diagrams::Diagram&, const systems::Context& root) {
+    return root.get_continuous_state()[0] > 1.0;
+  };
+  hooks.truncated = [steps](const diagrams::Diagram&, const systems::Context&, int step) { return step >= steps; };
   return hooks;
 }
 
@@ -58,7 +62,7 @@ TEST(DiagramEnv, HoldsTheClippedActionForOnePeriod) {
   EXPECT_DOUBLE_EQ(env.Reset(2)[0], 0.2);
   const StepResult& first = env.Step(Eigen::VectorXd::Constant(1, 0.4));
   EXPECT_NEAR(first.observation[0], 0.2 + 0.5 * 0.4, 1e-12);
-  EXPECT_NEAR(first.reward, -0.4, 1e-12);
+  EXPECT_NEAR(first.reward, -0.4, 1e-12);  // read after the step: -x(t + 1), not -x(t) = -0.2
   EXPECT_FALSE(first.terminated || first.truncated);
   const StepResult& second = env.Step(Eigen::VectorXd::Constant(1, -5.0));  // clipped to -1
   EXPECT_NEAR(second.observation[0], 0.4 - 0.5, 1e-12);
