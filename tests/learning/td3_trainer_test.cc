@@ -194,6 +194,38 @@ TEST(Td3Trainer, EvaluatesPeriodicallyAndKeepsTheBestActor) {
   EXPECT_EQ(again.mean_return, evaluations[1].mean_return);
 }
 
+// Rewards 1, 2, 3 whatever the actions; truncated after three steps.
+class CountingRewardEnv final : public Environment {
+ public:
+  CountingRewardEnv() : Environment(1, Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)) {}
+
+ private:
+  void DoReset(uint64_t, Eigen::Ref<Eigen::VectorXd> observation) override {
+    step_ = 0;
+    observation.setZero();
+  }
+  void DoStep(const Eigen::Ref<const Eigen::VectorXd>&, StepResult* result) override {
+    ++step_;
+    result->observation.setConstant(step_);
+    result->reward = step_;
+    result->terminated = false;
+    result->truncated = step_ == 3;
+  }
+  int step_ = 0;
+};
+
+TEST(Td3Trainer, EvaluationsReportTheDiscountedReturnToo) {
+  CountingRewardEnv env;
+  Td3Config config = SmallConfig();
+  config.discount = 0.5;
+  Td3Trainer trainer(&env, config);
+  const EvaluationReport report = trainer.Evaluate();
+  ASSERT_EQ(report.discounted_returns.size(), 2u);
+  EXPECT_EQ(report.returns[0], 6.0);                       // 1 + 2 + 3
+  EXPECT_EQ(report.discounted_returns[0], 2.75);           // 1 + 0.5 * 2 + 0.25 * 3
+  EXPECT_EQ(report.mean_discounted_return, 2.75);
+}
+
 TEST(Td3Trainer, AFinalEvaluationCanBecomeTheBest) {
   PendulumEnv env;
   Td3Config config = SmallConfig();

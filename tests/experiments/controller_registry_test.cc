@@ -1,0 +1,77 @@
+#include "experiments/controller_registry.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "experiments/built_in_controllers.h"
+#include "experiments/controller_resources.h"
+
+namespace rcdpr::experiments {
+namespace {
+
+using learning::Agent;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+diagrams::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resources) {
+  diagrams::ControllerBlocks blocks;
+  blocks.slider = resources.MakeFixedSliders();
+  blocks.tension = resources.MakeComputedTorque();
+  return blocks;
+}
+
+TEST(ControllerRegistry, HoldsThePaperPoliciesWithWhatTheyNeed) {
+  const ControllerRegistry registry = BuiltInControllers();
+  EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque"}));
+  EXPECT_EQ(registry.DefaultComparison(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4"}));
+  const ControllerNeeds& pi0 = registry.Get("pi0").needs;
+  EXPECT_TRUE(pi0.slider_priors);
+  EXPECT_TRUE(pi0.actors.empty());
+  EXPECT_EQ(pi0.slider_start, SliderStart::kInitialPoint);
+  const ControllerNeeds& pi1 = registry.Get("pi1").needs;
+  ASSERT_EQ(pi1.actors.size(), 1u);
+  EXPECT_EQ(pi1.actors[0].file, "tau.policy");
+  EXPECT_EQ(pi1.actors[0].agent, Agent::kTau);
+  EXPECT_EQ(pi1.slider_start, SliderStart::kZero);
+  const ControllerNeeds& pi4 = registry.Get("pi4").needs;
+  ASSERT_EQ(pi4.actors.size(), 2u);
+  EXPECT_EQ(pi4.actors[0].agent, Agent::kSlider);
+  EXPECT_EQ(pi4.actors[1].file, "tension-slider.policy");
+  EXPECT_FALSE(pi4.slider_priors);
+  EXPECT_TRUE(registry.Get("pi3").needs.slider_priors);
+}
+
+TEST(ControllerRegistry, AUserControllerJoinsAfterThePapers) {
+  ControllerRegistry registry = BuiltInControllers();
+  registry.Register({"my-ct_2.0", "computed torque, registered by a user", {}, ComputedTorqueBlocks});
+  EXPECT_TRUE(registry.Has("my-ct_2.0"));
+  EXPECT_EQ(registry.DefaultComparison().back(), "my-ct_2.0");
+  EXPECT_EQ(registry.Get("my-ct_2.0").description, "computed torque, registered by a user");
+}
+
+TEST(ControllerRegistry, RejectsBadRegistrations) {
+  ControllerRegistry registry = BuiltInControllers();
+  auto rejects = [&](ControllerDefinition definition, const std::string& message) {
+    EXPECT_THAT([&] { registry.Register(definition); }, ThrowsMessage<std::invalid_argument>(HasSubstr(message)))
+        << definition.name;
+  };
+  rejects({"", "x", {}, ComputedTorqueBlocks}, "a name is letters, digits");
+  rejects({"my pd", "x", {}, ComputedTorqueBlocks}, "controller 'my pd': a name is letters, digits");
+  rejects({"a,b", "x", {}, ComputedTorqueBlocks}, "a name is letters, digits");
+  rejects({"open-loop", "x", {}, ComputedTorqueBlocks}, "reserved for simulate's replay");
+  rejects({"pi3", "x", {}, ComputedTorqueBlocks}, "controller 'pi3' is already registered");
+  rejects({"mine", "", {}, ComputedTorqueBlocks}, "needs a one-line description");
+  rejects({"mine", "two\nlines", {}, ComputedTorqueBlocks}, "needs a one-line description");
+  rejects({"mine", "x", {}, nullptr}, "needs a factory");
+  rejects({"mine", "x", {{{"", Agent::kTau}}}, ComputedTorqueBlocks}, "an actor without a file name");
+  EXPECT_EQ(registry.Names().size(), 6u);
+}
+
+TEST(ControllerRegistry, NamesTheRegisteredControllersForAnUnknownOne) {
+  EXPECT_THAT([] { BuiltInControllers().Get("pi9"); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, computed-torque)")));
+}
+
+}  // namespace
+}  // namespace rcdpr::experiments
