@@ -1,0 +1,18 @@
+# An outside project that needs rcdpr::learning only: the package's components find what that
+# needs, and neither Ipopt nor NLopt (nor the optim library).
+cmake_minimum_required(VERSION 3.22)
+project(rcdpr_learning_only LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+enable_testing()
+find_package(rcdpr REQUIRED COMPONENTS learning)
+foreach(absent rcdpr::optim rcdpr::experiments PkgConfig::IPOPT NLopt::nlopt)
+  if(TARGET ${absent})
+    message(FATAL_ERROR "find_package(rcdpr COMPONENTS learning) defined ${absent}")
+  endif()
+endforeach()
+if(NOT rcdpr_learning_FOUND OR NOT TARGET rcdpr::learning)
+  message(FATAL_ERROR "find_package(rcdpr COMPONENTS learning) did not give rcdpr::learning")
+endif()
+add_executable(learning_only learning_only.cc)
+target_link_libraries(learning_only PRIVATE rcdpr::learning)
+add_test(NAME learning_only COMMAND learning_only)

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "systems/cdpr/cdpr_model.h"
+#include "systems/controllers/tension_distribution.h"
+#include "systems/framework/leaf_system.h"
+
+// A controller of one's own, as a user of the installed rcdpr package writes it: a PD law on the
+// pose error, w = Kp (x_d - x) + Kd (x_d' - x'), without the model's feed-forward, whose wrench
+// the library's minimum-norm TensionDistribution turns into cable tensions, every control period.
+// Gains: x and y at 15 rad/s, critically damped together with the platform's own damping (0.1 kg,
+// 1 N s/m: Kp = m w^2, Kd = 2 m w - D), well inside the 50 ms sampling; phi at 15 rad/s on its own
+// damping. Without feed-forward it lags the reference by about D v / Kp (4 mm at 0.1 m/s).
+// Ports: inputs "desired_pose", "desired_velocity", "measured_pose", "measured_velocity" (3 each),
+// "realized_sliders" (4); output "tension_command" (4, N). State: the held tensions.
+class PdTensionController final : public rcdpr::systems::LeafSystem {
+ public:
+  PdTensionController(const rcdpr::systems::CdprModel& model, double control_period_s);
+
+ private:
+  void Update(const rcdpr::systems::Context& context, Eigen::Ref<Eigen::VectorXd> tensions) const;
+
+  rcdpr::systems::CdprModel model_;
+  rcdpr::systems::TensionDistribution distribution_;
+  Eigen::Vector3d position_gain_;  // N/m, N/m, N m/rad
+  Eigen::Vector3d velocity_gain_;  // N s/m, N s/m, N m s/rad
+};
