@@ -3,6 +3,7 @@
 #   cmake -DEXIT_CODE=<n> [-DMATCH=<regex>] [-DNO_MATCH=<regex>] -P RcdprRunCommand.cmake -- <command> [<arg>...]
 # Fails unless the command exits with status EXIT_CODE (default 0), its standard output and error
 # together match MATCH (when given) and do not match NO_MATCH (when given). Prints the output.
+cmake_minimum_required(VERSION 3.22)
 if(NOT DEFINED EXIT_CODE)
   set(EXIT_CODE 0)
 endif()
@@ -16,7 +17,8 @@ foreach(i RANGE ${last})
     set(after_separator TRUE)
   endif()
 endforeach()
-if(NOT command)
+list(LENGTH command length)
+if(length EQUAL 0)
   message(FATAL_ERROR "RcdprRunCommand: no command after --")
 endif()
 execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)

@@ -15,3 +15,12 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cc "${snippet}")
 add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cc)
 target_link_libraries(readme_example PRIVATE rcdpr::diagrams rcdpr_compile_options)
 add_test(NAME readme_example COMMAND readme_example)
+
+# The README's other blocks are copies or excerpts of files that ctest builds and runs: they must
+# agree with them.
+add_test(NAME readme_copies_agree_with_their_files
+  COMMAND ${CMAKE_COMMAND} -DREADME=${readme} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_copies.cmake)
+if(RCDPR_BUILD_EXAMPLES)
+  # The rCDPR loop wired by hand (the README's first use) tracks as rcdpr simulate --seed 1 does.
+  rcdpr_add_command_test(NAME example_cdpr_by_hand MATCH "position RMSE 0\\.6[0-9]+ mm" COMMAND cdpr_by_hand)
+endif()
