@@ -3,6 +3,7 @@ rcdpr_add_library(systems
     framework/context.cc
     framework/context_tree_builder.cc
     framework/graphviz_text.cc
+    framework/instruction_set.cc
     framework/input_port.cc
     framework/leaf_system.cc
     framework/output_port.cc
@@ -48,6 +49,7 @@ rcdpr_add_library(systems
     framework/context.h
     framework/context_tree_builder.h
     framework/graphviz_text.h
+    framework/instruction_set.h
     framework/input_port.h
     framework/leaf_system.h
     framework/output_port.h
@@ -88,3 +90,7 @@ rcdpr_add_library(systems
     controllers/computed_torque_controller.h
     controllers/tension_distribution.h
   DEPENDS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial yaml-cpp)
+# The instruction set the build uses, for the check before main (systems/framework/instruction_set.h).
+# The file is compiled on its own (per-source definitions keep it out of the unity batches) and
+# linked into every program that uses a System: system.cc refers to it.
+set_source_files_properties(framework/instruction_set.cc PROPERTIES COMPILE_DEFINITIONS "RCDPR_SIMD_NAME=\"${RCDPR_SIMD}\"")

@@ -4,9 +4,14 @@
 
 #include "systems/framework/context_tree_builder.h"
 #include "systems/framework/graphviz_text.h"
+#include "systems/framework/instruction_set.h"
 #include "systems/framework/leaf_system.h"
 
 namespace rcdpr::systems {
+
+// Links the instruction-set check (run before main) into every program that has a System.
+[[maybe_unused]] const char* const kBuildInstructionSet = BuildInstructionSet();
+
 System::System(std::string name) : name_(std::move(name)) {}
 
 System::~System() = default;
