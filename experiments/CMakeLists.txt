@@ -25,7 +25,9 @@ rcdpr_add_library(experiments
     slider_swap.cc
     text_format.cc
     trained_actors.cc
+    training_folder.cc
     training_record.cc
+    training_setting.cc
     trajectory_figure.cc
     worker_processes.cc
   HEADERS
@@ -52,7 +54,9 @@ rcdpr_add_library(experiments
     slider_swap.h
     text_format.h
     trained_actors.h
+    training_folder.h
     training_record.h
+    training_setting.h
     trajectory_figure.h
     worker_processes.h
   DEPENDS rcdpr::optim rcdpr::learning)

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "experiments/training_setting.h"
 #include "optim/slider_prior_block.h"
 #include "systems/controllers/computed_torque_controller.h"
 
@@ -36,9 +37,11 @@ learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, A
       prior = block.get();
       spec.slider_block = std::move(block);
     } else {
-      spec.slider_block = std::make_unique<learning::PolicyBlock>(
-          learning::ActorPolicy::Load(slider_policy, learning::kObservationSize, learning::ActionSizeOf(Agent::kSlider)), model,
-          learning::ActionOutputsOf(Agent::kSlider), period, "slider_policy");
+      const learning::ActorPolicy policy =
+          learning::ActorPolicy::Load(slider_policy, learning::kObservationSize, learning::ActionSizeOf(Agent::kSlider));
+      CheckActorFits(policy, slider_policy, Agent::kSlider, config);
+      spec.slider_block = std::make_unique<learning::PolicyBlock>(policy, model, learning::ActionOutputsOf(Agent::kSlider),
+                                                                  period, "slider_policy");
     }
   }
   if (prior != nullptr) {

@@ -10,7 +10,9 @@
 #include "experiments/agent_environment.h"
 #include "experiments/gnuplot.h"
 #include "experiments/text_format.h"
+#include "experiments/training_folder.h"
 #include "experiments/training_record.h"
+#include "experiments/training_setting.h"
 #include "learning/td3_trainer.h"
 #include "systems/io/atomic_file.h"
 
@@ -29,9 +31,20 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
   learning::CdprEnvironment evaluation = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
   learning::Td3Trainer trainer(training.env.get(), td3, evaluation.env.get());
   const std::filesystem::path directory = spec.out_dir;
+  const std::string setting = FormatSettingFields(TrainingFields(config, spec.agent, spec.slider_policy));
   TrainingRecord record;
   if (!spec.resume.empty()) {
     const learning::CheckpointMetadata stored = trainer.LoadCheckpoint(spec.resume);
+    const auto recorded = stored.strings.find(kTrainingSettingKey);
+    if (recorded == stored.strings.end()) {
+      throw std::runtime_error(spec.resume + ": records no training setting (written before checkpoints did), so it "
+                               "cannot be checked against this configuration; start a new run");
+    }
+    const std::string differences =
+        DescribeSettingDifferences(ParseSettingFields(recorded->second), ParseSettingFields(setting));
+    if (!differences.empty()) {
+      throw std::runtime_error(spec.resume + ": trained with another configuration (" + differences + ")");
+    }
     try {
       record.RestoreFrom(stored);
     } catch (const std::exception& e) {
@@ -40,12 +53,13 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
   }
   const int first_episode = trainer.episodes_completed();
 
-  std::filesystem::create_directories(directory);
+  const TrainingFolder folder(spec.out_dir, spec.resume, spec.overwrite);
   learning::CheckpointMetadata metadata;
   metadata.strings["agent"] = agent_name;
   metadata.strings["config"] = spec.config_path;
   metadata.strings["seed"] = std::to_string(spec.seed);
   metadata.strings["slider_policy"] = spec.slider_policy;
+  RecordDeploymentFields(config, &metadata);
   learning::PolicyBlock::StoreScaling(
       learning::MakeObservationScaling(config.cdpr.robot, config.cdpr.trajectory.peak_speed_m_per_s,
                                        config.learning.scales),
@@ -55,6 +69,7 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
   auto path = [&](const char* name) { return (directory / name).string(); };
   auto save = [&] {
     learning::CheckpointMetadata checkpoint_metadata = metadata;
+    checkpoint_metadata.strings[kTrainingSettingKey] = setting;
     record.StoreIn(elapsed_s(), &checkpoint_metadata);
     trainer.SaveCheckpoint(path("checkpoint.ckpt"), checkpoint_metadata);
     trainer.MakePolicy(metadata).Save(path("policy.policy"));

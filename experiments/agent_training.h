@@ -19,15 +19,21 @@ struct AgentTrainingSpec {
   std::optional<int> episodes;     // default: Table I's, or the configuration's override
   std::string resume;              // a checkpoint to continue from (same configuration)
   std::string out_dir;
+  // Replace a run that out_dir already holds (else that is an error, unless this run resumes it).
+  bool overwrite = false;
   std::string config_path;         // recorded in the checkpoint and the policies
   std::string command;             // the command line, recorded in training.txt
 };
 
 // Trains `spec.agent` with TD3 (learning::Td3Trainer) on its environment (MakeAgentEnvironment)
-// and the agent's settings of config.learning, evaluating on the held-out references, and writes
-// into spec.out_dir: checkpoint.ckpt (resumable; every learning.checkpoint_every_episodes episodes
+// and the agent's settings of config.learning, evaluating on the held-out references. The folder
+// spec.out_dir is locked for the run (TrainingFolder: one run at a time, an earlier run kept
+// unless resumed or overwritten); a resumed checkpoint must have been trained with this
+// configuration (TrainingFields: a difference is an error naming the fields). It writes into
+// spec.out_dir: checkpoint.ckpt (resumable; every learning.checkpoint_every_episodes episodes
 // and at the end), policy.policy (the latest actor), best.policy (the best on the held-out
-// references, the last evaluation at the end of training included), learning_curve.csv and
+// references, the last evaluation at the end of training included; both record the agent and
+// the robot they were trained with, see CheckActorFits), learning_curve.csv and
 // evaluations.csv (TrainingRecord, continued across resumes), learning_curve.png (with gnuplot)
 // and training.txt, all atomically. `report` receives a progress line every 10 episodes and after
 // every evaluation. Returns the text of training.txt.

@@ -25,7 +25,7 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
     result.controllers.push_back(name);
     result.descriptions.push_back(controllers.back()->description);
   }
-  const TrainedActors actors = TrainedActors::Load(spec.policies_dir, controllers);
+  const TrainedActors actors = TrainedActors::Load(spec.policies_dir, controllers, config);
   const long count = spec.references;
   for (long t = 0; t < count; ++t) result.seeds.push_back(spec.first_seed + static_cast<std::uint64_t>(t));
   result.runs.assign(controllers.size(), std::vector<ControllerRun>(count));

@@ -27,7 +27,7 @@ int RunGraphCommand(const std::string& program, const ControllerRegistry& regist
   if (!registry.Has(name)) throw UsageError(line.command() + ": --controller: no controller '" + name + "'");
   const ControllerDefinition& controller = registry.Get(name);
   const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
-  const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&controller});
+  const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&controller}, config);
   const ControllerResources resources(config, controller, actors, nullptr);
   const diagrams::ClosedLoop loop(config.cdpr, controller.make_blocks(resources));
   std::cout << loop.diagram().GetGraphvizString();

@@ -164,7 +164,7 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
     context = &replay.simulator->get_context();
   } else {
     const ControllerDefinition definition = WithSliders(registry.Get(controller), sliders);
-    const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&definition});
+    const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&definition}, config);
     ControllerSimulationOptions options;
     options.measurement_noise = !line.GetSwitch("no-noise");
     options.play_back_shared_priors = false;

@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "experiments/training_setting.h"
 #include "learning/observation.h"
 
 namespace rcdpr::experiments {
 
-TrainedActors TrainedActors::Load(const std::string& directory, const std::vector<const ControllerDefinition*>& controllers) {
+TrainedActors TrainedActors::Load(const std::string& directory, const std::vector<const ControllerDefinition*>& controllers,
+                                  const ExperimentConfig& config) {
   TrainedActors trained;
   trained.directory_ = directory;
   std::vector<std::pair<const ControllerDefinition*, ActorFile>> wanted;
@@ -33,9 +35,10 @@ TrainedActors TrainedActors::Load(const std::string& directory, const std::vecto
       throw std::runtime_error(path.string() + ": no such policy file (the chosen controllers need " + needed +
                                "; make them with rcdpr train)");
     }
-    trained.actors_.emplace(
-        actor.file, Entry{actor.agent, std::make_shared<const learning::ActorPolicy>(learning::ActorPolicy::Load(
-                                           path.string(), learning::kObservationSize, learning::ActionSizeOf(actor.agent)))});
+    auto policy = std::make_shared<const learning::ActorPolicy>(
+        learning::ActorPolicy::Load(path.string(), learning::kObservationSize, learning::ActionSizeOf(actor.agent)));
+    CheckActorFits(*policy, path.string(), actor.agent, config);
+    trained.actors_.emplace(actor.file, Entry{actor.agent, std::move(policy)});
   }
   return trained;
 }

@@ -1,8 +1,9 @@
 // rcdpr: the command-line tool. simulate, graph and compare come from the experiments library
 // (the same commands a program of one's own offers with experiments::ExperimentMain); train and
-// prior are the tool's own.
+// prior and convert-policy are the tool's own.
 #include <vector>
 
+#include "examples/rcdpr/convert_policy_command.h"
 #include "examples/rcdpr/prior_command.h"
 #include "examples/rcdpr/train_command.h"
 #include "experiments/built_in_controllers.h"
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   std::vector<Subcommand> subcommands = rcdpr::experiments::ExperimentSubcommands(registry);
   subcommands.insert(subcommands.end() - 1,
                      {{"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
-                      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain}});
+                      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
+                      {"convert-policy", "record the robot an older policy file was trained with",
+                       rcdpr::tool::RunConvertPolicy}});
   return rcdpr::experiments::RunSubcommands(argc, argv, subcommands);
 }

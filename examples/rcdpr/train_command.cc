@@ -33,6 +33,7 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
        {"seed", "N", "training seed (networks, noise, replay, episode references)", "0"},
        {"episodes", "N", "episodes to train (default: Table I, or the configuration)", ""},
        {"resume", "CKPT", "continue from this checkpoint (same configuration)", ""},
+       {"force", "", "replace the run DIR holds (else refused unless --resume continues it)", ""},
        {"slider-policy", "FILE", "tension agent: sliders from this slider policy (pi4) instead of the priors", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
@@ -52,6 +53,7 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
   if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 10000000));
   if (line.Has("resume")) spec.resume = line.Get("resume");
   spec.out_dir = line.Get("out");
+  spec.overwrite = line.GetSwitch("force");
   spec.config_path = line.Get("config");
   spec.command = line.command();
   for (const std::string& argument : arguments) spec.command += " " + argument;

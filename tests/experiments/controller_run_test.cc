@@ -103,7 +103,7 @@ TEST_F(ControllerRunTest, RejectsControllersThatLeaveASlotEmpty) {
                                   }};
   EXPECT_THAT([&] { ControllerSimulation run(half, config_, no_actors_, &reference_); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("controller 'half' leaves the slider slot empty")));
-  const TrainedActors actors = TrainedActors::Load(test::ShippedPolicies(), {&registry_.Get("pi2")});
+  const TrainedActors actors = TrainedActors::Load(test::ShippedPolicies(), {&registry_.Get("pi2")}, test::ShippedExperimentConfig());
   EXPECT_THAT([&] { ControllerSimulation run(WithSliders(registry_.Get("pi2"), SliderSwap::kFixed), config_, actors, &reference_); },
               ThrowsMessage<std::invalid_argument>(HasSubstr(
                   "controller 'pi2' commands its sliders from one combined block: there is no slider slot to refill")));
