@@ -32,15 +32,15 @@ int main(int argc, char** argv) {
   diagrams::DiagramBuilder builder;
   auto* reference = builder.AddSystem<systems::BezierTrajectorySource>(model, config.trajectory);
   auto* plant = builder.AddSystem<systems::CdprPlant>(model);
-  auto* clamp = builder.AddSystem<systems::SliderClamp>(config.simulation.dynamics_period_s,
-                                                        -robot.slider_speed_limit_m_per_s, robot.slider_speed_limit_m_per_s,
-                                                        robot.slider_min_m, robot.slider_max_m);
+  auto* clamp =
+      builder.AddSystem<systems::SliderClamp>(config.simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
+                                              robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
   auto* limits = builder.AddNamedSystem(
       "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(4, robot.tension_min_n),
                                                               Eigen::VectorXd::Constant(4, robot.tension_max_n)));
   auto* noise = builder.AddSystem<systems::MeasurementNoise>(config.noise.sigmas, control_period_s);
-  auto* sliders = builder.AddNamedSystem("fixed_sliders", std::make_unique<systems::ConstantVectorSource>(
-                                                              Eigen::Vector4d::Zero()));
+  auto* sliders =
+      builder.AddNamedSystem("fixed_sliders", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero()));
   auto* controller = builder.AddSystem<systems::ComputedTorqueController>(model, config.controller, control_period_s);
   auto* log = builder.AddSystem<systems::VectorLogSink>(6, config.simulation.log_period_s);
 

@@ -10,7 +10,8 @@ namespace rcdpr::experiments {
 
 using learning::Agent;
 
-learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent agent, const std::string& slider_policy) {
+learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent agent,
+                                               const std::string& slider_policy) {
   const systems::CdprConfig& cdpr = config.cdpr;
   const systems::CdprModel model(cdpr.robot);
   const double period = cdpr.simulation.control_period_s;
@@ -37,16 +38,17 @@ learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, A
       prior = block.get();
       spec.slider_block = std::move(block);
     } else {
-      const learning::ActorPolicy policy =
-          learning::ActorPolicy::Load(slider_policy, learning::kObservationSize, learning::ActionSizeOf(Agent::kSlider));
+      const learning::ActorPolicy policy = learning::ActorPolicy::Load(slider_policy, learning::kObservationSize,
+                                                                       learning::ActionSizeOf(Agent::kSlider));
       CheckActorFits(policy, slider_policy, Agent::kSlider, config);
-      spec.slider_block = std::make_unique<learning::PolicyBlock>(policy, model, learning::ActionOutputsOf(Agent::kSlider),
-                                                                  period, "slider_policy");
+      spec.slider_block = std::make_unique<learning::PolicyBlock>(
+          policy, model, learning::ActionOutputsOf(Agent::kSlider), period, "slider_policy");
     }
   }
   if (prior != nullptr) {
     // The priors start warm from the initial-point optimum.
-    spec.on_reset = [prior](const diagrams::Diagram& environment, systems::Context* root, const Eigen::Vector4d& sliders) {
+    spec.on_reset = [prior](const diagrams::Diagram& environment, systems::Context* root,
+                            const Eigen::Vector4d& sliders) {
       prior->SetInitialSolution(&environment.GetMutableSubsystemContext(*prior, root), sliders);
     };
   }

@@ -37,7 +37,8 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
     const learning::CheckpointMetadata stored = trainer.LoadCheckpoint(spec.resume);
     const auto recorded = stored.strings.find(kTrainingSettingKey);
     if (recorded == stored.strings.end()) {
-      throw std::runtime_error(spec.resume + ": records no training setting (written before checkpoints did), so it "
+      throw std::runtime_error(spec.resume +
+                               ": records no training setting (written before checkpoints did), so it "
                                "cannot be checked against this configuration; start a new run");
     }
     const std::string differences =
@@ -87,9 +88,10 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
     const int done = episode.episode + 1;
     if (done % 10 == 0 || done == td3.episodes) {
       const double eta_s = elapsed_s() * (td3.episodes - done) / std::max(1, done - first_episode);
-      report(StringPrintf("rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %.0f s",
-                    agent_name.c_str(), done, td3.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
-                    episode.steps_per_second, eta_s));
+      report(StringPrintf(
+          "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %.0f s",
+          agent_name.c_str(), done, td3.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
+          episode.steps_per_second, eta_s));
       rmse_sum = 0.0;
       rmse_count = 0;
     }
@@ -105,9 +107,9 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
     before_evaluation = after;
     record.AddEvaluation(evaluated, rmse_mm);
     if (evaluated.is_best) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
-    report(StringPrintf("rcdpr train %s: evaluation after %lld steps: mean return %.2f, rmse %.2f mm%s", agent_name.c_str(),
-                  static_cast<long long>(evaluated.env_steps), evaluated.mean_return, rmse_mm,
-                  evaluated.is_best ? " (best so far)" : ""));
+    report(StringPrintf("rcdpr train %s: evaluation after %lld steps: mean return %.2f, rmse %.2f mm%s",
+                        agent_name.c_str(), static_cast<long long>(evaluated.env_steps), evaluated.mean_return, rmse_mm,
+                        evaluated.is_best ? " (best so far)" : ""));
     return true;
   };
   const learning::TrainingSummary summary = trainer.Train(callbacks);

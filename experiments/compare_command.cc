@@ -14,7 +14,6 @@
 namespace rcdpr::experiments {
 namespace {
 
-
 CommandLine MakeCompareCommandLine(const std::string& command, const ControllerRegistry& registry) {
   std::string controllers;
   for (const ControllerDefinition& definition : registry.definitions()) {
@@ -61,7 +60,8 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   spec.first_seed = line.GetUnsigned("seed", UINT64_MAX - 1000000);
   for (const std::string& name : line.GetList("only")) {
     if (!registry.Has(name)) {
-      throw UsageError(command + ": --only: no controller '" + name + "' (registered: " + Join(registry.Names(), ",") + ")");
+      throw UsageError(command + ": --only: no controller '" + name + "' (registered: " + Join(registry.Names(), ",") +
+                       ")");
     }
     spec.controllers.push_back(name);
   }

@@ -51,13 +51,14 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
           for (std::size_t c = 0; c < controllers.size(); ++c) {
             const std::string log_csv =
                 t == 0 && !spec.trajectory_dir.empty()
-                    ? (std::filesystem::path(spec.trajectory_dir) / ("trajectory_" + controllers[c]->name + ".csv")).string()
+                    ? (std::filesystem::path(spec.trajectory_dir) / ("trajectory_" + controllers[c]->name + ".csv"))
+                          .string()
                     : "";
             Record record{static_cast<std::int64_t>(c), t, {}};
             try {
-              record.run = RunController(*controllers[c], config, actors, &reference, log_csv,
-                                         spec.figure_title_prefix + ": " + controllers[c]->name + " " +
-                                             controllers[c]->description);
+              record.run = RunController(
+                  *controllers[c], config, actors, &reference, log_csv,
+                  spec.figure_title_prefix + ": " + controllers[c]->name + " " + controllers[c]->description);
             } catch (const std::exception& e) {
               throw std::runtime_error(controllers[c]->name + ", reference " + std::to_string(result.seeds[t]) + ": " +
                                        e.what());

@@ -23,7 +23,6 @@ ColumnStatistics MeanAndSd(const std::vector<double>& values) {
   return {mean, values.size() > 1 ? std::sqrt(variance / (values.size() - 1)) : 0.0};
 }
 
-
 }  // namespace
 
 ComparisonStatistics CalcComparisonStatistics(const ComparisonResult& result) {
@@ -43,9 +42,10 @@ std::string FormatComparisonTable(const ComparisonResult& result, const Comparis
                                   const std::string& baseline) {
   int width = 6;
   for (const std::string& name : result.controllers) width = std::max(width, static_cast<int>(name.size()));
-  std::string text = StringPrintf("%zu references (seeds %llu..%llu), %d worker processes, %.1f s\n", result.seeds.size(),
-                            static_cast<unsigned long long>(result.seeds.front()),
-                            static_cast<unsigned long long>(result.seeds.back()), result.workers, result.wall_time_s);
+  std::string text =
+      StringPrintf("%zu references (seeds %llu..%llu), %d worker processes, %.1f s\n", result.seeds.size(),
+                   static_cast<unsigned long long>(result.seeds.front()),
+                   static_cast<unsigned long long>(result.seeds.back()), result.workers, result.wall_time_s);
   text += StringPrintf("%-*s", width, "policy");
   for (const RunColumn& column : RunColumns()) text += StringPrintf(" %19s", column.heading.c_str());
   text += "\n";
@@ -63,7 +63,7 @@ std::string FormatComparisonTable(const ComparisonResult& result, const Comparis
       if (result.controllers[c] == baseline || mean <= 0.0) continue;
       const char* name = result.controllers[c].c_str();
       text += StringPrintf("compute time per control step: %s %.3g us, %s %.3g us: %s / %s = %.0f\n", name, mean,
-                     baseline.c_str(), reference, baseline.c_str(), name, reference / mean);
+                           baseline.c_str(), reference, baseline.c_str(), name, reference / mean);
     }
   }
   return text;
@@ -109,8 +109,8 @@ void PlotFigure8(const ComparisonResult& result, const ComparisonStatistics& sta
   std::ostringstream script;
   script << "set terminal pngcairo size 1500,850 font ',10'\nset output " << GnuplotQuote(png + ".tmp") << "\n"
          << "set multiplot layout 2,3 title 'rcdpr compare: mean and SD over the references (Fig. 8)'\n"
-         << "set style fill solid 0.6\nset boxwidth 0.6\nset grid ytics\nunset key\nset xrange [-0.6:"
-         << count - 0.4 << "]\nset yrange [0:*]\n";
+         << "set style fill solid 0.6\nset boxwidth 0.6\nset grid ytics\nunset key\nset xrange [-0.6:" << count - 0.4
+         << "]\nset yrange [0:*]\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {
     if (panels[i].second == "compute_us_per_step") script << "set logscale y\nset yrange [*:*]\n";
     script << "set title " << GnuplotQuote(panels[i].first) << "\n"

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "experiments/controller_resources.h"
 #include "experiments/closed_loop_log.h"
+#include "experiments/controller_resources.h"
 #include "experiments/gnuplot.h"
 #include "experiments/trajectory_figure.h"
 #include "optim/prior_episode.h"
@@ -19,7 +19,8 @@ const std::vector<RunColumn>& RunColumns() {
       const auto member = metric.member;
       list.push_back({metric.name, metric.heading, [member](const ControllerRun& run) { return run.metrics.*member; }});
     }
-    list.push_back({"compute_us_per_step", "CPU us/step", [](const ControllerRun& run) { return run.compute_us_per_step; }});
+    list.push_back(
+        {"compute_us_per_step", "CPU us/step", [](const ControllerRun& run) { return run.compute_us_per_step; }});
     return list;
   }();
   return columns;

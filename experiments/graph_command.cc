@@ -12,13 +12,14 @@ namespace rcdpr::experiments {
 
 int RunGraphCommand(const std::string& program, const ControllerRegistry& registry,
                     const std::vector<std::string>& arguments) {
-  CommandLine line(program + " graph",
-                   "Prints the closed-loop rCDPR diagram of a controller as GraphViz text (slider priors as the\n"
-                   "online block); render it with: " +
-                       program + " graph | dot -Tsvg > loop.svg",
-                   {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
-                    {"controller", "NAME", "a registered controller", registry.Has("computed-torque") ? "computed-torque" : ""},
-                    {"policies", "DIR", "trained policies of learned controllers", ShippedPath("policies")}});
+  CommandLine line(
+      program + " graph",
+      "Prints the closed-loop rCDPR diagram of a controller as GraphViz text (slider priors as the\n"
+      "online block); render it with: " +
+          program + " graph | dot -Tsvg > loop.svg",
+      {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
+       {"controller", "NAME", "a registered controller", registry.Has("computed-torque") ? "computed-torque" : ""},
+       {"policies", "DIR", "trained policies of learned controllers", ShippedPath("policies")}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;

@@ -132,8 +132,8 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
   const std::string controller = line.Get("controller");
   const bool open_loop = controller == kOpenLoopReplay;
   if (!open_loop && !registry.Has(controller)) {
-    throw UsageError(command + ": --controller: no controller '" + controller + "' (registered: " +
-                     Join(registry.Names(), ", ") + ", and the replay, open-loop)");
+    throw UsageError(command + ": --controller: no controller '" + controller +
+                     "' (registered: " + Join(registry.Names(), ", ") + ", and the replay, open-loop)");
   }
   if (!open_loop && (line.Has("inputs") || line.Has("initial-pose"))) {
     throw UsageError(command + ": --inputs and --initial-pose go with --controller open-loop");
@@ -176,7 +176,8 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
   const systems::VectorLog* log = &loop->GetLog(*context);
   std::vector<std::pair<std::string, double>> metrics;
   for (const auto& entry : diagrams::NamedMetrics(diagrams::CalcEpisodeMetrics(*log))) {
-    if (std::find(metric_names.begin(), metric_names.end(), entry.first) != metric_names.end()) metrics.push_back(entry);
+    if (std::find(metric_names.begin(), metric_names.end(), entry.first) != metric_names.end())
+      metrics.push_back(entry);
   }
 
   const std::filesystem::path directory = line.Get("out");

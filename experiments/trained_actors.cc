@@ -8,7 +8,8 @@
 
 namespace rcdpr::experiments {
 
-TrainedActors TrainedActors::Load(const std::string& directory, const std::vector<const ControllerDefinition*>& controllers,
+TrainedActors TrainedActors::Load(const std::string& directory,
+                                  const std::vector<const ControllerDefinition*>& controllers,
                                   const ExperimentConfig& config) {
   TrainedActors trained;
   trained.directory_ = directory;

@@ -14,8 +14,9 @@ namespace rcdpr::experiments {
 // The trained actors an experiment runs, loaded once from the policies folder: every file that the
 // chosen controllers declare (ControllerNeeds::actors), each checked against its agent's
 // observation and action sizes, the agent it was trained as and the robot and control period it
-// was trained with (CheckActorFits: an actor of another agent or robot is an error). Shared by all runs of the experiment (an ActorPolicy is copied
-// into each PolicyBlock's context, so one loaded file serves every thread and process).
+// was trained with (CheckActorFits: an actor of another agent or robot is an error). Shared by all runs of the
+// experiment (an ActorPolicy is copied into each PolicyBlock's context, so one loaded file serves every thread and
+// process).
 class TrainedActors {
  public:
   TrainedActors() = default;

@@ -31,8 +31,8 @@ TrainingFolder::TrainingFolder(const std::string& directory, const std::string& 
   if (fs::exists(checkpoint) && !continues && !overwrite) {
     ::close(lock_fd_);
     lock_fd_ = -1;
-    throw std::runtime_error(directory + ": holds a training run (" + checkpoint.string() + "); continue it with --resume " +
-                             checkpoint.string() + ", or replace it with --force");
+    throw std::runtime_error(directory + ": holds a training run (" + checkpoint.string() +
+                             "); continue it with --resume " + checkpoint.string() + ", or replace it with --force");
   }
 }
 

@@ -8,10 +8,10 @@
 namespace rcdpr::experiments {
 namespace {
 
-const std::vector<std::string> kEpisodeColumns = {"episode", "env_steps", "return", "rmse_mm",
+const std::vector<std::string> kEpisodeColumns = {"episode", "env_steps",   "return",     "rmse_mm",
                                                   "steps",   "steps_per_s", "wall_time_s"};
-const std::vector<std::string> kEvaluationColumns = {"episodes", "env_steps", "mean_return",
-                                                     "mean_rmse_mm", "is_best", "mean_discounted_return"};
+const std::vector<std::string> kEvaluationColumns = {"episodes",     "env_steps", "mean_return",
+                                                     "mean_rmse_mm", "is_best",   "mean_discounted_return"};
 
 }  // namespace
 
@@ -62,7 +62,8 @@ void TrainingRecord::RestoreFrom(const learning::CheckpointMetadata& metadata) {
   // columns: it was not recorded, so it is nan there.
   std::string evaluation_rows = evaluations->second;
   const std::string first_row = evaluation_rows.substr(0, evaluation_rows.find('\n'));
-  if (!first_row.empty() && std::count(first_row.begin(), first_row.end(), ',') + 1 < static_cast<long>(kEvaluationColumns.size())) {
+  if (!first_row.empty() &&
+      std::count(first_row.begin(), first_row.end(), ',') + 1 < static_cast<long>(kEvaluationColumns.size())) {
     std::istringstream old_rows(evaluation_rows);
     std::string row;
     evaluation_rows.clear();

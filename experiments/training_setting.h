@@ -13,8 +13,8 @@ namespace rcdpr::experiments {
 // A record, kept in policy files and training checkpoints, of the configuration values that give a
 // trained actor its meaning, so that using it where they differ is an error that names the field
 // ("robot.mass_kg: trained with 0.1, this configuration has 0.2") instead of a silently wrong
-// result. Fields are named as in the configuration file; values are written exactly
-// (systems::FormatShortest).
+// result. Fields are named after the configuration file's (the rail angles in radians, as
+// "rail_angle_rad"); values are written exactly (systems::FormatShortest).
 using SettingFields = std::vector<std::pair<std::string, std::string>>;
 
 // What fixes the meaning of a deployed actor's observation and action: the robot (every

@@ -34,7 +34,8 @@ int RunConvertPolicy(const std::string& program, const std::vector<std::string>&
     throw std::runtime_error(path + ": names no agent in its metadata, so it is not an actor rcdpr train wrote");
   }
   const learning::Agent agent = learning::ParseAgent(agent_entry->second);
-  if (policy.action_size() != learning::ActionSizeOf(agent) || policy.observation_size() != learning::kObservationSize) {
+  if (policy.action_size() != learning::ActionSizeOf(agent) ||
+      policy.observation_size() != learning::kObservationSize) {
     throw std::runtime_error(path + ": an actor of agent " + agent_entry->second + " with the wrong shape");
   }
   const learning::ObservationScaling stored = learning::PolicyBlock::ScalingOf(policy);

@@ -13,10 +13,10 @@ int main(int argc, char** argv) {
   using rcdpr::experiments::Subcommand;
   const rcdpr::experiments::ControllerRegistry registry = rcdpr::experiments::BuiltInControllers();
   std::vector<Subcommand> subcommands = rcdpr::experiments::ExperimentSubcommands(registry);
-  subcommands.insert(subcommands.end() - 1,
-                     {{"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
-                      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
-                      {"convert-policy", "record the robot an older policy file was trained with",
-                       rcdpr::tool::RunConvertPolicy}});
+  subcommands.insert(
+      subcommands.end() - 1,
+      {{"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
+       {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
+       {"convert-policy", "record the robot an older policy file was trained with", rcdpr::tool::RunConvertPolicy}});
   return rcdpr::experiments::RunSubcommands(argc, argv, subcommands);
 }

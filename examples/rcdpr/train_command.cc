@@ -58,8 +58,8 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
   spec.command = line.command();
   for (const std::string& argument : arguments) spec.command += " " + argument;
   const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(spec.config_path);
-  const std::string summary =
-      experiments::TrainAgent(config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
+  const std::string summary = experiments::TrainAgent(
+      config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
   std::cout << summary;
   return 0;
 }

@@ -116,7 +116,8 @@ CsvWriter::CsvWriter(std::vector<std::string> header, std::string body)
     : header_(std::move(header)), body_(std::move(body)) {
   if (header_.empty()) throw std::invalid_argument("CsvWriter: the header names no column");
   for (const std::string& name : header_) CheckText(name);
-  if (!body_.empty() && body_.back() != '\n') throw std::invalid_argument("CsvWriter: the rows to continue do not end a line");
+  if (!body_.empty() && body_.back() != '\n')
+    throw std::invalid_argument("CsvWriter: the rows to continue do not end a line");
   for (char c : body_) num_rows_ += c == '\n' ? 1 : 0;
 }
 

@@ -11,13 +11,13 @@
 namespace rcdpr::diagrams {
 namespace {
 
-using ::testing::AllOf;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using systems::Adder;
 using systems::Gain;
 using systems::PassThrough;
 using systems::ZeroOrderHold;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 std::string BuildError(DiagramBuilder* builder) {
   try {
@@ -73,11 +73,13 @@ TEST(DiagramBuilder, NamesTheSystemWithoutASinglePort) {
   DiagramBuilder builder;
   auto* adder = builder.AddNamedSystem("adder", std::make_unique<Adder>(2, 1));
   auto* gain = builder.AddNamedSystem("gain", std::make_unique<Gain>(3.0, 1));
-  EXPECT_THAT([&] { builder.Connect(gain->get_output_port(0), *adder); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(
-                  "connecting output port 'y' of system 'gain' to system 'adder' needs one input port on it (it has 2)")));
+  EXPECT_THAT(
+      [&] { builder.Connect(gain->get_output_port(0), *adder); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(
+          "connecting output port 'y' of system 'gain' to system 'adder' needs one input port on it (it has 2)")));
   EXPECT_THAT([&] { builder.Connect(*gain, *adder); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("connecting system 'gain' to system 'adder' needs one input port on it (it has 2)")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("connecting system 'gain' to system 'adder' needs one input port on it (it has 2)")));
 }
 
 TEST(DiagramBuilder, RejectsForeignSystems) {

@@ -30,13 +30,22 @@ TEST(CommandLine, ParsesValuesSwitchesAndDefaults) {
 }
 
 TEST(CommandLine, ReportsUsageErrors) {
-  EXPECT_THAT([] { Make().Parse({"--out", "x", "--speed", "3"}); },
-              ThrowsMessage<UsageError>(HasSubstr("rcdpr demo: unknown flag '--speed'")));
-  EXPECT_THAT([] { Make().Parse({"--seed", "3"}); },
-              ThrowsMessage<UsageError>(HasSubstr("missing required flag '--out DIR'")));
+  EXPECT_THAT(
+      [] {
+        Make().Parse({"--out", "x", "--speed", "3"});
+      },
+      ThrowsMessage<UsageError>(HasSubstr("rcdpr demo: unknown flag '--speed'")));
+  EXPECT_THAT(
+      [] {
+        Make().Parse({"--seed", "3"});
+      },
+      ThrowsMessage<UsageError>(HasSubstr("missing required flag '--out DIR'")));
   EXPECT_THAT([] { Make().Parse({"--out"}); }, ThrowsMessage<UsageError>(HasSubstr("'--out' needs a value (DIR)")));
-  EXPECT_THAT([] { Make().Parse({"--out", "x", "--quiet=yes"}); },
-              ThrowsMessage<UsageError>(HasSubstr("'--quiet' is a switch and takes no value")));
+  EXPECT_THAT(
+      [] {
+        Make().Parse({"--out", "x", "--quiet=yes"});
+      },
+      ThrowsMessage<UsageError>(HasSubstr("'--quiet' is a switch and takes no value")));
   CommandLine line = Make();
   line.Parse({"--out", "x", "--seed", "3.5", "--pose", "1,2"});
   EXPECT_THAT([&] { line.GetInt("seed", 0, 10); },
@@ -55,15 +64,16 @@ TEST(CommandLine, ChecksTheRangeOfIntegers) {
   EXPECT_EQ(value("+7").GetInt("seed", 1, 10), 7);
   EXPECT_EQ(value("-3").GetInt("seed", -5, 10), -3);
   for (const std::string text : {"4294967297", "2147483648", "0", "1e3", " 7", "7 ", "", "0x10", "--1"}) {
-    EXPECT_THAT([&] { value(text).GetInt("seed", 1, 2147483647); },
-                ThrowsMessage<UsageError>(HasSubstr("'--seed' expects an integer in [1, 2147483647], got '" + text + "'")))
+    EXPECT_THAT(
+        [&] { value(text).GetInt("seed", 1, 2147483647); },
+        ThrowsMessage<UsageError>(HasSubstr("'--seed' expects an integer in [1, 2147483647], got '" + text + "'")))
         << text;
   }
   EXPECT_EQ(value("18446744073709551615").GetUnsigned("seed"), 18446744073709551615ULL);
   for (const std::string text : {"-1", "18446744073709551616", "+-1", "1.0"}) {
     EXPECT_THAT([&] { value(text).GetUnsigned("seed"); },
-                ThrowsMessage<UsageError>(HasSubstr("'--seed' expects an integer in [0, 18446744073709551615], got '" +
-                                                    text + "'")))
+                ThrowsMessage<UsageError>(
+                    HasSubstr("'--seed' expects an integer in [0, 18446744073709551615], got '" + text + "'")))
         << text;
   }
   EXPECT_THAT([&] { value("11").GetUnsigned("seed", 10); },

@@ -1,12 +1,12 @@
 #include "experiments/comparison.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "experiments/built_in_controllers.h"
 #include "experiments/comparison_report.h"

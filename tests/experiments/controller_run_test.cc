@@ -1,9 +1,9 @@
 #include "experiments/controller_run.h"
 
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "experiments/built_in_controllers.h"
 #include "experiments/controller_resources.h"
@@ -103,20 +103,25 @@ TEST_F(ControllerRunTest, RejectsControllersThatLeaveASlotEmpty) {
                                   }};
   EXPECT_THAT([&] { ControllerSimulation run(half, config_, no_actors_, &reference_); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("controller 'half' leaves the slider slot empty")));
-  const TrainedActors actors = TrainedActors::Load(test::ShippedPolicies(), {&registry_.Get("pi2")}, test::ShippedExperimentConfig());
-  EXPECT_THAT([&] { ControllerSimulation run(WithSliders(registry_.Get("pi2"), SliderSwap::kFixed), config_, actors, &reference_); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(
-                  "controller 'pi2' commands its sliders from one combined block: there is no slider slot to refill")));
+  const TrainedActors actors =
+      TrainedActors::Load(test::ShippedPolicies(), {&registry_.Get("pi2")}, test::ShippedExperimentConfig());
+  EXPECT_THAT(
+      [&] {
+        ControllerSimulation run(WithSliders(registry_.Get("pi2"), SliderSwap::kFixed), config_, actors, &reference_);
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(
+          "controller 'pi2' commands its sliders from one combined block: there is no slider slot to refill")));
 }
 
 // A user's controller: computed torque with the sliders parked at 0.1 m, from the library's blocks.
 TEST_F(ControllerRunTest, RunsAUsersControllerAndMeasuresIt) {
-  const ControllerDefinition parked{"parked", "computed torque, sliders at 0.1 m", {}, [](const ControllerResources& r) {
-                                      diagrams::ControllerBlocks blocks;
-                                      blocks.slider = r.MakeFixedSliders(Eigen::Vector4d::Constant(0.1));
-                                      blocks.tension = r.MakeComputedTorque();
-                                      return blocks;
-                                    }};
+  const ControllerDefinition parked{
+      "parked", "computed torque, sliders at 0.1 m", {}, [](const ControllerResources& r) {
+        diagrams::ControllerBlocks blocks;
+        blocks.slider = r.MakeFixedSliders(Eigen::Vector4d::Constant(0.1));
+        blocks.tension = r.MakeComputedTorque();
+        return blocks;
+      }};
   ControllerSimulation run(parked, config_, no_actors_, &reference_);
   run.Run();
   const ControllerRun result = run.Result();

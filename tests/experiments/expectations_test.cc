@@ -30,7 +30,8 @@ TEST(Expectations, ParseAndCheckEachComparison) {
 TEST(Expectations, RejectMalformedBoundsAndUnknownMetrics) {
   EXPECT_THAT([] { ParseExpectations("rmse<1", kNames); },
               ThrowsMessage<UsageError>(HasSubstr("unknown metric 'rmse' (known: rmse_mm, feasible_share)")));
-  EXPECT_THAT([] { ParseExpectations("rmse_mm=1", kNames); }, ThrowsMessage<UsageError>(HasSubstr("has no comparison")));
+  EXPECT_THAT([] { ParseExpectations("rmse_mm=1", kNames); },
+              ThrowsMessage<UsageError>(HasSubstr("has no comparison")));
   EXPECT_THAT([] { ParseExpectations("rmse_mm<abc", kNames); },
               ThrowsMessage<UsageError>(HasSubstr("needs a number after '<'")));
 }

@@ -18,16 +18,15 @@ int RunProgram(std::vector<std::string> arguments, const std::vector<Subcommand>
 TEST(ExperimentMain, MapsErrorsToExitStatuses) {
   std::string seen_program;
   const std::vector<Subcommand> subcommands = {
-      {"ok", "succeeds", [&](const std::string& program, const std::vector<std::string>& arguments) {
+      {"ok", "succeeds",
+       [&](const std::string& program, const std::vector<std::string>& arguments) {
          seen_program = program;
          return static_cast<int>(arguments.size());
        }},
-      {"usage", "a usage error", [](const std::string&, const std::vector<std::string>&) -> int {
-         throw UsageError("usage: wrong");
-       }},
-      {"data", "bad data", [](const std::string&, const std::vector<std::string>&) -> int {
-         throw std::runtime_error("bad data");
-       }}};
+      {"usage", "a usage error",
+       [](const std::string&, const std::vector<std::string>&) -> int { throw UsageError("usage: wrong"); }},
+      {"data", "bad data",
+       [](const std::string&, const std::vector<std::string>&) -> int { throw std::runtime_error("bad data"); }}};
   EXPECT_EQ(RunProgram({"/some/where/my_program", "ok", "a", "b"}, subcommands), 2);
   EXPECT_EQ(seen_program, "my_program");
   EXPECT_EQ(RunProgram({"my_program", "usage"}, subcommands), 2);
@@ -46,7 +45,8 @@ TEST(ExperimentMain, OffersSimulateGraphAndCompareOverARegistry) {
   EXPECT_EQ(subcommands[2].name, "compare");
   EXPECT_EQ(RunProgram({"my_program", "compare", "--help"}, subcommands), 0);
   EXPECT_EQ(RunProgram({"my_program", "compare", "--only", "pi0,mine", "--out", ::testing::TempDir()}, subcommands), 2);
-  EXPECT_EQ(RunProgram({"my_program", "simulate", "--controller", "mine", "--out", ::testing::TempDir()}, subcommands), 2);
+  EXPECT_EQ(RunProgram({"my_program", "simulate", "--controller", "mine", "--out", ::testing::TempDir()}, subcommands),
+            2);
 }
 
 }  // namespace

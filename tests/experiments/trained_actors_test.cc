@@ -19,7 +19,8 @@ diagrams::ControllerBlocks NoBlocks(const ControllerResources&) { return {}; }
 TEST(TrainedActors, LoadsWhatTheControllersDeclareOnce) {
   const ControllerRegistry registry = BuiltInControllers();
   const TrainedActors actors =
-      TrainedActors::Load(test::ShippedPolicies(), {&registry.Get("pi4"), &registry.Get("pi1"), &registry.Get("pi0")}, test::ShippedExperimentConfig());
+      TrainedActors::Load(test::ShippedPolicies(), {&registry.Get("pi4"), &registry.Get("pi1"), &registry.Get("pi0")},
+                          test::ShippedExperimentConfig());
   EXPECT_EQ(actors.Get("slider.policy").action_size(), 4);
   EXPECT_EQ(actors.AgentOf("tension-slider.policy"), Agent::kTension);
   EXPECT_EQ(actors.Get("tau.policy").observation_size(), learning::kObservationSize);
@@ -29,37 +30,47 @@ TEST(TrainedActors, LoadsWhatTheControllersDeclareOnce) {
 
 TEST(TrainedActors, NamesAMissingFileAndWhatIsNeeded) {
   const ControllerRegistry registry = BuiltInControllers();
-  EXPECT_THAT([&] { TrainedActors::Load("/nonexistent", {&registry.Get("pi3"), &registry.Get("pi2")}, test::ShippedExperimentConfig()); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(
-                  "/nonexistent/tension-priors.policy: no such policy file (the chosen controllers need "
-                  "tension-priors.policy, end-to-end.policy; make them with rcdpr train)")));
+  EXPECT_THAT(
+      [&] {
+        TrainedActors::Load("/nonexistent", {&registry.Get("pi3"), &registry.Get("pi2")},
+                            test::ShippedExperimentConfig());
+      },
+      ThrowsMessage<std::runtime_error>(
+          HasSubstr("/nonexistent/tension-priors.policy: no such policy file (the chosen controllers need "
+                    "tension-priors.policy, end-to-end.policy; make them with rcdpr train)")));
 }
 
 TEST(TrainedActors, RejectsAnActorOfTheWrongShapeAndConflictingDeclarations) {
-  const ControllerDefinition wide{"wide", "tau.policy declared as end-to-end", {{{"tau.policy", Agent::kEndToEnd}}},
-                                  NoBlocks};
+  const ControllerDefinition wide{
+      "wide", "tau.policy declared as end-to-end", {{{"tau.policy", Agent::kEndToEnd}}}, NoBlocks};
   EXPECT_THAT([&] { TrainedActors::Load(test::ShippedPolicies(), {&wide}, test::ShippedExperimentConfig()); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("tau.policy': wrong shape: the policy maps 22 observations to 4 actions (expected 22 and 8)")));
+              ThrowsMessage<std::runtime_error>(HasSubstr(
+                  "tau.policy': wrong shape: the policy maps 22 observations to 4 actions (expected 22 and 8)")));
   const ControllerDefinition a{"a", "x", {{{"tau.policy", Agent::kTau}}}, NoBlocks};
   const ControllerDefinition b{"b", "x", {{{"tau.policy", Agent::kTension}}}, NoBlocks};
-  EXPECT_THAT([&] { TrainedActors::Load(test::ShippedPolicies(), {&a, &b}, test::ShippedExperimentConfig()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(
-                  "policy file 'tau.policy' is declared as agent tau by controller a and as agent tension by controller b")));
+  EXPECT_THAT(
+      [&] {
+        TrainedActors::Load(test::ShippedPolicies(), {&a, &b}, test::ShippedExperimentConfig());
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(
+          "policy file 'tau.policy' is declared as agent tau by controller a and as agent tension by controller b")));
 }
 
 TEST(ControllerResources, HandsOutOnlyWhatWasDeclared) {
   const ExperimentConfig& config = test::ShippedExperimentConfig();
   const ControllerRegistry registry = BuiltInControllers();
   const ControllerDefinition& pi1 = registry.Get("pi1");
-  const TrainedActors actors = TrainedActors::Load(test::ShippedPolicies(), {&pi1, &registry.Get("pi2")}, test::ShippedExperimentConfig());
+  const TrainedActors actors =
+      TrainedActors::Load(test::ShippedPolicies(), {&pi1, &registry.Get("pi2")}, test::ShippedExperimentConfig());
   const ControllerResources resources(config, pi1, actors, nullptr);
   EXPECT_EQ(resources.MakePolicyBlock("tau.policy", "mine")->get_name(), "mine");
-  EXPECT_THAT([&] { resources.MakePolicyBlock("end-to-end.policy", "x"); },
-              ThrowsMessage<std::logic_error>(HasSubstr(
-                  "controller 'pi1' uses the actor 'end-to-end.policy' but does not declare it in ControllerNeeds::actors")));
+  EXPECT_THAT(
+      [&] { resources.MakePolicyBlock("end-to-end.policy", "x"); },
+      ThrowsMessage<std::logic_error>(HasSubstr(
+          "controller 'pi1' uses the actor 'end-to-end.policy' but does not declare it in ControllerNeeds::actors")));
   EXPECT_THAT([&] { resources.MakeSliderPriors(); },
-              ThrowsMessage<std::logic_error>(
-                  HasSubstr("controller 'pi1' uses the slider priors but does not declare ControllerNeeds::slider_priors")));
+              ThrowsMessage<std::logic_error>(HasSubstr(
+                  "controller 'pi1' uses the slider priors but does not declare ControllerNeeds::slider_priors")));
   EXPECT_EQ(resources.MakeFixedSliders()->get_name(), "fixed_sliders");
   EXPECT_EQ(resources.MakeComputedTorque()->get_name(), "computed_torque");
   // Without a shared solve the priors are solved online.

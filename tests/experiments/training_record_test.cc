@@ -1,11 +1,11 @@
 #include "experiments/training_record.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 namespace rcdpr::experiments {
 namespace {

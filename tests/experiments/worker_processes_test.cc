@@ -1,9 +1,9 @@
 #include "experiments/worker_processes.h"
 
+#include <gtest/gtest.h>
+
 #include <csignal>
 #include <map>
-
-#include <gtest/gtest.h>
 
 namespace rcdpr::experiments {
 namespace {

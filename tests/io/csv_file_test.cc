@@ -1,12 +1,12 @@
 #include "systems/io/csv_file.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <limits>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "systems/io/atomic_file.h"
 
@@ -62,8 +62,11 @@ TEST(CsvFile, RejectsRowsThatDoNotFitAndCellsThatWouldBreakTheFormat) {
   CsvWriter csv({"a", "b"});
   EXPECT_THAT([&] { csv.AddRow({1.0}); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("a row of 1 cells for 2 columns")));
-  EXPECT_THAT([&] { csv.AddRow({"x,y", 1.0}); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("the cell 'x,y' holds a comma")));
+  EXPECT_THAT(
+      [&] {
+        csv.AddRow({"x,y", 1.0});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("the cell 'x,y' holds a comma")));
   EXPECT_THAT([] { CsvWriter({}); }, ThrowsMessage<std::invalid_argument>(HasSubstr("names no column")));
   EXPECT_EQ(csv.num_rows(), 0);
 }
@@ -73,14 +76,18 @@ TEST(CsvFile, NamesFileLineAndColumnOfBadCells) {
   EXPECT_THAT([&] { ReadCsv(bad, {}); },
               ThrowsMessage<std::runtime_error>(HasSubstr("bad.csv:4: column 'a': expected a finite number, got 'x'")));
   const std::string not_finite = Write("nan.csv", "t,a\n0,nan\n");
-  EXPECT_THAT([&] { ReadCsv(not_finite, {}); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("nan.csv:2: column 'a': expected a finite number, got 'nan'")));
+  EXPECT_THAT(
+      [&] { ReadCsv(not_finite, {}); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("nan.csv:2: column 'a': expected a finite number, got 'nan'")));
   const std::string short_row = Write("short.csv", "t,a\n0\n");
   EXPECT_THAT([&] { ReadCsv(short_row, {}); },
               ThrowsMessage<std::runtime_error>(HasSubstr("short.csv:2: expected 2 values, got 1")));
   const std::string missing = Write("missing.csv", "t,a\n0,1\n");
-  EXPECT_THAT([&] { ReadCsv(missing, {"t", "tau1"}); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("missing.csv:1: missing column 'tau1'")));
+  EXPECT_THAT(
+      [&] {
+        ReadCsv(missing, {"t", "tau1"});
+      },
+      ThrowsMessage<std::runtime_error>(HasSubstr("missing.csv:1: missing column 'tau1'")));
   EXPECT_THAT([] { ReadCsv("/nonexistent.csv", {}); },
               ThrowsMessage<std::runtime_error>(HasSubstr("/nonexistent.csv: cannot open")));
 }
@@ -102,8 +109,9 @@ TEST(AtomicFile, AFailedWriteLeavesTheOldFile) {
   const std::string path = Write("kept.txt", "old");
   // The temporary cannot be created when a directory stands in its place.
   ASSERT_EQ(std::system(("mkdir -p '" + TemporaryPathFor(path) + "'").c_str()), 0);
-  EXPECT_THAT([&] { WriteFileAtomically(path, "new", "Test"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("Test: cannot open '" + TemporaryPathFor(path) + "' for writing")));
+  EXPECT_THAT(
+      [&] { WriteFileAtomically(path, "new", "Test"); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("Test: cannot open '" + TemporaryPathFor(path) + "' for writing")));
   EXPECT_EQ(ReadText(path), "old");
   EXPECT_THAT([] { WriteFileAtomically("/nonexistent_dir/x.txt", "x"); },
               ThrowsMessage<std::runtime_error>(HasSubstr("cannot open")));

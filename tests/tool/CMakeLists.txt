@@ -45,7 +45,8 @@ rcdpr_add_command_test(NAME tool_rejects_negative_seeds EXIT_CODE 2
                        COMMAND rcdpr simulate --seed -1 --out ${out}/x)
 
 # End to end: train every agent for a few episodes, resume one, gather the policies, compare on three
-# references. A configuration with a small evaluation set keeps it quick.
+# references. A configuration with a small evaluation set keeps it quick. The trainings pass --force
+# so that ctest can run again over the folders of its last run.
 string(REPLACE "evaluation_trajectories: 10" "evaluation_trajectories: 2" quick_text "${default_text}")
 string(REPLACE "warmup_steps: 500" "warmup_steps: 50" quick_text "${quick_text}")
 set(quick_config ${out}/quick_training.yaml)
@@ -53,16 +54,16 @@ file(WRITE ${quick_config} "${quick_text}")
 set(agents_dir ${out}/agents)
 foreach(agent tau end-to-end slider tension)
   rcdpr_add_command_test(NAME tool_train_${agent} MATCH "episodes: 3\nenv_steps: [0-9]+\nwall_time_s"
-    COMMAND rcdpr train --agent ${agent} --config ${quick_config} --episodes 3 --seed 1 --out ${agents_dir}/${agent})
+    COMMAND rcdpr train --agent ${agent} --config ${quick_config} --episodes 3 --seed 1 --force --out ${agents_dir}/${agent})
   set_tests_properties(tool_train_${agent} PROPERTIES FIXTURES_SETUP trained_${agent})
 endforeach()
 rcdpr_add_command_test(NAME tool_train_tension_on_slider_policy MATCH "episodes: 3"
-  COMMAND rcdpr train --agent tension --config ${quick_config} --episodes 3 --seed 1
+  COMMAND rcdpr train --agent tension --config ${quick_config} --episodes 3 --seed 1 --force
           --slider-policy ${agents_dir}/slider/best.policy --out ${agents_dir}/tension-slider)
 set_tests_properties(tool_train_tension_on_slider_policy PROPERTIES
   FIXTURES_REQUIRED trained_slider FIXTURES_SETUP trained_tension_slider)
 rcdpr_add_command_test(NAME tool_train_resumes MATCH "episodes: 5"
-  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 5 --seed 1
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 5 --seed 1 --force
           --resume ${agents_dir}/tau/checkpoint.ckpt --out ${agents_dir}/tau-resumed)
 set_tests_properties(tool_train_resumes PROPERTIES FIXTURES_REQUIRED trained_tau FIXTURES_SETUP resumed_tau)
 # The resumed run's learning curve continues the checkpoint's: episodes 0-4, not only 3-4.
@@ -124,3 +125,44 @@ rcdpr_add_command_test(NAME tool_compare_pi0_without_policies MATCH "\npi0 +0\\.
 rcdpr_add_command_test(NAME tool_compare_names_missing_policies EXIT_CODE 1
   MATCH "no_policies/tau.policy: no such policy file \\(the chosen controllers need tau.policy, end-to-end.policy"
   COMMAND rcdpr compare --policies ${out}/no_policies --trajectories 1 --out ${out}/missing)
+
+# No lost work: a folder that holds a run is kept unless the new run resumes it or --force replaces it.
+rcdpr_add_command_test(NAME tool_train_keeps_an_earlier_run EXIT_CODE 1
+  MATCH "agents/tau: holds a training run \\(.*agents/tau/checkpoint.ckpt\\). continue it with --resume"
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 3 --seed 2 --out ${agents_dir}/tau)
+set_tests_properties(tool_train_keeps_an_earlier_run PROPERTIES FIXTURES_REQUIRED trained_tau)
+# (after every test that reads the run it replaces)
+rcdpr_add_command_test(NAME tool_train_force_replaces_a_run MATCH "episodes: 2\nenv_steps"
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 2 --seed 2 --force --out ${agents_dir}/tau)
+set_tests_properties(tool_train_force_replaces_a_run PROPERTIES FIXTURES_CLEANUP trained_tau)
+# A checkpoint resumes only with the configuration it was trained with.
+string(REPLACE "mass_kg: 0.1" "mass_kg: 0.2" heavier_text "${quick_text}")
+file(WRITE ${out}/heavier.yaml "${heavier_text}")
+rcdpr_add_command_test(NAME tool_train_resume_checks_the_configuration EXIT_CODE 1
+  MATCH "checkpoint.ckpt: trained with another configuration \\(robot.mass_kg: trained with 0.1, this configuration has 0.2\\)"
+  COMMAND rcdpr train --agent tau --config ${out}/heavier.yaml --episodes 5 --seed 1
+          --resume ${agents_dir}/tau/checkpoint.ckpt --out ${agents_dir}/tau-heavier)
+set_tests_properties(tool_train_resume_checks_the_configuration PROPERTIES FIXTURES_REQUIRED trained_tau)
+# An actor in the wrong slot, and a policy file of the format before this one.
+file(MAKE_DIRECTORY ${out}/wrong_agent ${out}/old_format ${out}/converted)
+configure_file(${PROJECT_SOURCE_DIR}/examples/policies/slider.policy ${out}/wrong_agent/tau.policy COPYONLY)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/old_format_tau.policy ${out}/old_format/tau.policy COPYONLY)
+rcdpr_add_command_test(NAME tool_compare_rejects_an_actor_of_another_agent EXIT_CODE 1
+  MATCH "wrong_agent/tau.policy: holds an actor of agent slider, where an actor of agent tau is needed"
+  COMMAND rcdpr compare --only pi1 --policies ${out}/wrong_agent --trajectories 1 --out ${out}/x)
+rcdpr_add_command_test(NAME tool_compare_rejects_old_policy_files EXIT_CODE 1
+  MATCH "old_format/tau.policy: written before policy files recorded the robot they were trained with. convert it once with: rcdpr convert-policy --policy"
+  COMMAND rcdpr compare --only pi1 --policies ${out}/old_format --trajectories 1 --out ${out}/x)
+rcdpr_add_command_test(NAME tool_converts_an_old_policy_file MATCH "agent tau, recorded the robot of"
+  COMMAND rcdpr convert-policy --policy ${out}/old_format/tau.policy --out ${out}/converted/tau.policy)
+set_tests_properties(tool_converts_an_old_policy_file PROPERTIES FIXTURES_SETUP converted_policy)
+rcdpr_add_command_test(NAME tool_runs_a_converted_policy MATCH "\npi1 +[0-9.]+ "
+  COMMAND rcdpr compare --only pi1 --policies ${out}/converted --trajectories 1 --out ${out}/compare_converted --no-plot)
+set_tests_properties(tool_runs_a_converted_policy PROPERTIES FIXTURES_REQUIRED converted_policy)
+# A configuration with other tension limits scales the observation otherwise: not the one it was trained with.
+string(REPLACE "tension_max_n: 2.0" "tension_max_n: 3.0" stronger_text "${default_text}")
+file(WRITE ${out}/stronger.yaml "${stronger_text}")
+rcdpr_add_command_test(NAME tool_convert_checks_the_configuration EXIT_CODE 1
+  MATCH "its observation scaling is not the one .*stronger.yaml gives"
+  COMMAND rcdpr convert-policy --policy ${out}/old_format/tau.policy --config ${out}/stronger.yaml
+          --out ${out}/converted/never.policy)
