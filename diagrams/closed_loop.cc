@@ -144,7 +144,7 @@ ClosedLoop::ClosedLoop(const systems::CdprConfig& config, ControllerBlocks block
     auto* mux = builder.AddNamedSystem("log_signals", std::make_unique<systems::Multiplexer>(sizes));
     for (std::size_t i = 0; i < logged.size(); ++i) builder.Connect(*signals.at(logged[i]), mux->get_input_port(i));
     log_ = builder.AddSystem<systems::VectorLogSink>(static_cast<int>(LogColumnNames().size()), simulation.log_period_s,
-                                                     static_cast<int>(20.0 / simulation.log_period_s));
+                                                     static_cast<int>(options.expected_duration_s / simulation.log_period_s) + 2);
     builder.Connect(*mux, *log_);
   }
   diagram_ = builder.Build("closed_loop");

@@ -38,6 +38,9 @@ struct ControllerBlocks {
 struct ClosedLoopOptions {
   bool measurement_noise = true;
   bool log = true;  // record the LogColumnNames() signals every simulation.log_period_s
+  // The log is pre-sized for episodes this long, so that recording them allocates nothing; a
+  // longer one grows it (and allocates) as it goes.
+  double expected_duration_s = 20.0;
 };
 
 // The closed-loop rCDPR diagram: trajectory source -> controller blocks -> slider clamp (eq. 1) and

@@ -26,6 +26,9 @@ namespace rcdpr::experiments {
 namespace {
 
 const std::vector<std::string> kReplayColumns = {"t", "tau1", "tau2", "tau3", "tau4", "ls1", "ls2", "ls3", "ls4"};
+// Replays are checked against this before anything is allocated for them: the references are
+// about 5 s long, and an hour-long replay's log (100 samples/s of 33 numbers) would take 95 MB.
+constexpr double kLongestReplay_s = 600.0;
 
 std::string DefaultController(const ControllerRegistry& registry) {
   if (registry.Has("computed-torque")) return "computed-torque";
@@ -71,28 +74,54 @@ Replay PrepareReplay(const CommandLine& line, const ExperimentConfig& config, st
   if (ParseSliderSwap(line.Get("sliders")) != SliderSwap::kOwn) {
     throw UsageError(line.command() + ": the open-loop inputs command the sliders themselves");
   }
-  const systems::CsvTable inputs = systems::ReadCsv(line.Get("inputs"), kReplayColumns);
+  const std::string& file = line.Get("inputs");
+  const systems::CsvTable inputs = systems::ReadCsv(file, kReplayColumns);
   Eigen::MatrixXd commands(inputs.rows.rows(), 8);
   for (int c = 0; c < 8; ++c) commands.col(c) = inputs.rows.col(inputs.Column(kReplayColumns[c + 1]));
   const Eigen::VectorXd times = inputs.rows.col(inputs.Column("t"));
-  if (!(times[times.size() - 1] > 0.0)) {
-    throw std::runtime_error(line.Get("inputs") + ": the inputs must reach a time t > 0 s");
+  const auto at = [&](Eigen::Index row) { return file + ":" + std::to_string(inputs.line_numbers[row]); };
+  for (Eigen::Index k = 0; k < times.size(); ++k) {
+    if (k > 0 && !(times[k] > times[k - 1])) {
+      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) + " s does not come after t = " +
+                               systems::FormatShortest(times[k - 1]) + " s of line " +
+                               std::to_string(inputs.line_numbers[k - 1]) + " (times must increase)");
+    }
+    if (times[k] > kLongestReplay_s) {
+      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) +
+                               " s is beyond the longest replay, " + systems::FormatShortest(kLongestReplay_s) + " s");
+    }
   }
+  if (!(times[times.size() - 1] > 0.0)) throw std::runtime_error(file + ": the inputs must reach a time t > 0 s");
   const std::vector<double> pose = line.GetDoubles("initial-pose", 3);
+  const Eigen::Vector3d initial_pose(pose[0], pose[1], pose[2]);
+  const systems::CdprModel model(config.cdpr.robot);
+  if (!model.PlatformInsideFrame(initial_pose)) {
+    throw UsageError(line.command() + ": '--initial-pose' " + line.Get("initial-pose") +
+                     " puts the platform outside the frame [0, " + systems::FormatShortest(model.parameters().frame_side_m) +
+                     "] m x [0, " + systems::FormatShortest(model.parameters().frame_side_m) + "] m");
+  }
+  const Eigen::Vector4d initial_sliders = commands.row(0).tail<4>().transpose();
+  const systems::PoseQuality quality = model.CalcPoseQuality(initial_pose, initial_sliders);
+  if (!(quality.kappa > 0.0)) {
+    std::fprintf(stderr, "%s: warning: the cables cannot hold the platform at the initial pose %s with the first "
+                 "row's sliders (kappa = %.3g: not wrench-feasible)\n", line.command().c_str(),
+                 line.Get("initial-pose").c_str(), quality.kappa);
+  }
   diagrams::ControllerBlocks blocks;
   blocks.combined = std::make_unique<systems::InputReplay>(times, commands);
   diagrams::ClosedLoopOptions options;
   options.measurement_noise = false;
+  options.expected_duration_s = times[times.size() - 1];
   Replay replay;
   replay.duration_s = times[times.size() - 1];
   replay.loop = std::make_unique<diagrams::ClosedLoop>(config.cdpr, std::move(blocks), options);
   replay.simulator =
       std::make_unique<systems::Simulator>(replay.loop->diagram(), nullptr, config.cdpr.simulation.integrator);
   systems::Context& context = replay.simulator->get_mutable_context();
-  replay.loop->PrepareEpisode(&context, seed, commands.row(0).tail<4>().transpose());
+  replay.loop->PrepareEpisode(&context, seed, initial_sliders);
   const auto& plant = replay.loop->plant();
-  plant.SetPose(&replay.loop->diagram().GetMutableSubsystemContext(plant, &context),
-                Eigen::Vector3d(pose[0], pose[1], pose[2]), Eigen::Vector3d::Zero());
+  plant.SetPose(&replay.loop->diagram().GetMutableSubsystemContext(plant, &context), initial_pose,
+                Eigen::Vector3d::Zero());
   return replay;
 }
 

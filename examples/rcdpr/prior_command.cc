@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "experiments/command_line.h"
 #include "experiments/experiment_config.h"
 #include "experiments/shipped_files.h"
 #include "optim/slider_prior_solver.h"
+#include "systems/io/csv_file.h"
 
 namespace rcdpr::tool {
 
@@ -28,15 +30,25 @@ int RunPrior(const std::string& program, const std::vector<std::string>& argumen
   const std::vector<double> p = line.GetDoubles("pose", 3);
   const Eigen::Vector3d pose(p[0], p[1], p[2]);
   const systems::CdprModel model(config.cdpr.robot);
+  if (!model.PlatformInsideFrame(pose)) {
+    throw experiments::UsageError(line.command() + ": '--pose' " + line.Get("pose") +
+                                  " puts the platform outside the frame [0, " +
+                                  systems::FormatShortest(model.parameters().frame_side_m) + "] m x [0, " +
+                                  systems::FormatShortest(model.parameters().frame_side_m) + "] m");
+  }
   optim::SliderPriorSolver solver(model, config.prior);
-  const auto start = std::chrono::steady_clock::now();
-  optim::SliderPrior prior;
+  std::optional<Eigen::Vector4d> warm;
   if (line.Has("warm-start")) {
     const std::vector<double> w = line.GetDoubles("warm-start", 4);
-    prior = solver.SolveWarm(pose, Eigen::Vector4d(w[0], w[1], w[2], w[3]));
-  } else {
-    prior = solver.SolveCold(pose);
+    warm = Eigen::Vector4d(w[0], w[1], w[2], w[3]);
+    if (!model.SlidersWithinTravel(*warm)) {
+      throw experiments::UsageError(line.command() + ": '--warm-start' " + line.Get("warm-start") +
+                                    " leaves the slider travel [" + systems::FormatShortest(model.parameters().slider_min_m) +
+                                    ", " + systems::FormatShortest(model.parameters().slider_max_m) + "] m");
+    }
   }
+  const auto start = std::chrono::steady_clock::now();
+  const optim::SliderPrior prior = warm ? solver.SolveWarm(pose, *warm) : solver.SolveCold(pose);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const systems::PoseQuality fixed = model.CalcPoseQuality(pose, Eigen::Vector4d::Zero());
   std::printf("pose            %.6g %.6g %.6g\n", pose[0], pose[1], pose[2]);

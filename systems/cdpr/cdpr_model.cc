@@ -141,4 +141,22 @@ Eigen::Matrix3d CdprModel::damping_matrix() const {
       .asDiagonal();
 }
 
+bool CdprModel::PlatformInsideFrame(const Eigen::Vector3d& pose) const {
+  if (!pose.allFinite()) return false;
+  const double c = std::cos(pose[2]), s = std::sin(pose[2]);
+  const double half_width = 0.5 * parameters_.platform_width_m, half_height = 0.5 * parameters_.platform_height_m;
+  for (const double bx : {-half_width, half_width}) {
+    for (const double by : {-half_height, half_height}) {
+      const double x = pose[0] + c * bx - s * by, y = pose[1] + s * bx + c * by;
+      if (!(x > 0.0 && x < parameters_.frame_side_m && y > 0.0 && y < parameters_.frame_side_m)) return false;
+    }
+  }
+  return true;
+}
+
+bool CdprModel::SlidersWithinTravel(const Eigen::Vector4d& sliders_m) const {
+  return sliders_m.allFinite() && (sliders_m.array() >= parameters_.slider_min_m).all() &&
+         (sliders_m.array() <= parameters_.slider_max_m).all();
+}
+
 }  // namespace rcdpr::systems

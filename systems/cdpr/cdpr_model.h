@@ -48,6 +48,11 @@ class CdprModel {
   // tension limits of the parameters.
   TensionInterval CalcTensionInterval(const PullingMap& pulling_map, const Eigen::Vector3d& wrench) const;
 
+  // Whether the whole platform (its b x h rectangle at `pose`) lies strictly inside the frame.
+  bool PlatformInsideFrame(const Eigen::Vector3d& pose) const;
+  // Whether every slider position lies within the travel [slider_min, slider_max].
+  bool SlidersWithinTravel(const Eigen::Vector4d& sliders_m) const;
+
   // M and D of eq. (2).
   Eigen::Matrix3d mass_matrix() const;
   Eigen::Matrix3d damping_matrix() const;

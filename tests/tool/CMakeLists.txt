@@ -166,3 +166,26 @@ rcdpr_add_command_test(NAME tool_convert_checks_the_configuration EXIT_CODE 1
   MATCH "its observation scaling is not the one .*stronger.yaml gives"
   COMMAND rcdpr convert-policy --policy ${out}/old_format/tau.policy --config ${out}/stronger.yaml
           --out ${out}/converted/never.policy)
+
+# Poses, sliders and replays are checked before anything runs.
+rcdpr_add_command_test(NAME tool_prior_checks_the_pose EXIT_CODE 2
+  MATCH "rcdpr prior: '--pose' 5,5,0 puts the platform outside the frame \\[0, 0.86\\] m x \\[0, 0.86\\] m"
+  COMMAND rcdpr prior --pose 5,5,0)
+rcdpr_add_command_test(NAME tool_prior_checks_the_warm_start EXIT_CODE 2
+  MATCH "'--warm-start' 1,1,1,1 leaves the slider travel \\[0, 0.57\\] m"
+  COMMAND rcdpr prior --pose 0.3,0.35,0 --warm-start 1,1,1,1)
+set(replay_header "t,tau1,tau2,tau3,tau4,ls1,ls2,ls3,ls4")
+file(WRITE ${out}/unordered_inputs.csv "${replay_header}\n0,1,1,1,1,0,0,0,0\n0.1,1,1,1,1,0,0,0,0\n\n0.1,1,1,1,1,0,0,0,0\n")
+file(WRITE ${out}/endless_inputs.csv "${replay_header}\n0,1,1,1,1,0,0,0,0\n1e9,1,1,1,1,0,0,0,0\n")
+rcdpr_add_command_test(NAME tool_replay_names_the_line_of_a_time_out_of_order EXIT_CODE 1
+  MATCH "unordered_inputs.csv:5: t = 0.1 s does not come after t = 0.1 s of line 3 \\(times must increase\\)"
+  COMMAND rcdpr simulate --controller open-loop --inputs ${out}/unordered_inputs.csv --initial-pose 0.43,0.43,0
+          --out ${out}/x --no-plot)
+rcdpr_add_command_test(NAME tool_replay_bounds_its_duration EXIT_CODE 1
+  MATCH "endless_inputs.csv:3: t = 1e\\+09 s is beyond the longest replay, 600 s"
+  COMMAND rcdpr simulate --controller open-loop --inputs ${out}/endless_inputs.csv --initial-pose 0.43,0.43,0
+          --out ${out}/x --no-plot)
+rcdpr_add_command_test(NAME tool_replay_checks_the_initial_pose EXIT_CODE 2
+  MATCH "'--initial-pose' 5,5,0 puts the platform outside the frame"
+  COMMAND rcdpr simulate --controller open-loop --inputs ${PROJECT_SOURCE_DIR}/tests/scenarios/replay_inputs.csv
+          --initial-pose 5,5,0 --out ${out}/x --no-plot)
