@@ -77,7 +77,7 @@ void ReplayBuffer::WriteTo(BinaryWriter* writer) const {
   writer->WriteU64(static_cast<uint64_t>(capacity()));
   writer->WriteU64(static_cast<uint64_t>(size_));
   writer->WriteU64(static_cast<uint64_t>(next_index_));
-  generator_.WriteTo(writer);
+  WriteRandomGenerator(generator_, writer);
   writer->WriteMatrix(storage_.leftCols(size_));
 }
 
@@ -100,7 +100,7 @@ void ReplayBuffer::ReadFrom(BinaryReader* reader) {
     reader->Fail("corrupt payload: replay buffer size " + std::to_string(size) + " and next index " +
                  std::to_string(next_index) + " are inconsistent with capacity " + std::to_string(capacity_read));
   }
-  generator_.ReadFrom(reader, "replay buffer generator");
+  ReadRandomGenerator(reader, "replay buffer generator", &generator_);
   size_ = static_cast<int>(size);
   next_index_ = static_cast<int>(next_index);
   reader->ReadMatrix("replay buffer transitions", storage_.leftCols(size_));

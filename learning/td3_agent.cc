@@ -213,7 +213,7 @@ void Td3Agent::WriteTo(BinaryWriter* writer) const {
   actor_optimizer_.WriteTo(writer);
   critic1_optimizer_.WriteTo(writer);
   critic2_optimizer_.WriteTo(writer);
-  generator_.WriteTo(writer);
+  WriteRandomGenerator(generator_, writer);
   writer->WriteI64(num_critic_updates_);
   writer->WriteI64(num_actor_updates_);
 }
@@ -242,7 +242,7 @@ void Td3Agent::ReadFrom(BinaryReader* reader) {
   actor_optimizer_.ReadFrom(reader, "actor optimizer");
   critic1_optimizer_.ReadFrom(reader, "critic 1 optimizer");
   critic2_optimizer_.ReadFrom(reader, "critic 2 optimizer");
-  generator_.ReadFrom(reader, "agent generator");
+  ReadRandomGenerator(reader, "agent generator", &generator_);
   num_critic_updates_ = reader->ReadI64("critic update count");
   num_actor_updates_ = reader->ReadI64("actor update count");
   if (num_critic_updates_ < 0 || num_actor_updates_ < 0) reader->Fail("corrupt payload: negative update counts");

@@ -8,6 +8,8 @@ rcdpr_add_library(systems
     framework/output_port.cc
     framework/periodic_event.cc
     framework/prerequisites.cc
+    framework/random_generator.cc
+    framework/split_mix64.cc
     framework/system.cc
     analysis/cvode_integrator.cc
     analysis/integrator.cc
@@ -50,6 +52,8 @@ rcdpr_add_library(systems
     framework/output_port.h
     framework/periodic_event.h
     framework/prerequisites.h
+    framework/random_generator.h
+    framework/split_mix64.h
     framework/system.h
     analysis/cvode_integrator.h
     analysis/integrator.h

@@ -1,10 +1,10 @@
 #include "systems/cdpr/bezier_trajectory_source.h"
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <string>
 
+#include "systems/framework/random_generator.h"
 #include "systems/math/constants.h"
 
 namespace rcdpr::systems {
@@ -46,21 +46,24 @@ bool BezierTrajectorySource::IsAdmissible(const Eigen::Vector2d& point) const {
 }
 
 BezierTrajectory BezierTrajectorySource::DrawTrajectory(std::uint64_t seed) const {
-  std::mt19937_64 engine(seed);
+  RandomGenerator generator(seed);
   const double side_m = model_.parameters().frame_side_m;
-  std::uniform_real_distribution<double> coordinate(config_.workspace_margin_m, side_m - config_.workspace_margin_m);
-  std::uniform_real_distribution<double> heading(-kPi, kPi);
-  std::uniform_real_distribution<double> spacing(config_.spacing_min_m, config_.spacing_max_m);
+  const double low_m = config_.workspace_margin_m, high_m = side_m - config_.workspace_margin_m;
   for (int attempt = 0; attempt < config_.max_attempts; ++attempt) {
     std::vector<Eigen::Vector2d> waypoints;
     for (int tries = 0; tries < kTriesPerWaypoint && waypoints.empty(); ++tries) {
-      const Eigen::Vector2d candidate(coordinate(engine), coordinate(engine));
+      // x before y, in separate statements: the order in which a constructor's arguments are
+      // evaluated differs between compilers.
+      const double x = generator.Uniform(low_m, high_m);
+      const double y = generator.Uniform(low_m, high_m);
+      const Eigen::Vector2d candidate(x, y);
       if (IsAdmissible(candidate)) waypoints.push_back(candidate);
     }
     while (!waypoints.empty() && static_cast<int>(waypoints.size()) < config_.num_waypoints) {
       bool placed = false;
       for (int tries = 0; tries < kTriesPerWaypoint && !placed; ++tries) {
-        const double angle = heading(engine), distance = spacing(engine);
+        const double angle = generator.Uniform(-kPi, kPi);
+        const double distance = generator.Uniform(config_.spacing_min_m, config_.spacing_max_m);
         const Eigen::Vector2d candidate = waypoints.back() + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
         if (IsAdmissible(candidate)) {
           waypoints.push_back(candidate);

@@ -23,7 +23,9 @@ struct TrajectoryConfig {
 // from the Context's random seed. Waypoints are a random walk (uniform direction, spacing in
 // [min, max]) inside the frame less a margin, and the fixed robot (sliders at 0, phi = 0) has
 // kappa above the margin at every waypoint and at points every 2 mm along the path; a draw that
-// violates this is rejected. Ports: outputs "pose", "velocity", "acceleration" (3 each, phi_d = 0;
+// violates this is rejected. The draws come from RandomGenerator(seed) in this order, so a seed
+// gives the same reference everywhere: the first waypoint x, then y, each Uniform(margin,
+// side - margin); each next one a heading Uniform(-pi, pi), then a distance Uniform(min, max). Ports: outputs "pose", "velocity", "acceleration" (3 each, phi_d = 0;
 // depend on time and the trajectory). State: numeric parameter 0, the trajectory's flat data.
 class BezierTrajectorySource final : public LeafSystem {
  public:

@@ -1,8 +1,9 @@
 #include "systems/cdpr/measurement_noise.h"
 
-#include <random>
 #include <stdexcept>
 #include <string>
+
+#include "systems/framework/random_generator.h"
 
 namespace rcdpr::systems {
 
@@ -17,7 +18,7 @@ MeasurementNoise::MeasurementNoise(const Eigen::Matrix<double, 6, 1>& sigmas, do
   DeclareVectorInputPort("pose", 3);
   DeclareVectorInputPort("velocity", 3);
   const int group = DeclareDiscreteState(6);
-  DeclareAbstractState(std::mt19937_64());
+  DeclareAbstractState(RandomGenerator());
   for (int channel = 0; channel < 2; ++channel) {
     DeclareVectorOutputPort(
         channel == 0 ? "measured_pose" : "measured_velocity", 3,
@@ -28,14 +29,13 @@ MeasurementNoise::MeasurementNoise(const Eigen::Matrix<double, 6, 1>& sigmas, do
 }
 
 void MeasurementNoise::SetRandomState(Context* context) const {
-  context->get_mutable_abstract_state<std::mt19937_64>(0).seed(context->get_random_seed());
+  context->get_mutable_abstract_state<RandomGenerator>(0) = RandomGenerator(context->get_random_seed());
   Draw(*context, context->get_mutable_discrete_state(0));
 }
 
 void MeasurementNoise::Draw(const Context& context, Eigen::Ref<Eigen::VectorXd> sample) const {
-  auto& engine = context.get_mutable_abstract_state<std::mt19937_64>(0);
-  std::normal_distribution<double> normal;
-  for (int i = 0; i < 6; ++i) sample[i] = normal(engine);
+  auto& generator = context.get_mutable_abstract_state<RandomGenerator>(0);
+  for (int i = 0; i < 6; ++i) sample[i] = generator.Normal();
 }
 
 void MeasurementNoise::CalcMeasured(const Context& context, int channel, Eigen::Ref<Eigen::VectorXd> measured) const {

@@ -4,20 +4,13 @@
 #include <string>
 
 #include "systems/framework/leaf_system.h"
+#include "systems/framework/split_mix64.h"
 #include "systems/framework/system.h"
 
 namespace rcdpr::systems {
 namespace {
 
 constexpr int kTimeTicket = 0;
-
-// SplitMix64: derives well-separated child seeds from a parent seed and a child index.
-std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t index) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (index + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 // Builds the message only on failure, so that the checks cost nothing on the hot path.
 template <class Describe>
@@ -113,7 +106,8 @@ void Context::SetRandomSeed(std::uint64_t seed) {
     leaf_->SetRandomState(this);
     return;
   }
-  for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->SetRandomSeed(MixSeed(seed, i));
+  // Subcontext i gets output i of SplitMix64(seed): well separated, whatever the seeds' spacing.
+  for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->SetRandomSeed(SplitMix64::NthOutput(seed, i));
 }
 
 const Context& Context::get_subcontext(int index) const {

@@ -1,1 +1,1 @@
-rcdpr_add_test(framework_test "context_test.cc;leaf_system_test.cc;threading_test.cc" rcdpr_test_systems rcdpr::diagrams)
+rcdpr_add_test(framework_test "context_test.cc;leaf_system_test.cc;random_generator_test.cc;split_mix64_test.cc;threading_test.cc" rcdpr_test_systems rcdpr::diagrams)

@@ -29,7 +29,8 @@ CdprEnvironmentSpec Spec(Agent agent, const systems::CdprConfig& config) {
   if (agent == Agent::kSlider) {
     spec.tension_block =
         std::make_unique<systems::ComputedTorqueController>(model, config.controller, config.simulation.control_period_s);
-    spec.prior_block = std::make_unique<ConstantPrior>(Eigen::Vector4d::Constant(0.1));
+    // Sliders at 0: the fixed robot, on which every reference keeps kappa above trajectory.kappa_margin.
+    spec.prior_block = std::make_unique<ConstantPrior>(Eigen::Vector4d::Zero());
   }
   if (agent == Agent::kTension) spec.slider_block = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
   return spec;
@@ -60,7 +61,9 @@ TEST(CdprEnvironment, ResetsDeterministicallyFromTheSeed) {
 
 TEST(CdprEnvironment, TruncatesWhenTheReferenceEnds) {
   const systems::CdprConfig config = test::DefaultConfig();
-  // Sliders held at the prior while computed torque tracks: the episode lasts the whole reference.
+  // Sliders held at the prior (0, where the reference generator guarantees kappa > 0.3; with
+  // sliders at 0.1 some references pass where computed torque tracks to 2-17 mm only) while
+  // computed torque tracks: the episode lasts the whole reference.
   auto environment = MakeCdprEnvironment(config, Spec(Agent::kSlider, config));
   auto& env = environment.env;
   env->Reset(3);
@@ -68,7 +71,7 @@ TEST(CdprEnvironment, TruncatesWhenTheReferenceEnds) {
   bool ended = false;
   double last_reward = 0.0;
   while (!ended) {
-    const StepResult& result = env->Step(Eigen::Vector4d::Constant(0.1));
+    const StepResult& result = env->Step(Eigen::Vector4d::Zero());
     ASSERT_FALSE(result.terminated) << "step " << steps;
     ended = result.truncated;
     last_reward = result.reward;
