@@ -1,6 +1,7 @@
 #include "learning/learning_config.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -80,13 +81,13 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.max_position_error_m = ReadPositive(node, "max_position_error_m");
   config.termination_reward_per_step = node.GetDouble("termination_reward_per_step");
   if (!(config.termination_reward_per_step <= 0.0)) node.Fail("termination_reward_per_step", "a reward <= 0 (a cost)");
-  config.evaluation_trajectories = node.GetInt("evaluation_trajectories");
-  if (config.evaluation_trajectories < 1) node.Fail("evaluation_trajectories", "at least 1 trajectory");
-  const int first_seed = node.GetInt("first_evaluation_seed");
-  if (first_seed < 0) node.Fail("first_evaluation_seed", "a seed >= 0");
-  config.first_evaluation_seed = static_cast<std::uint64_t>(first_seed);
-  config.checkpoint_every_episodes = node.GetInt("checkpoint_every_episodes");
-  if (config.checkpoint_every_episodes < 1) node.Fail("checkpoint_every_episodes", "at least 1 episode");
+  // Each evaluation trajectory is one episode at every evaluation: 1000 is 100 times the default
+  // (and 10 times compare's 100 references). Checkpoints at most every 10^6 episodes (Td3Config's
+  // largest run).
+  config.evaluation_trajectories = node.GetInt("evaluation_trajectories", 1, 1000);
+  config.first_evaluation_seed =
+      static_cast<std::uint64_t>(node.GetInt("first_evaluation_seed", 0, std::numeric_limits<int>::max()));
+  config.checkpoint_every_episodes = node.GetInt("checkpoint_every_episodes", 1, 1000000);
   const ConfigNode common = node.GetMap("td3");
   const ConfigNode agents = node.GetMap("agents");
   std::vector<std::uint64_t> evaluation_seeds;

@@ -123,7 +123,7 @@ const std::vector<Field>& Fields() {
   return fields;
 }
 
-void Require(bool condition, const char* field, const char* expectation, const std::string& got) {
+void Require(bool condition, const char* field, const std::string& expectation, const std::string& got) {
   if (!condition) {
     throw Td3FieldError(field, std::string("Td3Config::Validate: ") + field + " is invalid (expected " + expectation +
                                    ", got " + got + ")");
@@ -161,19 +161,39 @@ Td3Config Td3Config::FromTableI(const std::string& agent) {
 }
 
 void Td3Config::Validate() const {
-  const auto sizes_positive = [](const std::vector<int>& sizes) {
+  // Ranges of the integer fields: each far beyond what Table I or the TD3 reference uses (64-64 or
+  // 256-256 networks, batches up to 2048, buffers up to 10^6, 5000 episodes), and small enough that
+  // a typo cannot ask for an allocation beyond the machine (a 10^7-transition buffer of the rCDPR's
+  // observations is about 2 GB) or a run of years.
+  constexpr int kMaxHiddenLayers = 8;
+  constexpr int kMaxLayerSize = 4096;
+  constexpr int kMaxPolicyDelay = 1000;
+  constexpr int kMaxBatchSize = 65536;
+  constexpr int kMaxBufferCapacity = 10000000;
+  constexpr int64_t kMaxSteps = 10000000000;  // 10^10 environment steps
+  constexpr int kMaxEpisodes = 1000000;
+  constexpr int kMaxUpdatesPerStep = 100;
+  constexpr size_t kMaxEvaluationSeeds = 1000;
+  const auto sizes_in_range = [](const std::vector<int>& sizes) {
+    if (sizes.size() > static_cast<size_t>(kMaxHiddenLayers)) return false;
     for (int size : sizes) {
-      if (size <= 0) return false;
+      if (size < 1 || size > kMaxLayerSize) return false;
     }
     return true;
   };
-  Require(sizes_positive(actor_hidden_sizes), "actor_hidden_sizes", "positive sizes", Format(actor_hidden_sizes));
-  Require(sizes_positive(critic_hidden_sizes), "critic_hidden_sizes", "positive sizes", Format(critic_hidden_sizes));
+  const auto range = [](int64_t low, int64_t high) {
+    return "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  };
+  const std::string sizes_expectation =
+      "at most " + std::to_string(kMaxHiddenLayers) + " sizes in [1, " + std::to_string(kMaxLayerSize) + "]";
+  Require(sizes_in_range(actor_hidden_sizes), "actor_hidden_sizes", sizes_expectation, Format(actor_hidden_sizes));
+  Require(sizes_in_range(critic_hidden_sizes), "critic_hidden_sizes", sizes_expectation, Format(critic_hidden_sizes));
   Require(discount >= 0.0 && discount <= 1.0, "discount", "a value in [0, 1]", Format(discount));
   Require(tau > 0.0 && tau <= 1.0, "tau", "a value in (0, 1]", Format(tau));
   Require(policy_noise >= 0.0 && std::isfinite(policy_noise), "policy_noise", "a finite value >= 0", Format(policy_noise));
   Require(noise_clip >= 0.0 && std::isfinite(noise_clip), "noise_clip", "a finite value >= 0", Format(noise_clip));
-  Require(policy_delay >= 1, "policy_delay", ">= 1", Format(policy_delay));
+  Require(policy_delay >= 1 && policy_delay <= kMaxPolicyDelay, "policy_delay", range(1, kMaxPolicyDelay),
+          Format(policy_delay));
   Require(exploration_noise >= 0.0 && std::isfinite(exploration_noise), "exploration_noise", "a finite value >= 0",
           Format(exploration_noise));
   Require(actor_learning_rate > 0.0 && std::isfinite(actor_learning_rate), "actor_learning_rate", "a finite value > 0",
@@ -182,14 +202,20 @@ void Td3Config::Validate() const {
           "a finite value > 0", Format(critic_learning_rate));
   Require(adam_beta1 >= 0.0 && adam_beta1 < 1.0, "adam_beta1", "a value in [0, 1)", Format(adam_beta1));
   Require(adam_beta2 >= 0.0 && adam_beta2 < 1.0, "adam_beta2", "a value in [0, 1)", Format(adam_beta2));
-  Require(adam_epsilon > 0.0, "adam_epsilon", "a value > 0", Format(adam_epsilon));
-  Require(batch_size >= 1, "batch_size", ">= 1", Format(batch_size));
-  Require(buffer_capacity >= 1, "buffer_capacity", ">= 1", Format(buffer_capacity));
-  Require(warmup_steps >= 0, "warmup_steps", ">= 0", Format(warmup_steps));
-  Require(episodes >= 0, "episodes", ">= 0", Format(episodes));
-  Require(max_env_steps >= 0, "max_env_steps", ">= 0 (0: no limit)", Format(max_env_steps));
-  Require(updates_per_step >= 0, "updates_per_step", ">= 0", Format(updates_per_step));
-  Require(evaluation_period_steps >= 0, "evaluation_period_steps", ">= 0 (0: never)", Format(evaluation_period_steps));
+  Require(adam_epsilon > 0.0 && std::isfinite(adam_epsilon), "adam_epsilon", "a finite value > 0", Format(adam_epsilon));
+  Require(batch_size >= 1 && batch_size <= kMaxBatchSize, "batch_size", range(1, kMaxBatchSize), Format(batch_size));
+  Require(buffer_capacity >= 1 && buffer_capacity <= kMaxBufferCapacity, "buffer_capacity",
+          range(1, kMaxBufferCapacity), Format(buffer_capacity));
+  Require(warmup_steps >= 0 && warmup_steps <= kMaxSteps, "warmup_steps", range(0, kMaxSteps), Format(warmup_steps));
+  Require(episodes >= 0 && episodes <= kMaxEpisodes, "episodes", range(0, kMaxEpisodes), Format(episodes));
+  Require(max_env_steps >= 0 && max_env_steps <= kMaxSteps, "max_env_steps", range(0, kMaxSteps) + " (0: no limit)",
+          Format(max_env_steps));
+  Require(updates_per_step >= 0 && updates_per_step <= kMaxUpdatesPerStep, "updates_per_step",
+          range(0, kMaxUpdatesPerStep), Format(updates_per_step));
+  Require(evaluation_period_steps >= 0 && evaluation_period_steps <= kMaxSteps, "evaluation_period_steps",
+          range(0, kMaxSteps) + " (0: never)", Format(evaluation_period_steps));
+  Require(evaluation_seeds.size() <= kMaxEvaluationSeeds, "evaluation_seeds",
+          "at most " + std::to_string(kMaxEvaluationSeeds) + " seeds", std::to_string(evaluation_seeds.size()) + " seeds");
   Require(evaluation_period_steps == 0 || !evaluation_seeds.empty(), "evaluation_seeds",
           "at least one seed when evaluation_period_steps > 0", "none");
 }

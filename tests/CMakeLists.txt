@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(test_utilities)
 add_subdirectory(framework)
+add_subdirectory(config)
 add_subdirectory(analysis)
 add_subdirectory(primitives)
 add_subdirectory(diagrams)

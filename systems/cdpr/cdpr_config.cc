@@ -1,6 +1,8 @@
 #include "systems/cdpr/cdpr_config.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "systems/math/constants.h"
 
@@ -59,14 +61,31 @@ bool IsMultiple(double period, double step) {
   return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-9 * ratio;
 }
 
+// Periods of the simulation: dt_d of eq. (1) (1 ms by default) in [10 us, 10 ms], so that a
+// reference of kMaxReferenceS takes at most 60 million steps and the slider clamp still updates at
+// 100 Hz; the control and log periods (50 and 10 ms by default) at most 1 s.
+constexpr double kMinDynamicsPeriodS = 1e-5;
+constexpr double kMaxDynamicsPeriodS = 1e-2;
+constexpr double kMaxSamplingPeriodS = 1.0;
+
+double ReadPeriod(const ConfigNode& node, const std::string& key, double min_s, double max_s) {
+  const double value = node.GetDouble(key);
+  if (!(value >= min_s && value <= max_s)) {
+    std::ostringstream range;
+    range << "a period in [" << min_s << ", " << max_s << "] s";
+    node.Fail(key, range.str());
+  }
+  return value;
+}
+
 SimulationConfig ReadSimulation(const ConfigNode& node) {
   SimulationConfig s;
-  s.dynamics_period_s = ReadPositive(node, "dynamics_period_s", "s");
-  s.control_period_s = ReadPositive(node, "control_period_s", "s");
+  s.dynamics_period_s = ReadPeriod(node, "dynamics_period_s", kMinDynamicsPeriodS, kMaxDynamicsPeriodS);
+  s.control_period_s = ReadPeriod(node, "control_period_s", s.dynamics_period_s, kMaxSamplingPeriodS);
   if (!IsMultiple(s.control_period_s, s.dynamics_period_s)) {
     node.Fail("control_period_s", "a whole multiple of dynamics_period_s");
   }
-  s.log_period_s = ReadPositive(node, "log_period_s", "s");
+  s.log_period_s = ReadPeriod(node, "log_period_s", s.dynamics_period_s, kMaxSamplingPeriodS);
   if (!IsMultiple(s.log_period_s, s.dynamics_period_s)) node.Fail("log_period_s", "a whole multiple of dynamics_period_s");
   const std::string integrator = node.GetString("integrator");
   if (integrator == "rk4") {
@@ -96,15 +115,68 @@ NoiseConfig ReadNoise(const ConfigNode& node) {
   return n;
 }
 
-TrajectoryConfig ReadTrajectory(const ConfigNode& node, const CdprParameters& robot) {
+// Limits of the reference trajectories, checked before anything is drawn or allocated. The default
+// robot's references run through 4 waypoints 0.08-0.15 m apart at 0.1 m/s peak speed: about 5 s,
+// 100 control steps, inside a 0.86 m frame.
+// - At most 100 waypoints: 25 times the default. One draw tries each waypoint up to 100 times and
+//   tests the path every 2 mm (some 40,000 model evaluations for 100 waypoints a frame side apart);
+//   more would make one draw, repeated up to max_attempts times, take minutes.
+// - Spacing at least 1 mm (the measurement noise's sigma: closer waypoints shape nothing a
+//   controller can follow, and the curve rejects coincident ones) and at most the frame side (a
+//   longer step always leaves the frame).
+// - Peak speed in [1 mm/s, 1 m/s]: 1 m/s is 10 times the default and crosses the frame in under a
+//   second; the platform cannot follow much faster (with 1 N s/m damping its top speed under the
+//   tension limits is a few m/s), and below 1 mm/s a reference is a set point lasting minutes.
+// - Every reference must last at least one control and one log period, so that an episode has a
+//   step and its log two samples: the path is at least the chords, (waypoints - 1) times the
+//   smallest spacing, traversed no faster than the peak speed.
+// - And at most kMaxReferenceS: the chord-length timing gives the untimed curve a speed of at most
+//   5 (Catmull-Rom tangents are at most 1, the middle Bezier leg at most 5/3 of the chord), so a
+//   reference lasts at most 5 (waypoints - 1) spacing_max / peak speed.
+// - At most 10,000 attempts (10 times the default) per seed before the draw gives up.
+constexpr int kMaxWaypoints = 100;
+constexpr double kMinSpacingM = 1e-3;
+constexpr double kMinPeakSpeedMPerS = 1e-3;
+constexpr double kMaxPeakSpeedMPerS = 1.0;
+constexpr double kMaxReferenceS = 600.0;  // 120 times the default's 5 s
+constexpr int kMaxAttempts = 10000;
+
+std::string Number(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+TrajectoryConfig ReadTrajectory(const ConfigNode& node, const CdprParameters& robot, const SimulationConfig& simulation) {
   TrajectoryConfig t;
-  t.num_waypoints = node.GetInt("waypoints");
-  if (t.num_waypoints < 2) node.Fail("waypoints", "at least 2 waypoints");
+  t.num_waypoints = node.GetInt("waypoints", 2, kMaxWaypoints);
   const auto spacing = node.GetDoubles("waypoint_spacing_m", 2);
-  if (!(spacing[0] > 0.0 && spacing[0] <= spacing[1])) node.Fail("waypoint_spacing_m", "[min, max] with 0 < min <= max (m)");
+  if (!(spacing[0] >= kMinSpacingM && spacing[0] <= spacing[1] && spacing[1] <= robot.frame_side_m)) {
+    node.Fail("waypoint_spacing_m", "[min, max] with " + Number(kMinSpacingM) +
+                                        " <= min <= max <= robot.frame_side_m (m)");
+  }
   t.spacing_min_m = spacing[0];
   t.spacing_max_m = spacing[1];
-  t.peak_speed_m_per_s = ReadPositive(node, "peak_speed_m_per_s", "m/s");
+  t.peak_speed_m_per_s = node.GetDouble("peak_speed_m_per_s");
+  if (!(t.peak_speed_m_per_s >= kMinPeakSpeedMPerS && t.peak_speed_m_per_s <= kMaxPeakSpeedMPerS)) {
+    node.Fail("peak_speed_m_per_s", "a speed in [" + Number(kMinPeakSpeedMPerS) + ", " + Number(kMaxPeakSpeedMPerS) +
+                                        "] m/s");
+  }
+  const double segments = t.num_waypoints - 1.0;
+  const double shortest_s = segments * t.spacing_min_m / t.peak_speed_m_per_s;
+  const double needed_s = std::max(simulation.control_period_s, simulation.log_period_s);
+  if (!(shortest_s >= needed_s)) {
+    node.Fail("peak_speed_m_per_s",
+              "a speed at which every reference lasts one control and one log period (" + Number(needed_s) +
+                  " s), but (waypoints - 1) * waypoint_spacing_m[0] / peak_speed_m_per_s = " + Number(shortest_s) +
+                  " s");
+  }
+  const double longest_s = 5.0 * segments * t.spacing_max_m / t.peak_speed_m_per_s;
+  if (!(longest_s <= kMaxReferenceS)) {
+    node.Fail("peak_speed_m_per_s", "a speed at which no reference lasts more than " + Number(kMaxReferenceS) +
+                                        " s, but 5 * (waypoints - 1) * waypoint_spacing_m[1] / peak_speed_m_per_s = " +
+                                        Number(longest_s) + " s");
+  }
   t.kappa_margin = node.GetDouble("kappa_margin");
   // Holding the platform at rest needs tensions tau = alpha z within [tension_min, tension_max],
   // which exist exactly when kappa >= tension_min / tension_max: below it a reference could
@@ -118,8 +190,7 @@ TrajectoryConfig ReadTrajectory(const ConfigNode& node, const CdprParameters& ro
   if (!(2.0 * t.workspace_margin_m < robot.frame_side_m)) {
     node.Fail("workspace_margin_m", "a margin below half of robot.frame_side_m");
   }
-  t.max_attempts = node.GetInt("max_attempts");
-  if (t.max_attempts < 1) node.Fail("max_attempts", "at least 1 attempt");
+  t.max_attempts = node.GetInt("max_attempts", 1, kMaxAttempts);
   node.RejectUnreadFields();
   return t;
 }
@@ -146,7 +217,7 @@ CdprConfig ReadCdprConfig(const ConfigFile& file) {
   config.robot = ReadRobot(file.Section("robot"));
   config.simulation = ReadSimulation(file.Section("simulation"));
   config.noise = ReadNoise(file.Section("noise"));
-  config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot);
+  config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot, config.simulation);
   config.controller = ReadController(file.Section("controller"));
   return config;
 }

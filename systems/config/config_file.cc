@@ -1,15 +1,187 @@
 #include "systems/config/config_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace rcdpr::systems {
 namespace {
+
+// Configuration files are read whole and copied into the metadata of every checkpoint and policy
+// trained from them; the shipped ones are about 7 kB. A file beyond this is not a configuration
+// (and /dev/zero must not fill the memory).
+constexpr std::size_t kMaxConfigBytes = 1 << 20;
 
 std::string Show(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
   return "nothing";
+}
+
+std::string Line(const YAML::Mark& mark) { return std::to_string(mark.line + 1); }
+
+// Walks the parser's events (before any tree is built, so that aliases are not followed) and
+// rejects what yaml-cpp 0.7 would silently resolve: a key given twice in one mapping (yaml-cpp
+// keeps the first), a second document (YAML::Load reads only the first), and keys that are not
+// plain names (lists, mappings, aliases or empty keys, which no reader can name). Keeps a stack of
+// the open collections, so nesting depth costs no recursion here.
+class KeyChecker final : public YAML::EventHandler {
+ public:
+  explicit KeyChecker(const std::string& name) : name_(name) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) {
+      throw ConfigError(name_ + ":" + Line(mark) +
+                        ": a second YAML document ('---'); a configuration file is one document");
+    }
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Leaf(mark, "an empty key"); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Leaf(mark, "an alias"); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    if (ExpectingKey()) {
+      Key(mark, value);
+    } else {
+      Advance();
+    }
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark, false);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark, true);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Collection {
+    bool is_map = false;
+    std::string path;                  // dotted path of this collection ("" for the top level)
+    std::map<std::string, int> lines;  // mappings: each key's 1-based line
+    std::string key;                   // mappings: the key whose value is being read
+    bool expecting_key = true;
+    int index = 0;                     // lists: the element being read
+  };
+
+  bool ExpectingKey() const { return !open_.empty() && open_.back().is_map && open_.back().expecting_key; }
+
+  [[noreturn]] void FailKey(const YAML::Mark& mark, const std::string& what) const {
+    const std::string& where = open_.back().path;
+    throw ConfigError(name_ + ":" + Line(mark) + ": expected a plain name as a key" +
+                      (where.empty() ? "" : " in '" + where + "'") + ", got " + what);
+  }
+
+  void Key(const YAML::Mark& mark, const std::string& key) {
+    Collection& map = open_.back();
+    const int line = mark.line + 1;
+    const auto [first, inserted] = map.lines.emplace(key, line);
+    if (!inserted) {
+      const bool section = map.path.empty();
+      throw ConfigError(name_ + ":" + std::to_string(line) + ": duplicate " + (section ? "section '" : "field '") +
+                        (section ? key : map.path + "." + key) + "' (first at line " +
+                        std::to_string(first->second) + ", again at line " + std::to_string(line) + ")");
+    }
+    map.key = key;
+    map.expecting_key = false;
+  }
+
+  // A scalar, alias or empty value: the current collection moves on.
+  void Leaf(const YAML::Mark& mark, const char* what) {
+    if (ExpectingKey()) FailKey(mark, what);
+    Advance();
+  }
+
+  void Advance() {
+    if (open_.empty()) return;
+    Collection& top = open_.back();
+    if (top.is_map) {
+      top.expecting_key = true;
+    } else {
+      ++top.index;
+    }
+  }
+
+  void Open(const YAML::Mark& mark, bool is_map) {
+    if (ExpectingKey()) FailKey(mark, is_map ? "a mapping" : "a list");
+    Collection child;
+    child.is_map = is_map;
+    if (!open_.empty()) {
+      const Collection& parent = open_.back();
+      child.path = parent.is_map ? (parent.path.empty() ? parent.key : parent.path + "." + parent.key)
+                                 : parent.path + "[" + std::to_string(parent.index) + "]";
+    }
+    open_.push_back(std::move(child));
+  }
+
+  void Close() {
+    open_.pop_back();
+    Advance();
+  }
+
+  const std::string& name_;
+  int documents_ = 0;
+  std::vector<Collection> open_;
+};
+
+// Reads the whole file at `path`, failing with the path and the reason.
+std::string ReadConfigText(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    throw ConfigError(path + ": cannot open the configuration file (" + std::strerror(errno) + ")");
+  }
+  struct stat status {};
+  if (::fstat(fd, &status) == 0 && S_ISDIR(status.st_mode)) {
+    ::close(fd);
+    throw ConfigError(path + ": cannot read the configuration file: it is a directory");
+  }
+  std::string text;
+  char buffer[65536];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string reason = std::strerror(errno);
+      ::close(fd);
+      throw ConfigError(path + ": cannot read the configuration file (" + reason + ")");
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+    if (text.size() > kMaxConfigBytes) {
+      ::close(fd);
+      throw ConfigError(path + ": cannot read the configuration file: it is larger than " +
+                        std::to_string(kMaxConfigBytes >> 20) + " MiB");
+    }
+  }
+  ::close(fd);
+  return text;
+}
+
+// An integer as configuration files write it: an optional '-' and decimal digits without leading
+// zeros, so that every value has one spelling (YAML 1.1 reads 010 as octal 8, "-0" is no negative
+// number, 1e3 and 3.5 are not integers). False for anything else or beyond the range of int64.
+bool ParseDecimalInteger(const std::string& text, std::int64_t* value) {
+  const bool negative = !text.empty() && text[0] == '-';
+  const std::string digits = negative ? text.substr(1) : text;
+  if (digits.empty() || digits.size() > 18 || (digits[0] == '0' && (digits.size() > 1 || negative))) return false;
+  std::int64_t magnitude = 0;
+  for (char c : digits) {
+    if (c < '0' || c > '9') return false;
+    magnitude = 10 * magnitude + (c - '0');  // at most 18 digits: no overflow
+  }
+  *value = negative ? -magnitude : magnitude;
+  return true;
 }
 
 }  // namespace
@@ -21,21 +193,18 @@ ConfigFile::ConfigFile(YAML::Node root, std::string path)
   if (!root_.IsMap()) throw ConfigError(*path_ + ": expected a YAML mapping of sections at the top level");
 }
 
-ConfigFile ConfigFile::Load(const std::string& path) {
-  try {
-    return ConfigFile(YAML::LoadFile(path), path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open the configuration file");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
-}
+ConfigFile ConfigFile::Load(const std::string& path) { return Parse(ReadConfigText(path), path); }
 
 ConfigFile ConfigFile::Parse(const std::string& text, const std::string& name) {
   try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    KeyChecker checker(name);
+    while (parser.HandleNextDocument(checker)) {
+    }
     return ConfigFile(YAML::Load(text), name);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+    throw ConfigError(name + ":" + Line(e.mark) + ": invalid YAML: " + e.msg);
   }
 }
 
@@ -101,11 +270,18 @@ double ConfigNode::GetDouble(const std::string& key) const {
   return number;
 }
 
+int ConfigNode::GetInt(const std::string& key, int min, int max) const {
+  const std::string expectation = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const YAML::Node value = Find(key, expectation.c_str());
+  std::int64_t number = 0;
+  if (!value.IsScalar() || !ParseDecimalInteger(value.Scalar(), &number) || number < min || number > max) {
+    Fail(key, expectation);
+  }
+  return static_cast<int>(number);
+}
+
 int ConfigNode::GetInt(const std::string& key) const {
-  const YAML::Node value = Find(key, "an integer");
-  int number = 0;
-  if (!value.IsScalar() || !YAML::convert<int>::decode(value, number)) Fail(key, "an integer");
-  return number;
+  return GetInt(key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
 }
 
 bool ConfigNode::GetBool(const std::string& key) const {

@@ -21,11 +21,16 @@ class ConfigNode;
 
 // A YAML configuration file, parsed once and handed section by section (the top-level mappings)
 // to the modules that own them; once every module has read its sections, RejectUnreadSections
-// reports any section nobody knows.
+// reports any section nobody knows. What YAML would resolve silently is an error here: a key given
+// twice in one mapping ("duplicate field 'robot.mass_kg' (first at line 5, again at line 9)", at
+// any depth, sections included), a second document after "---", and keys that are not plain names.
 class ConfigFile {
  public:
+  // Reads and parses the file at `path`; throws ConfigError naming the path when it cannot be
+  // opened or read (a directory, an I/O error, more than 1 MiB) or does not parse (see Parse).
   static ConfigFile Load(const std::string& path);
-  // Parses `text` as if read from a file called `name` (for tests and generated configs).
+  // Parses `text` as if read from a file called `name` (for tests and generated configs); throws
+  // ConfigError with file and line for invalid YAML and for the cases above.
   static ConfigFile Parse(const std::string& text, const std::string& name);
 
   const std::string& path() const { return *path_; }
@@ -49,6 +54,12 @@ class ConfigNode {
  public:
   bool Has(const std::string& key) const;
   double GetDouble(const std::string& key) const;
+  // An integer in [min, max], written in decimal: an optional '-' and digits without leading zeros
+  // ("0", "42", "-7"). Anything else (1e3, 3.5, -0, 007, +5, 0x10, a list) and anything outside
+  // the range throws "field 'k': expected an integer in [min, max], got '...'", never a wrapped or
+  // truncated value. Readers give every integer field the range it can sensibly take.
+  int GetInt(const std::string& key, int min, int max) const;
+  // The same over the whole range of int.
   int GetInt(const std::string& key) const;
   bool GetBool(const std::string& key) const;
   std::string GetString(const std::string& key) const;

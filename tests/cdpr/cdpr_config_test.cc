@@ -106,13 +106,77 @@ TEST(CdprConfig, RejectsMissingUnknownAndMistypedFields) {
   EXPECT_THAT(ErrorOf(unknown),
               HasSubstr("robot.yaml:" + std::to_string(LineOf(unknown, "mass_lb")) + ": unknown field 'robot.mass_lb'"));
   EXPECT_THAT(ErrorOf(Edited("waypoints: 4", "waypoints: four")),
-              HasSubstr("field 'trajectory.waypoints': expected an integer, got 'four'"));
+              HasSubstr("field 'trajectory.waypoints': expected an integer in [2, 100], got 'four'"));
   EXPECT_THAT(ErrorOf(Edited("slider_travel_m: [0.0, 0.57]", "slider_travel_m: [0.0]")),
               HasSubstr("field 'robot.slider_travel_m': expected a list of 2 finite numbers, got 1 entries"));
   EXPECT_THAT(ErrorOf(Edited("integrator: rk4", "integrator: euler")),
               HasSubstr("field 'simulation.integrator': expected one of rk4, cvode-bdf, cvode-adams, got 'euler'"));
   EXPECT_THAT(ErrorOf(Edited("attachment_m: [-0.08, 0.02]}", "attachment_m: [-0.08, 0.02], colour: red}")),
               HasSubstr("unknown field 'robot.cables[0].colour'"));
+}
+
+TEST(CdprConfig, RejectsDuplicateFieldsAndSections) {
+  const std::string field = Edited("  mass_kg: 0.1\n", "  mass_kg: 0.1\n  mass_kg: 5.0\n");
+  const int line = LineOf(field, "mass_kg");
+  EXPECT_THAT(ErrorOf(field), HasSubstr("robot.yaml:" + std::to_string(line + 1) + ": duplicate field 'robot.mass_kg' "
+                                        "(first at line " + std::to_string(line) + ", again at line " +
+                                        std::to_string(line + 1) + ")"));
+  const std::string text = DefaultText();
+  const std::string section = text + "robot:\n  mass_kg: 5.0\n";
+  EXPECT_THAT(ErrorOf(section), HasSubstr("duplicate section 'robot' (first at line " +
+                                          std::to_string(LineOf(text, "robot:")) + ", again at line " +
+                                          std::to_string(1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'))) +
+                                          ")"));
+}
+
+// Integer fields: a clear error instead of a wrapped or truncated value.
+TEST(CdprConfig, IntegerFieldsAreRangeChecked) {
+  for (const char* value : {"4294967297", "2147483649", "1e3", "3.5", "-0", "100000", "1"}) {
+    EXPECT_THAT(ErrorOf(Edited("waypoints: 4", std::string("waypoints: ") + value)),
+                HasSubstr("field 'trajectory.waypoints': expected an integer in [2, 100], got '" + std::string(value) +
+                          "'"));
+  }
+  EXPECT_THAT(ErrorOf(Edited("max_attempts: 1000", "max_attempts: 4294968296")),
+              HasSubstr("field 'trajectory.max_attempts': expected an integer in [1, 10000], got '4294968296'"));
+  EXPECT_THAT(ErrorOf(Edited("max_attempts: 1000", "max_attempts: 0")),
+              HasSubstr("field 'trajectory.max_attempts': expected an integer in [1, 10000], got '0'"));
+}
+
+// The trajectory fields are bounded before anything is drawn (see cdpr_config.cc for the reasons).
+TEST(CdprConfig, TrajectoryFieldsHaveLimits) {
+  EXPECT_THAT(ErrorOf(Edited("peak_speed_m_per_s: 0.1", "peak_speed_m_per_s: 100")),
+              HasSubstr("field 'trajectory.peak_speed_m_per_s': expected a speed in [0.001, 1] m/s, got '100'"));
+  EXPECT_THAT(ErrorOf(Edited("peak_speed_m_per_s: 0.1", "peak_speed_m_per_s: 0.0001")),
+              HasSubstr("field 'trajectory.peak_speed_m_per_s': expected a speed in [0.001, 1] m/s, got '0.0001'"));
+  for (const char* spacing : {"[0.0001, 0.15]", "[0.08, 2.0]", "[0.15, 0.08]", "[0.0, 0.1]"}) {
+    EXPECT_THAT(ErrorOf(Edited("waypoint_spacing_m: [0.08, 0.15]", std::string("waypoint_spacing_m: ") + spacing)),
+                HasSubstr("field 'trajectory.waypoint_spacing_m': expected [min, max] with 0.001 <= min <= max <= "
+                          "robot.frame_side_m (m)")) << spacing;
+  }
+  // The longest reference these could draw: 5 * 99 * 0.5 / 0.01 = 24750 s.
+  const std::string long_text =
+      Edited("waypoints: 4\n  waypoint_spacing_m: [0.08, 0.15]\n  peak_speed_m_per_s: 0.1",
+             "waypoints: 100\n  waypoint_spacing_m: [0.08, 0.5]\n  peak_speed_m_per_s: 0.01");
+  EXPECT_THAT(ErrorOf(long_text),
+              HasSubstr("field 'trajectory.peak_speed_m_per_s': expected a speed at which no reference lasts more than "
+                        "600 s, but 5 * (waypoints - 1) * waypoint_spacing_m[1] / peak_speed_m_per_s = 24750 s"));
+  // The shortest: 1 * 0.02 / 1 = 0.02 s, less than the control period of 0.05 s.
+  const std::string short_text =
+      Edited("waypoints: 4\n  waypoint_spacing_m: [0.08, 0.15]\n  peak_speed_m_per_s: 0.1",
+             "waypoints: 2\n  waypoint_spacing_m: [0.02, 0.15]\n  peak_speed_m_per_s: 1.0");
+  EXPECT_THAT(ErrorOf(short_text),
+              HasSubstr("field 'trajectory.peak_speed_m_per_s': expected a speed at which every reference lasts one "
+                        "control and one log period (0.05 s), but (waypoints - 1) * waypoint_spacing_m[0] / "
+                        "peak_speed_m_per_s = 0.02 s"));
+}
+
+TEST(CdprConfig, SimulationPeriodsHaveLimits) {
+  EXPECT_THAT(ErrorOf(Edited("dynamics_period_s: 0.001", "dynamics_period_s: 1.0e-9")),
+              HasSubstr("field 'simulation.dynamics_period_s': expected a period in [1e-05, 0.01] s, got '1.0e-9'"));
+  EXPECT_THAT(ErrorOf(Edited("control_period_s: 0.05", "control_period_s: 10.0")),
+              HasSubstr("field 'simulation.control_period_s': expected a period in [0.001, 1] s, got '10.0'"));
+  EXPECT_THAT(ErrorOf(Edited("log_period_s: 0.01", "log_period_s: 0.0001")),
+              HasSubstr("field 'simulation.log_period_s': expected a period in [0.001, 1] s, got '0.0001'"));
 }
 
 TEST(CdprConfig, RejectsUnknownSectionsAndUnreadableFiles) {

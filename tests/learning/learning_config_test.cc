@@ -1,5 +1,6 @@
 #include "learning/learning_config.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -77,7 +78,7 @@ TEST(LearningConfig, ErrorsInOnPriorsNameTheField) {
               testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.actor_rate'"));
   EXPECT_THAT(error_of("      on_priors:\n        td3: {batch_size: 0}\n"),
               testing::AllOf(testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.batch_size'"),
-                             testing::HasSubstr("batch_size is invalid (expected >= 1, got 0)")));
+                             testing::HasSubstr("batch_size is invalid (expected an integer in [1, 65536], got 0)")));
   // The field that made the settings invalid, not the first of its mapping.
   EXPECT_THAT(error_of("      on_priors:\n        td3: {discount: 0.9, tau: 2.0}\n"),
               testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.tau'"));
@@ -85,6 +86,48 @@ TEST(LearningConfig, ErrorsInOnPriorsNameTheField) {
               testing::HasSubstr("field 'learning.agents.tension.on_priors.td3.batch_size'"));
   EXPECT_THAT(error_of("      on_priors:\n        reward: {w1: 1.0}\n        td3: {}\n"),
               testing::HasSubstr("learning.agents.tension.on_priors.reward"));
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ReadLearningConfig(systems::ConfigFile::Parse(text, "bad.yaml"));
+  } catch (const systems::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string Edited(const std::string& from, const std::string& to) {
+  std::string text = ShippedText();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+TEST(LearningConfig, IntegerFieldsAreRangeChecked) {
+  EXPECT_THAT(ErrorOf(Edited("evaluation_trajectories: 10", "evaluation_trajectories: 1e3")),
+              testing::HasSubstr("field 'learning.evaluation_trajectories': expected an integer in [1, 1000], got '1e3'"));
+  EXPECT_THAT(ErrorOf(Edited("evaluation_trajectories: 10", "evaluation_trajectories: 4294967297")),
+              testing::HasSubstr("expected an integer in [1, 1000], got '4294967297'"));
+  EXPECT_THAT(ErrorOf(Edited("first_evaluation_seed: 1000000", "first_evaluation_seed: -0")),
+              testing::HasSubstr("field 'learning.first_evaluation_seed': expected an integer in [0, 2147483647], got '-0'"));
+  EXPECT_THAT(ErrorOf(Edited("checkpoint_every_episodes: 50", "checkpoint_every_episodes: 3.5")),
+              testing::HasSubstr("field 'learning.checkpoint_every_episodes': expected an integer in [1, 1000000], got '3.5'"));
+  EXPECT_THAT(ErrorOf(Edited("warmup_steps: 500", "warmup_steps: 1e3")),
+              testing::HasSubstr("field 'learning.td3.warmup_steps'"));
+  EXPECT_THAT(ErrorOf(Edited("td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}",
+                             "td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 4294967298}")),
+              testing::AllOf(testing::HasSubstr("field 'learning.agents.tau.td3.updates_per_step'"),
+                             testing::HasSubstr("expected a 32-bit integer, got '4294967298'")));
+}
+
+TEST(LearningConfig, DuplicateTd3OverridesNameBothLines) {
+  const std::string from = "td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}";
+  const std::string text = Edited(from, "td3: {actor_learning_rate: 0.0001, discount: 0.9, discount: 0.5}");
+  const std::string line = std::to_string(
+      1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("discount: 0.5")), '\n'));
+  EXPECT_THAT(ErrorOf(text), testing::HasSubstr("bad.yaml:" + line + ": duplicate field 'learning.agents.tau.td3.discount' "
+                                                "(first at line " + line + ", again at line " + line + ")"));
 }
 
 }  // namespace

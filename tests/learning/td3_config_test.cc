@@ -1,5 +1,6 @@
 #include "learning/td3_config.h"
 
+#include <functional>
 #include <stdexcept>
 
 #include <gmock/gmock.h>
@@ -98,14 +99,61 @@ TEST(Td3Config, ValidateNamesTheField) {
   Td3Config config;
   config.policy_delay = 0;
   EXPECT_THAT([&] { config.Validate(); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("Td3Config::Validate: policy_delay is invalid (expected >= 1, got 0)")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("Td3Config::Validate: policy_delay is invalid (expected an integer in [1, 1000], got 0)")));
   config = Td3Config();
   config.tau = 1.5;
   EXPECT_THAT([&] { config.Validate(); }, ThrowsMessage<std::invalid_argument>(HasSubstr("tau is invalid")));
   config = Td3Config();
   config.critic_hidden_sizes = {64, -1};
   EXPECT_THAT([&] { config.Validate(); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("critic_hidden_sizes is invalid (expected positive sizes, got 64,-1)")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "critic_hidden_sizes is invalid (expected at most 8 sizes in [1, 4096], got 64,-1)")));
+}
+
+// Every integer field has a range: a typo cannot ask for a buffer beyond the machine's memory.
+TEST(Td3Config, ValidateBoundsEveryIntegerField) {
+  const auto error_of = [](const std::function<void(Td3Config*)>& edit) {
+    Td3Config config;
+    edit(&config);
+    try {
+      config.Validate();
+    } catch (const Td3FieldError& e) {
+      return e.field() + ": " + e.what();
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error_of([](Td3Config* c) { c->buffer_capacity = 2000000000; }),
+              HasSubstr("buffer_capacity: Td3Config::Validate: buffer_capacity is invalid (expected an integer in [1, "
+                        "10000000], got 2000000000)"));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->batch_size = 100000; }),
+              HasSubstr("batch_size is invalid (expected an integer in [1, 65536], got 100000)"));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->actor_hidden_sizes = {64, 100000}; }),
+              HasSubstr("actor_hidden_sizes is invalid (expected at most 8 sizes in [1, 4096], got 64,100000)"));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->actor_hidden_sizes = std::vector<int>(9, 8); }),
+              HasSubstr("actor_hidden_sizes: "));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->episodes = 2000000; }),
+              HasSubstr("episodes is invalid (expected an integer in [0, 1000000], got 2000000)"));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->updates_per_step = 101; }),
+              HasSubstr("updates_per_step is invalid (expected an integer in [0, 100], got 101)"));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->warmup_steps = 20000000000; }),
+              HasSubstr("warmup_steps is invalid (expected an integer in [0, 10000000000], got 20000000000)"));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->max_env_steps = -1; }), HasSubstr("max_env_steps: "));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->evaluation_period_steps = -1; }), HasSubstr("evaluation_period_steps: "));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->policy_delay = 1001; }), HasSubstr("policy_delay: "));
+  EXPECT_THAT(error_of([](Td3Config* c) { c->evaluation_seeds = std::vector<uint64_t>(1001, 0); }),
+              HasSubstr("evaluation_seeds is invalid (expected at most 1000 seeds, got 1001 seeds)"));
+  for (const char* agent : {"tau", "end-to-end", "slider", "tension"}) EXPECT_NO_THROW(Td3Config::FromTableI(agent).Validate());
+}
+
+// Integer fields parse only decimal integers in their type's range: no wrapped or truncated value.
+TEST(Td3Config, FromFieldsRejectsNonIntegersAndOverflow) {
+  for (const char* text : {"1e3", "3.5", "4294967297", "2147483648", "0x10", ""}) {
+    auto fields = Td3Config().ToFields();
+    fields[15].second = text;  // batch_size
+    EXPECT_THAT([&] { Td3Config::FromFields(fields); },
+                ThrowsMessage<std::invalid_argument>(HasSubstr("field 'batch_size' is malformed"))) << text;
+  }
 }
 
 }  // namespace
