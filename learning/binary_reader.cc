@@ -71,12 +71,16 @@ void BinaryReader::ReadMatrix(const char* what, Eigen::Ref<Eigen::MatrixXf> matr
   }
 }
 
+void BinaryReader::ExpectAvailable(const char* what, uint64_t count, size_t size) const {
+  if (count > (bytes_.size() - position_) / size) {
+    Fail(std::string("truncated payload: ") + what + " claims " + std::to_string(count) + " values of " +
+         std::to_string(size) + " bytes (only " + std::to_string(bytes_.size() - position_) + " bytes left)");
+  }
+}
+
 Eigen::VectorXf BinaryReader::ReadFloatVector(const char* what) {
   const uint64_t count = ReadU64(what);
-  if (count > (bytes_.size() - position_) / sizeof(float)) {
-    Fail(std::string("truncated payload: ") + what + " claims " + std::to_string(count) + " values (only " +
-         std::to_string(bytes_.size() - position_) + " bytes left)");
-  }
+  ExpectAvailable(what, count, sizeof(float));
   Eigen::VectorXf value(static_cast<Eigen::Index>(count));
   Take(what, value.data(), static_cast<size_t>(count) * sizeof(float));
   return value;

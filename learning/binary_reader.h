@@ -30,6 +30,9 @@ class BinaryReader {
   Eigen::VectorXf ReadFloatVector(const char* what);
 
   bool at_end() const { return position_ == bytes_.size(); }
+  // Fails with "truncated payload" unless `count` values of `size` bytes each are left, so that a
+  // count read from the file is bounded by the file before anything is allocated for it.
+  void ExpectAvailable(const char* what, uint64_t count, size_t size) const;
   // Fails unless every byte has been consumed.
   void ExpectEnd();
 

@@ -21,9 +21,11 @@
 //
 // Writes are atomic: the file is written to "<path>.tmp" in the same directory, fsync'ed, closed
 // and renamed over `path` (then the directory is fsync'ed), so a reader sees the old file or the
-// new one, never a partial one. Reads check, in this order, that the file opens, is long enough,
-// has the magic, the version, the kind, the exact length and the checksum, and throw
-// std::runtime_error naming the file and the problem otherwise.
+// new one, never a partial one. Reads check, in this order, that the file opens and is a regular
+// file, has the magic, is long enough, has the version, a known kind, a payload size equal to what
+// the file holds, the checksum and the expected kind, and throw std::runtime_error naming the file
+// and the problem otherwise; a damaged header field is reported as corrupt by itself (no size from
+// the file is trusted before it is compared with the file's length).
 namespace rcdpr::learning {
 
 enum class CheckpointKind : uint32_t { kTraining = 1, kPolicy = 2 };
@@ -46,11 +48,15 @@ struct CheckpointMetadata {
 // FNV-1a, 64 bits.
 uint64_t Fnv1a64(const char* data, size_t size);
 
-// Writes header, `payload` and checksum to `path` atomically; `caller` prefixes error messages.
+// The whole file for `payload`: header, payload and checksum.
+std::string CheckpointFileBytes(CheckpointKind kind, const std::string& payload);
+// Writes CheckpointFileBytes(kind, payload) to `path` atomically; `caller` prefixes error messages.
 void WriteCheckpointFile(const std::string& path, CheckpointKind kind, const std::string& payload,
                          const std::string& caller);
 
 // Validates the file at `path` (see above) and returns its payload; `caller` prefixes errors.
 std::string ReadCheckpointFile(const std::string& path, CheckpointKind kind, const std::string& caller);
+// The same checks on the bytes of a whole file; `where` ("caller: file 'path'") prefixes errors.
+std::string CheckpointPayload(const std::string& bytes, CheckpointKind kind, const std::string& where);
 
 }  // namespace rcdpr::learning

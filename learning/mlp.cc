@@ -1,6 +1,7 @@
 #include "learning/mlp.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -262,6 +263,17 @@ Mlp Mlp::ReadFrom(BinaryReader* reader, const std::string& what) {
     } catch (const std::invalid_argument&) {
       reader->Fail("corrupt payload: " + what + " has unknown activation '" + name + "'");
     }
+  }
+  // The parameter count (at most 63 * 2^40 + 2^20 here: no overflow) must fit what is left of the
+  // file, and an int, before the network is allocated.
+  uint64_t num_parameters = 0;
+  for (size_t l = 0; l + 1 < sizes.size(); ++l) {
+    num_parameters += static_cast<uint64_t>(sizes[l]) * static_cast<uint64_t>(sizes[l + 1]) + sizes[l + 1];
+  }
+  reader->ExpectAvailable((what + " parameters").c_str(), num_parameters, sizeof(float));
+  if (num_parameters > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
+    reader->Fail("corrupt payload: " + what + " has " + std::to_string(num_parameters) + " parameters (at most " +
+                 std::to_string(std::numeric_limits<int>::max()) + ")");
   }
   Mlp mlp(std::move(sizes), std::move(activations), 0);
   reader->ReadFloats((what + " parameters").c_str(), mlp.parameters_.data(), mlp.parameters_.size());

@@ -8,11 +8,13 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "learning/actor_policy.h"
+#include "learning/binary_writer.h"
 #include "learning/pendulum_env.h"
 #include "learning/td3_trainer.h"
 
@@ -145,6 +147,88 @@ TEST_F(CheckpointTest, FlippedByteIsACheckSumMismatch) {
     EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
                 ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(Path("damaged.bin")), HasSubstr("checksum mismatch"))));
   }
+}
+
+// Every damaged header byte, and damaged payload bytes, give a clear error that names the file and
+// says what is wrong; none computes an expectation from the damaged size or allocates from it.
+TEST_F(CheckpointTest, EveryFlippedHeaderByteIsACorruptFile) {
+  SmallPolicy().Save(Path("policy.bin"));
+  const std::string bytes = ReadBytes(Path("policy.bin"));
+  const std::string payload_bytes = std::to_string(bytes.size() - 32);
+  std::vector<size_t> offsets;
+  for (size_t offset = 0; offset < kCheckpointHeaderBytes; ++offset) offsets.push_back(offset);
+  for (size_t offset : {size_t{24}, size_t{31}, size_t{40}, size_t{100}, bytes.size() / 2, bytes.size() - 9}) {
+    offsets.push_back(offset);
+  }
+  for (size_t offset : offsets) {
+    for (int mask : {0x01, 0x40, 0x80, 0xff}) {
+      SCOPED_TRACE("offset " + std::to_string(offset) + ", mask " + std::to_string(mask));
+      std::string damaged = bytes;
+      damaged[offset] = static_cast<char>(damaged[offset] ^ mask);
+      WriteBytes(Path("damaged.bin"), damaged);
+      std::string message;
+      try {
+        ActorPolicy::Load(Path("damaged.bin"));
+      } catch (const std::runtime_error& e) {
+        message = e.what();
+      }
+      EXPECT_THAT(message, HasSubstr("ActorPolicy::Load: file '" + Path("damaged.bin") + "'"));
+      std::string expected;
+      if (offset < 8) {
+        expected = "is not an rcdpr checkpoint (wrong magic, expected \"RCDPRTD3\", got \"";
+      } else if (offset < 12) {
+        expected = "is corrupt or from another rcdpr: unsupported format version (expected 1, got ";
+      } else if (offset < 16) {
+        expected = "is corrupt: unknown kind ";
+      } else if (offset < 24) {
+        expected = "bytes, but the file has " + payload_bytes + " bytes between header and checksum";
+      } else {
+        expected = "is corrupt: checksum mismatch (stored 0x";
+      }
+      EXPECT_THAT(message, HasSubstr(expected));
+    }
+  }
+  // The example of the issue: the size field's fifth byte flipped by 0x40 (2^38 bytes more).
+  std::string damaged = bytes;
+  damaged[20] = static_cast<char>(damaged[20] ^ 0x40);
+  WriteBytes(Path("damaged.bin"), damaged);
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr(
+                  "is truncated or corrupt: its header gives a payload of " +
+                  std::to_string(bytes.size() - 32 + (uint64_t{0x40} << 32)) + " bytes, but the file has " +
+                  payload_bytes + " bytes between header and checksum (file size " + std::to_string(bytes.size()) +
+                  ")")));
+  damaged = bytes;
+  damaged[16] = static_cast<char>(damaged[16] ^ 0x01);
+  WriteBytes(Path("damaged.bin"), damaged);
+  const bool odd = (bytes.size() - 32) % 2 == 1;
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr(odd ? "(trailing bytes, file size" : "is truncated or corrupt")));
+}
+
+TEST_F(CheckpointTest, DirectoriesAreNotCheckpoints) {
+  EXPECT_THAT([&] { ActorPolicy::Load(directory_.string()); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("file '" + directory_.string() + "' is a directory, not a checkpoint")));
+  EXPECT_THAT([&] { ReadCheckpointFile("/dev/null", CheckpointKind::kPolicy, "Test"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("Test: file '/dev/null' is not a regular file, not a checkpoint")));
+}
+
+// A well-formed file whose network claims 2^40 parameters: rejected against the bytes left before
+// anything is allocated (it used to ask Eigen for 4 TB).
+TEST_F(CheckpointTest, AbsurdNetworkSizesAreBoundedByTheFile) {
+  BinaryWriter writer;
+  const float low = -1.0f, high = 1.0f;
+  writer.WriteFloats(&low, 1);
+  writer.WriteFloats(&high, 1);
+  writer.WriteU64(2);
+  writer.WriteU64(1 << 20);
+  writer.WriteU64(1 << 20);
+  writer.WriteString("tanh");
+  writer.WriteFloats(&low, 1);
+  WriteCheckpointFile(Path("huge.policy"), CheckpointKind::kPolicy, writer.bytes(), "Test");
+  EXPECT_THAT([&] { ActorPolicy::Load(Path("huge.policy")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr(
+                  "truncated payload: actor parameters claims 1099512676352 values of 4 bytes (only 12 bytes left)")));
 }
 
 TEST_F(CheckpointTest, WrongMagicVersionAndKindAreNamed) {
