@@ -1,0 +1,31 @@
+// libFuzzer target: the YAML configuration reader, ConfigFile::Parse and the readers of the
+// systems and learning sections (the rcdpr tool also reads "prior", which needs Ipopt and is left
+// out). Every problem must be a ConfigError naming the file; any other exception, a crash, a hang
+// or a sanitizer report is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "learning/learning_config.h"
+#include "systems/cdpr/cdpr_config.h"
+#include "systems/config/config_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using rcdpr::systems::ConfigError;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const rcdpr::systems::ConfigFile file = rcdpr::systems::ConfigFile::Parse(text, "fuzz.yaml");
+    // Each reader on its own, so that an error in one section does not hide the others.
+    try {
+      rcdpr::systems::ReadCdprConfig(file);
+    } catch (const ConfigError&) {
+    }
+    try {
+      rcdpr::learning::ReadLearningConfig(file);
+    } catch (const ConfigError&) {
+    }
+    file.RejectUnreadSections();
+  } catch (const ConfigError&) {
+  }
+  return 0;
+}
