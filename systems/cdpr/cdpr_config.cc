@@ -118,9 +118,10 @@ NoiseConfig ReadNoise(const ConfigNode& node) {
 // Limits of the reference trajectories, checked before anything is drawn or allocated. The default
 // robot's references run through 4 waypoints 0.08-0.15 m apart at 0.1 m/s peak speed: about 5 s,
 // 100 control steps, inside a 0.86 m frame.
-// - At most 100 waypoints: 25 times the default. One draw tries each waypoint up to 100 times and
-//   tests the path every 2 mm (some 40,000 model evaluations for 100 waypoints a frame side apart);
-//   more would make one draw, repeated up to max_attempts times, take minutes.
+// - At most 100 waypoints: 25 times the default. Each evaluation of the reference (every dynamics
+//   step) finds its segment by a linear search, and one draw tries each waypoint up to 100 times
+//   and tests the path every 2 mm; at 100 waypoints a draw takes milliseconds (measured: 1-40 ms,
+//   0.2 s for 10,000 failed attempts), at 100,000 the reference alone lasts a day.
 // - Spacing at least 1 mm (the measurement noise's sigma: closer waypoints shape nothing a
 //   controller can follow, and the curve rejects coincident ones) and at most the frame side (a
 //   longer step always leaves the frame).
