@@ -22,5 +22,5 @@ add_test(NAME readme_copies_agree_with_their_files
   COMMAND ${CMAKE_COMMAND} -DREADME=${readme} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_copies.cmake)
 if(RCDPR_BUILD_EXAMPLES)
   # The rCDPR loop wired by hand (the README's first use) tracks as rcdpr simulate --seed 1 does.
-  rcdpr_add_command_test(NAME example_cdpr_by_hand MATCH "position RMSE 0\\.6[0-9]+ mm" COMMAND cdpr_by_hand)
+  rcdpr_add_command_test(NAME example_cdpr_by_hand MATCH "position RMSE 0\\.69[0-9] mm" COMMAND cdpr_by_hand)
 endif()
