@@ -50,7 +50,7 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
     throw UsageError(line.command() + ": --slider-policy goes with --agent tension");
   }
   spec.seed = line.GetUnsigned("seed");
-  if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 10000000));
+  if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 1000000));
   if (line.Has("resume")) spec.resume = line.Get("resume");
   spec.out_dir = line.Get("out");
   spec.overwrite = line.GetSwitch("force");

@@ -81,7 +81,7 @@ rcdpr_add_command_test(NAME tool_train_rejects_a_corrupt_checkpoint EXIT_CODE 1
   MATCH "rcdpr train: error: .*quick_training.yaml' is not an rcdpr checkpoint"
   COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
 rcdpr_add_command_test(NAME tool_train_checks_the_range_of_episodes EXIT_CODE 2
-  MATCH "'--episodes' expects an integer in \\[1, 10000000\\], got '4294967297'"
+  MATCH "'--episodes' expects an integer in \\[1, 1000000\\], got '4294967297'"
   COMMAND rcdpr train --agent tau --episodes 4294967297 --out ${agents_dir}/never)
 add_test(NAME tool_gather_policies
   COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${out}/policies
