@@ -25,11 +25,6 @@
 namespace rcdpr::experiments {
 namespace {
 
-const std::vector<std::string> kReplayColumns = {"t", "tau1", "tau2", "tau3", "tau4", "ls1", "ls2", "ls3", "ls4"};
-// Replays are checked against this before anything is allocated for them: the references are
-// about 5 s long, and an hour-long replay's log (100 samples/s of 33 numbers) would take 95 MB.
-constexpr double kLongestReplay_s = 600.0;
-
 std::string DefaultController(const ControllerRegistry& registry) {
   if (registry.Has("computed-torque")) return "computed-torque";
   return registry.definitions().empty() ? kOpenLoopReplay : registry.definitions().front().name;
@@ -74,24 +69,9 @@ Replay PrepareReplay(const CommandLine& line, const ExperimentConfig& config, st
   if (ParseSliderSwap(line.Get("sliders")) != SliderSwap::kOwn) {
     throw UsageError(line.command() + ": the open-loop inputs command the sliders themselves");
   }
-  const std::string& file = line.Get("inputs");
-  const systems::CsvTable inputs = systems::ReadCsv(file, kReplayColumns);
-  Eigen::MatrixXd commands(inputs.rows.rows(), 8);
-  for (int c = 0; c < 8; ++c) commands.col(c) = inputs.rows.col(inputs.Column(kReplayColumns[c + 1]));
-  const Eigen::VectorXd times = inputs.rows.col(inputs.Column("t"));
-  const auto at = [&](Eigen::Index row) { return file + ":" + std::to_string(inputs.line_numbers[row]); };
-  for (Eigen::Index k = 0; k < times.size(); ++k) {
-    if (k > 0 && !(times[k] > times[k - 1])) {
-      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) + " s does not come after t = " +
-                               systems::FormatShortest(times[k - 1]) + " s of line " +
-                               std::to_string(inputs.line_numbers[k - 1]) + " (times must increase)");
-    }
-    if (times[k] > kLongestReplay_s) {
-      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) +
-                               " s is beyond the longest replay, " + systems::FormatShortest(kLongestReplay_s) + " s");
-    }
-  }
-  if (!(times[times.size() - 1] > 0.0)) throw std::runtime_error(file + ": the inputs must reach a time t > 0 s");
+  const systems::RecordedInputs inputs = systems::ReadRecordedInputs(line.Get("inputs"));
+  const Eigen::VectorXd& times = inputs.times_s;
+  const Eigen::MatrixXd& commands = inputs.commands;
   const std::vector<double> pose = line.GetDoubles("initial-pose", 3);
   const Eigen::Vector3d initial_pose(pose[0], pose[1], pose[2]);
   const systems::CdprModel model(config.cdpr.robot);

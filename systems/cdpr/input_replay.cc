@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "systems/io/csv_file.h"
+
 namespace rcdpr::systems {
 
 InputReplay::InputReplay(const Eigen::VectorXd& times_s, const Eigen::MatrixXd& commands)
@@ -38,6 +40,41 @@ int InputReplay::RowAt(double time_s) const {
   const double* end = begin + times_s_.size();
   const double* after = std::upper_bound(begin, end, time_s);
   return std::max(0, static_cast<int>(after - begin) - 1);
+}
+
+namespace {
+
+const std::vector<std::string> kColumns = {"t", "tau1", "tau2", "tau3", "tau4", "ls1", "ls2", "ls3", "ls4"};
+
+RecordedInputs FromTable(const CsvTable& table, const std::string& path) {
+  RecordedInputs inputs;
+  inputs.times_s = table.rows.col(table.Column("t"));
+  inputs.commands.resize(table.rows.rows(), 8);
+  for (int c = 0; c < 8; ++c) inputs.commands.col(c) = table.rows.col(table.Column(kColumns[c + 1]));
+  inputs.line_numbers = table.line_numbers;
+  const Eigen::VectorXd& times = inputs.times_s;
+  const auto at = [&](Eigen::Index row) { return path + ":" + std::to_string(table.line_numbers[row]); };
+  for (Eigen::Index k = 0; k < times.size(); ++k) {
+    if (k > 0 && !(times[k] > times[k - 1])) {
+      throw std::runtime_error(at(k) + ": t = " + FormatShortest(times[k]) + " s does not come after t = " +
+                               FormatShortest(times[k - 1]) + " s of line " + std::to_string(table.line_numbers[k - 1]) +
+                               " (times must increase)");
+    }
+    if (times[k] > kLongestReplay_s) {
+      throw std::runtime_error(at(k) + ": t = " + FormatShortest(times[k]) + " s is beyond the longest replay, " +
+                               FormatShortest(kLongestReplay_s) + " s");
+    }
+  }
+  if (!(times[times.size() - 1] > 0.0)) throw std::runtime_error(path + ": the inputs must reach a time t > 0 s");
+  return inputs;
+}
+
+}  // namespace
+
+RecordedInputs ReadRecordedInputs(const std::string& path) { return FromTable(ReadCsv(path, kColumns), path); }
+
+RecordedInputs ParseRecordedInputs(const std::string& text, const std::string& path) {
+  return FromTable(ParseCsv(text, path, kColumns), path);
 }
 
 }  // namespace rcdpr::systems

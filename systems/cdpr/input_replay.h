@@ -1,5 +1,8 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "systems/framework/leaf_system.h"
@@ -21,5 +24,22 @@ class InputReplay final : public LeafSystem {
   Eigen::VectorXd times_s_;
   Eigen::MatrixXd commands_;
 };
+
+// Recorded actuator commands as `rcdpr simulate --controller open-loop --inputs FILE.csv` reads
+// them: a CSV file with columns t, tau1..tau4, ls1..ls4 (others are ignored), one row per time.
+struct RecordedInputs {
+  Eigen::VectorXd times_s;
+  Eigen::MatrixXd commands;       // tau1..tau4, ls1..ls4 per row
+  std::vector<int> line_numbers;  // the file line of each row
+};
+
+// A replay lasts at most this long: references are about 5 s, and an hour's log (100 samples/s
+// of 33 numbers) would take 95 MB; checked before anything is allocated for the replay.
+inline constexpr double kLongestReplay_s = 600.0;
+
+// Reads recorded inputs (ReadCsv's checks, then: times that increase strictly, the last within
+// kLongestReplay_s and after 0); errors are std::runtime_error naming the file and line.
+RecordedInputs ReadRecordedInputs(const std::string& path);
+RecordedInputs ParseRecordedInputs(const std::string& text, const std::string& path);
 
 }  // namespace rcdpr::systems

@@ -47,8 +47,16 @@ int CsvTable::Column(const std::string& name) const {
 }
 
 CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& required_columns) {
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open the CSV file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw std::runtime_error(path + ": reading the CSV file failed");
+  return ParseCsv(text.str(), path, required_columns);
+}
+
+CsvTable ParseCsv(const std::string& text, const std::string& path, const std::vector<std::string>& required_columns) {
+  std::istringstream file(text);
   CsvTable table;
   std::string line;
   int line_number = 0;
@@ -80,12 +88,11 @@ CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& requir
     rows.push_back(std::move(row));
     table.line_numbers.push_back(line_number);
   }
-  if (file.bad()) throw std::runtime_error(path + ": reading the CSV file failed");
   if (table.header.empty() || rows.empty()) throw std::runtime_error(path + ": no header and data rows");
-  for (const std::string& name : required_columns) {
+  for (const std::string& required : required_columns) {
     bool found = false;
-    for (const std::string& column : table.header) found = found || column == name;
-    if (!found) throw std::runtime_error(path + ":1: missing column '" + name + "'");
+    for (const std::string& column : table.header) found = found || column == required;
+    if (!found) throw std::runtime_error(path + ":1: missing column '" + required + "'");
   }
   table.rows.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(table.header.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {

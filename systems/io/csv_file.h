@@ -22,6 +22,8 @@ struct CsvTable {
 // std::runtime_error naming the file, line and column for anything that is not a finite number, a
 // short or long row, a missing column or an empty table.
 CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& required_columns);
+// The same for CSV text, reported as the file `path`.
+CsvTable ParseCsv(const std::string& text, const std::string& path, const std::vector<std::string>& required_columns);
 
 // One cell of a CsvWriter row: a number or a name.
 class CsvCell {

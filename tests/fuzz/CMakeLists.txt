@@ -9,6 +9,7 @@ endfunction()
 rcdpr_add_fuzzer(config_fuzzer rcdpr::learning)
 rcdpr_add_fuzzer(policy_fuzzer rcdpr::learning)
 rcdpr_add_fuzzer(checkpoint_fuzzer rcdpr::learning)
+rcdpr_add_fuzzer(inputs_fuzzer rcdpr::systems)
 
 # The seed writer is an ordinary program (its main is its own).
 add_executable(make_fuzz_seeds make_fuzz_seeds.cc)

@@ -189,3 +189,21 @@ rcdpr_add_command_test(NAME tool_replay_checks_the_initial_pose EXIT_CODE 2
   MATCH "'--initial-pose' 5,5,0 puts the platform outside the frame"
   COMMAND rcdpr simulate --controller open-loop --inputs ${PROJECT_SOURCE_DIR}/tests/scenarios/replay_inputs.csv
           --initial-pose 5,5,0 --out ${out}/x --no-plot)
+
+# Configurations and policy files that used to give a wrong answer or a poor message.
+string(REPLACE "mass_kg: 0.1" "mass_kg: 0.1\n  mass_kg: 5.0" twice_text "${default_text}")
+file(WRITE ${out}/mass_twice.yaml "${twice_text}")
+rcdpr_add_command_test(NAME tool_rejects_a_key_given_twice EXIT_CODE 1
+  MATCH "mass_twice.yaml:[0-9]+: duplicate field 'robot.mass_kg' \\(first at line [0-9]+, again at line [0-9]+\\)"
+  COMMAND rcdpr simulate --config ${out}/mass_twice.yaml --out ${out}/x)
+rcdpr_add_command_test(NAME tool_rejects_a_directory_as_configuration EXIT_CODE 1
+  MATCH "${out}: cannot read the configuration file: it is a directory"
+  COMMAND rcdpr simulate --config ${out} --out ${out}/x)
+# tau.policy with a byte of its header's payload size overwritten (offset 20: the size's 5th byte).
+add_test(NAME tool_corrupt_a_policy_header
+  COMMAND sh -c "mkdir -p '${out}/corrupt_policy' && cp '${PROJECT_SOURCE_DIR}/examples/policies/tau.policy' '${out}/corrupt_policy/tau.policy' && printf '\\100' | dd of='${out}/corrupt_policy/tau.policy' bs=1 seek=20 conv=notrunc status=none")
+set_tests_properties(tool_corrupt_a_policy_header PROPERTIES FIXTURES_SETUP corrupt_policy)
+rcdpr_add_command_test(NAME tool_names_a_corrupt_policy_header EXIT_CODE 1
+  MATCH "corrupt_policy/tau.policy' is truncated or corrupt: its header gives a payload of [0-9]+ bytes, but the file has"
+  COMMAND rcdpr compare --only pi1 --policies ${out}/corrupt_policy --trajectories 1 --out ${out}/x)
+set_tests_properties(tool_names_a_corrupt_policy_header PROPERTIES FIXTURES_REQUIRED corrupt_policy)
