@@ -12,5 +12,7 @@ foreach(project project learning_only)
       --build-generator ${CMAKE_GENERATOR}
       --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
       --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
-  set_tests_properties(consumer_${project} PROPERTIES FIXTURES_REQUIRED rcdpr_package TIMEOUT 600)
+  # Label slow: they compile projects against the installed package (over a minute under the
+  # sanitizers), which the Release suite checks; the sanitizer suite skips them.
+  set_tests_properties(consumer_${project} PROPERTIES FIXTURES_REQUIRED rcdpr_package TIMEOUT 600 LABELS slow)
 endforeach()
