@@ -20,6 +20,16 @@ PriorConfig ReadPriorConfig(const systems::ConfigFile& file) {
   config.ipopt_tolerance = node.GetDouble("ipopt_tolerance");
   if (!(config.ipopt_tolerance > 0.0)) node.Fail("ipopt_tolerance", "a tolerance > 0");
   config.ipopt_max_iterations = node.GetInt("ipopt_max_iterations", 1, 100000);
+  if (node.Has("warm_solver")) {
+    const std::string warm_solver = node.GetString("warm_solver");
+    if (warm_solver == "interior_point") {
+      config.warm_solver = PriorConfig::WarmSolver::kInteriorPoint;
+    } else if (warm_solver == "ipopt") {
+      config.warm_solver = PriorConfig::WarmSolver::kIpopt;
+    } else {
+      node.Fail("warm_solver", "interior_point or ipopt");
+    }
+  }
   node.RejectUnreadFields();
   return config;
 }

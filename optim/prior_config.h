@@ -14,9 +14,15 @@ struct PriorConfig {
   double quality_drop = 0.05;     // a warm solve worse than the last objective by this runs the global stage
   double ipopt_tolerance = 1e-8;
   int ipopt_max_iterations = 200;
+  // How warm solves (from the previous prior along a reference) are made: by WarmInteriorPoint,
+  // with Ipopt when it does not converge, or by Ipopt alone (the first stage's solver, about a
+  // hundred times slower for the same optima).
+  enum class WarmSolver { kInteriorPoint, kIpopt };
+  WarmSolver warm_solver = WarmSolver::kInteriorPoint;
 };
 
-// Reads section "prior"; every field is required, errors name file, line and field.
+// Reads section "prior"; every field is required but warm_solver ("interior_point", the default,
+// or "ipopt"); errors name file, line and field.
 PriorConfig ReadPriorConfig(const systems::ConfigFile& file);
 
 }  // namespace rcdpr::optim

@@ -108,10 +108,32 @@ SliderPriorSolver::Polished SliderPriorSolver::Polish(const SliderQuality& quali
   Polished polished;
   polished.prior = Describe(quality, sliders);
   polished.prior.converged = converged;
+  polished.prior.solver = "ipopt";
   polished.prior.status = StatusName(status);
   const auto statistics = application_->Statistics();
-  polished.prior.ipopt_iterations = IsValid(statistics) ? statistics->IterationCount() : 0;
+  polished.prior.iterations = IsValid(statistics) ? statistics->IterationCount() : 0;
   if (converged) polished.multipliers = problem->multipliers();
+  return polished;
+}
+
+SliderPriorSolver::Polished SliderPriorSolver::PolishWarm(const SliderQuality& quality, const Eigen::Vector4d& start,
+                                                          const SliderPriorProblem::Multipliers& warm_start) {
+  // As Polish poses it: wrench feasibility required when the start has it.
+  const double kappa_bound = quality.Quality(start).kappa > 0.0 ? 0.0 : -1.0;
+  if (IsNull(warm_problem_)) {
+    warm_problem_ = new SliderPriorProblem(quality, start, kappa_bound);
+  } else {
+    warm_problem_->Reset(quality, start, kappa_bound);
+  }
+  const WarmInteriorPoint::Result solved =
+      WarmInteriorPoint(config_.ipopt_tolerance, config_.ipopt_max_iterations).Solve(GetRawPtr(warm_problem_), warm_start);
+  Polished polished;
+  polished.prior = Describe(quality, solved.converged ? Eigen::Vector4d(solved.x.head<4>()) : start);
+  polished.prior.converged = solved.converged;
+  polished.prior.solver = "interior point";
+  polished.prior.iterations = solved.iterations;
+  polished.prior.status = solved.status;
+  if (solved.converged) polished.multipliers = solved.multipliers;
   return polished;
 }
 
@@ -122,6 +144,7 @@ SliderPriorSolver::Polished SliderPriorSolver::Cold(const SliderQuality& quality
       SearchSlidersGlobally(quality, config_.global_evaluations, config_.global_starts, kCandidateSeparationM);
   Polished best;
   best.prior = Describe(quality, global.candidates.front().sliders_m);
+  best.prior.solver = "global stage";
   best.prior.status = "global stage only";
   for (const auto& candidate : global.candidates) {
     Polished polished = Polish(quality, candidate.sliders_m, nullptr);
@@ -159,7 +182,11 @@ SliderPrior SliderPriorSolver::SolveCold(const Eigen::Vector3d& pose) {
 SliderPrior SliderPriorSolver::SolveWarm(const Eigen::Vector3d& pose, const Eigen::Vector4d& previous_sliders_m) {
   if (!pose.allFinite() || !previous_sliders_m.allFinite()) return NotFinite();
   const SliderQuality quality(model_, pose, config_.weights);
-  Polished solved = Polish(quality, previous_sliders_m, warm_start_ ? &*warm_start_ : nullptr);
+  Polished solved;
+  if (warm_start_ && config_.warm_solver == PriorConfig::WarmSolver::kInteriorPoint) {
+    solved = PolishWarm(quality, previous_sliders_m, *warm_start_);
+  }
+  if (!solved.prior.converged) solved = Polish(quality, previous_sliders_m, warm_start_ ? &*warm_start_ : nullptr);
   ++warm_solves_since_check_;
   const bool dropped = solved.prior.objective < last_objective_ - config_.quality_drop;
   const bool check_due = config_.global_check_every > 0 && warm_solves_since_check_ >= config_.global_check_every;

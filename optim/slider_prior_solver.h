@@ -9,6 +9,7 @@
 
 #include "optim/prior_config.h"
 #include "optim/slider_prior_problem.h"
+#include "optim/warm_interior_point.h"
 #include "systems/cdpr/cdpr_model.h"
 
 namespace rcdpr::optim {
@@ -22,15 +23,18 @@ struct SliderPrior {
   bool converged = false;     // Ipopt reported an (acceptable) optimum; for cold solves, also the global point
                               // standing when no polish improved on it
   bool used_global_search = false;
-  int ipopt_iterations = 0;
-  std::string status;         // Ipopt's return status, or why the global point was kept
+  std::string solver;         // "interior point" (WarmInteriorPoint), "ipopt" or "global stage"
+  int iterations = 0;         // of that solver
+  std::string status;         // the solver's return status, or why the global point was kept
 };
 
 // Computes slider priors (DESIGN.md section 4): maximises the pose quality of a desired pose over
 // the slider positions. Cold solves run NLopt's global stage (SearchSlidersGlobally) and polish its
-// best point with Ipopt (SliderPriorProblem); warm solves start Ipopt from the previous solution
-// and fall back to the global stage when Ipopt fails, when the objective dropped by more than
-// config.quality_drop, and every config.global_check_every solves; the better point wins. Wrench
+// best point with Ipopt (SliderPriorProblem). Warm solves start from the previous solution and its
+// multipliers: first with WarmInteriorPoint (the same problem without Ipopt's per-solve overhead,
+// about a hundred times faster), then with Ipopt when it does not converge; and they fall back to
+// the global stage when both fail, when the objective dropped by more than config.quality_drop,
+// and every config.global_check_every solves; the better point wins. Wrench
 // feasibility (kappa >= 0) is required whenever the starting point or the global stage reaches it.
 // Holds one Ipopt application: one solver per thread (copies are independent). Ipopt's linear solver
 // (Debian's sequential MUMPS) has process-wide state, so solves of all solvers in a process are
@@ -58,6 +62,9 @@ class SliderPriorSolver {
   // Ipopt from `start`; warm (small barrier, given multipliers) when `warm_start` is set.
   Polished Polish(const SliderQuality& quality, const Eigen::Vector4d& start,
                   const SliderPriorProblem::Multipliers* warm_start);
+  // WarmInteriorPoint from `start` and `warm_start`.
+  Polished PolishWarm(const SliderQuality& quality, const Eigen::Vector4d& start,
+                      const SliderPriorProblem::Multipliers& warm_start);
   Polished Cold(const SliderQuality& quality);
   // Records what the next warm solve starts from (the returned solution's multipliers) and returns its prior.
   SliderPrior Return(Polished solved);
@@ -67,6 +74,7 @@ class SliderPriorSolver {
   PriorConfig config_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> application_;
   Ipopt::SmartPtr<SliderPriorProblem> problem_;  // created by the first solve, then re-posed
+  Ipopt::SmartPtr<SliderPriorProblem> warm_problem_;  // WarmInteriorPoint's, likewise
   // The multipliers of the solution last returned; unset when it was no converged Ipopt solve.
   std::optional<SliderPriorProblem::Multipliers> warm_start_;
   double last_objective_ = -1e300;

@@ -58,6 +58,7 @@ prior:                       # the slider priors l_s*(x_d) (Section VI-C.1), by 
   quality_drop: 0.05         # a warm solve this much worse than the last one runs the global stage
   ipopt_tolerance: 1.0e-8
   ipopt_max_iterations: 200
+  warm_solver: interior_point  # warm solves along a reference: interior_point (falls back to Ipopt) or ipopt
 
 learning:                    # the TD3 agents of Table I (Sections V-VI)
   observation:               # eq. (7) normalisation besides the robot's own ranges

@@ -58,7 +58,7 @@ int RunPrior(const std::string& program, const std::vector<std::string>& argumen
   std::printf("lambda          %.6f   (fixed sliders: %.6f)\n", prior.lambda, fixed.lambda);
   std::printf("objective       %.6f\n", prior.objective);
   std::printf("status          %s%s\n", prior.status.c_str(), prior.used_global_search ? " (global stage ran)" : "");
-  std::printf("ipopt_iterations %d\n", prior.ipopt_iterations);
+  std::printf("solver          %s, %d iterations\n", prior.solver.c_str(), prior.iterations);
   std::printf("time_ms         %.3f\n", 1e3 * seconds);
   return prior.sliders_m.allFinite() ? 0 : 1;
 }

@@ -1,4 +1,5 @@
-// Slider-prior solve times: warm-started along reference trajectories (every control step), cold
+// Slider-prior solve times: warm-started along reference trajectories (every control step; by the
+// interior-point method and by Ipopt alone, side by side), cold
 // (global stage, multistart, Ipopt), and the brute-force grid the tests compare against, each as
 // median and 95th percentile of single solves (counters median_ms and p95_ms).
 #include <algorithm>
@@ -35,10 +36,14 @@ double TimeMs(F&& f) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void BM_WarmSolveAlongTrajectories(benchmark::State& state) {
+// Warm solves by the configured solver: WarmInteriorPoint (the default), or Ipopt alone (the
+// first stage's, BM_WarmSolveAlongTrajectoriesIpopt), on the same 20 references.
+void WarmSolvesAlongTrajectories(benchmark::State& state, optim::PriorConfig::WarmSolver warm_solver) {
   const systems::CdprModel model(Config().robot);
   const systems::BezierTrajectorySource source(model, Config().trajectory);
-  optim::SliderPriorSolver solver(model, optim::PriorConfig{});
+  optim::PriorConfig config;
+  config.warm_solver = warm_solver;
+  optim::SliderPriorSolver solver(model, config);
   std::vector<double> times;
   for (auto _ : state) {
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
@@ -50,9 +55,19 @@ void BM_WarmSolveAlongTrajectories(benchmark::State& state) {
       }
     }
   }
+  double total = 0.0;
+  for (double t : times) total += t;
+  state.counters["mean_ms"] = total / static_cast<double>(times.size());
   Report(state, times);
 }
+void BM_WarmSolveAlongTrajectories(benchmark::State& state) {
+  WarmSolvesAlongTrajectories(state, optim::PriorConfig::WarmSolver::kInteriorPoint);
+}
 BENCHMARK(BM_WarmSolveAlongTrajectories)->Iterations(1)->Unit(benchmark::kMillisecond);
+void BM_WarmSolveAlongTrajectoriesIpopt(benchmark::State& state) {
+  WarmSolvesAlongTrajectories(state, optim::PriorConfig::WarmSolver::kIpopt);
+}
+BENCHMARK(BM_WarmSolveAlongTrajectoriesIpopt)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 std::vector<Eigen::Vector3d> RandomPoses(int count) {
   std::mt19937_64 engine(7);

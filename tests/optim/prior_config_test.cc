@@ -40,5 +40,14 @@ TEST(PriorConfig, IntegerFieldsHaveRanges) {
               ThrowsMessage<systems::ConfigError>(HasSubstr("field 'prior.kappa_weight': expected a weight >= 0")));
 }
 
+TEST(PriorConfig, TheWarmSolverIsOptional) {
+  EXPECT_EQ(Read(Section("", "")).warm_solver, PriorConfig::WarmSolver::kInteriorPoint);
+  EXPECT_EQ(Read(Section("ipopt_max_iterations: 200", "ipopt_max_iterations: 200\n  warm_solver: ipopt")).warm_solver,
+            PriorConfig::WarmSolver::kIpopt);
+  EXPECT_THAT([] { Read(Section("ipopt_max_iterations: 200", "ipopt_max_iterations: 200\n  warm_solver: newton")); },
+              ThrowsMessage<systems::ConfigError>(
+                  HasSubstr("field 'prior.warm_solver': expected interior_point or ipopt, got 'newton'")));
+}
+
 }  // namespace
 }  // namespace rcdpr::optim

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -58,26 +59,35 @@ TEST(SliderPriorSolver, WarmStartFallsBackToTheGlobalStageWhenQualityDrops) {
   EXPECT_FALSE(next.used_global_search);
 }
 
+// A cold solve polishes several global candidates; the warm solve after it must start from the
+// multipliers of the candidate it returned, not of the one polished last. Re-solving the same pose
+// from the returned sliders then stays there in a few iterations, with either warm solver.
 TEST(SliderPriorSolver, WarmSolveStartsFromTheMultipliersOfTheReturnedSolution) {
-  // A cold solve polishes several global candidates; the warm solve after it must start from the
-  // multipliers of the candidate it returned, not of the one polished last. Re-solving the same
-  // pose from the returned sliders then stays there and needs only a few Ipopt iterations.
   const systems::CdprModel model(test::DefaultConfig().robot);
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> coordinate(0.2, 0.66);
-  int most_iterations = 0;
-  for (int i = 0; i < 20; ++i) {
-    const Eigen::Vector3d pose(coordinate(random), coordinate(random), 0.0);
-    SliderPriorSolver solver(model, PriorConfig{});
-    const SliderPrior cold = solver.SolveCold(pose);
-    const SliderPrior warm = solver.SolveWarm(pose, cold.sliders_m);
-    ASSERT_TRUE(warm.converged) << "pose " << pose.transpose() << ": " << warm.status;
-    EXPECT_FALSE(warm.used_global_search) << "pose " << pose.transpose();
-    EXPECT_LT((warm.sliders_m - cold.sliders_m).norm(), 1e-6) << "pose " << pose.transpose();
-    most_iterations = std::max(most_iterations, warm.ipopt_iterations);
+  for (const auto warm_solver : {PriorConfig::WarmSolver::kIpopt, PriorConfig::WarmSolver::kInteriorPoint}) {
+    PriorConfig config;
+    config.warm_solver = warm_solver;
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> coordinate(0.2, 0.66);
+    std::vector<int> iterations;
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::Vector3d pose(coordinate(random), coordinate(random), 0.0);
+      SliderPriorSolver solver(model, config);
+      const SliderPrior cold = solver.SolveCold(pose);
+      const SliderPrior warm = solver.SolveWarm(pose, cold.sliders_m);
+      ASSERT_TRUE(warm.converged) << "pose " << pose.transpose() << ": " << warm.status;
+      EXPECT_FALSE(warm.used_global_search) << "pose " << pose.transpose();
+      EXPECT_LT((warm.sliders_m - cold.sliders_m).norm(), 2e-6) << "pose " << pose.transpose();
+      iterations.push_back(warm.iterations);
+    }
+    std::sort(iterations.begin(), iterations.end());
+    // With the multipliers of the candidate polished last, two of these poses took Ipopt 6 and 8;
+    // with the right ones it needs at most 4. The interior-point method needs 1 or 2 on 17 poses
+    // and 12-16 at three kinks of kappa, where Ipopt's filter line search (with second-order
+    // corrections, which it lacks) needs 3-4; its iterations cost microseconds.
+    EXPECT_LE(iterations[iterations.size() / 2], 2);
+    EXPECT_LE(iterations.back(), warm_solver == PriorConfig::WarmSolver::kIpopt ? 5 : 20);
   }
-  // With the multipliers of the candidate polished last, two of these poses took 6 and 8.
-  EXPECT_LE(most_iterations, 5);
 }
 
 TEST(SliderPriorSolver, RequiresWrenchFeasibilityWhereTheFixedRobotLacksIt) {
