@@ -151,6 +151,34 @@ void BM_Td3PendulumStep(benchmark::State& state) {
 }
 BENCHMARK(BM_Td3PendulumStep)->Arg(100)->Arg(256)->Unit(benchmark::kMicrosecond);
 
+// One TD3 update of an rCDPR agent of Table I (the eq. (7) observation of 22 entries; 4 actions, or
+// 8 for A_{ls,tau}) at its Table I batch: what a training step costs besides the simulation.
+// Args: actions, batch.
+void BM_Td3UpdateRcdpr(benchmark::State& state) {
+  const int actions = static_cast<int>(state.range(0));
+  Td3Config config;
+  config.batch_size = static_cast<int>(state.range(1));
+  const ActionBounds bounds(Eigen::VectorXf::Constant(actions, -1.0f), Eigen::VectorXf::Constant(actions, 1.0f));
+  Td3Agent agent(22, bounds, config);
+  ReplayBuffer buffer(22, actions, 100000, 1);
+  ReplayBatch batch(22, actions, config.batch_size);
+  Eigen::VectorXf observation = Eigen::VectorXf::Random(22), next = Eigen::VectorXf::Random(22);
+  Eigen::VectorXf action = Eigen::VectorXf::Random(actions);
+  for (int i = 0; i < 20000; ++i) {
+    observation = Eigen::VectorXf::Random(22);
+    buffer.Add(observation, action, -1.0f, next, false);
+  }
+  const LoopTimer timer;
+  for (auto _ : state) {
+    buffer.Sample(&batch);
+    benchmark::DoNotOptimize(agent.Update(batch));
+  }
+  const double flops = FlopsPerStep(agent, config.batch_size);
+  state.counters["MFLOP/step"] = flops * 1e-6;
+  SetFlopCounters(state, timer, flops);
+}
+BENCHMARK(BM_Td3UpdateRcdpr)->Args({4, 512})->Args({4, 1024})->Args({4, 2048})->Args({8, 2048})->Unit(benchmark::kMicrosecond);
+
 // The deployed policy: one observation in, one action out.
 void BM_ActorInference(benchmark::State& state) {
   const Mlp actor({3, 64, 64, 1}, {Activation::kRelu, Activation::kRelu, Activation::kTanh}, 0);
