@@ -45,6 +45,7 @@ void WarmSolvesAlongTrajectories(benchmark::State& state, optim::PriorConfig::Wa
   config.warm_solver = warm_solver;
   optim::SliderPriorSolver solver(model, config);
   std::vector<double> times;
+  int global_searches = 0, by_ipopt = 0;
   for (auto _ : state) {
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
       const systems::BezierTrajectory trajectory = source.DrawTrajectory(seed);
@@ -52,9 +53,13 @@ void WarmSolvesAlongTrajectories(benchmark::State& state, optim::PriorConfig::Wa
       for (double t = 0.05; t <= trajectory.duration_s(); t += Config().simulation.control_period_s) {
         const Eigen::Vector3d pose = trajectory.Evaluate(t).pose;
         times.push_back(TimeMs([&] { prior = solver.SolveWarm(pose, prior.sliders_m); }));
+        global_searches += prior.used_global_search ? 1 : 0;
+        by_ipopt += prior.solver == "ipopt" ? 1 : 0;
       }
     }
   }
+  state.counters["global_searches"] = global_searches;
+  state.counters["ipopt_solves"] = by_ipopt;
   double total = 0.0;
   for (double t : times) total += t;
   state.counters["mean_ms"] = total / static_cast<double>(times.size());
