@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "diagrams/closed_loop.h"
+#include "systems/math/constants.h"
 
 namespace rcdpr::diagrams {
 namespace {
@@ -11,7 +12,8 @@ namespace {
 // Rows of the ClosedLoop log.
 const int kDesiredPose = ClosedLoop::LogRow("x_d"), kDesiredVelocity = ClosedLoop::LogRow("vx_d"),
           kPose = ClosedLoop::LogRow("x"), kVelocity = ClosedLoop::LogRow("vx"), kTensions = ClosedLoop::LogRow("tau1"),
-          kKappa = ClosedLoop::LogRow("kappa"), kLambda = ClosedLoop::LogRow("lambda");
+          kKappa = ClosedLoop::LogRow("kappa"), kLambda = ClosedLoop::LogRow("lambda"),
+          kOrientation = ClosedLoop::LogRow("phi"), kDesiredOrientation = ClosedLoop::LogRow("phi_d");
 
 }  // namespace
 
@@ -45,6 +47,10 @@ EpisodeMetrics CalcEpisodeMetrics(const systems::VectorLog& log) {
     rate_squares += ((data.col(k).segment<4>(kTensions) - data.col(k - 1).segment<4>(kTensions)) / dt).squaredNorm() / 4.0;
   }
   m.tension_rate_rms_n_per_s = std::sqrt(rate_squares / static_cast<double>(n - 1));
+  const Eigen::VectorXd orientation_error = (data.row(kOrientation) - data.row(kDesiredOrientation)).transpose();
+  constexpr double kDegrees = 180.0 / systems::kPi;
+  m.orientation_rms_deg = kDegrees * std::sqrt(orientation_error.squaredNorm() / n);
+  m.max_orientation_error_deg = kDegrees * orientation_error.cwiseAbs().maxCoeff();
   return m;
 }
 
@@ -59,7 +65,9 @@ const std::vector<EpisodeMetricInfo>& EpisodeMetricList() {
       {"mean_lambda", "mean lambda", &EpisodeMetrics::mean_lambda, false},
       {"feasible_share", "kappa>0 share", &EpisodeMetrics::feasible_share, false},
       {"mean_tension_n", "mean tau N", &EpisodeMetrics::mean_tension_n, false},
-      {"tension_rate_rms_n_per_s", "tau rate N/s", &EpisodeMetrics::tension_rate_rms_n_per_s, false}};
+      {"tension_rate_rms_n_per_s", "tau rate N/s", &EpisodeMetrics::tension_rate_rms_n_per_s, false},
+      {"phi_rms_deg", "phi RMS deg", &EpisodeMetrics::orientation_rms_deg, false},
+      {"max_phi_deg", "max phi deg", &EpisodeMetrics::max_orientation_error_deg, false}};
   return list;
 }
 

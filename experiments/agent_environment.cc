@@ -19,6 +19,7 @@ learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, A
   spec.agent = agent;
   spec.weights = config.learning.For(agent, slider_policy.empty()).weights;
   spec.scales = config.learning.scales;
+  spec.pose_error = config.learning.pose_error;
   spec.max_position_error_m = config.learning.max_position_error_m;
   spec.termination_reward_per_step = config.learning.termination_reward_per_step;
   if (agent != Agent::kTau) {

@@ -15,6 +15,7 @@
 #include "experiments/training_setting.h"
 #include "learning/td3_trainer.h"
 #include "systems/io/atomic_file.h"
+#include "systems/math/constants.h"
 
 namespace rcdpr::experiments {
 std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& spec,
@@ -102,14 +103,17 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
   callbacks.on_evaluation = [&](const learning::EvaluationReport& evaluated) {
     const learning::EpisodeTracking& after = *evaluation.tracking;
     const double steps = static_cast<double>(after.lifetime_steps - before_evaluation.lifetime_steps);
-    const double squared_mm2 = after.lifetime_squared_error_sum_m2 - before_evaluation.lifetime_squared_error_sum_m2;
-    const double rmse_mm = steps > 0 ? 1e3 * std::sqrt(squared_mm2 / steps) : 0.0;
+    const double squared_m2 = after.lifetime_squared_error_sum_m2 - before_evaluation.lifetime_squared_error_sum_m2;
+    const double squared_rad2 = after.lifetime_squared_orientation_error_sum_rad2 -
+                                before_evaluation.lifetime_squared_orientation_error_sum_rad2;
+    const double rmse_mm = steps > 0 ? 1e3 * std::sqrt(squared_m2 / steps) : 0.0;
+    const double phi_rms_deg = steps > 0 ? 180.0 / systems::kPi * std::sqrt(squared_rad2 / steps) : 0.0;
     before_evaluation = after;
-    record.AddEvaluation(evaluated, rmse_mm);
+    record.AddEvaluation(evaluated, rmse_mm, phi_rms_deg);
     if (evaluated.is_best) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
-    report(StringPrintf("rcdpr train %s: evaluation after %lld steps: mean return %.2f, rmse %.2f mm%s",
-                        agent_name.c_str(), static_cast<long long>(evaluated.env_steps), evaluated.mean_return, rmse_mm,
-                        evaluated.is_best ? " (best so far)" : ""));
+    report(StringPrintf("rcdpr train %s: evaluation after %lld steps: mean return %.2f, rmse %.2f mm, phi %.2f deg%s",
+                        agent_name.c_str(), static_cast<long long>(evaluated.env_steps), evaluated.mean_return,
+                        rmse_mm, phi_rms_deg, evaluated.is_best ? " (best so far)" : ""));
     return true;
   };
   const learning::TrainingSummary summary = trainer.Train(callbacks);
@@ -122,7 +126,9 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
        << "\nwall_time_s: " << record.total_wall_time_s(summary.wall_time_s)
        << "\nbest_evaluation_return: " << record.best_return() << "\nbest_evaluation_rmse_mm: " << record.best_rmse_mm()
        << "\nfinal_evaluation_return: " << record.last_evaluation_return()
-       << "\nfinal_evaluation_rmse_mm: " << record.last_evaluation_rmse_mm() << "\n";
+       << "\nfinal_evaluation_rmse_mm: " << record.last_evaluation_rmse_mm()
+       << "\nbest_evaluation_phi_rms_deg: " << record.best_phi_rms_deg()
+       << "\nfinal_evaluation_phi_rms_deg: " << record.last_evaluation_phi_rms_deg() << "\n";
   systems::WriteFileAtomically(path("training.txt"), text.str(), "TrainAgent");
   if (GnuplotAvailable()) {
     PlotLearningCurve(directory.string(), "rcdpr train: " + agent_name);

@@ -91,6 +91,7 @@ void PlotFigure8(const ComparisonResult& result, const ComparisonStatistics& sta
       {"mean lambda", "mean_lambda"},
       {"mean tension [N]", "mean_tension_n"},
       {"tension rate RMS [N/s]", "tension_rate_rms_n_per_s"},
+      {"orientation error RMS [deg]", "phi_rms_deg"},
       {"CPU per control step [us]", "compute_us_per_step"}};
   const std::size_t count = result.controllers.size();
   std::ostringstream data;
@@ -107,8 +108,8 @@ void PlotFigure8(const ComparisonResult& result, const ComparisonStatistics& sta
   systems::WriteFileAtomically(data_path, data.str(), "PlotFigure8");
   const std::string png = (folder / "figure8.png").string();
   std::ostringstream script;
-  script << "set terminal pngcairo size 1500,850 font ',10'\nset output " << GnuplotQuote(png + ".tmp") << "\n"
-         << "set multiplot layout 2,3 title 'rcdpr compare: mean and SD over the references (Fig. 8)'\n"
+  script << "set terminal pngcairo size 1900,850 font ',10'\nset output " << GnuplotQuote(png + ".tmp") << "\n"
+         << "set multiplot layout 2,4 title 'rcdpr compare: mean and SD over the references (Fig. 8)'\n"
          << "set style fill solid 0.6\nset boxwidth 0.6\nset grid ytics\nunset key\nset xrange [-0.6:" << count - 0.4
          << "]\nset yrange [0:*]\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {

@@ -29,7 +29,8 @@ std::string FormatComparisonTable(const ComparisonResult& result, const Comparis
 void WriteComparisonCsv(const ComparisonResult& result, const std::string& path);
 
 // figure8.png in `directory` (gnuplot): bars of the mean with the SD per controller, one panel per
-// metric of Fig. 8 (position RMSE, kappa, lambda, tension, tension rate, compute time).
+// metric of Fig. 8 (position RMSE, kappa, lambda, tension, tension rate, compute time) and the
+// orientation error (the platform's tilt, which the paper's figure does not show).
 void PlotFigure8(const ComparisonResult& result, const ComparisonStatistics& statistics, const std::string& directory);
 
 }  // namespace rcdpr::experiments

@@ -96,6 +96,8 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
   scales.velocity_error_m_per_s = spec.scales.velocity_error_scale_m_per_s;
   scales.tension_range_n = robot.tension_max_n - robot.tension_min_n;
   scales.slider_travel_m = std::max(robot.slider_max_m - robot.slider_min_m, 1e-9);
+  scales.orientation_error_rad = spec.pose_error.orientation_error_rad;
+  scales.angular_velocity_error_rad_per_s = spec.pose_error.angular_velocity_error_rad_per_s;
   auto* reward = builder.AddSystem<RewardBlock>(RewardOf(spec.agent), spec.weights, scales, robot.tension_min_n);
   for (int i = 0; i < reward->num_input_ports(); ++i) {
     const auto& input = reward->get_input_port(i);
@@ -150,6 +152,7 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
   hooks.reset = [loop, closed_loop, tracking, period_s, initial = spec.initial_sliders, on_reset = spec.on_reset](
                     const diagrams::Diagram& environment, systems::Context* root, std::uint64_t seed) {
     tracking->squared_error_sum_m2 = 0.0;
+    tracking->squared_orientation_error_sum_rad2 = 0.0;
     tracking->steps = 0;
     systems::Context& context = environment.GetMutableSubsystemContext(*closed_loop, root);
     loop->PrepareEpisode(&context, seed, Eigen::Vector4d::Zero());
@@ -182,10 +185,13 @@ CdprEnvironment MakeCdprEnvironment(const systems::CdprConfig& config, CdprEnvir
   hooks.after_step = [closed_loop, pose_port, desired_port, tracking](const diagrams::Diagram& environment,
                                                                       const systems::Context& root) {
     const systems::Context& context = environment.GetSubsystemContext(*closed_loop, root);
-    const double squared_error = (desired_port->Eval(context) - pose_port->Eval(context)).head<2>().squaredNorm();
+    const Eigen::Vector3d error = desired_port->Eval(context) - pose_port->Eval(context);
+    const double squared_error = error.head<2>().squaredNorm(), squared_orientation_error = error[2] * error[2];
     tracking->squared_error_sum_m2 += squared_error;
+    tracking->squared_orientation_error_sum_rad2 += squared_orientation_error;
     ++tracking->steps;
     tracking->lifetime_squared_error_sum_m2 += squared_error;
+    tracking->lifetime_squared_orientation_error_sum_rad2 += squared_orientation_error;
     ++tracking->lifetime_steps;
   };
   return {std::make_unique<DiagramEnv>(std::move(environment), period_s, config.simulation.integrator, low, high,

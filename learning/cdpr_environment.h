@@ -40,6 +40,7 @@ struct CdprEnvironmentSpec {
   Agent agent = Agent::kTau;
   RewardWeights weights;
   ObservationScales scales;
+  PoseErrorScales pose_error;  // the orientation's part of the rewards' e_x (0: x and y only)
   double max_position_error_m = 0.1;  // a larger tracking error terminates the episode
   // A terminated episode also receives this reward for every step its reference had left: the
   // rewards are costs, and without it ending an episode early would be the best policy.
@@ -59,12 +60,15 @@ struct CdprEnvironmentSpec {
       on_reset;
 };
 
-// How closely the current (or last) episode tracked: the true position error after every step.
+// How closely the current (or last) episode tracked: the true position and orientation errors
+// after every step.
 struct EpisodeTracking {
   double squared_error_sum_m2 = 0.0;  // this episode
+  double squared_orientation_error_sum_rad2 = 0.0;
   int steps = 0;
   int reference_steps = 0;  // control periods the episode's reference lasts (the truncation)
   double lifetime_squared_error_sum_m2 = 0.0;  // every episode of the environment
+  double lifetime_squared_orientation_error_sum_rad2 = 0.0;
   long lifetime_steps = 0;
   double RmseMm() const { return steps > 0 ? 1e3 * std::sqrt(squared_error_sum_m2 / steps) : 0.0; }
 };

@@ -78,6 +78,12 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.scales.position_error_scale_m = ReadPositive(observation, "position_error_scale_m");
   config.scales.velocity_error_scale_m_per_s = ReadPositive(observation, "velocity_error_scale_m_per_s");
   observation.RejectUnreadFields();
+  if (node.Has("pose_error")) {
+    const ConfigNode pose_error = node.GetMap("pose_error");
+    config.pose_error.orientation_error_rad = ReadPositive(pose_error, "orientation_scale_rad");
+    config.pose_error.angular_velocity_error_rad_per_s = ReadPositive(pose_error, "angular_velocity_scale_rad_per_s");
+    pose_error.RejectUnreadFields();
+  }
   config.max_position_error_m = ReadPositive(node, "max_position_error_m");
   config.termination_reward_per_step = node.GetDouble("termination_reward_per_step");
   if (!(config.termination_reward_per_step <= 0.0)) node.Fail("termination_reward_per_step", "a reward <= 0 (a cost)");

@@ -20,6 +20,7 @@ struct AgentTrainingConfig {
 // The configuration's "learning" section.
 struct LearningConfig {
   ObservationScales scales;
+  PoseErrorScales pose_error;  // the optional section "pose_error"; absent: x and y only
   double max_position_error_m = 0.1;
   double termination_reward_per_step = -10.0;
   // Held-out evaluation trajectories: seeds first_evaluation_seed, +1, ... (training episodes use
@@ -39,7 +40,8 @@ struct LearningConfig {
   }
 };
 
-// Reads section "learning": observation scales, termination, evaluation and checkpoint cadence,
+// Reads section "learning": observation scales, the optional "pose_error" (orientation_scale_rad,
+// angular_velocity_scale_rad_per_s: PoseErrorScales, both > 0), termination, evaluation and checkpoint cadence,
 // "td3" overrides for every agent (Td3Config field names, e.g. warmup_steps: 2000), and per agent
 // ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5 and its own "td3" overrides,
 // for "tension" also "on_priors: {td3: {...}}" (pi3's settings over pi4's).

@@ -1,12 +1,17 @@
 #include "learning/reward.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace rcdpr::learning {
 
 double CalcReward(RewardKind kind, const RewardWeights& w, const RewardScales& s, const RewardInputs& in) {
-  const double position = in.position_error_m.norm() / s.position_error_m;
-  const double velocity = in.velocity_error_m_per_s.norm() / s.velocity_error_m_per_s;
+  const double orientation = s.orientation_error_rad > 0.0 ? in.orientation_error_rad / s.orientation_error_rad : 0.0;
+  const double angular_velocity = s.angular_velocity_error_rad_per_s > 0.0
+                                      ? in.angular_velocity_error_rad_per_s / s.angular_velocity_error_rad_per_s
+                                      : 0.0;
+  const double position = std::hypot(in.position_error_m.norm() / s.position_error_m, orientation);
+  const double velocity = std::hypot(in.velocity_error_m_per_s.norm() / s.velocity_error_m_per_s, angular_velocity);
   const double tension = ((Eigen::Vector4d::Constant(in.tension_min_n) - in.realized_tensions_n) / s.tension_range_n)
                              .squaredNorm();
   switch (kind) {

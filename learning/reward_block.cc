@@ -14,8 +14,12 @@ RewardBlock::RewardBlock(RewardKind kind, const RewardWeights& weights, const Re
 
 void RewardBlock::CalcReward(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> reward) const {
   RewardInputs in;
-  in.position_error_m = (get_input_port(0).Eval(context) - get_input_port(2).Eval(context)).head<2>();
-  in.velocity_error_m_per_s = (get_input_port(1).Eval(context) - get_input_port(3).Eval(context)).head<2>();
+  const Eigen::Vector3d pose_error = get_input_port(0).Eval(context) - get_input_port(2).Eval(context);
+  const Eigen::Vector3d velocity_error = get_input_port(1).Eval(context) - get_input_port(3).Eval(context);
+  in.position_error_m = pose_error.head<2>();
+  in.velocity_error_m_per_s = velocity_error.head<2>();
+  in.orientation_error_rad = pose_error[2];
+  in.angular_velocity_error_rad_per_s = velocity_error[2];
   in.realized_tensions_n = get_input_port(4).Eval(context);
   in.realized_sliders_m = get_input_port(5).Eval(context);
   const Eigen::VectorXd& quality = get_input_port(6).Eval(context);

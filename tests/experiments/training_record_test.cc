@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -43,8 +44,8 @@ TEST(TrainingRecord, WritesTheLearningCurveAndTheEvaluations) {
   TrainingRecord record;
   record.AddEpisode(Episode(0), 3.5);
   record.AddEpisode(Episode(1), 2.25);
-  record.AddEvaluation(Evaluation(2, -4.0, true), 1.75);
-  record.AddEvaluation(Evaluation(3, -5.0, false), 2.0);
+  record.AddEvaluation(Evaluation(2, -4.0, true), 1.75, 3.5);
+  record.AddEvaluation(Evaluation(3, -5.0, false), 2.0, 4.25);
   const std::filesystem::path directory = ::testing::TempDir() + "training_record";
   std::filesystem::create_directories(directory);
   record.Write(directory.string());
@@ -52,8 +53,8 @@ TEST(TrainingRecord, WritesTheLearningCurveAndTheEvaluations) {
             "episode,env_steps,return,rmse_mm,steps,steps_per_s,wall_time_s\n0,10,-0,3.5,10,400,0.25\n"
             "1,20,-1.5,2.25,10,400,0.5\n");
   EXPECT_EQ(ReadText(directory / "evaluations.csv"),
-            "episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return\n2,20,-4,1.75,1,-2\n"
-            "3,30,-5,2,0,-2.5\n");
+            "episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return,mean_phi_rms_deg\n"
+            "2,20,-4,1.75,1,-2,3.5\n3,30,-5,2,0,-2.5,4.25\n");
   EXPECT_EQ(record.best_return(), -4.0);
   EXPECT_EQ(record.best_rmse_mm(), 1.75);
   EXPECT_EQ(record.last_evaluation_rmse_mm(), 2.0);
@@ -63,7 +64,7 @@ TEST(TrainingRecord, WritesTheLearningCurveAndTheEvaluations) {
 TEST(TrainingRecord, SurvivesACheckpoint) {
   TrainingRecord first;
   first.AddEpisode(Episode(0), 3.5);
-  first.AddEvaluation(Evaluation(1, -4.0, true), 1.75);
+  first.AddEvaluation(Evaluation(1, -4.0, true), 1.75, 3.5);
   learning::CheckpointMetadata metadata;
   first.StoreIn(12.5, &metadata);
   TrainingRecord resumed;
@@ -92,7 +93,8 @@ TEST(TrainingRecord, ReadsTheRecordOfAnOlderCheckpoint) {
   const std::filesystem::path directory = ::testing::TempDir() + "record_old";
   std::filesystem::create_directories(directory);
   record.Write(directory.string());
-  EXPECT_THAT(ReadText(directory / "evaluations.csv"), HasSubstr("\n1,10,-4,1.75,1,nan\n"));
+  EXPECT_THAT(ReadText(directory / "evaluations.csv"), HasSubstr("\n1,10,-4,1.75,1,nan,nan\n"));
+  EXPECT_TRUE(std::isnan(record.best_phi_rms_deg()));
   metadata.strings["record.numbers"] = "not numbers";
   EXPECT_THAT([&] { TrainingRecord().RestoreFrom(metadata); },
               ThrowsMessage<std::runtime_error>(HasSubstr("the checkpoint's training record is malformed")));

@@ -44,6 +44,24 @@ TEST(LearningConfig, ResolvesTableIThenTheCommonThenTheAgentOverrides) {
   EXPECT_DOUBLE_EQ(config.agents.at(Agent::kTau).weights.w4, 0.0);  // eq. (9) has three terms
 }
 
+TEST(LearningConfig, ThePoseErrorSectionAddsTheOrientation) {
+  std::string text = ShippedText();
+  EXPECT_EQ(ReadLearningConfig(systems::ConfigFile::Parse(text, "shipped.yaml")).pose_error.orientation_error_rad, 0.0);
+  const std::string anchor = "  max_position_error_m:";
+  text.insert(text.find(anchor), "  pose_error: {orientation_scale_rad: 0.02, angular_velocity_scale_rad_per_s: 0.1}\n");
+  const LearningConfig with = ReadLearningConfig(systems::ConfigFile::Parse(text, "pose.yaml"));
+  EXPECT_DOUBLE_EQ(with.pose_error.orientation_error_rad, 0.02);
+  EXPECT_DOUBLE_EQ(with.pose_error.angular_velocity_error_rad_per_s, 0.1);
+  EXPECT_THAT(
+      [&] {
+        std::string bad = text;
+        bad.replace(bad.find("orientation_scale_rad: 0.02"), 27, "orientation_scale_rad: 0");
+        ReadLearningConfig(systems::ConfigFile::Parse(bad, "bad.yaml"));
+      },
+      ::testing::ThrowsMessage<systems::ConfigError>(
+          ::testing::HasSubstr("field 'learning.pose_error.orientation_scale_rad'")));
+}
+
 TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
   const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
   const AgentTrainingConfig& on_slider_policy = config.For(Agent::kTension, false);

@@ -50,6 +50,30 @@ TEST(Reward, EquationsEightToElevenByHand) {
   EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kTension, w, s, in), tracking);
   EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kEndToEnd, w, s, in), tracking - 0.2 * 0.4 - 0.1 * 0.2);
   EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kSlider, w, s, in), -1.0 * 1.0 - 0.5 * 0.4 - 0.25 * 0.2);
+  // Without orientation scales the orientation errors do not count (x and y only).
+  in.orientation_error_rad = 0.024;
+  in.angular_velocity_error_rad_per_s = -0.12;
+  EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kTension, w, s, in), tracking);
+}
+
+// With the orientation in e_x: |e_x| = |(5 mm / 10 mm, 0.024 rad / 0.02 rad)| = |(0.5, 1.2)| = 1.3 and
+// |e_x'| = |(25 mm/s / 50 mm/s, -0.12 rad/s / 0.1 rad/s)| = |(0.5, -1.2)| = 1.3.
+TEST(Reward, ThePoseErrorIncludesTheOrientationWhenScaled) {
+  RewardWeights w{1.0, 0.5, 0.25, 0.0, 0.0};
+  RewardScales s;
+  s.orientation_error_rad = 0.02;
+  s.angular_velocity_error_rad_per_s = 0.1;
+  RewardInputs in;
+  in.position_error_m << 0.003, 0.004;
+  in.velocity_error_m_per_s << 0.025, 0.0;
+  in.orientation_error_rad = 0.024;
+  in.angular_velocity_error_rad_per_s = -0.12;
+  in.realized_tensions_n << 0.5, 0.5, 0.5, 0.5;
+  in.tension_min_n = 0.5;
+  EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kTensionsOnly, w, s, in), -1.0 * 1.3 - 0.5 * 1.3);
+  in.orientation_error_rad = 0.0;
+  in.angular_velocity_error_rad_per_s = 0.0;
+  EXPECT_DOUBLE_EQ(CalcReward(RewardKind::kTension, w, s, in), -1.0 * 0.5 - 0.5 * 0.5);
 }
 
 }  // namespace

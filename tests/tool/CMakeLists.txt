@@ -74,7 +74,7 @@ add_test(NAME tool_train_resume_keeps_the_learning_curve
 set_tests_properties(tool_train_resume_keeps_the_learning_curve PROPERTIES FIXTURES_REQUIRED resumed_tau)
 add_test(NAME tool_train_evaluations_schema
   COMMAND ${CMAKE_COMMAND} -DCSV=${agents_dir}/tau-resumed/evaluations.csv -DROWS=2
-          "-DHEADER=episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return"
+          "-DHEADER=episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return,mean_phi_rms_deg"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_train_evaluations_schema PROPERTIES FIXTURES_REQUIRED resumed_tau)
 rcdpr_add_command_test(NAME tool_train_rejects_a_corrupt_checkpoint EXIT_CODE 1
@@ -89,13 +89,13 @@ add_test(NAME tool_gather_policies
 set_tests_properties(tool_gather_policies PROPERTIES FIXTURES_SETUP gathered_policies
   FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider")
 rcdpr_add_command_test(NAME tool_compare
-  MATCH "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 "
+  MATCH "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +phi RMS deg +max phi deg +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 "
   COMMAND rcdpr compare --config ${quick_config} --policies ${out}/policies --trajectories 3
           --out ${out}/compare --no-plot)
 set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
   COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=15
-          "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,compute_us_per_step"
+          "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
 # The results do not depend on how the references are spread over worker processes (all columns
