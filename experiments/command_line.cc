@@ -8,7 +8,13 @@
 namespace rcdpr::experiments {
 
 CommandLine::CommandLine(std::string command, std::string summary, std::vector<Flag> flags)
-    : command_(std::move(command)), summary_(std::move(summary)), flags_(std::move(flags)) {}
+    : CommandLine(std::move(command), std::move(summary), std::move(flags), Operands{}) {}
+
+CommandLine::CommandLine(std::string command, std::string summary, std::vector<Flag> flags, Operands operands)
+    : command_(std::move(command)),
+      summary_(std::move(summary)),
+      flags_(std::move(flags)),
+      operands_(std::move(operands)) {}
 
 const CommandLine::Flag& CommandLine::Find(const std::string& name) const {
   for (const Flag& flag : flags_) {
@@ -25,7 +31,11 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments) {
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     const std::string& argument = arguments[i];
     if (argument == "--help" || argument == "-h") return false;
-    if (argument.rfind("--", 0) != 0) throw UsageError(command_ + ": unexpected argument '" + argument + "'");
+    if (argument.rfind("--", 0) != 0) {
+      if (operands_.value_name.empty()) throw UsageError(command_ + ": unexpected argument '" + argument + "'");
+      operand_values_.push_back(argument);
+      continue;
+    }
     std::string name = argument.substr(2), value;
     const auto equals = name.find('=');
     const bool inline_value = equals != std::string::npos;
@@ -51,17 +61,31 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments) {
       throw UsageError(command_ + ": missing required flag '--" + flag.name + " " + flag.value_name + "'");
     }
   }
+  if (static_cast<int>(operand_values_.size()) < operands_.min_count) {
+    throw UsageError(command_ + ": needs at least " + std::to_string(operands_.min_count) + " " +
+                     operands_.value_name + " (got " + std::to_string(operand_values_.size()) + ")");
+  }
   return true;
 }
 
 std::string CommandLine::Usage() const {
   std::ostringstream out;
   out << "usage: " << command_;
+  if (!operands_.value_name.empty()) {
+    const std::string& name = operands_.value_name;
+    out << (operands_.min_count > 0 ? " " + name : " [" + name + "]") << " [" << name << " ...]";
+  }
   for (const Flag& flag : flags_) {
     const std::string text = "--" + flag.name + (flag.value_name.empty() ? "" : " " + flag.value_name);
     out << (flag.required ? " " + text : " [" + text + "]");
   }
-  out << "\n\n" << summary_ << "\n\nflags:\n";
+  out << "\n\n" << summary_ << "\n\n";
+  if (!operands_.value_name.empty()) {
+    std::string text = "  " + operands_.value_name + " ...";
+    if (text.size() < 30) text.resize(30, ' ');
+    out << "operands:\n" << text << " " << operands_.help << "\n\n";
+  }
+  out << "flags:\n";
   for (const Flag& flag : flags_) {
     std::string text = "  --" + flag.name + (flag.value_name.empty() ? "" : " " + flag.value_name);
     if (text.size() < 30) text.resize(30, ' ');

@@ -16,8 +16,10 @@ class UsageError : public std::runtime_error {
 };
 
 // The flags of one command ("--name value" or "--name=value", and switches "--name"), with their
-// help text. Unknown flags, missing values, flags given twice and missing required flags are usage
-// errors; every message starts with the command ("rcdpr compare: ...").
+// help text, and for a command that takes them, operands (the arguments that are not flags, e.g.
+// the files of "rcdpr animate a.csv b.csv --out view.html"). Unknown flags, missing values, flags
+// given twice, missing required flags, too few operands and operands where the command takes none
+// are usage errors; every message starts with the command ("rcdpr compare: ...").
 class CommandLine {
  public:
   struct Flag {
@@ -28,13 +30,23 @@ class CommandLine {
     bool required = false;
   };
 
+  // The operands a command takes: their name in the usage ("LOG.csv"; empty: none), and at least how many.
+  struct Operands {
+    std::string value_name;
+    std::string help;
+    int min_count = 0;
+  };
+
   // `command`: how the command is invoked, e.g. "rcdpr compare" or "my_program simulate".
   CommandLine(std::string command, std::string summary, std::vector<Flag> flags);
+  CommandLine(std::string command, std::string summary, std::vector<Flag> flags, Operands operands);
 
   // Returns false when --help was given (the caller prints Usage() and exits 0).
   bool Parse(const std::vector<std::string>& arguments);
   std::string Usage() const;
   const std::string& command() const { return command_; }
+  // The operands, in the order given.
+  const std::vector<std::string>& operands() const { return operand_values_; }
 
   bool Has(const std::string& name) const;  // given, or with a default
   bool GetSwitch(const std::string& name) const;
@@ -56,7 +68,9 @@ class CommandLine {
   std::string command_;
   std::string summary_;
   std::vector<Flag> flags_;
+  Operands operands_;
   std::map<std::string, std::string> values_;
+  std::vector<std::string> operand_values_;
 };
 
 }  // namespace rcdpr::experiments

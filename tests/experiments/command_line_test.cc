@@ -93,5 +93,22 @@ TEST(CommandLine, SplitsListsOfNames) {
   }
 }
 
+TEST(CommandLine, CollectsOperandsWhereTheCommandTakesThem) {
+  auto make = [] {
+    return CommandLine("rcdpr view", "Views logs.", {{"out", "FILE", "output", "", true}},
+                       {"LOG.csv", "closed-loop logs", 1});
+  };
+  CommandLine line = make();
+  ASSERT_TRUE(line.Parse({"a.csv", "--out", "v.html", "b.csv"}));
+  EXPECT_EQ(line.operands(), (std::vector<std::string>{"a.csv", "b.csv"}));
+  EXPECT_EQ(line.Get("out"), "v.html");
+  EXPECT_THAT(make().Usage(), HasSubstr("usage: rcdpr view LOG.csv [LOG.csv ...] --out FILE"));
+  EXPECT_THAT(make().Usage(), HasSubstr("operands:\n  LOG.csv ...                  closed-loop logs\n\nflags:"));
+  EXPECT_THAT([&] { make().Parse({"--out", "v.html"}); },
+              ThrowsMessage<UsageError>(HasSubstr("rcdpr view: needs at least 1 LOG.csv (got 0)")));
+  EXPECT_THAT([] { Make().Parse({"--out", "x", "a.csv"}); },
+              ThrowsMessage<UsageError>(HasSubstr("rcdpr demo: unexpected argument 'a.csv'")));
+}
+
 }  // namespace
 }  // namespace rcdpr::experiments
