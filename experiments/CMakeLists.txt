@@ -1,9 +1,11 @@
 # Experiments: the controller registry (pi0-pi4 and users' own), runs on seeded references, the
-# comparison and its report, simulate/graph/compare as commands of any program, agent training.
+# comparison and its report, the animation page, simulate/graph/compare as commands of any
+# program, agent training.
 rcdpr_add_library(experiments
   SOURCES
     agent_environment.cc
     agent_training.cc
+    animation_page.cc
     built_in_controllers.cc
     closed_loop_log.cc
     command_line.cc
@@ -33,6 +35,7 @@ rcdpr_add_library(experiments
   HEADERS
     agent_environment.h
     agent_training.h
+    animation_page.h
     built_in_controllers.h
     closed_loop_log.h
     command_line.h
@@ -63,3 +66,16 @@ rcdpr_add_library(experiments
 # Where the shipped configurations and policies are found by default (experiments::ShippedPath).
 set_source_files_properties(shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
   "RCDPR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";RCDPR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rcdpr\"")
+# The animation page's template, styles and scripts, embedded as string_views in a header of the
+# build tree (generated/experiments/animation_page_assets.h), re-made when one of them changes.
+set(page_assets animation_page.html animation_page.css animation_frame_view.js animation_timelines.js animation_page.js)
+list(TRANSFORM page_assets PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/experiments/animation_page_assets.h)
+add_custom_command(OUTPUT ${page_header}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${page_header} -DNAMESPACE=rcdpr::experiments::internal
+          "-DINPUTS=${page_assets}" -P ${PROJECT_SOURCE_DIR}/cmake/RcdprEmbedText.cmake
+  DEPENDS ${page_assets} ${PROJECT_SOURCE_DIR}/cmake/RcdprEmbedText.cmake
+  COMMENT "Embedding the animation page's template, styles and scripts"
+  VERBATIM)
+target_sources(rcdpr_experiments PRIVATE ${page_header})
+target_include_directories(rcdpr_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
