@@ -1,10 +1,11 @@
 # Experiments: the controller registry (pi0-pi4 and users' own), runs on seeded references, the
-# comparison and its report, the animation page, simulate/graph/compare as commands of any
+# comparison and its report, the animation page, simulate/graph/compare/animate as commands of any
 # program, agent training.
 rcdpr_add_library(experiments
   SOURCES
     agent_environment.cc
     agent_training.cc
+    animate_command.cc
     animation_page.cc
     built_in_controllers.cc
     closed_loop_log.cc
@@ -35,6 +36,7 @@ rcdpr_add_library(experiments
   HEADERS
     agent_environment.h
     agent_training.h
+    animate_command.h
     animation_page.h
     built_in_controllers.h
     closed_loop_log.h

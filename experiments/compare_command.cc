@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "experiments/animation_page.h"
+#include "experiments/closed_loop_log.h"
 #include "experiments/command_line.h"
 #include "experiments/comparison.h"
 #include "experiments/comparison_report.h"
@@ -31,8 +33,9 @@ CommandLine MakeCompareCommandLine(const std::string& command, const ControllerR
           "the slider priors share one solve of them per reference (they depend on the reference only) and\n"
           "are each charged its CPU time. Prints mean and SD over the references of each metric and the\n"
           "controller blocks' CPU time per control step; writes DIR/summary.csv (one row per controller and\n"
-          "reference), DIR/figure8.png (bars with SD) and DIR/trajectory_<controller>.png with its log for\n"
-          "the first reference.",
+          "reference), DIR/figure8.png (bars with SD), DIR/trajectory_<controller>.png with its log for\n"
+          "the first reference, and DIR/trajectories.html, every controller on that reference animated (as\n"
+          "animate draws them; --no-plot: none of the figures, logs or page).",
       {{"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"policies", "DIR", "trained policies (the files the controllers declare)", ShippedPath("policies")},
        {"trajectories", "N", "number of references", "100"},
@@ -41,7 +44,7 @@ CommandLine MakeCompareCommandLine(const std::string& command, const ControllerR
        {"workers", "N", "worker processes (0: one per core)", "0"},
        {"only", "LIST", "comma-separated controllers, in table order", Join(registry.DefaultComparison(), ",")},
        {"baseline", "NAME", "the controller whose compute time the others' is compared with", "pi0"},
-       {"no-plot", "", "do not draw the figures", ""}});
+       {"no-plot", "", "do not write the figures, the first reference's logs and trajectories.html", ""}});
 }
 
 }  // namespace
@@ -72,7 +75,7 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   const bool plots = !line.GetSwitch("no-plot");
   if (plots) spec.trajectory_dir = directory.string();
   if (plots && !GnuplotAvailable()) {
-    std::printf("gnuplot not found: no figures (install gnuplot-nox); the CSV files are complete\n");
+    std::printf("gnuplot not found: no PNG figures (install gnuplot-nox); the CSV files and the page are complete\n");
   }
   const ComparisonResult result = RunComparison(registry, config, spec);
   const ComparisonStatistics statistics = CalcComparisonStatistics(result);
@@ -84,6 +87,17 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   if (plots && GnuplotAvailable()) {
     PlotFigure8(result, statistics, directory.string());
     std::printf("wrote %s and trajectory_<policy>.png\n", (directory / "figure8.png").string().c_str());
+  }
+  if (plots) {
+    AnimationPage page(systems::CdprModel(config.cdpr.robot),
+                       command + ": the first reference (seed " + std::to_string(result.seeds.front()) + ")");
+    for (std::size_t c = 0; c < result.controllers.size(); ++c) {
+      const std::string log_csv = (directory / ("trajectory_" + result.controllers[c] + ".csv")).string();
+      page.AddRun(result.controllers[c], ReadClosedLoopLog(log_csv, config.cdpr), result.descriptions[c]);
+    }
+    const std::string html = (directory / "trajectories.html").string();
+    page.Write(html);
+    std::printf("wrote %s\n", html.c_str());
   }
   return 0;
 }

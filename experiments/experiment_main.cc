@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "experiments/animate_command.h"
 #include "experiments/command_line.h"
 #include "experiments/compare_command.h"
 #include "experiments/graph_command.h"
@@ -36,6 +37,7 @@ std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry
        [controllers](const std::string& program, const std::vector<std::string>& arguments) {
          return RunCompareCommand(program, *controllers, arguments);
        }},
+      {"animate", "an animated, interactive HTML page of closed-loop logs (offline)", RunAnimateCommand},
   };
 }
 

@@ -7,6 +7,7 @@
 
 #include "diagrams/closed_loop.h"
 #include "diagrams/episode_metrics.h"
+#include "experiments/animation_page.h"
 #include "experiments/closed_loop_log.h"
 #include "experiments/command_line.h"
 #include "experiments/controller_run.h"
@@ -35,7 +36,8 @@ CommandLine MakeSimulateCommandLine(const std::string& command, const Controller
       command,
       "Runs one closed-loop trajectory of the rCDPR with a controller on the reference of --seed and writes\n"
       "DIR/log.csv (time, desired, true and measured pose and velocity, tensions, sliders, slider commands,\n"
-      "kappa, lambda) and DIR/trajectory.png; prints a summary. --sliders swaps the controller's slider\n"
+      "kappa, lambda), DIR/trajectory.png and DIR/trajectory.html (the run animated, as animate draws it);\n"
+      "prints a summary. --sliders swaps the controller's slider\n"
       "block. With --controller open-loop it replays recorded inputs (--inputs, columns t,tau1..tau4,\n"
       "ls1..ls4, zero-order hold, through the same slider clamp and tension limits) from --initial-pose,\n"
       "without noise. With --expect it exits with status 1, naming each failed bound, unless all hold.",
@@ -52,7 +54,7 @@ CommandLine MakeSimulateCommandLine(const std::string& command, const Controller
        {"initial-pose", "x,y,phi", "initial platform pose (open-loop), m and rad", ""},
        {"expect", "BOUNDS", "bounds on the summary, e.g. \"rmse_mm<0.5, feasible_share>=1\"", ""},
        {"no-noise", "", "switch off the measurement noise", ""},
-       {"no-plot", "", "do not draw trajectory.png", ""}});
+       {"no-plot", "", "do not draw trajectory.png and trajectory.html", ""}});
 }
 
 // The closed loop that replays recorded inputs, prepared to run from --initial-pose.
@@ -203,13 +205,19 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
   }
   std::printf("wrote %s\n", log_csv.c_str());
   if (!line.GetSwitch("no-plot")) {
+    const std::string title = command + ": " + controller + ", seed " + std::to_string(seed);
     const std::string png = (directory / "trajectory.png").string();
     if (GnuplotAvailable()) {
-      PlotTrajectory(log_csv, png, loop->model(), *log, command + ": " + controller + ", seed " + std::to_string(seed));
+      PlotTrajectory(log_csv, png, loop->model(), *log, title);
       std::printf("wrote %s\n", png.c_str());
     } else {
       std::printf("gnuplot not found: no %s (install gnuplot-nox); the CSV is complete\n", png.c_str());
     }
+    const std::string html = (directory / "trajectory.html").string();
+    AnimationPage page(loop->model(), title);
+    page.AddRun(controller, *log, log_csv);
+    page.Write(html);
+    std::printf("wrote %s\n", html.c_str());
   }
   int status = 0;
   for (const ExpectationResult& result : CheckExpectations(expectations, metrics)) {

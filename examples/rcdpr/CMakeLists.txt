@@ -1,4 +1,4 @@
-# The rcdpr tool: the experiments library's commands (simulate, graph, compare) and its own (train,
+# The rcdpr tool: the experiments library's commands (simulate, graph, compare, animate) and its own (train,
 # prior, convert-policy).
 add_executable(rcdpr main.cc convert_policy_command.cc prior_command.cc train_command.cc)
 target_link_libraries(rcdpr PRIVATE rcdpr::experiments rcdpr_compile_options)

@@ -1,6 +1,7 @@
-// rcdpr: the command-line tool. simulate, graph and compare come from the experiments library
-// (the same commands a program of one's own offers with experiments::ExperimentMain); train and
-// prior and convert-policy are the tool's own.
+// rcdpr: the command-line tool. simulate, graph, compare and animate come from the experiments
+// library (the same commands a program of one's own offers with experiments::ExperimentMain); train
+// and prior and convert-policy are the tool's own, listed before compare.
+#include <algorithm>
 #include <vector>
 
 #include "examples/rcdpr/convert_policy_command.h"
@@ -14,7 +15,7 @@ int main(int argc, char** argv) {
   const rcdpr::experiments::ControllerRegistry registry = rcdpr::experiments::BuiltInControllers();
   std::vector<Subcommand> subcommands = rcdpr::experiments::ExperimentSubcommands(registry);
   subcommands.insert(
-      subcommands.end() - 1,
+      std::find_if(subcommands.begin(), subcommands.end(), [](const Subcommand& s) { return s.name == "compare"; }),
       {{"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
        {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
        {"convert-policy", "record the robot an older policy file was trained with", rcdpr::tool::RunConvertPolicy}});

@@ -207,3 +207,27 @@ rcdpr_add_command_test(NAME tool_names_a_corrupt_policy_header EXIT_CODE 1
   MATCH "corrupt_policy/tau.policy' is truncated or corrupt: its header gives a payload of [0-9]+ bytes, but the file has"
   COMMAND rcdpr compare --only pi1 --policies ${out}/corrupt_policy --trajectories 1 --out ${out}/x)
 set_tests_properties(tool_names_a_corrupt_policy_header PROPERTIES FIXTURES_REQUIRED corrupt_policy)
+
+# animate: a page of any closed-loop logs; bad data is status 1 naming file, line and column, a wrong
+# command line 2. simulate and compare write their page beside their figures.
+file(WRITE ${out}/short_log.csv "time,x\n0,0.4\n")
+file(WRITE ${out}/wordy_log.csv "time,x\n0,fast\n")
+rcdpr_add_command_test(NAME tool_animate_names_a_missing_column EXIT_CODE 1
+  MATCH "rcdpr animate: error: [^\n]*short_log.csv:1: missing column 'x_d'"
+  COMMAND rcdpr animate ${out}/short_log.csv --out ${out}/never.html)
+rcdpr_add_command_test(NAME tool_animate_names_a_cell_that_is_no_number EXIT_CODE 1
+  MATCH "wordy_log.csv:2: column 'x': expected a finite number, got 'fast'"
+  COMMAND rcdpr animate ${out}/wordy_log.csv --out ${out}/never.html)
+rcdpr_add_command_test(NAME tool_animate_needs_a_log EXIT_CODE 2 MATCH "rcdpr animate: needs at least 1 LOG.csv \\(got 0\\)"
+  COMMAND rcdpr animate --out ${out}/never.html)
+rcdpr_add_command_test(NAME tool_animate_checks_the_labels EXIT_CODE 2 MATCH "'--labels' gives 2 labels for 1 logs"
+  COMMAND rcdpr animate ${out}/short_log.csv --labels a,b --out ${out}/never.html)
+rcdpr_add_command_test(NAME tool_simulate_writes_its_animation MATCH "wrote [^\n]*animated/trajectory.html"
+  COMMAND rcdpr simulate --seed 2 --out ${out}/animated)
+set_tests_properties(tool_simulate_writes_its_animation PROPERTIES FIXTURES_SETUP simulated_log)
+rcdpr_add_command_test(NAME tool_animates_a_simulated_log MATCH "wrote [^\n]*animated/view.html \\(animated\\)"
+  COMMAND rcdpr animate ${out}/animated/log.csv --out ${out}/animated/view.html)
+set_tests_properties(tool_animates_a_simulated_log PROPERTIES FIXTURES_REQUIRED simulated_log)
+rcdpr_add_command_test(NAME tool_compare_writes_one_page_of_its_controllers MATCH "wrote [^\n]*compare_page/trajectories.html"
+  COMMAND rcdpr compare --config ${quick_config} --only pi0,computed-torque --policies ${out}/no_policies
+          --trajectories 1 --out ${out}/compare_page)
