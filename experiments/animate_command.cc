@@ -33,7 +33,7 @@ int RunAnimateCommand(const std::string& program, const std::vector<std::string>
       "actual trace; play/pause, speed, a time scrubber; the runs side by side or overlaid; timelines of\n"
       "the position error, tensions, sliders, kappa and lambda. A log is labelled with its controller\n"
       "(trajectory_<controller>.csv), its folder (DIR/log.csv) or its file name, unless --labels.",
-      {{"out", "FILE.html", "the page to write", "", true},
+      {{"out", "FILE.html", "the page to write (its folder is created if needed)", "", true},
        {"config", "FILE", "the configuration the runs were made with (YAML)", ShippedPath("config/default.yaml")},
        {"labels", "LIST", "comma-separated labels, one per log, in order", ""},
        {"title", "TEXT", "the page's title (default: the command and the labels)", ""}},
@@ -60,6 +60,8 @@ int RunAnimateCommand(const std::string& program, const std::vector<std::string>
     page.AddRun(labels[i], ReadClosedLoopLog(logs[i], config.cdpr), logs[i]);
   }
   const std::string out = line.Get("out");
+  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
+  if (!folder.empty()) std::filesystem::create_directories(folder);
   page.Write(out);
   std::printf("wrote %s (%s)\n", out.c_str(), Join(labels, ", ").c_str());
   return 0;

@@ -48,7 +48,7 @@ TEST(AnimateCommand, WritesOnePageOfEveryLog) {
   const std::string folder = PagesFolder("pages");
   WriteClosedLoopLog(folder + "/trajectory_pi0.csv", test::SyntheticClosedLoopLog(40));
   WriteClosedLoopLog(folder + "/trajectory_pi4.csv", test::SyntheticClosedLoopLog(30, 0.01, 2.0));
-  const std::string page = folder + "/view.html";
+  const std::string page = folder + "/pages/view.html";  // a folder created for it
   ASSERT_EQ(RunAnimate({folder + "/trajectory_pi0.csv", folder + "/trajectory_pi4.csv", "--out", page}), 0);
   const std::string html = ReadPage(page);
   EXPECT_THAT(html, HasSubstr("<title>rcdpr animate: pi0, pi4</title>"));
