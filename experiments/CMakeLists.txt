@@ -21,11 +21,14 @@ rcdpr_add_library(experiments
     experiment_main.cc
     gnuplot.cc
     graph_command.cc
+    paper_claims.cc
+    policy_sets.cc
     progress.cc
     shared_reference.cc
     shipped_files.cc
     simulate_command.cc
     slider_swap.cc
+    statistics.cc
     text_format.cc
     trained_actors.cc
     training_folder.cc
@@ -52,11 +55,14 @@ rcdpr_add_library(experiments
     experiment_main.h
     gnuplot.h
     graph_command.h
+    paper_claims.h
+    policy_sets.h
     progress.h
     shared_reference.h
     shipped_files.h
     simulate_command.h
     slider_swap.h
+    statistics.h
     text_format.h
     trained_actors.h
     training_folder.h

@@ -9,6 +9,8 @@
 #include "experiments/command_line.h"
 #include "experiments/comparison.h"
 #include "experiments/comparison_report.h"
+#include "experiments/paper_claims.h"
+#include "experiments/policy_sets.h"
 #include "experiments/gnuplot.h"
 #include "experiments/shipped_files.h"
 #include "experiments/text_format.h"
@@ -77,15 +79,45 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   if (plots && !GnuplotAvailable()) {
     std::printf("gnuplot not found: no PNG figures (install gnuplot-nox); the CSV files and the page are complete\n");
   }
-  const ComparisonResult result = RunComparison(registry, config, spec);
-  const ComparisonStatistics statistics = CalcComparisonStatistics(result);
-  std::fputs(FormatComparisonTable(result, statistics, line.Get("baseline")).c_str(), stdout);
+  const std::vector<PolicySet> sets = FindPolicySets(spec.policies_dir);
+  const std::vector<ComparisonResult> per_seed = RunComparisons(registry, config, spec, sets);
+  const ComparisonResult& result = per_seed.front();
+  std::vector<std::vector<double>> means(result.controllers.size()), errors(result.controllers.size());
+  std::string caption;
+  if (per_seed.size() == 1) {
+    const ComparisonStatistics statistics = CalcComparisonStatistics(result);
+    std::fputs(FormatComparisonTable(result, statistics, line.Get("baseline")).c_str(), stdout);
+    for (std::size_t c = 0; c < statistics.size(); ++c) {
+      for (const ColumnStatistics& s : statistics[c]) {
+        means[c].push_back(s.mean);
+        errors[c].push_back(s.sd);
+      }
+    }
+    caption = "mean and SD over the references";
+  } else {
+    const SeededStatistics statistics = CalcSeededStatistics(per_seed);
+    std::fputs(FormatSeededComparisonTable(per_seed, statistics, line.Get("baseline")).c_str(), stdout);
+    for (std::size_t c = 0; c < statistics.size(); ++c) {
+      for (const MeanInterval& s : statistics[c]) {
+        means[c].push_back(s.mean);
+        errors[c].push_back(s.half_width);
+      }
+    }
+    caption = "mean over " + std::to_string(per_seed.size()) + " training seeds and 95% interval";
+  }
+  const std::vector<ClaimVerdict> verdicts = EvaluateClaims(per_seed, PaperClaims());
+  std::fputs(FormatClaimVerdicts(verdicts).c_str(), stdout);
   std::filesystem::create_directories(directory);
   const std::string summary = (directory / "summary.csv").string();
-  WriteComparisonCsv(result, summary);
+  WriteComparisonCsv(per_seed, summary);
   std::printf("wrote %s\n", summary.c_str());
+  if (!verdicts.empty()) {
+    const std::string claims = (directory / "claims.csv").string();
+    WriteClaimVerdictsCsv(verdicts, claims);
+    std::printf("wrote %s\n", claims.c_str());
+  }
   if (plots && GnuplotAvailable()) {
-    PlotFigure8(result, statistics, directory.string());
+    PlotFigure8(result.controllers, means, errors, caption, directory.string());
     std::printf("wrote %s and trajectory_<policy>.png\n", (directory / "figure8.png").string().c_str());
   }
   if (plots) {

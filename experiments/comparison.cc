@@ -83,4 +83,18 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
   return result;
 }
 
+std::vector<ComparisonResult> RunComparisons(const ControllerRegistry& registry, const ExperimentConfig& config,
+                                             const ComparisonSpec& spec, const std::vector<PolicySet>& sets) {
+  if (sets.empty()) throw std::invalid_argument("RunComparisons: no sets of trained actors");
+  std::vector<ComparisonResult> results;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    ComparisonSpec one = spec;
+    one.policies_dir = sets[k].directory;
+    if (k > 0) one.trajectory_dir.clear();
+    results.push_back(RunComparison(registry, config, one));
+    results.back().policy_set = sets[k].label;
+  }
+  return results;
+}
+
 }  // namespace rcdpr::experiments

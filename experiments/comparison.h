@@ -7,6 +7,7 @@
 #include "experiments/controller_registry.h"
 #include "experiments/controller_run.h"
 #include "experiments/experiment_config.h"
+#include "experiments/policy_sets.h"
 
 namespace rcdpr::experiments {
 
@@ -26,6 +27,7 @@ struct ComparisonSpec {
 
 // Every run of a comparison.
 struct ComparisonResult {
+  std::string policy_set;  // the label of the trained actors (PolicySet), e.g. "seed-0"
   std::vector<std::string> controllers;
   std::vector<std::string> descriptions;
   std::vector<std::uint64_t> seeds;               // of the references
@@ -44,5 +46,10 @@ struct ComparisonResult {
 // the reference when a run fails.
 ComparisonResult RunComparison(const ControllerRegistry& registry, const ExperimentConfig& config,
                                const ComparisonSpec& spec);
+
+// RunComparison on each set of trained actors (e.g. one per training seed, FindPolicySets) instead
+// of spec.policies_dir, on the same references; the first reference's logs come from the first set.
+std::vector<ComparisonResult> RunComparisons(const ControllerRegistry& registry, const ExperimentConfig& config,
+                                             const ComparisonSpec& spec, const std::vector<PolicySet>& sets);
 
 }  // namespace rcdpr::experiments

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "experiments/comparison.h"
+#include "experiments/statistics.h"
 
 namespace rcdpr::experiments {
 
@@ -24,13 +25,29 @@ ComparisonStatistics CalcComparisonStatistics(const ComparisonResult& result);
 std::string FormatComparisonTable(const ComparisonResult& result, const ComparisonStatistics& statistics,
                                   const std::string& baseline);
 
-// summary.csv: one row per controller and reference, columns policy, trajectory (0-based index),
-// seed, then the names of RunColumns().
-void WriteComparisonCsv(const ComparisonResult& result, const std::string& path);
+// Over several training seeds (one ComparisonResult per set of trained actors, the same
+// controllers and references): per controller and column, the mean over the seeds of the per-seed
+// mean over the references, with its 95% t interval across the seeds. [controller][column]
+using SeededStatistics = std::vector<std::vector<MeanInterval>>;
+SeededStatistics CalcSeededStatistics(const std::vector<ComparisonResult>& per_seed);
 
-// figure8.png in `directory` (gnuplot): bars of the mean with the SD per controller, one panel per
-// metric of Fig. 8 (position RMSE, kappa, lambda, tension, tension rate, compute time) and the
-// orientation error (the platform's tilt, which the paper's figure does not show).
-void PlotFigure8(const ComparisonResult& result, const ComparisonStatistics& statistics, const std::string& directory);
+// The table of several seeds: "mean +- 95% half-width" across the seeds, and the compute-time
+// ratios to `baseline`.
+std::string FormatSeededComparisonTable(const std::vector<ComparisonResult>& per_seed,
+                                        const SeededStatistics& statistics, const std::string& baseline);
+
+// summary.csv: one row per set of trained actors, controller and reference, columns policy,
+// trajectory (0-based index), seed (the reference's), the names of RunColumns(), and policy_seed
+// (the set's label).
+void WriteComparisonCsv(const std::vector<ComparisonResult>& per_seed, const std::string& path);
+
+// figure8.png in `directory` (gnuplot): one panel per metric of Fig. 8 (position RMSE, kappa,
+// lambda, tension, tension rate, compute time) and the orientation error (the platform's tilt,
+// which the paper's figure does not show), a bar per controller of `means` with error bars
+// `errors` ([controller][column of RunColumns()]), described by `caption` ("mean and SD over the
+// references", ...).
+void PlotFigure8(const std::vector<std::string>& controllers, const std::vector<std::vector<double>>& means,
+                 const std::vector<std::vector<double>>& errors, const std::string& caption,
+                 const std::string& directory);
 
 }  // namespace rcdpr::experiments

@@ -119,13 +119,14 @@ TEST(Comparison, TheTableNamesEveryColumnAndController) {
 TEST(Comparison, TheCsvHoldsOneRowPerRunWithEveryDigit) {
   const ComparisonResult& result = TwoWorkers();
   const std::string path = ::testing::TempDir() + "comparison_summary.csv";
-  WriteComparisonCsv(result, path);
+  WriteComparisonCsv({result}, path);
   std::ifstream file(path);
   std::string header;
   std::getline(file, header);
   EXPECT_EQ(header,
             "policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,"
-            "feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step");
+            "feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step,"
+            "policy_seed");
   std::vector<std::string> rows;
   for (std::string row; std::getline(file, row);) rows.push_back(row);
   ASSERT_EQ(rows.size(), 9u);

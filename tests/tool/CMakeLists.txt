@@ -95,7 +95,7 @@ rcdpr_add_command_test(NAME tool_compare
 set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
   COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=15
-          "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step"
+          "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step,policy_seed"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
 # The results do not depend on how the references are spread over worker processes (all columns
@@ -231,3 +231,12 @@ set_tests_properties(tool_animates_a_simulated_log PROPERTIES FIXTURES_REQUIRED 
 rcdpr_add_command_test(NAME tool_compare_writes_one_page_of_its_controllers MATCH "wrote [^\n]*compare_page/trajectories.html"
   COMMAND rcdpr compare --config ${quick_config} --only pi0,computed-torque --policies ${out}/no_policies
           --trajectories 1 --out ${out}/compare_page)
+
+# Several training seeds: the policies folder holds seed-<n> folders; the table is across them.
+add_test(NAME tool_make_seed_folders
+  COMMAND sh -c "rm -rf '${out}/seeds' && mkdir -p '${out}/seeds' && cp -r '${out}/policies' '${out}/seeds/seed-0' && cp -r '${out}/policies' '${out}/seeds/seed-1'")
+set_tests_properties(tool_make_seed_folders PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP seed_folders)
+rcdpr_add_command_test(NAME tool_compare_across_training_seeds
+  MATCH "2 references \\(seeds 2000000..2000001\\) x 2 training seeds \\(seed-0, seed-1\\).*\\+- 95% confidence half-width across the seeds.*the paper's findings \\(95% intervals\\).*\\(2 training seeds\\)"
+  COMMAND rcdpr compare --config ${quick_config} --policies ${out}/seeds --trajectories 2 --out ${out}/compare_seeds --no-plot)
+set_tests_properties(tool_compare_across_training_seeds PROPERTIES FIXTURES_REQUIRED seed_folders)
