@@ -21,6 +21,7 @@ rcdpr_add_library(experiments
     experiment_main.cc
     gnuplot.cc
     graph_command.cc
+    job_processes.cc
     paper_claims.cc
     policy_sets.cc
     progress.cc
@@ -28,6 +29,7 @@ rcdpr_add_library(experiments
     shipped_files.cc
     simulate_command.cc
     slider_swap.cc
+    sweep.cc
     statistics.cc
     text_format.cc
     trained_actors.cc
@@ -55,6 +57,7 @@ rcdpr_add_library(experiments
     experiment_main.h
     gnuplot.h
     graph_command.h
+    job_processes.h
     paper_claims.h
     policy_sets.h
     progress.h
@@ -62,6 +65,7 @@ rcdpr_add_library(experiments
     shipped_files.h
     simulate_command.h
     slider_swap.h
+    sweep.h
     statistics.h
     text_format.h
     trained_actors.h

@@ -1,11 +1,12 @@
 // rcdpr: the command-line tool. simulate, graph, compare and animate come from the experiments
-// library (the same commands a program of one's own offers with experiments::ExperimentMain); train
-// and prior and convert-policy are the tool's own, listed before compare.
+// library (the same commands a program of one's own offers with experiments::ExperimentMain); prior,
+// train, sweep and convert-policy are the tool's own, listed before compare.
 #include <algorithm>
 #include <vector>
 
 #include "examples/rcdpr/convert_policy_command.h"
 #include "examples/rcdpr/prior_command.h"
+#include "examples/rcdpr/sweep_command.h"
 #include "examples/rcdpr/train_command.h"
 #include "experiments/built_in_controllers.h"
 #include "experiments/experiment_main.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
       std::find_if(subcommands.begin(), subcommands.end(), [](const Subcommand& s) { return s.name == "compare"; }),
       {{"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
        {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", rcdpr::tool::RunTrain},
+       {"sweep", "train several agents and seeds into one folder tree, resumably", rcdpr::tool::RunSweep},
        {"convert-policy", "record the robot an older policy file was trained with", rcdpr::tool::RunConvertPolicy}});
   return rcdpr::experiments::RunSubcommands(argc, argv, subcommands);
 }

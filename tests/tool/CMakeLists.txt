@@ -240,3 +240,25 @@ rcdpr_add_command_test(NAME tool_compare_across_training_seeds
   MATCH "2 references \\(seeds 2000000..2000001\\) x 2 training seeds \\(seed-0, seed-1\\).*\\+- 95% confidence half-width across the seeds.*the paper's findings \\(95% intervals\\).*\\(2 training seeds\\)"
   COMMAND rcdpr compare --config ${quick_config} --policies ${out}/seeds --trajectories 2 --out ${out}/compare_seeds --no-plot)
 set_tests_properties(tool_compare_across_training_seeds PROPERTIES FIXTURES_REQUIRED seed_folders)
+
+# A sweep of three trainings over two seeds, run twice: the second run keeps what the first trained.
+add_test(NAME tool_sweep_starts_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/sweep)
+set_tests_properties(tool_sweep_starts_clean PROPERTIES FIXTURES_SETUP clean_sweep)
+rcdpr_add_command_test(NAME tool_sweep MATCH "rcdpr sweep: 6/6 tension-slider seed [01] done"
+  COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
+          --out ${out}/sweep)
+set_tests_properties(tool_sweep PROPERTIES FIXTURES_REQUIRED clean_sweep FIXTURES_SETUP swept)
+add_test(NAME tool_sweep_gathers_the_policies
+  COMMAND ${CMAKE_COMMAND} -E cat ${out}/sweep/policies/seed-0/tau.policy ${out}/sweep/policies/seed-1/tension-slider.txt)
+set_tests_properties(tool_sweep_gathers_the_policies PROPERTIES FIXTURES_REQUIRED swept)
+rcdpr_add_command_test(NAME tool_sweep_resumes_job_by_job MATCH "6/6 .* done in 0 s" NO_MATCH "ETA"
+  COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
+          --out ${out}/sweep)
+set_tests_properties(tool_sweep_resumes_job_by_job PROPERTIES FIXTURES_REQUIRED swept)
+rcdpr_add_command_test(NAME tool_compare_a_sweep MATCH "x 2 training seeds \\(seed-0, seed-1\\)"
+  COMMAND rcdpr compare --config ${quick_config} --only pi1,pi4 --policies ${out}/sweep/policies --trajectories 1
+          --out ${out}/compare_sweep --no-plot)
+set_tests_properties(tool_compare_a_sweep PROPERTIES FIXTURES_REQUIRED swept)
+rcdpr_add_command_test(NAME tool_sweep_checks_its_seeds EXIT_CODE 2
+  MATCH "'--seeds' expects a range a-b or a list a,b,c of seeds, got '3-1'"
+  COMMAND rcdpr sweep --seeds 3-1 --out ${out}/never)

@@ -1,0 +1,161 @@
+#include "experiments/sweep.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiments/agent_training.h"
+#include "experiments/job_processes.h"
+#include "experiments/text_format.h"
+#include "systems/io/atomic_file.h"
+
+namespace rcdpr::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string SeedFolder(std::uint64_t seed) { return "seed-" + std::to_string(seed); }
+
+AgentTrainingSpec TrainingSpec(const SweepJob& job, const SweepSpec& spec) {
+  AgentTrainingSpec training;
+  training.agent = job.training.agent;
+  if (job.training.on_slider_agent) {
+    training.slider_policy = (fs::path(spec.out_dir) / SeedFolder(job.seed) / "slider" / "best.policy").string();
+  }
+  training.seed = job.seed;
+  training.episodes = spec.episodes;
+  training.out_dir = job.directory;
+  training.config_path = spec.config_path;
+  training.command = "rcdpr sweep: " + job.training.name + ", seed " + std::to_string(job.seed);
+  const fs::path checkpoint = fs::path(job.directory) / "checkpoint.ckpt";
+  if (fs::exists(checkpoint)) training.resume = checkpoint.string();
+  return training;
+}
+
+bool Finished(const SweepJob& job) { return fs::exists(fs::path(job.directory) / "training.txt"); }
+
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+const std::vector<SweepTraining>& SweepTrainings() {
+  using learning::Agent;
+  static const std::vector<SweepTraining> trainings = {{"tau", Agent::kTau, false},
+                                                       {"end-to-end", Agent::kEndToEnd, false},
+                                                       {"slider", Agent::kSlider, false},
+                                                       {"tension-priors", Agent::kTension, false},
+                                                       {"tension-slider", Agent::kTension, true}};
+  return trainings;
+}
+
+std::vector<SweepJob> PlanSweep(const SweepSpec& spec) {
+  if (spec.trainings.empty()) throw std::invalid_argument("PlanSweep: no trainings");
+  if (spec.seeds.empty()) throw std::invalid_argument("PlanSweep: no seeds");
+  std::vector<std::string> known;
+  for (const SweepTraining& training : SweepTrainings()) known.push_back(training.name);
+  for (const std::string& training : spec.trainings) {
+    if (std::find(known.begin(), known.end(), training) == known.end()) {
+      throw std::invalid_argument("PlanSweep: no training '" + training + "' (known: " + Join(known, ", ") + ")");
+    }
+  }
+  const auto asked = [&](const std::string& name) {
+    return std::find(spec.trainings.begin(), spec.trainings.end(), name) != spec.trainings.end();
+  };
+  for (std::uint64_t seed : spec.seeds) {
+    const bool slider_trained = fs::exists(fs::path(spec.out_dir) / SeedFolder(seed) / "slider" / "training.txt");
+    if (asked("tension-slider") && !asked("slider") && !slider_trained) {
+      throw std::invalid_argument("PlanSweep: tension-slider trains on the seed's slider agent, which " + spec.out_dir +
+                                  " does not hold for seed " + std::to_string(seed) + ": ask for slider too");
+    }
+  }
+  std::vector<SweepJob> jobs;
+  for (std::uint64_t seed : spec.seeds) {
+    int slider = -1;
+    for (const SweepTraining& training : SweepTrainings()) {
+      if (!asked(training.name)) continue;
+      SweepJob job{training, seed, (fs::path(spec.out_dir) / SeedFolder(seed) / training.name).string(), {}};
+      if (training.agent == learning::Agent::kSlider) slider = static_cast<int>(jobs.size());
+      if (training.on_slider_agent && slider >= 0) job.after.push_back(slider);
+      jobs.push_back(job);
+    }
+  }
+  return jobs;
+}
+
+int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::function<void(const std::string&)>& report) {
+  const std::vector<SweepJob> jobs = PlanSweep(spec);
+  std::vector<std::vector<int>> after;
+  for (const SweepJob& job : jobs) after.push_back(job.after);
+  std::map<std::string, std::vector<double>> durations;
+  std::vector<bool> ended(jobs.size(), false);
+  int ended_count = 0;
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+  };
+  // The jobs not ended yet (the running ones counted whole), at the mean duration of finished jobs
+  // of their training, else of all; -1 before any job ran.
+  const auto eta_s = [&]() {
+    std::vector<double> all;
+    for (const auto& [training, seconds] : durations) all.insert(all.end(), seconds.begin(), seconds.end());
+    if (all.empty()) return -1.0;
+    double remaining = 0.0;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      if (ended[j] || Finished(jobs[j])) continue;
+      const auto found = durations.find(jobs[j].training.name);
+      remaining += found != durations.end() ? mean(found->second) : mean(all);
+    }
+    return remaining / spec.parallel;
+  };
+  const int failed = RunJobsInProcesses(
+      static_cast<int>(jobs.size()), spec.parallel, after,
+      [&](int j) {
+        const SweepJob& job = jobs[j];
+        if (Finished(job)) return 0;
+        fs::create_directories(job.directory);
+        const std::string log_path = (fs::path(job.directory) / "train.log").string();
+        std::FILE* log = std::fopen(log_path.c_str(), "a");
+        if (log == nullptr) throw std::runtime_error(log_path + ": cannot open the training log");
+        TrainAgent(config, TrainingSpec(job, spec), [log](const std::string& line) {
+          std::fprintf(log, "%s\n", line.c_str());
+          std::fflush(log);
+        });
+        std::fclose(log);
+        return 0;
+      },
+      [&](int j, bool succeeded, double seconds) {
+        ended[j] = true;
+        ++ended_count;
+        const SweepJob& job = jobs[j];
+        // A job skipped as already done ends at once: not a duration.
+        if (succeeded && seconds > 1.0) durations[job.training.name].push_back(seconds);
+        const double eta = eta_s();
+        report(StringPrintf("rcdpr sweep: %d/%zu %s seed %llu %s in %.0f s (%s)%s", ended_count, jobs.size(),
+                            job.training.name.c_str(), static_cast<unsigned long long>(job.seed),
+                            succeeded ? "done" : "FAILED", seconds, job.directory.c_str(),
+                            eta >= 0.0 ? StringPrintf(", ETA of the sweep %.0f s", eta).c_str() : ""));
+      });
+  // The best actors, in the layout compare reads across seeds.
+  for (const SweepJob& job : jobs) {
+    if (!Finished(job)) continue;
+    const fs::path into = fs::path(spec.out_dir) / "policies" / SeedFolder(job.seed);
+    fs::create_directories(into);
+    systems::WriteFileAtomically((into / (job.training.name + ".policy")).string(),
+                                 ReadBytes(fs::path(job.directory) / "best.policy"), "RunSweep");
+    systems::WriteFileAtomically((into / (job.training.name + ".txt")).string(),
+                                 ReadBytes(fs::path(job.directory) / "training.txt"), "RunSweep");
+  }
+  return failed;
+}
+
+}  // namespace rcdpr::experiments

@@ -1,0 +1,85 @@
+#include "experiments/sweep.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "experiments/job_processes.h"
+
+namespace rcdpr::experiments {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+TEST(Sweep, PlansEverySeedInTrainingOrderWithTheSliderFirst) {
+  SweepSpec spec;
+  spec.trainings = {"tension-slider", "tau", "slider"};
+  spec.seeds = {4, 7};
+  spec.out_dir = "/sweep";
+  const std::vector<SweepJob> jobs = PlanSweep(spec);
+  ASSERT_EQ(jobs.size(), 6u);
+  EXPECT_EQ(jobs[0].training.name, "tau");
+  EXPECT_EQ(jobs[1].training.name, "slider");
+  EXPECT_EQ(jobs[2].training.name, "tension-slider");
+  EXPECT_EQ(jobs[2].after, (std::vector<int>{1}));
+  EXPECT_EQ(jobs[5].after, (std::vector<int>{4}));
+  EXPECT_EQ(jobs[4].seed, 7u);
+  EXPECT_EQ(jobs[4].directory, "/sweep/seed-7/slider");
+}
+
+TEST(Sweep, RejectsWhatItCannotTrain) {
+  SweepSpec spec;
+  spec.seeds = {0};
+  spec.out_dir = ::testing::TempDir() + "no_sweep";
+  std::filesystem::remove_all(spec.out_dir);
+  spec.trainings = {"tau", "pi3"};
+  EXPECT_THAT([&] { PlanSweep(spec); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
+                                             "no training 'pi3' (known: tau, end-to-end, slider, tension-priors, "
+                                             "tension-slider)")));
+  spec.trainings = {"tension-slider"};
+  EXPECT_THAT([&] { PlanSweep(spec); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("tension-slider trains on the seed's slider agent")));
+  // A slider agent the tree already holds will do.
+  std::filesystem::create_directories(spec.out_dir + "/seed-0/slider");
+  std::ofstream(spec.out_dir + "/seed-0/slider/training.txt") << "done";
+  EXPECT_EQ(PlanSweep(spec).size(), 1u);
+  spec.seeds.clear();
+  EXPECT_THROW(PlanSweep(spec), std::invalid_argument);
+}
+
+TEST(JobProcesses, RunsJobsAfterWhatTheyNeedAndSkipsThoseWhoseNeedsFailed) {
+  // Job 1 fails; job 2 needs it and does not run; job 3 needs job 0 and runs after it.
+  const std::string marks = ::testing::TempDir() + "job_marks";
+  std::filesystem::remove_all(marks);
+  std::filesystem::create_directories(marks);
+  std::vector<std::pair<int, bool>> ended;
+  const int failed = RunJobsInProcesses(
+      4, 2, {{}, {}, {1}, {0}},
+      [&](int job) {
+        std::ofstream(marks + "/" + std::to_string(job)) << "ran";
+        return job == 1 ? 3 : 0;
+      },
+      [&](int job, bool succeeded, double) { ended.emplace_back(job, succeeded); });
+  EXPECT_EQ(failed, 2);
+  ASSERT_EQ(ended.size(), 4u);
+  EXPECT_TRUE(std::filesystem::exists(marks + "/0"));
+  EXPECT_TRUE(std::filesystem::exists(marks + "/3"));
+  EXPECT_FALSE(std::filesystem::exists(marks + "/2"));
+  const auto position = [&](int job) {
+    for (std::size_t i = 0; i < ended.size(); ++i) {
+      if (ended[i].first == job) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  EXPECT_LT(position(0), position(3));
+  EXPECT_LT(position(1), position(2));
+  EXPECT_FALSE(ended[position(2)].second);
+  // A job that throws fails without taking the parent down.
+  EXPECT_EQ(RunJobsInProcesses(1, 1, {{}}, [](int) -> int { throw std::runtime_error("no"); }, [](int, bool, double) {}), 1);
+}
+
+}  // namespace
+}  // namespace rcdpr::experiments
