@@ -53,7 +53,6 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
       throw std::runtime_error(spec.resume + ": " + e.what());
     }
   }
-  const int first_episode = trainer.episodes_completed();
 
   const TrainingFolder folder(spec.out_dir, spec.resume, spec.overwrite);
   learning::CheckpointMetadata metadata;
@@ -80,19 +79,41 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
 
   double rmse_sum = 0.0;
   int rmse_count = 0;
+  // The ETA assumes the remaining episodes run their references to the end (early episodes end
+  // after a few steps when the platform strays; extrapolating them underestimates badly), at the
+  // rate of the last ten past the warm-up (whose random actions need no updates): remaining
+  // episodes x the mean reference length / recent steps per second.
+  double reference_steps_sum = 0.0, recent_steps = 0.0, recent_seconds = 0.0, shown_steps = 0.0, shown_seconds = 0.0;
+  int references = 0;
   learning::Td3TrainerCallbacks callbacks;
   callbacks.on_episode = [&](const learning::EpisodeReport& episode) {
     const double rmse_mm = training.tracking->RmseMm();
     record.AddEpisode(episode, rmse_mm);
     rmse_sum += rmse_mm;
     ++rmse_count;
+    reference_steps_sum += training.tracking->reference_steps;
+    ++references;
+    if (episode.steps_per_second > 0.0) {
+      const double seconds = episode.episode_steps / episode.steps_per_second;
+      shown_steps += episode.episode_steps;
+      shown_seconds += seconds;
+      if (!episode.warmup) {
+        recent_steps += episode.episode_steps;
+        recent_seconds += seconds;
+      }
+    }
     const int done = episode.episode + 1;
     if (done % 10 == 0 || done == td3.episodes) {
-      const double eta_s = elapsed_s() * (td3.episodes - done) / std::max(1, done - first_episode);
+      const double rate = recent_seconds > 0.0 ? recent_steps / recent_seconds : 0.0;
+      const std::string eta =
+          rate > 0.0 ? StringPrintf("%.0f s", (td3.episodes - done) * (reference_steps_sum / references) / rate)
+                     : std::string("unknown (warm-up)");
+      const double shown_rate = shown_seconds > 0.0 ? shown_steps / shown_seconds : 0.0;
+      recent_steps = recent_seconds = shown_steps = shown_seconds = 0.0;
       report(StringPrintf(
-          "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %.0f s",
+          "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
           agent_name.c_str(), done, td3.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
-          episode.steps_per_second, eta_s));
+          shown_rate, eta.c_str()));
       rmse_sum = 0.0;
       rmse_count = 0;
     }
