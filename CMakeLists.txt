@@ -43,6 +43,28 @@ add_subdirectory(experiments)
 if(RCDPR_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+# The Python module rcdpr (python/): built by default when Python 3 (its Development.Module and
+# NumPy components) and pybind11 are found. CMake looks for Debian's own interpreter,
+# /usr/bin/python3, unless -DPython3_EXECUTABLE=... names another. Not by default in the
+# sanitizer and fuzzing builds: an instrumented module needs the sanitizer runtime loaded before
+# the interpreter starts.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG)
+if(Python3_FOUND AND pybind11_FOUND AND NOT RCDPR_SANITIZE AND NOT RCDPR_FUZZ)
+  set(rcdpr_python_default ON)
+else()
+  set(rcdpr_python_default OFF)
+endif()
+option(RCDPR_BUILD_PYTHON "Build the Python module rcdpr (pybind11) and its pytest suite" ${rcdpr_python_default})
+if(RCDPR_BUILD_PYTHON)
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(FATAL_ERROR "RCDPR_BUILD_PYTHON needs Python 3 with NumPy (python3-dev python3-numpy) and pybind11 (pybind11-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
 if(RCDPR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,83 @@
+"""The Gymnasium API over any rcdpr environment, without depending on the gymnasium package.
+
+Env wraps an rcdpr.learning.Environment (a DiagramEnv, an rCDPR agent's environment from
+rcdpr.experiments.MakeAgentEnvironment, the pendulum): reset(seed=...) -> (obs, info) and
+step(action) -> (obs, reward, terminated, truncated, info), with the C++ environment's own
+rewards, terminations and truncations. Box describes the spaces with bounds as arrays.
+"""
+import numpy as np
+
+
+class Box:
+    """A box space: low <= x <= high element-wise (float64 arrays of one shape)."""
+
+    def __init__(self, low, high, dtype=np.float64):
+        self.low = np.asarray(low, dtype=dtype)
+        self.high = np.asarray(high, dtype=dtype)
+        if self.low.shape != self.high.shape:
+            raise ValueError(f"Box: low has shape {self.low.shape}, high {self.high.shape}")
+        self.shape = self.low.shape
+        self.dtype = np.dtype(dtype)
+        self._rng = np.random.default_rng()
+
+    def seed(self, seed=None):
+        self._rng = np.random.default_rng(seed)
+
+    def sample(self):
+        """A uniform sample (bounded boxes only)."""
+        if not (np.all(np.isfinite(self.low)) and np.all(np.isfinite(self.high))):
+            raise ValueError("Box.sample: the box is unbounded")
+        return self._rng.uniform(self.low, self.high).astype(self.dtype)
+
+    def contains(self, x):
+        x = np.asarray(x)
+        return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+    def __repr__(self):
+        return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
+
+
+class Env:
+    """An rcdpr.learning.Environment with the Gymnasium API.
+
+    reset(seed=s) starts the C++ environment's episode of seed s, exactly as the C++ trainer's
+    Reset(s); reset() without a seed draws the next episode seed from a generator seeded by the
+    last seed given (or by the operating system's entropy). `environment` is kept alive by this
+    object; `owner` (optional) is any object that must live as long, e.g. the
+    rcdpr.learning.CdprEnvironment that holds it.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, environment, owner=None):
+        self.environment = environment
+        self._owner = owner
+        self.observation_space = Box(np.full(environment.observation_size(), -np.inf),
+                                     np.full(environment.observation_size(), np.inf))
+        self.action_space = Box(environment.action_low(), environment.action_high())
+        self._seeds = np.random.default_rng()
+
+    def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            self._seeds = np.random.default_rng(seed)
+            self.action_space.seed(seed)
+            episode_seed = int(seed)
+        else:
+            episode_seed = int(self._seeds.integers(0, 2**63 - 1))
+        observation = self.environment.Reset(episode_seed)
+        return observation, {"episode_seed": episode_seed}
+
+    def step(self, action):
+        observation, reward, terminated, truncated = self.environment.Step(np.asarray(action, dtype=np.float64))
+        return observation, reward, terminated, truncated, {}
+
+    def close(self):
+        pass
+
+
+def make_agent_env(config, agent, slider_policy=""):
+    """The rCDPR learning environment of `agent` ('tau', 'end-to-end', 'slider', 'tension'), as
+    `rcdpr train` trains it, with the Gymnasium API; `config` is an ExperimentConfig."""
+    from rcdpr import experiments
+    environment = experiments.MakeAgentEnvironment(config, agent, slider_policy)
+    return Env(environment.env, owner=environment)

@@ -1,0 +1,84 @@
+// rcdpr.systems, the analysis: IntegratorType, IntegratorConfig, SimulatorStatistics, Simulator.
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include "python/src/bindings.h"
+#include "python/src/ownership.h"
+#include "systems/analysis/simulator.h"
+
+namespace py = pybind11;
+
+namespace rcdpr::python {
+
+void BindAnalysis(py::module_& m) {
+  using systems::Context;
+  using systems::IntegratorConfig;
+  using systems::Simulator;
+  using systems::SimulatorStatistics;
+  using systems::System;
+
+  py::enum_<systems::IntegratorType>(m, "IntegratorType")
+      .value("kCvodeBdf", systems::IntegratorType::kCvodeBdf)
+      .value("kCvodeAdams", systems::IntegratorType::kCvodeAdams)
+      .value("kRungeKutta4", systems::IntegratorType::kRungeKutta4);
+
+  py::class_<IntegratorConfig>(m, "IntegratorConfig")
+      .def(py::init<>())
+      .def_readwrite("type", &IntegratorConfig::type)
+      .def_readwrite("relative_tolerance", &IntegratorConfig::relative_tolerance)
+      .def_readwrite("absolute_tolerance", &IntegratorConfig::absolute_tolerance)
+      .def_readwrite("max_step_s", &IntegratorConfig::max_step_s)
+      .def_readwrite("max_steps_per_interval", &IntegratorConfig::max_steps_per_interval)
+      .def_readwrite("fixed_step_s", &IntegratorConfig::fixed_step_s);
+
+  py::class_<SimulatorStatistics>(m, "SimulatorStatistics")
+      .def_readonly("steps", &SimulatorStatistics::steps)
+      .def_readonly("integrator_steps", &SimulatorStatistics::integrator_steps)
+      .def_readonly("derivative_evaluations", &SimulatorStatistics::derivative_evaluations)
+      .def_readonly("discrete_updates", &SimulatorStatistics::discrete_updates)
+      .def_readonly("publishes", &SimulatorStatistics::publishes)
+      .def_readonly("integrator_resets", &SimulatorStatistics::integrator_resets);
+
+  py::class_<Simulator>(m, "Simulator",
+                        "Advances a System in time (see systems/analysis/simulator.h for the event semantics). "
+                        "It keeps its system alive; a context given to it becomes the simulator's.")
+      .def(py::init([](const System& system, const IntegratorConfig& config) {
+             return std::make_unique<Simulator>(system, nullptr, config);
+           }),
+           py::arg("system"), py::arg("config") = IntegratorConfig(), py::keep_alive<1, 2>())
+      .def(py::init([](const System& system, py::object context, const IntegratorConfig& config) {
+             return std::make_unique<Simulator>(system, TakeHolder<Context>(context, "this context"), config);
+           }),
+           py::arg("system"), py::arg("context"), py::arg("config") = IntegratorConfig(), py::keep_alive<1, 2>(),
+           py::keep_alive<3, 1>())
+      .def("set_integrator_config", &Simulator::set_integrator_config, py::arg("config"))
+      .def("get_integrator_config", &Simulator::get_integrator_config)
+      .def(
+          "set_monitor",
+          [](Simulator& simulator, std::optional<py::function> monitor) {
+            if (!monitor) {
+              simulator.set_monitor(nullptr);
+              return;
+            }
+            simulator.set_monitor([monitor = *monitor](const Context& context) {
+              monitor(py::cast(&context, py::return_value_policy::reference));
+            });
+          },
+          py::arg("monitor"), "monitor(context) after Initialize and every step; None removes it.")
+      .def("Initialize", &Simulator::Initialize)
+      .def("AdvanceTo", &Simulator::AdvanceTo, py::arg("end_time_s"))
+      .def("get_context", &Simulator::get_context, py::return_value_policy::reference_internal)
+      .def("get_mutable_context", &Simulator::get_mutable_context, py::return_value_policy::reference_internal)
+      .def("get_statistics", &Simulator::get_statistics)
+      .def("ResetStatistics", &Simulator::ResetStatistics)
+      .def("set_measure_update_time", &Simulator::set_measure_update_time, py::arg("measure"))
+      .def("GetUpdateTimings", [](const Simulator& simulator) {
+        py::list timings;
+        for (const Simulator::UpdateTiming& timing : simulator.GetUpdateTimings()) {
+          timings.append(py::make_tuple(timing.system->get_name(), timing.calls, timing.cpu_time_s));
+        }
+        return timings;
+      }, "[(system name, calls, cpu_time_s)] of the discrete updates, when measured.");
+}
+
+}  // namespace rcdpr::python

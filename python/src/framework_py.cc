@@ -1,0 +1,257 @@
+// rcdpr.systems, the framework: Prerequisites, InputPort, OutputPort, Context, System and
+// LeafSystem (subclassable from Python, see py_leaf_system.h).
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include "python/src/arrays.h"
+#include "python/src/bindings.h"
+#include "python/src/py_leaf_system.h"
+#include "systems/framework/context.h"
+#include "systems/framework/leaf_system.h"
+#include "systems/framework/system.h"
+
+namespace py = pybind11;
+
+namespace rcdpr::python {
+namespace {
+
+using systems::Context;
+using systems::InputPort;
+using systems::LeafSystem;
+using systems::OutputPort;
+using systems::Prerequisites;
+using systems::System;
+
+PyLeafSystem& AsPythonBlock(LeafSystem& system, const char* caller) {
+  auto* block = dynamic_cast<PyLeafSystem*>(&system);
+  if (block == nullptr) {
+    throw std::logic_error(std::string("LeafSystem::") + caller + ": system '" + system.get_name() +
+                           "' is a C++ block; Declare* is for blocks written in Python, in their __init__");
+  }
+  return *block;
+}
+
+void BindPrerequisites(py::module_& m) {
+  py::class_<Prerequisites>(m, "Prerequisites",
+                            "What a computed value depends on; combine with |, e.g. "
+                            "Prerequisites.DiscreteState() | Prerequisites.Input(0).")
+      .def_static("Nothing", &Prerequisites::Nothing)
+      .def_static("Time", &Prerequisites::Time)
+      .def_static("ContinuousState", &Prerequisites::ContinuousState)
+      .def_static("DiscreteState", &Prerequisites::DiscreteState)
+      .def_static("State", &Prerequisites::State)
+      .def_static("Parameters", &Prerequisites::Parameters)
+      .def_static("Input", &Prerequisites::Input, py::arg("port"))
+      .def_static("AllInputs", &Prerequisites::AllInputs)
+      .def_static("Everything", &Prerequisites::Everything)
+      .def("__or__", &Prerequisites::operator|)
+      .def("DependsOnInput", &Prerequisites::DependsOnInput, py::arg("port"));
+}
+
+void BindPorts(py::module_& m) {
+  py::class_<InputPort>(m, "InputPort")
+      .def("get_name", &InputPort::get_name)
+      .def("get_index", &InputPort::get_index)
+      .def("size", &InputPort::size)
+      .def("get_system", &InputPort::get_system, py::return_value_policy::reference_internal)
+      .def(
+          "Eval",
+          [](const InputPort& port, py::object context) {
+            const Eigen::VectorXd& value = port.Eval(context.cast<const Context&>());
+            return ReadOnlyView(value.data(), value.size(), context);
+          },
+          py::arg("context"),
+          "The value in `context`: a read-only view into the context (copy it to keep it past the next "
+          "change of the context).")
+      .def(
+          "FixValue",
+          [](const InputPort& port, Context& context, const Eigen::VectorXd& value) { port.FixValue(&context, value); },
+          py::arg("context"), py::arg("value"))
+      .def("Describe", &InputPort::Describe);
+  py::class_<OutputPort>(m, "OutputPort")
+      .def("get_name", &OutputPort::get_name)
+      .def("get_index", &OutputPort::get_index)
+      .def("size", &OutputPort::size)
+      .def("get_system", &OutputPort::get_system, py::return_value_policy::reference_internal)
+      .def(
+          "Eval",
+          [](const OutputPort& port, py::object context) {
+            const Eigen::VectorXd& value = port.Eval(context.cast<const Context&>());
+            return ReadOnlyView(value.data(), value.size(), context);
+          },
+          py::arg("context"), "The value in `context`: a read-only view into the context's cache.")
+      .def("Describe", &OutputPort::Describe);
+}
+
+void BindContext(py::module_& m) {
+  py::class_<Context>(m, "Context",
+                      "All run-time data of one System: time, state, parameters, fixed inputs, random seed "
+                      "and output cache. Getters return read-only views; change values with the Set* methods.")
+      .def("get_system", &Context::get_system, py::return_value_policy::reference)
+      .def("is_root", &Context::is_root)
+      .def("get_time", &Context::get_time)
+      .def("SetTime", &Context::SetTime, py::arg("time_s"))
+      .def("num_continuous_states", &Context::num_continuous_states)
+      .def("get_continuous_state",
+           [](py::object self) {
+             const Context& context = self.cast<const Context&>();
+             auto state = context.get_continuous_state();
+             return ReadOnlyView(state.data(), state.size(), self);
+           })
+      .def(
+          "SetContinuousState",
+          [](Context& context, const Eigen::VectorXd& state) { context.SetContinuousState(state); },
+          py::arg("state"))
+      .def("num_discrete_state_groups", &Context::num_discrete_state_groups)
+      .def(
+          "get_discrete_state",
+          [](py::object self, int group) {
+            auto state = self.cast<const Context&>().get_discrete_state(group);
+            return ReadOnlyView(state.data(), state.size(), self);
+          },
+          py::arg("group") = 0)
+      .def(
+          "SetDiscreteState",
+          [](Context& context, int group, const Eigen::VectorXd& value) { context.SetDiscreteState(group, value); },
+          py::arg("group"), py::arg("value"))
+      .def("num_numeric_parameters", &Context::num_numeric_parameters)
+      .def(
+          "get_numeric_parameter",
+          [](py::object self, int index) {
+            const Eigen::VectorXd& value = self.cast<const Context&>().get_numeric_parameter(index);
+            return ReadOnlyView(value.data(), value.size(), self);
+          },
+          py::arg("index"))
+      .def(
+          "SetNumericParameter",
+          [](Context& context, int index, const Eigen::VectorXd& value) { context.SetNumericParameter(index, value); },
+          py::arg("index"), py::arg("value"))
+      .def("get_random_seed", &Context::get_random_seed)
+      .def("SetRandomSeed", &Context::SetRandomSeed, py::arg("seed"))
+      .def("num_subcontexts", &Context::num_subcontexts)
+      .def("get_subcontext", &Context::get_subcontext, py::arg("index"), py::return_value_policy::reference_internal)
+      .def("get_mutable_subcontext", &Context::get_mutable_subcontext, py::arg("index"),
+           py::return_value_policy::reference_internal)
+      .def("DescribeSystem", &Context::DescribeSystem);
+}
+
+void BindSystem(py::module_& m) {
+  py::class_<System>(m, "System",
+                     "The interface of leaf systems and diagrams: named vector ports, state, GraphViz drawing.")
+      .def("get_name", &System::get_name)
+      .def("set_name", &System::set_name, py::arg("name"))
+      .def("num_input_ports", &System::num_input_ports)
+      .def("num_output_ports", &System::num_output_ports)
+      .def("get_input_port", &System::get_input_port, py::arg("index"), py::return_value_policy::reference_internal)
+      .def("get_output_port", &System::get_output_port, py::arg("index"), py::return_value_policy::reference_internal)
+      .def("GetInputPort", &System::GetInputPort, py::arg("name"), py::return_value_policy::reference_internal)
+      .def("GetOutputPort", &System::GetOutputPort, py::arg("name"), py::return_value_policy::reference_internal)
+      .def("num_continuous_states", &System::num_continuous_states)
+      .def("num_discrete_state_groups", &System::num_discrete_state_groups)
+      .def("CreateDefaultContext", &System::CreateDefaultContext, py::keep_alive<0, 1>())
+      .def(
+          "SetDefaultContext", [](const System& system, Context& context) { system.SetDefaultContext(&context); },
+          py::arg("context"))
+      .def(
+          "CalcTimeDerivatives",
+          [](const System& system, const Context& context) {
+            Eigen::VectorXd derivatives(context.num_continuous_states());
+            system.CalcTimeDerivatives(context, derivatives);
+            return derivatives;
+          },
+          py::arg("context"))
+      .def("HasDirectFeedthrough", &System::HasDirectFeedthrough, py::arg("input"), py::arg("output"))
+      .def("GetGraphvizString", &System::GetGraphvizString)
+      .def("num_subsystems", &System::num_subsystems)
+      .def("get_subsystem", &System::get_subsystem, py::arg("index"), py::return_value_policy::reference_internal);
+}
+
+void BindLeafSystem(py::module_& m) {
+  py::class_<LeafSystem, PyLeafSystem, System>(
+      m, "LeafSystem",
+      "A block. Subclass it in Python: call LeafSystem.__init__(self, name), then declare ports, state and "
+      "events; output, update and publish callbacks are called as f(context, buffer) with a writable NumPy "
+      "view to fill (publish: f(context)). Override DoCalcTimeDerivatives(context, derivatives) for "
+      "continuous state.")
+      .def(py::init_alias<std::string>(), py::arg("name"))
+      .def("num_numeric_parameters", &LeafSystem::num_numeric_parameters)
+      .def("num_abstract_states", &LeafSystem::num_abstract_states)
+      .def(
+          "DeclareVectorInputPort",
+          [](LeafSystem& self, std::string name, int size) -> const InputPort& {
+            return AsPythonBlock(self, "DeclareVectorInputPort").DeclareVectorInputPort(std::move(name), size);
+          },
+          py::arg("name"), py::arg("size"), py::return_value_policy::reference_internal)
+      .def(
+          "DeclareVectorOutputPort",
+          [](LeafSystem& self, std::string name, int size, py::function calc,
+             Prerequisites prerequisites) -> const OutputPort& {
+            return AsPythonBlock(self, "DeclareVectorOutputPort")
+                .DeclarePythonOutputPort(std::move(name), size, std::move(calc), std::move(prerequisites));
+          },
+          py::arg("name"), py::arg("size"), py::arg("calc"), py::arg("prerequisites") = Prerequisites::Everything(),
+          py::return_value_policy::reference_internal)
+      .def(
+          "DeclareContinuousState",
+          [](LeafSystem& self, int size) {
+            AsPythonBlock(self, "DeclareContinuousState").DeclareContinuousState(size);
+          },
+          py::arg("size"))
+      .def(
+          "DeclareContinuousState",
+          [](LeafSystem& self, const Eigen::VectorXd& initial_state) {
+            AsPythonBlock(self, "DeclareContinuousState").DeclareContinuousState(initial_state);
+          },
+          py::arg("initial_state"))
+      .def(
+          "DeclareDiscreteState",
+          [](LeafSystem& self, int size) {
+            return AsPythonBlock(self, "DeclareDiscreteState").DeclareDiscreteState(size);
+          },
+          py::arg("size"))
+      .def(
+          "DeclareDiscreteState",
+          [](LeafSystem& self, const Eigen::VectorXd& initial_state) {
+            return AsPythonBlock(self, "DeclareDiscreteState").DeclareDiscreteState(initial_state);
+          },
+          py::arg("initial_state"))
+      .def(
+          "DeclareNumericParameter",
+          [](LeafSystem& self, const Eigen::VectorXd& value) {
+            return AsPythonBlock(self, "DeclareNumericParameter").DeclareNumericParameter(value);
+          },
+          py::arg("default_value"))
+      .def(
+          "DeclarePeriodicDiscreteUpdate",
+          [](LeafSystem& self, double period_s, double offset_s, int group, py::function update) {
+            AsPythonBlock(self, "DeclarePeriodicDiscreteUpdate")
+                .DeclarePythonPeriodicDiscreteUpdate(period_s, offset_s, group, std::move(update));
+          },
+          py::arg("period_s"), py::arg("offset_s"), py::arg("group"), py::arg("update"))
+      .def(
+          "DeclarePeriodicPublish",
+          [](LeafSystem& self, double period_s, double offset_s, py::function publish) {
+            AsPythonBlock(self, "DeclarePeriodicPublish")
+                .DeclarePythonPeriodicPublish(period_s, offset_s, std::move(publish));
+          },
+          py::arg("period_s"), py::arg("offset_s"), py::arg("publish"))
+      .def(
+          "DeclarePerStepPublish",
+          [](LeafSystem& self, py::function publish) {
+            AsPythonBlock(self, "DeclarePerStepPublish").DeclarePythonPerStepPublish(std::move(publish));
+          },
+          py::arg("publish"));
+}
+
+}  // namespace
+
+void BindFramework(py::module_& m) {
+  BindPrerequisites(m);
+  BindPorts(m);
+  BindContext(m);
+  BindSystem(m);
+  BindLeafSystem(m);
+}
+
+}  // namespace rcdpr::python

@@ -1,0 +1,160 @@
+// rcdpr.learning: environments (the Environment interface, DiagramEnv with Python hooks, the
+// rCDPR agents' environments) and trained actors (ActorPolicy). The Gymnasium-style wrapper is
+// pure Python (rcdpr/gym.py).
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include "learning/actor_policy.h"
+#include "learning/cdpr_environment.h"
+#include "learning/diagram_env.h"
+#include "learning/environment.h"
+#include "learning/pendulum_env.h"
+#include "python/src/bindings.h"
+#include "python/src/ownership.h"
+
+namespace py = pybind11;
+
+namespace rcdpr::python {
+namespace {
+
+using learning::DiagramEnv;
+using learning::Environment;
+
+// The diagram and context a DiagramEnv hook receives, as Python objects (views).
+py::object View(const diagrams::Diagram& diagram) { return py::cast(&diagram, py::return_value_policy::reference); }
+py::object View(const systems::Context& context) { return py::cast(&context, py::return_value_policy::reference); }
+
+DiagramEnv::Hooks MakeHooks(py::function reset, py::function terminated, py::function truncated,
+                            std::optional<py::function> termination_reward, std::optional<py::function> after_step) {
+  DiagramEnv::Hooks hooks;
+  hooks.reset = [reset](const diagrams::Diagram& diagram, systems::Context* root, std::uint64_t seed) {
+    reset(View(diagram), View(*root), seed);
+  };
+  hooks.terminated = [terminated](const diagrams::Diagram& diagram, const systems::Context& root) {
+    return terminated(View(diagram), View(root)).cast<bool>();
+  };
+  hooks.truncated = [truncated](const diagrams::Diagram& diagram, const systems::Context& root, int steps) {
+    return truncated(View(diagram), View(root), steps).cast<bool>();
+  };
+  if (termination_reward) {
+    hooks.termination_reward = [f = *termination_reward](const diagrams::Diagram& diagram,
+                                                          const systems::Context& root, int steps) {
+      return f(View(diagram), View(root), steps).cast<double>();
+    };
+  }
+  if (after_step) {
+    hooks.after_step = [f = *after_step](const diagrams::Diagram& diagram, const systems::Context& root) {
+      f(View(diagram), View(root));
+    };
+  }
+  return hooks;
+}
+
+void BindEnvironments(py::module_& m) {
+  py::class_<Environment>(m, "Environment",
+                          "A Markov decision process with a box action space (learning/environment.h). "
+                          "Reset and Step return copies; rcdpr.gym.Env gives it the Gymnasium API.")
+      .def("observation_size", &Environment::observation_size)
+      .def("action_size", &Environment::action_size)
+      .def("action_low", &Environment::action_low)
+      .def("action_high", &Environment::action_high)
+      .def("Reset", [](Environment& env, std::uint64_t seed) { return Eigen::VectorXd(env.Reset(seed)); },
+           py::arg("seed"))
+      .def(
+          "Step",
+          [](Environment& env, const Eigen::VectorXd& action) {
+            const learning::StepResult& result = env.Step(action);
+            return py::make_tuple(Eigen::VectorXd(result.observation), result.reward, result.terminated,
+                                  result.truncated);
+          },
+          py::arg("action"), "(observation, reward, terminated, truncated)");
+
+  py::class_<DiagramEnv, Environment>(m, "DiagramEnv", py::dynamic_attr(),
+                                      "A diagram with input 'action' and outputs 'observation' and 'reward' as an "
+                                      "MDP (learning/diagram_env.h); it takes the diagram over. Hooks: "
+                                      "reset(diagram, context, seed), terminated(diagram, context) -> bool, "
+                                      "truncated(diagram, context, steps) -> bool, optional "
+                                      "termination_reward(diagram, context, steps) -> float and "
+                                      "after_step(diagram, context).")
+      .def(
+          "__init__",
+          [](py::detail::value_and_holder& v_h, py::object diagram, double step_period_s,
+             const systems::IntegratorConfig& integrator, const Eigen::VectorXd& action_low,
+             const Eigen::VectorXd& action_high, py::function reset, py::function terminated,
+             py::function truncated, std::optional<py::function> termination_reward,
+             std::optional<py::function> after_step) {
+            py::handle self(reinterpret_cast<PyObject*>(v_h.inst));
+            DiagramEnv::Hooks hooks = MakeHooks(reset, terminated, truncated, termination_reward, after_step);
+            std::unique_ptr<systems::System> system = TakeSystem(diagram, self);
+            std::unique_ptr<diagrams::Diagram> taken(static_cast<diagrams::Diagram*>(system.release()));
+            v_h.value_ptr() = new DiagramEnv(std::move(taken), step_period_s, integrator, action_low, action_high,
+                                             std::move(hooks));
+          },
+          py::detail::is_new_style_constructor(), py::arg("diagram"), py::arg("step_period_s"),
+          py::arg("integrator"), py::arg("action_low"), py::arg("action_high"), py::arg("reset"),
+          py::arg("terminated"), py::arg("truncated"), py::arg("termination_reward") = py::none(),
+          py::arg("after_step") = py::none())
+      .def("diagram", &DiagramEnv::diagram, py::return_value_policy::reference_internal)
+      .def("context", &DiagramEnv::context, py::return_value_policy::reference_internal)
+      .def("step_period_s", &DiagramEnv::step_period_s);
+
+  py::class_<learning::PendulumEnv, Environment>(m, "PendulumEnv", "Gym's Pendulum-v1, hand-written.")
+      .def(py::init<>());
+
+  py::enum_<learning::Agent>(m, "Agent", "The four agents of Table I.")
+      .value("kTau", learning::Agent::kTau)
+      .value("kEndToEnd", learning::Agent::kEndToEnd)
+      .value("kSlider", learning::Agent::kSlider)
+      .value("kTension", learning::Agent::kTension);
+  m.def("ParseAgent", &learning::ParseAgent, py::arg("name"));
+  m.def("AgentName", &learning::AgentName, py::arg("agent"));
+
+  py::class_<learning::EpisodeTracking>(m, "EpisodeTracking")
+      .def_readonly("squared_error_sum_m2", &learning::EpisodeTracking::squared_error_sum_m2)
+      .def_readonly("steps", &learning::EpisodeTracking::steps)
+      .def_readonly("reference_steps", &learning::EpisodeTracking::reference_steps)
+      .def_readonly("lifetime_steps", &learning::EpisodeTracking::lifetime_steps)
+      .def("RmseMm", &learning::EpisodeTracking::RmseMm);
+
+  py::class_<learning::CdprEnvironment>(m, "CdprEnvironment", "An rCDPR agent's environment and its tracking.")
+      .def_property_readonly(
+          "env", [](const learning::CdprEnvironment& environment) -> DiagramEnv& { return *environment.env; },
+          py::return_value_policy::reference_internal)
+      .def("tracking", [](const learning::CdprEnvironment& environment) { return *environment.tracking; },
+           "A copy of the current episode's tracking statistics.");
+}
+
+void BindActors(py::module_& m) {
+  py::class_<learning::ActorPolicy>(m, "ActorPolicy",
+                                    "A trained deterministic policy (a policy file): action = "
+                                    "center + half_range * tanh-actor(observation).")
+      .def_static("Load", py::overload_cast<const std::string&>(&learning::ActorPolicy::Load), py::arg("path"))
+      .def("Save", &learning::ActorPolicy::Save, py::arg("path"))
+      .def("observation_size", &learning::ActorPolicy::observation_size)
+      .def("action_size", &learning::ActorPolicy::action_size)
+      .def("metadata", [](const learning::ActorPolicy& policy) { return policy.metadata().strings; },
+           "The policy's string metadata (agent, robot, ...).")
+      .def(
+          "CalcAction",
+          [](learning::ActorPolicy& policy, const Eigen::VectorXd& observation) {
+            if (observation.size() != policy.observation_size()) {
+              throw std::invalid_argument("ActorPolicy::CalcAction: expected an observation of size " +
+                                          std::to_string(policy.observation_size()) + ", got " +
+                                          std::to_string(observation.size()));
+            }
+            Eigen::VectorXd action(policy.action_size());
+            policy.CalcAction(observation, action);
+            return action;
+          },
+          py::arg("observation"), "The action for one (normalised, as the environment gives it) observation.");
+}
+
+}  // namespace
+
+void BindLearning(py::module_& m) {
+  BindEnvironments(m);
+  BindActors(m);
+}
+
+}  // namespace rcdpr::python

@@ -1,0 +1,21 @@
+#include "python/src/log_columns.h"
+
+#include <pybind11/eigen.h>
+
+#include "diagrams/closed_loop.h"
+
+namespace py = pybind11;
+
+namespace rcdpr::python {
+
+py::dict LogColumns(const systems::VectorLog& log) {
+  py::dict columns;
+  columns["time"] = Eigen::VectorXd(log.sample_times());
+  const auto data = log.data();
+  for (const std::string& name : diagrams::ClosedLoop::LogColumnNames()) {
+    columns[py::str(name)] = Eigen::VectorXd(data.row(diagrams::ClosedLoop::LogRow(name)).transpose());
+  }
+  return columns;
+}
+
+}  // namespace rcdpr::python

@@ -1,0 +1,25 @@
+"""Shared fixtures of the Python tests: the shipped configuration and policies."""
+import os
+
+import pytest
+
+import rcdpr
+
+
+@pytest.fixture(scope="session")
+def default_config_path():
+    return rcdpr.experiments.ShippedPath("config/default.yaml")
+
+
+@pytest.fixture(scope="session")
+def experiment_config(default_config_path):
+    return rcdpr.experiments.LoadExperimentConfig(default_config_path)
+
+
+@pytest.fixture(scope="session")
+def rcdpr_tool():
+    """The rcdpr tool of this build (ctest sets RCDPR_TOOL); tests that compare with it skip without it."""
+    tool = os.environ.get("RCDPR_TOOL", "")
+    if not tool or not os.path.exists(tool):
+        pytest.skip("RCDPR_TOOL is not set (the tool is built with RCDPR_BUILD_EXAMPLES)")
+    return tool
