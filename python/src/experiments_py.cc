@@ -24,7 +24,8 @@ void BindExperiments(py::module_& m) {
 
   py::class_<ExperimentConfig>(m, "ExperimentConfig", "A whole configuration file: robot, priors, learning.")
       .def_readwrite("cdpr", &ExperimentConfig::cdpr)
-      .def_readwrite("prior", &ExperimentConfig::prior);
+      .def_readwrite("prior", &ExperimentConfig::prior)
+      .def_readwrite("learning", &ExperimentConfig::learning);
   m.def("LoadExperimentConfig", &experiments::LoadExperimentConfig, py::arg("path"),
         "Reads a configuration file; raises rcdpr.systems.ConfigError naming file, line and field.");
   m.def("ShippedPath", &experiments::ShippedPath, py::arg("relative"),

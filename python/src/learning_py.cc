@@ -9,6 +9,7 @@
 #include "learning/cdpr_environment.h"
 #include "learning/diagram_env.h"
 #include "learning/environment.h"
+#include "learning/learning_config.h"
 #include "learning/pendulum_env.h"
 #include "python/src/bindings.h"
 #include "python/src/ownership.h"
@@ -109,6 +110,12 @@ void BindEnvironments(py::module_& m) {
       .value("kTension", learning::Agent::kTension);
   m.def("ParseAgent", &learning::ParseAgent, py::arg("name"));
   m.def("AgentName", &learning::AgentName, py::arg("agent"));
+
+  py::class_<learning::LearningConfig>(m, "LearningConfig", "The section 'learning' (in part).")
+      .def_readwrite("max_position_error_m", &learning::LearningConfig::max_position_error_m)
+      .def_readwrite("termination_reward_per_step", &learning::LearningConfig::termination_reward_per_step)
+      .def_readwrite("evaluation_trajectories", &learning::LearningConfig::evaluation_trajectories)
+      .def_readwrite("first_evaluation_seed", &learning::LearningConfig::first_evaluation_seed);
 
   py::class_<learning::EpisodeTracking>(m, "EpisodeTracking")
       .def_readonly("squared_error_sum_m2", &learning::EpisodeTracking::squared_error_sum_m2)
