@@ -36,3 +36,9 @@ set(RCDPR_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE PATH
 install(TARGETS rcdpr_python LIBRARY DESTINATION ${RCDPR_PYTHON_INSTALL_DIR}/rcdpr)
 list(TRANSFORM rcdpr_python_package PREPEND rcdpr/)
 install(FILES ${rcdpr_python_package} DESTINATION ${RCDPR_PYTHON_INSTALL_DIR}/rcdpr)
+
+# The C++ twin of examples/python/step_rate.py (not run by ctest).
+if(RCDPR_BUILD_EXAMPLES)
+  add_executable(env_step_rate benchmarks/env_step_rate.cc)
+  target_link_libraries(env_step_rate PRIVATE rcdpr::experiments rcdpr_compile_options)
+endif()

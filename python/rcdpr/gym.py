@@ -18,6 +18,8 @@ class Box:
             raise ValueError(f"Box: low has shape {self.low.shape}, high {self.high.shape}")
         self.shape = self.low.shape
         self.dtype = np.dtype(dtype)
+        self._bounded = bool(np.all(np.isfinite(self.low)) and np.all(np.isfinite(self.high)))
+        self._range = self.high - self.low if self._bounded else None
         self._rng = np.random.default_rng()
 
     def seed(self, seed=None):
@@ -25,9 +27,9 @@ class Box:
 
     def sample(self):
         """A uniform sample (bounded boxes only)."""
-        if not (np.all(np.isfinite(self.low)) and np.all(np.isfinite(self.high))):
+        if not self._bounded:
             raise ValueError("Box.sample: the box is unbounded")
-        return self._rng.uniform(self.low, self.high).astype(self.dtype)
+        return (self.low + self._range * self._rng.random(self.shape)).astype(self.dtype, copy=False)
 
     def contains(self, x):
         x = np.asarray(x)
@@ -41,10 +43,10 @@ class Env:
     """An rcdpr.learning.Environment with the Gymnasium API.
 
     reset(seed=s) starts the C++ environment's episode of seed s, exactly as the C++ trainer's
-    Reset(s); reset() without a seed draws the next episode seed from a generator seeded by the
-    last seed given (or by the operating system's entropy). `environment` is kept alive by this
-    object; `owner` (optional) is any object that must live as long, e.g. the
-    rcdpr.learning.CdprEnvironment that holds it.
+    Reset(s); reset() without a seed starts the episode of the seed after the last one (the first
+    from the operating system's entropy). `environment` is kept alive by this object; `owner`
+    (optional) is any object that must live as long, e.g. the rcdpr.learning.CdprEnvironment
+    that holds it.
     """
 
     metadata = {"render_modes": []}
@@ -55,15 +57,11 @@ class Env:
         self.observation_space = Box(np.full(environment.observation_size(), -np.inf),
                                      np.full(environment.observation_size(), np.inf))
         self.action_space = Box(environment.action_low(), environment.action_high())
-        self._seeds = np.random.default_rng()
+        self._next_seed = int(np.random.default_rng().integers(0, 2**63))
 
     def reset(self, *, seed=None, options=None):
-        if seed is not None:
-            self._seeds = np.random.default_rng(seed)
-            self.action_space.seed(seed)
-            episode_seed = int(seed)
-        else:
-            episode_seed = int(self._seeds.integers(0, 2**63 - 1))
+        episode_seed = self._next_seed if seed is None else int(seed)
+        self._next_seed = (episode_seed + 1) % 2**64
         observation = self.environment.Reset(episode_seed)
         return observation, {"episode_seed": episode_seed}
 
