@@ -1,7 +1,7 @@
 # The Python module rcdpr: the extension rcdpr._rcdpr (pybind11, one source per submodule) and the
 # pure-Python package beside it, assembled in <build>/python/rcdpr so that
 # `PYTHONPATH=<build>/python python3 -c "import rcdpr"` works without installing; installed to
-# <prefix>/${RCDPR_PYTHON_INSTALL_DIR}/rcdpr. Tests: tests/python (pytest, registered below).
+# <prefix>/${RCDPR_PYTHON_INSTALL_DIR}/rcdpr. Tests: tests/python (pytest, registered there).
 
 pybind11_add_module(rcdpr_python MODULE NO_EXTRAS
   src/module.cc
@@ -31,7 +31,8 @@ foreach(file ${rcdpr_python_package})
   configure_file(rcdpr/${file} ${CMAKE_CURRENT_BINARY_DIR}/rcdpr/${file} COPYONLY)
 endforeach()
 
-set(RCDPR_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE PATH
+# The default is where Debian's interpreter looks under the default prefix /usr/local.
+set(RCDPR_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE PATH
   "Where `cmake --install` puts the Python package rcdpr (relative to the prefix)")
 install(TARGETS rcdpr_python LIBRARY DESTINATION ${RCDPR_PYTHON_INSTALL_DIR}/rcdpr)
 list(TRANSFORM rcdpr_python_package PREPEND rcdpr/)
