@@ -10,6 +10,7 @@
 #include "python/src/bindings.h"
 #include "python/src/log_columns.h"
 #include "python/src/ownership.h"
+#include "python/src/port_mimic.h"
 
 namespace py = pybind11;
 
@@ -23,6 +24,22 @@ using systems::Context;
 using systems::InputPort;
 using systems::OutputPort;
 using systems::System;
+
+// DiagramBuilder::AddSystem of a Python object. The builder's own check that it is not spent runs
+// first (adding nothing raises invalid_argument from an unspent builder, logic_error from a spent
+// one), so that AddSystem cannot fail after taking the system over.
+void AddToBuilder(py::handle builder_object, py::handle system) {
+  DiagramBuilder& builder = builder_object.cast<DiagramBuilder&>();
+  try {
+    builder.AddSystem(std::unique_ptr<System>());
+  } catch (const std::invalid_argument&) {
+  }
+  builder.AddSystem(TakeSystem(system, builder_object));
+}
+
+std::unique_ptr<System> Mimic(py::handle block) {
+  return MakePortMimic(block.is_none() ? nullptr : &block.cast<const System&>());
+}
 
 void BindBuilder(py::module_& m) {
   py::class_<Diagram, System>(m, "Diagram", py::dynamic_attr(),
@@ -45,7 +62,7 @@ void BindBuilder(py::module_& m) {
       .def(
           "AddSystem",
           [](py::object self, py::object system) {
-            self.cast<DiagramBuilder&>().AddSystem(TakeSystem(system, self));
+            AddToBuilder(self, system);
             return system;
           },
           py::arg("system"), "Takes `system` over and returns it, for wiring.")
@@ -53,7 +70,7 @@ void BindBuilder(py::module_& m) {
           "AddNamedSystem",
           [](py::object self, const std::string& name, py::object system) {
             system.cast<System&>().set_name(name);
-            self.cast<DiagramBuilder&>().AddSystem(TakeSystem(system, self));
+            AddToBuilder(self, system);
             return system;
           },
           py::arg("name"), py::arg("system"))
@@ -99,6 +116,8 @@ void BindClosedLoop(py::module_& m) {
           [](py::detail::value_and_holder& v_h, const systems::CdprConfig& config, py::object slider,
              py::object tension, py::object combined, const diagrams::ClosedLoopOptions& options) {
             py::handle self(reinterpret_cast<PyObject*>(v_h.inst));
+            // Validated on mimics of the blocks first (port_mimic.h), then built with the blocks.
+            ClosedLoop(config, {Mimic(slider), Mimic(tension), Mimic(combined)}, options);
             diagrams::ControllerBlocks blocks;
             if (!slider.is_none()) blocks.slider = TakeSystem(slider, self);
             if (!tension.is_none()) blocks.tension = TakeSystem(tension, self);

@@ -13,6 +13,7 @@
 #include "learning/pendulum_env.h"
 #include "python/src/bindings.h"
 #include "python/src/ownership.h"
+#include "python/src/port_mimic.h"
 
 namespace py = pybind11;
 
@@ -87,8 +88,10 @@ void BindEnvironments(py::module_& m) {
              std::optional<py::function> after_step) {
             py::handle self(reinterpret_cast<PyObject*>(v_h.inst));
             DiagramEnv::Hooks hooks = MakeHooks(reset, terminated, truncated, termination_reward, after_step);
-            std::unique_ptr<systems::System> system = TakeSystem(diagram, self);
-            std::unique_ptr<diagrams::Diagram> taken(static_cast<diagrams::Diagram*>(system.release()));
+            // Validated on a mimic of the diagram first (port_mimic.h), then built with the diagram.
+            DiagramEnv(MakeDiagramMimic(diagram.cast<const diagrams::Diagram&>()), step_period_s, integrator,
+                       action_low, action_high, hooks);
+            std::unique_ptr<diagrams::Diagram> taken(static_cast<diagrams::Diagram*>(TakeSystem(diagram, self).release()));
             v_h.value_ptr() = new DiagramEnv(std::move(taken), step_period_s, integrator, action_low, action_high,
                                              std::move(hooks));
           },

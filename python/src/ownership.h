@@ -30,7 +30,8 @@ namespace rcdpr::python {
 
 // Moves the system of `system` (a Python object of a systems::System) to the C++ owner whose Python
 // object is `owner`, and links the two as above. Throws std::logic_error when the system is owned
-// by C++ already (added to a builder before).
+// by C++ already (added to a builder before). The owner must not fail afterwards: it would delete
+// the system under its Python object (check first, as port_mimic.h does).
 std::unique_ptr<systems::System> TakeSystem(pybind11::handle system, pybind11::handle owner);
 
 // Moves the C++ object of `object` (a Python object of a T bound with std::unique_ptr<T> as its

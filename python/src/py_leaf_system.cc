@@ -62,7 +62,6 @@ void PyLeafSystem::DeclarePythonPerStepPublish(py::function publish) {
 
 void PyLeafSystem::DoCalcTimeDerivatives(const systems::Context& context,
                                          Eigen::Ref<Eigen::VectorXd> derivatives) const {
-  py::gil_scoped_acquire gil;
   py::function override = py::get_override(static_cast<const systems::LeafSystem*>(this), "DoCalcTimeDerivatives");
   if (!override) {
     LeafSystem::DoCalcTimeDerivatives(context, derivatives);

@@ -1,6 +1,7 @@
 """Any diagram as an environment: a DiagramEnv built and hooked from Python, checked against the
 same diagram simulated with the action fixed (RK4 at one step, so to the last bits)."""
 import numpy as np
+import pytest
 
 from rcdpr import diagrams, gym, learning, systems
 
@@ -70,3 +71,15 @@ def test_diagram_env_steps_as_the_simulated_diagram():
         expected = diagram.get_output_port(0).Eval(context)
         np.testing.assert_allclose(observation, expected, rtol=0, atol=1e-14)
         assert reward == -observation[0] ** 2
+
+
+def test_a_diagram_without_reward_is_refused_and_stays_usable():
+    builder = diagrams.DiagramBuilder()
+    plant = builder.AddSystem(systems.MassSpringDamper(1.0, 4.0, 0.4))
+    builder.ExportInput(plant.get_input_port(0), "action")
+    builder.ExportOutput(plant.get_output_port(0), "observation")
+    diagram = builder.Build("no_reward")
+    with pytest.raises(ValueError, match="system 'no_reward' has no output port 'reward'"):
+        learning.DiagramEnv(diagram, 0.1, rk4(), np.array([-1.0]), np.array([1.0]), lambda *a: None,
+                            lambda *a: False, lambda *a: True)
+    assert systems.Simulator(diagram).get_context().num_continuous_states() == 2

@@ -4,6 +4,7 @@ import gc
 import weakref
 
 import numpy as np
+import pytest
 
 from rcdpr import diagrams, systems
 
@@ -79,3 +80,29 @@ def test_nested_diagrams_keep_the_python_block_alive():
     del simulator, outer, log, logged
     gc.collect()
     assert doubler_ref() is None
+
+
+class Stray(systems.LeafSystem):
+    """A tension block with an input that is no signal of the closed loop."""
+
+    def __init__(self):
+        systems.LeafSystem.__init__(self, "stray")
+        self.DeclareVectorInputPort("no_such_signal", 3)
+        self.DeclareVectorOutputPort("tension_command", 4, self.calc, systems.Prerequisites.Nothing())
+
+    def calc(self, context, y):
+        y[:] = 1.0
+
+
+def test_an_owner_that_refuses_its_blocks_leaves_them_to_python(experiment_config):
+    slider, tension = systems.ConstantVectorSource(np.zeros(4)), Stray()
+    with pytest.raises(ValueError, match="no_such_signal"):
+        diagrams.ClosedLoop(experiment_config.cdpr, slider=slider, tension=tension)
+    context = tension.CreateDefaultContext()  # still Python's, whole
+    np.testing.assert_array_equal(tension.get_output_port(0).Eval(context), np.ones(4))
+    builder = diagrams.DiagramBuilder()
+    builder.AddSystem(slider)
+    builder.AddSystem(tension)
+    builder.Build()
+    with pytest.raises(RuntimeError, match="already built"):
+        builder.AddSystem(systems.Gain(1.0, 1))
