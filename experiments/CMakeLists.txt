@@ -1,3 +1,10 @@
+# MPI, when found, comes first among the libraries: Debian's sequential MUMPS (under Ipopt, in
+# rcdpr::optim) exports dummy MPI_Init, MPI_Comm_rank and MPI_Finalize, and the first library that
+# defines a symbol is the one every caller gets.
+set(experiments_mpi)
+if(RCDPR_WITH_MPI)
+  set(experiments_mpi MPI::MPI_CXX)
+endif()
 # Experiments: the controller registry (pi0-pi4 and users' own), runs on seeded references, the
 # comparison and its report, the animation page, simulate/graph/compare/animate as commands of any
 # program, agent training.
@@ -24,7 +31,10 @@ rcdpr_add_library(experiments
     job_processes.cc
     paper_claims.cc
     policy_sets.cc
+    process_group.cc
     progress.cc
+    rank_jobs.cc
+    rank_work.cc
     shared_reference.cc
     shipped_files.cc
     simulate_command.cc
@@ -60,7 +70,10 @@ rcdpr_add_library(experiments
     job_processes.h
     paper_claims.h
     policy_sets.h
+    process_group.h
     progress.h
+    rank_jobs.h
+    rank_work.h
     shared_reference.h
     shipped_files.h
     simulate_command.h
@@ -74,7 +87,14 @@ rcdpr_add_library(experiments
     training_setting.h
     trajectory_figure.h
     worker_processes.h
-  DEPENDS rcdpr::optim rcdpr::learning)
+  DEPENDS ${experiments_mpi} rcdpr::optim rcdpr::learning)
+# The MPI job a process was launched in (process_group.h): OpenMPI's, or an error when launched by
+# mpirun without MPI in the build.
+if(RCDPR_WITH_MPI)
+  target_sources(rcdpr_experiments PRIVATE mpi_job.cc mpi_job.h)
+else()
+  target_sources(rcdpr_experiments PRIVATE mpi_job_unavailable.cc mpi_job.h)
+endif()
 # Where the shipped configurations and policies are found by default (experiments::ShippedPath).
 set_source_files_properties(shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
   "RCDPR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";RCDPR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rcdpr\"")

@@ -101,6 +101,11 @@ bool CommandLine::Has(const std::string& name) const {
   return values_.count(name) != 0 || !Find(name).default_value.empty();
 }
 
+bool CommandLine::Given(const std::string& name) const {
+  Find(name);
+  return values_.count(name) != 0;
+}
+
 bool CommandLine::GetSwitch(const std::string& name) const {
   Find(name);
   return values_.count(name) != 0;

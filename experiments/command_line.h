@@ -49,6 +49,7 @@ class CommandLine {
   const std::vector<std::string>& operands() const { return operand_values_; }
 
   bool Has(const std::string& name) const;  // given, or with a default
+  bool Given(const std::string& name) const;  // on the command line, not by its default
   bool GetSwitch(const std::string& name) const;
   std::string Get(const std::string& name) const;
   // An integer within [min, max] (decimal digits with an optional sign, nothing else).

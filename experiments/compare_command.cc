@@ -10,6 +10,7 @@
 #include "experiments/comparison.h"
 #include "experiments/comparison_report.h"
 #include "experiments/paper_claims.h"
+#include "experiments/process_group.h"
 #include "experiments/policy_sets.h"
 #include "experiments/gnuplot.h"
 #include "experiments/shipped_files.h"
@@ -37,7 +38,9 @@ CommandLine MakeCompareCommandLine(const std::string& command, const ControllerR
           "controller blocks' CPU time per control step; writes DIR/summary.csv (one row per controller and\n"
           "reference), DIR/figure8.png (bars with SD), DIR/trajectory_<controller>.png with its log for\n"
           "the first reference, and DIR/trajectories.html, every controller on that reference animated (as\n"
-          "animate draws them; --no-plot: none of the figures, logs or page).",
+          "animate draws them; --no-plot: none of the figures, logs or page). Under mpirun (or srun) the\n"
+          "references are spread over the ranks instead, one worker each, and rank 0 writes the output:\n"
+          "the same results as a local run.",
       {{"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"policies", "DIR", "trained policies (the files the controllers declare)", ShippedPath("policies")},
        {"trajectories", "N", "number of references", "100"},
@@ -72,15 +75,22 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   }
   spec.policies_dir = line.Get("policies");
   spec.figure_title_prefix = command;
+  spec.ranks = LaunchedProcessGroup();
+  if (spec.ranks != nullptr && line.Given("workers")) {
+    throw UsageError(command + ": '--workers' does not apply under MPI: each of the " +
+                     std::to_string(spec.ranks->Size()) + " ranks is one worker");
+  }
+  const bool root = spec.ranks == nullptr || spec.ranks->IsRoot();
   const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
   const std::filesystem::path directory = line.Get("out");
   const bool plots = !line.GetSwitch("no-plot");
   if (plots) spec.trajectory_dir = directory.string();
-  if (plots && !GnuplotAvailable()) {
+  if (root && plots && !GnuplotAvailable()) {
     std::printf("gnuplot not found: no PNG figures (install gnuplot-nox); the CSV files and the page are complete\n");
   }
   const std::vector<PolicySet> sets = FindPolicySets(spec.policies_dir);
   const std::vector<ComparisonResult> per_seed = RunComparisons(registry, config, spec, sets);
+  if (!root) return 0;  // rank 0 reports
   const ComparisonResult& result = per_seed.front();
   std::vector<std::vector<double>> means(result.controllers.size()), errors(result.controllers.size());
   std::string caption;

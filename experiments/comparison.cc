@@ -8,6 +8,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "experiments/rank_work.h"
 #include "experiments/trained_actors.h"
 #include "experiments/worker_processes.h"
 
@@ -30,7 +31,9 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
   for (long t = 0; t < count; ++t) result.seeds.push_back(spec.first_seed + static_cast<std::uint64_t>(t));
   result.runs.assign(controllers.size(), std::vector<ControllerRun>(count));
   const long cores = std::max(1u, std::thread::hardware_concurrency());
-  result.workers = static_cast<int>(std::min<long>(spec.workers == 0 ? cores : spec.workers, count));
+  result.on_ranks = spec.ranks != nullptr;
+  result.workers = spec.ranks != nullptr ? spec.ranks->Size()
+                                         : static_cast<int>(std::min<long>(spec.workers == 0 ? cores : spec.workers, count));
 
   struct Record {
     std::int64_t controller, reference;
@@ -41,41 +44,44 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
   const auto start = std::chrono::steady_clock::now();
   long received = 0;
   const int workers = result.workers;
-  RunInWorkerProcesses(
-      workers,
-      [&](int worker, const EmitRecord& emit) {
-        optim::InitialPointOptimizer initial_point(systems::CdprModel(config.cdpr.robot), config.prior);
-        const diagrams::ClosedLoop probe = MakeReferenceProbe(config);
-        for (long t = worker; t < count; t += workers) {
-          SharedReference reference(config, probe, result.seeds[t], &initial_point);
-          for (std::size_t c = 0; c < controllers.size(); ++c) {
-            const std::string log_csv =
-                t == 0 && !spec.trajectory_dir.empty()
-                    ? (std::filesystem::path(spec.trajectory_dir) / ("trajectory_" + controllers[c]->name + ".csv"))
-                          .string()
-                    : "";
-            Record record{static_cast<std::int64_t>(c), t, {}};
-            try {
-              record.run = RunController(
-                  *controllers[c], config, actors, &reference, log_csv,
-                  spec.figure_title_prefix + ": " + controllers[c]->name + " " + controllers[c]->description);
-            } catch (const std::exception& e) {
-              throw std::runtime_error(controllers[c]->name + ", reference " + std::to_string(result.seeds[t]) + ": " +
-                                       e.what());
-            }
-            emit(std::string(reinterpret_cast<const char*>(&record), sizeof(record)));
-          }
+  const auto work = [&](int worker, const EmitRecord& emit) {
+    optim::InitialPointOptimizer initial_point(systems::CdprModel(config.cdpr.robot), config.prior);
+    const diagrams::ClosedLoop probe = MakeReferenceProbe(config);
+    for (long t = worker; t < count; t += workers) {
+      SharedReference reference(config, probe, result.seeds[t], &initial_point);
+      for (std::size_t c = 0; c < controllers.size(); ++c) {
+        const std::string log_csv =
+            t == 0 && !spec.trajectory_dir.empty()
+                ? (std::filesystem::path(spec.trajectory_dir) / ("trajectory_" + controllers[c]->name + ".csv"))
+                      .string()
+                : "";
+        Record record{static_cast<std::int64_t>(c), t, {}};
+        try {
+          record.run = RunController(
+              *controllers[c], config, actors, &reference, log_csv,
+              spec.figure_title_prefix + ": " + controllers[c]->name + " " + controllers[c]->description);
+        } catch (const std::exception& e) {
+          throw std::runtime_error(controllers[c]->name + ", reference " + std::to_string(result.seeds[t]) + ": " +
+                                   e.what());
         }
-      },
-      [&](int, const std::string& bytes) {
-        Record record;
-        if (bytes.size() != sizeof(record)) throw std::runtime_error("RunComparison: a worker sent a malformed record");
-        std::memcpy(&record, bytes.data(), sizeof(record));
-        result.runs.at(record.controller).at(record.reference) = record.run;
-        ++received;
-      });
+        emit(std::string(reinterpret_cast<const char*>(&record), sizeof(record)));
+      }
+    }
+  };
+  const auto receive = [&](int, const std::string& bytes) {
+    Record record;
+    if (bytes.size() != sizeof(record)) throw std::runtime_error("RunComparison: a worker sent a malformed record");
+    std::memcpy(&record, bytes.data(), sizeof(record));
+    result.runs.at(record.controller).at(record.reference) = record.run;
+    ++received;
+  };
+  if (spec.ranks != nullptr) {
+    RunWorkOnRanks(*spec.ranks, work, receive);
+  } else {
+    RunInWorkerProcesses(workers, work, receive);
+  }
   const long expected = static_cast<long>(controllers.size()) * count;
-  if (received != expected) {
+  if ((spec.ranks == nullptr || spec.ranks->IsRoot()) && received != expected) {
     throw std::runtime_error("RunComparison: the workers returned " + std::to_string(received) + " of " +
                              std::to_string(expected) + " runs");
   }

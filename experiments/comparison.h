@@ -8,6 +8,7 @@
 #include "experiments/controller_run.h"
 #include "experiments/experiment_config.h"
 #include "experiments/policy_sets.h"
+#include "experiments/process_group.h"
 
 namespace rcdpr::experiments {
 
@@ -19,6 +20,9 @@ struct ComparisonSpec {
   long references = 100;
   std::uint64_t first_seed = 2000000;
   int workers = 0;  // worker processes; 0: one per core
+  // The ranks of an MPI job (LaunchedProcessGroup()), each one worker, instead of worker processes;
+  // the result is complete on rank 0 only.
+  const ProcessGroup* ranks = nullptr;
   // The first reference's closed-loop logs, trajectory_<controller>.csv (and .png with gnuplot),
   // go to this folder; empty: none.
   std::string trajectory_dir;
@@ -33,13 +37,14 @@ struct ComparisonResult {
   std::vector<std::uint64_t> seeds;               // of the references
   std::vector<std::vector<ControllerRun>> runs;   // [controller][reference]
   int workers = 0;
+  bool on_ranks = false;  // the workers were the ranks of an MPI job
   double wall_time_s = 0.0;
 };
 
 // Runs every controller on every reference. Worker process w takes references w, w + workers, ...
 // and runs all controllers on each (each run in its own Context; Debian's sequential MUMPS, Ipopt's
 // linear solver, is not thread-safe, so Ipopt solves run in parallel only in separate processes):
-// the results do not depend on the number of workers. Controllers that declare the slider priors
+// the results do not depend on the number of workers (or ranks: spec.ranks). Controllers that declare the slider priors
 // share one solve per reference, each charged its CPU time; the trained actors are loaded once,
 // before the workers start. Throws std::invalid_argument for an unknown controller or a bad count
 // (UsageError-worthy input is the caller's to check), std::runtime_error naming the controller and

@@ -40,6 +40,8 @@ ComparisonStatistics CalcComparisonStatistics(const ComparisonResult& result) {
 
 namespace {
 
+const char* WorkersNoun(const ComparisonResult& result) { return result.on_ranks ? "MPI ranks" : "worker processes"; }
+
 // The table: a first line, a heading per column, per controller "value +- spread" of each column
 // and its description, then the compute-time ratios of `baseline` to the others.
 std::string FormatTable(const std::string& first_line, const std::vector<std::string>& controllers,
@@ -80,9 +82,10 @@ std::string FormatComparisonTable(const ComparisonResult& result, const Comparis
     for (const ColumnStatistics& s : statistics[c]) cells[c].emplace_back(s.mean, s.sd);
   }
   const std::string first_line =
-      StringPrintf("%zu references (seeds %llu..%llu), %d worker processes, %.1f s\n", result.seeds.size(),
+      StringPrintf("%zu references (seeds %llu..%llu), %d %s, %.1f s\n", result.seeds.size(),
                    static_cast<unsigned long long>(result.seeds.front()),
-                   static_cast<unsigned long long>(result.seeds.back()), result.workers, result.wall_time_s);
+                   static_cast<unsigned long long>(result.seeds.back()), result.workers, WorkersNoun(result),
+                   result.wall_time_s);
   return FormatTable(first_line, result.controllers, result.descriptions, cells, baseline);
 }
 
@@ -119,12 +122,12 @@ std::string FormatSeededComparisonTable(const std::vector<ComparisonResult>& per
     for (const MeanInterval& s : statistics[c]) cells[c].emplace_back(s.mean, s.half_width);
   }
   const std::string first_line = StringPrintf(
-      "%zu references (seeds %llu..%llu) x %zu training seeds (%s), %d worker processes, %.1f s\n"
+      "%zu references (seeds %llu..%llu) x %zu training seeds (%s), %d %s, %.1f s\n"
       "mean over the training seeds of the mean over the references +- 95%% confidence half-width across the "
       "seeds\n",
       first.seeds.size(), static_cast<unsigned long long>(first.seeds.front()),
       static_cast<unsigned long long>(first.seeds.back()), per_seed.size(), Join(labels, ", ").c_str(), first.workers,
-      wall_s);
+      WorkersNoun(first), wall_s);
   return FormatTable(first_line, first.controllers, first.descriptions, cells, baseline);
 }
 

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "experiments/agent_training.h"
 #include "experiments/job_processes.h"
+#include "experiments/rank_jobs.h"
 #include "experiments/text_format.h"
 #include "systems/io/atomic_file.h"
 
@@ -96,6 +98,16 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
   std::vector<std::vector<int>> after;
   for (const SweepJob& job : jobs) after.push_back(job.after);
   std::map<std::string, std::vector<double>> durations;
+  // The jobs this process runs and reports: all, or its rank's.
+  const std::vector<int> rank_of = spec.ranks != nullptr ? RanksOfJobs(after, spec.ranks->Size())
+                                                         : std::vector<int>(jobs.size(), 0);
+  const int rank = spec.ranks != nullptr ? spec.ranks->Rank() : 0;
+  const int parallel = spec.ranks != nullptr ? 1 : spec.parallel;
+  const auto mine = [&](std::size_t j) { return rank_of[j] == rank; };
+  const std::string reporter =
+      spec.ranks != nullptr ? StringPrintf("rcdpr sweep: rank %d of %d: ", rank, spec.ranks->Size()) : "rcdpr sweep: ";
+  const std::string eta_of = spec.ranks != nullptr ? "the rank's jobs" : "the sweep";
+  const std::size_t my_jobs = static_cast<std::size_t>(std::count(rank_of.begin(), rank_of.end(), rank));
   std::vector<bool> ended(jobs.size(), false);
   int ended_count = 0;
   const auto mean = [](const std::vector<double>& v) {
@@ -111,41 +123,42 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
     if (all.empty()) return -1.0;
     double remaining = 0.0;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
-      if (ended[j] || Finished(jobs[j])) continue;
+      if (!mine(j) || ended[j] || Finished(jobs[j])) continue;
       const auto found = durations.find(jobs[j].training.name);
       remaining += found != durations.end() ? mean(found->second) : mean(all);
     }
-    return remaining / spec.parallel;
+    return remaining / parallel;
   };
-  const int failed = RunJobsInProcesses(
-      static_cast<int>(jobs.size()), spec.parallel, after,
-      [&](int j) {
-        const SweepJob& job = jobs[j];
-        if (Finished(job)) return 0;
-        fs::create_directories(job.directory);
-        const std::string log_path = (fs::path(job.directory) / "train.log").string();
-        std::FILE* log = std::fopen(log_path.c_str(), "a");
-        if (log == nullptr) throw std::runtime_error(log_path + ": cannot open the training log");
-        TrainAgent(config, TrainingSpec(job, spec), [log](const std::string& line) {
-          std::fprintf(log, "%s\n", line.c_str());
-          std::fflush(log);
-        });
-        std::fclose(log);
-        return 0;
-      },
-      [&](int j, bool succeeded, double seconds) {
-        ended[j] = true;
-        ++ended_count;
-        const SweepJob& job = jobs[j];
-        // A job skipped as already done ends at once: not a duration.
-        if (succeeded && seconds > 1.0) durations[job.training.name].push_back(seconds);
-        const double eta = eta_s();
-        report(StringPrintf("rcdpr sweep: %d/%zu %s seed %llu %s in %.0f s (%s)%s", ended_count, jobs.size(),
-                            job.training.name.c_str(), static_cast<unsigned long long>(job.seed),
-                            succeeded ? "done" : "FAILED", seconds, job.directory.c_str(),
-                            eta >= 0.0 ? StringPrintf(", ETA of the sweep %.0f s", eta).c_str() : ""));
-      });
-  // The best actors, in the layout compare reads across seeds.
+  const auto run = [&](int j) {
+    const SweepJob& job = jobs[j];
+    if (Finished(job)) return 0;
+    fs::create_directories(job.directory);
+    const std::string log_path = (fs::path(job.directory) / "train.log").string();
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> log(std::fopen(log_path.c_str(), "a"), &std::fclose);
+    if (log == nullptr) throw std::runtime_error(log_path + ": cannot open the training log");
+    TrainAgent(config, TrainingSpec(job, spec), [&log](const std::string& line) {
+      std::fprintf(log.get(), "%s\n", line.c_str());
+      std::fflush(log.get());
+    });
+    return 0;
+  };
+  const auto done = [&](int j, bool succeeded, double seconds) {
+    ended[j] = true;
+    ++ended_count;
+    const SweepJob& job = jobs[j];
+    // A job skipped as already done ends at once: not a duration.
+    if (succeeded && seconds > 1.0) durations[job.training.name].push_back(seconds);
+    const double eta = eta_s();
+    report(StringPrintf("%s%d/%zu %s seed %llu %s in %.0f s (%s)%s", reporter.c_str(), ended_count, my_jobs,
+                        job.training.name.c_str(), static_cast<unsigned long long>(job.seed),
+                        succeeded ? "done" : "FAILED", seconds, job.directory.c_str(),
+                        eta >= 0.0 ? StringPrintf(", ETA of %s %.0f s", eta_of.c_str(), eta).c_str() : ""));
+  };
+  const int failed = spec.ranks != nullptr
+                         ? RunJobsOnRanks(*spec.ranks, after, run, done)
+                         : RunJobsInProcesses(static_cast<int>(jobs.size()), spec.parallel, after, run, done);
+  if (spec.ranks != nullptr && !spec.ranks->IsRoot()) return failed;
+  // The best actors, in the layout compare reads across seeds (once every rank has ended).
   for (const SweepJob& job : jobs) {
     if (!Finished(job)) continue;
     const fs::path into = fs::path(spec.out_dir) / "policies" / SeedFolder(job.seed);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/experiment_config.h"
+#include "experiments/process_group.h"
 #include "learning/cdpr_environment.h"
 
 namespace rcdpr::experiments {
@@ -28,6 +29,10 @@ struct SweepSpec {
   std::string config_path;
   int parallel = 1;  // trainings at a time (processes)
   std::optional<int> episodes;  // every training's, instead of Table I's or the configuration's
+  // The ranks of an MPI job (LaunchedProcessGroup()) instead of local processes: each rank trains
+  // its share of the jobs (RanksOfJobs: a seed's slider and tension-slider together), one at a
+  // time (`parallel` does not apply), and rank 0 gathers the policies once all have ended.
+  const ProcessGroup* ranks = nullptr;
 };
 
 // One training of a sweep: where it trains, what it needs first.
@@ -48,7 +53,7 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec);
 // whose folder holds a checkpoint continues from it, the others start fresh; a job's progress
 // lines go to its folder's train.log. `report` gets a line per job as it ends, with the sweep's
 // ETA (the remaining jobs at the mean duration of finished jobs of the same training, else of
-// all). At the end the best actors are gathered into <out>/policies/seed-<n>/<training>.policy
+// all; on MPI ranks, each rank's line and ETA are of its own jobs). At the end the best actors are gathered into <out>/policies/seed-<n>/<training>.policy
 // (with <training>.txt), the layout `rcdpr compare --policies <out>/policies` compares across the
 // seeds. Returns the number of jobs that failed.
 int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::function<void(const std::string&)>& report);

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "experiments/command_line.h"
+#include "experiments/process_group.h"
 #include "experiments/shipped_files.h"
 #include "experiments/sweep.h"
 #include "experiments/text_format.h"
@@ -49,7 +50,9 @@ int RunSweep(const std::string& program, const std::vector<std::string>& argumen
       "seeds. The trainings: tau, end-to-end, slider, tension-priors (pi3's tension agent, on the priors)\n"
       "and tension-slider (pi4's, on the same seed's slider agent, which it waits for). Resumable: run it\n"
       "again and finished trainings are kept, interrupted ones continue from their checkpoints.\n"
-      "Prints a line per training as it ends, with the sweep's ETA.",
+      "Prints a line per training as it ends, with the sweep's ETA. Under mpirun (or srun) the trainings\n"
+      "are spread over the ranks, one at a time each (a seed's slider and tension-slider on one rank),\n"
+      "each rank printing its own lines, and rank 0 gathers the policies when all have ended.",
       {{"out", "DIR", "output folder (created if needed)", "", true},
        {"seeds", "LIST", "training seeds: a range 0-4 or a list 0,3,7", "0-2"},
        {"trainings", "LIST", "comma-separated, of " + all, all},
@@ -67,6 +70,11 @@ int RunSweep(const std::string& program, const std::vector<std::string>& argumen
   spec.config_path = line.Get("config");
   spec.parallel = static_cast<int>(line.GetInt("parallel", 0, 64));
   if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 1000000));
+  spec.ranks = experiments::LaunchedProcessGroup();
+  if (spec.ranks != nullptr && line.Given("parallel")) {
+    throw experiments::UsageError(line.command() + ": '--parallel' does not apply under MPI: each of the " +
+                                  std::to_string(spec.ranks->Size()) + " ranks trains one job at a time");
+  }
   if (spec.parallel == 0) spec.parallel = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     experiments::PlanSweep(spec);
@@ -76,6 +84,7 @@ int RunSweep(const std::string& program, const std::vector<std::string>& argumen
   const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(spec.config_path);
   const int failed =
       experiments::RunSweep(config, spec, [](const std::string& text) { std::printf("%s\n", text.c_str()); });
+  if (failed > 0 && spec.ranks != nullptr && !spec.ranks->IsRoot()) return 1;  // rank 0 says so
   if (failed > 0) {
     std::fprintf(stderr, "%s: %d training(s) failed; their train.log says why\n", line.command().c_str(), failed);
     return 1;

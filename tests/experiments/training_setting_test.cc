@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "systems/io/csv_file.h"
 #include "tests/experiments/experiment_fixtures.h"
 
 namespace rcdpr::experiments {

@@ -106,7 +106,7 @@ rcdpr_add_command_test(NAME tool_compare_with_three_workers
 set_tests_properties(tool_compare_with_three_workers PROPERTIES FIXTURES_REQUIRED gathered_policies
   FIXTURES_SETUP compared3)
 add_test(NAME tool_compare_results_do_not_depend_on_workers
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/compare/summary.csv -DB=${out}/compare3/summary.csv -DCOLUMNS=12
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/compare/summary.csv -DB=${out}/compare3/summary.csv -DCOLUMNS=14
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
 set_tests_properties(tool_compare_results_do_not_depend_on_workers PROPERTIES FIXTURES_REQUIRED "compared;compared3")
 rcdpr_add_command_test(NAME tool_compare_rejects_negative_workers EXIT_CODE 2
@@ -262,3 +262,49 @@ set_tests_properties(tool_compare_a_sweep PROPERTIES FIXTURES_REQUIRED swept)
 rcdpr_add_command_test(NAME tool_sweep_checks_its_seeds EXIT_CODE 2
   MATCH "'--seeds' expects a range a-b or a list a,b,c of seeds, got '3-1'"
   COMMAND rcdpr sweep --seeds 3-1 --out ${out}/never)
+
+# On the ranks of an MPI job (mpirun -n 2; as root, and two ranks on two cores, need the flags and
+# variables below): compare and a small sweep give what the local runs above give.
+if(RCDPR_WITH_MPI)
+  set(mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe ${MPIEXEC_PREFLAGS})
+  set(mpi_environment "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  rcdpr_add_command_test(NAME tool_compare_on_mpi_ranks
+    MATCH "policy +pos RMSE mm .*\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 " NO_MATCH "pos RMSE mm[^`]*pos RMSE mm"
+    COMMAND ${mpirun} $<TARGET_FILE:rcdpr> compare --config ${quick_config} --policies ${out}/policies
+            --trajectories 3 --out ${out}/compare_mpi --no-plot)
+  set_tests_properties(tool_compare_on_mpi_ranks PROPERTIES FIXTURES_REQUIRED gathered_policies
+    FIXTURES_SETUP compared_on_ranks ENVIRONMENT "${mpi_environment}")
+  add_test(NAME tool_compare_on_mpi_ranks_matches_the_local_run
+    COMMAND ${CMAKE_COMMAND} -DA=${out}/compare/summary.csv -DB=${out}/compare_mpi/summary.csv -DCOLUMNS=14
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
+  set_tests_properties(tool_compare_on_mpi_ranks_matches_the_local_run PROPERTIES
+    FIXTURES_REQUIRED "compared;compared_on_ranks")
+  rcdpr_add_command_test(NAME tool_compare_on_mpi_ranks_rejects_workers EXIT_CODE 2
+    MATCH "'--workers' does not apply under MPI: each of the 2 ranks is one worker"
+    COMMAND ${mpirun} $<TARGET_FILE:rcdpr> compare --workers 2 --out ${out}/x)
+  set_tests_properties(tool_compare_on_mpi_ranks_rejects_workers PROPERTIES ENVIRONMENT "${mpi_environment}")
+
+  # The same small sweep locally and on the ranks, each with --out relative to its own folder: the
+  # policy files record the path of the slider agent that tension-slider trained on.
+  add_test(NAME tool_sweep_on_mpi_ranks_starts_clean
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/ranks_local/sweep ${out}/ranks_mpi/sweep)
+  set_tests_properties(tool_sweep_on_mpi_ranks_starts_clean PROPERTIES FIXTURES_SETUP clean_sweep_mpi)
+  file(MAKE_DIRECTORY ${out}/ranks_local ${out}/ranks_mpi)
+  set(small_sweep sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
+                  --out sweep)
+  rcdpr_add_command_test(NAME tool_sweep_locally_beside_the_ranks MATCH "rcdpr sweep: 6/6 "
+    COMMAND $<TARGET_FILE:rcdpr> ${small_sweep})
+  set_tests_properties(tool_sweep_locally_beside_the_ranks PROPERTIES FIXTURES_REQUIRED clean_sweep_mpi
+    FIXTURES_SETUP swept_beside_ranks WORKING_DIRECTORY ${out}/ranks_local)
+  rcdpr_add_command_test(NAME tool_sweep_on_mpi_ranks
+    MATCH "rcdpr sweep: rank 1 of 2: 4/4 tension-slider seed 1 done"
+    COMMAND ${mpirun} $<TARGET_FILE:rcdpr> ${small_sweep})
+  set_tests_properties(tool_sweep_on_mpi_ranks PROPERTIES FIXTURES_REQUIRED clean_sweep_mpi
+    FIXTURES_SETUP swept_on_ranks ENVIRONMENT "${mpi_environment}" WORKING_DIRECTORY ${out}/ranks_mpi)
+  add_test(NAME tool_sweep_on_mpi_ranks_matches_the_local_run
+    COMMAND ${CMAKE_COMMAND} -DA=${out}/ranks_local/sweep/policies -DB=${out}/ranks_mpi/sweep/policies
+            "-DFILES=seed-0/tau.policy;seed-0/slider.policy;seed-0/tension-slider.policy;seed-1/tau.policy;seed-1/slider.policy;seed-1/tension-slider.policy"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_files.cmake)
+  set_tests_properties(tool_sweep_on_mpi_ranks_matches_the_local_run PROPERTIES
+    FIXTURES_REQUIRED "swept_beside_ranks;swept_on_ranks")
+endif()
