@@ -88,7 +88,13 @@ void Simulator::Initialize() {
   }
   integrator_inputs_version_ = context_->get_derivative_inputs_version();
   initialized_ = true;
-  DispatchPublishes(now_s);
+  if (publish_at_initialization_) {
+    DispatchPublishes(now_s);
+    return;
+  }
+  for (TimedPublish& p : publishes_) {
+    if (SameInstant(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index), now_s)) ++p.next_index;
+  }
 }
 
 std::vector<Simulator::UpdateTiming> Simulator::GetUpdateTimings() const {

@@ -78,6 +78,11 @@ class Simulator {
   // publishes once. Call again after changing the context by hand to start a new run.
   void Initialize();
   void AdvanceTo(double end_time_s);
+  // Whether Initialize publishes (on by default). Off for a simulator continuing from a Context
+  // that an earlier run already published at its current time (a Context::Clone taken after
+  // AdvanceTo): the publishes due now are skipped, so the branch's logs do not repeat that instant.
+  // Takes effect at the next Initialize.
+  void set_publish_at_initialization(bool publish) { publish_at_initialization_ = publish; }
 
   const Context& get_context() const { return *context_; }
   Context& get_mutable_context() { return *context_; }
@@ -124,6 +129,7 @@ class Simulator {
   std::vector<TimedUpdate*> due_;
   std::uint64_t integrator_inputs_version_ = 0;
   bool initialized_ = false;
+  bool publish_at_initialization_ = true;
   bool measure_update_time_ = false;
   long integrator_steps_offset_ = 0;
   long derivative_evaluations_offset_ = 0;

@@ -27,6 +27,29 @@ Context::Context(const System* system) : system_(system) {}
 
 Context::~Context() = default;
 
+std::unique_ptr<Context> Context::Clone() const {
+  if (!is_root()) {
+    throw std::logic_error("Context::Clone: only a root context can be cloned, called on the subcontext of " +
+                           DescribeSystem() + "; clone its root");
+  }
+  std::unique_ptr<Context> copy = system_->CreateDefaultContext();
+  copy->time_ = time_;
+  copy->continuous_storage_ = continuous_storage_;
+  copy->discrete_storage_ = discrete_storage_;
+  copy->derivative_inputs_version_ = derivative_inputs_version_;
+  copy->CopyOwnDataFrom(*this);
+  return copy;
+}
+
+void Context::CopyOwnDataFrom(const Context& source) {
+  parameters_ = source.parameters_;
+  for (std::size_t i = 0; i < abstract_states_.size(); ++i) abstract_states_[i] = source.abstract_states_[i]->Clone();
+  fixed_values_ = source.fixed_values_;
+  fixed_ = source.fixed_;
+  random_seed_ = source.random_seed_;
+  for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->CopyOwnDataFrom(*source.children_[i]);
+}
+
 void Context::SetTime(double time_s) {
   root_->time_ = time_s;
   InvalidateTicket(kTimeTicket, true);

@@ -69,6 +69,14 @@ class Context {
   const System& get_system() const { return *system_; }
   bool is_root() const { return parent_ == nullptr; }
 
+  // A deep, independent copy of this root context: time, continuous and discrete state, numeric
+  // parameters, abstract state (random engines included, so that a branch draws the numbers the
+  // original would), fixed input values and random seeds, in a context built afresh for the same
+  // system. The cache is not copied: every cached output of the copy starts invalid and is
+  // recomputed on demand, to the same values. Throws std::logic_error for a subcontext (its data
+  // lives in its root). A Simulator can take the copy and continue from it.
+  std::unique_ptr<Context> Clone() const;
+
   double get_time() const { return root_->time_; }
   void SetTime(double time_s);
 
@@ -129,6 +137,10 @@ class Context {
   friend class internal::ContextTreeBuilder;
 
   explicit Context(const System* system);
+
+  // Clone's step for one context of the tree: copies this context's own data (and recursively its
+  // subcontexts') from `source`, a context of the same system at the same place in its tree.
+  void CopyOwnDataFrom(const Context& source);
 
   // Abstract state is mutable through a const Context (see above).
   AbstractValue& abstract_state(int index) const;
