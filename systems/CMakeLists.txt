@@ -14,6 +14,8 @@ rcdpr_add_library(systems
     framework/system.cc
     analysis/cvode_integrator.cc
     analysis/integrator.cc
+    analysis/linear_quadratic_regulator.cc
+    analysis/linearize.cc
     analysis/runge_kutta4_integrator.cc
     analysis/simulator.cc
     analysis/thread_cpu_time.cc
@@ -62,6 +64,8 @@ rcdpr_add_library(systems
     framework/system.h
     analysis/cvode_integrator.h
     analysis/integrator.h
+    analysis/linear_quadratic_regulator.h
+    analysis/linearize.h
     analysis/runge_kutta4_integrator.h
     analysis/simulator.h
     analysis/thread_cpu_time.h
