@@ -57,8 +57,8 @@ endif()
 # The Python module rcdpr (python/): built by default when Python 3 (its Development.Module and
 # NumPy components) and pybind11 are found. CMake looks for Debian's own interpreter,
 # /usr/bin/python3, unless -DPython3_EXECUTABLE=... names another. Not by default in the
-# sanitizer and fuzzing builds: an instrumented module needs the sanitizer runtime loaded before
-# the interpreter starts.
+# sanitizer build, where it would add about 6 CPU minutes (-DRCDPR_BUILD_PYTHON=ON builds it, and
+# tests/python preloads the sanitizer runtimes), nor in the fuzzing build.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()

@@ -14,9 +14,10 @@
 // Python object keeps the owner alive by a plain reference (pybind11's keep_alive), and the owner
 // holds nothing back.
 //
-// (The C++ block classes carry no __dict__ on purpose: with pybind11 2.10 on Python 3.11 the
-// garbage collector visits the __dict__ of a Python subclass of a dynamic_attr class twice and
-// then never collects a cycle through it.)
+// (Of the system classes only Diagram, which Python does not subclass, carries a __dict__: with
+// pybind11 2.10 on Python 3.11 the garbage collector visits the __dict__ of a Python subclass of
+// a dynamic_attr class twice and then never collects a cycle through it, so LeafSystem has none
+// and its Python subclasses get Python's own.)
 
 #include <memory>
 #include <stdexcept>

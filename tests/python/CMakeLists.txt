@@ -10,6 +10,16 @@ if(rcdpr_no_pytest)
   return()
 endif()
 set(rcdpr_pytest_environment PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1)
+# An instrumented module (RCDPR_SANITIZE with RCDPR_BUILD_PYTHON=ON) needs the sanitizer runtimes
+# loaded before the interpreter; the interpreter's own allocations at exit are no leaks of ours.
+if(RCDPR_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE rcdpr_libasan
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE rcdpr_libubsan
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND rcdpr_pytest_environment "LD_PRELOAD=${rcdpr_libasan}:${rcdpr_libubsan}"
+       ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
+endif()
 if(TARGET rcdpr)
   list(APPEND rcdpr_pytest_environment RCDPR_TOOL=$<TARGET_FILE:rcdpr>)
 endif()
