@@ -1,9 +1,13 @@
-"""Shared fixtures of the Python tests: the shipped configuration and policies."""
+"""Shared fixtures of the Python tests: the shipped configuration and policies, the rcdpr tool;
+examples/python on the module path (the tests run its Python controller block)."""
 import os
+import sys
 
 import pytest
 
 import rcdpr
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python"))
 
 
 @pytest.fixture(scope="session")

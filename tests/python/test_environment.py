@@ -33,6 +33,16 @@ def test_spaces_are_the_agents_bounds(tau_env, experiment_config):
     assert tau_env.action_space.contains(tau_env.action_space.sample())
 
 
+@pytest.mark.parametrize("agent, action_size", [("end-to-end", 8), ("slider", 4), ("tension", 4)])
+def test_every_agents_environment_runs_an_episode(agent, action_size, experiment_config):
+    env = gym.make_agent_env(experiment_config, agent)
+    assert env.action_space.shape == (action_size,)
+    assert np.all(env.action_space.low < env.action_space.high)
+    _, rewards, terminated, truncated = rollout(env, lambda observation: env.action_space.sample(), seed=2)
+    assert terminated or truncated
+    assert np.all(np.isfinite(rewards)) and np.all(rewards <= 0.0)  # eqs. (8), (10), (11) are costs
+
+
 def test_episodes_are_determined_by_their_seed(tau_env):
     sampler = np.random.default_rng(7)
     actions = [sampler.uniform(0.5, 2.0, 4) for _ in range(200)]

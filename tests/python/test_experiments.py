@@ -20,7 +20,7 @@ def python_summary(episode):
     return ["  %-26s %.6g" % (name, value) for name, value in episode.metrics().named()]
 
 
-@pytest.mark.parametrize("controller", ["computed-torque", "pi3"])
+@pytest.mark.parametrize("controller", ["computed-torque", "pi0", "pi1", "pi2", "pi3", "pi4"])
 def test_episode_reproduces_rcdpr_simulate_seed_1(controller, experiment_config, rcdpr_tool, tmp_path):
     episode = experiments.ControllerEpisode(experiments.BuiltInControllers(), controller, experiment_config, seed=1)
     episode.Run()

@@ -3,6 +3,7 @@ and a Python controller inside the C++ closed loop, checked against the same blo
 import numpy as np
 import pytest
 
+from computed_torque import PythonComputedTorque  # examples/python (conftest.py)
 from rcdpr import diagrams, systems
 
 
@@ -77,39 +78,6 @@ def test_python_exceptions_pass_through_the_simulator():
 def test_declare_is_for_python_blocks():
     with pytest.raises(RuntimeError, match="is a C\\+\\+ block"):
         systems.Gain(1.0, 1).DeclareDiscreteState(1)
-
-
-class PythonComputedTorque(systems.LeafSystem):
-    """systems.ComputedTorqueController written in Python: w = M (x_d'' + Kp e + Kd e') + D x',
-    tensions by the C++ TensionDistribution on P(x, l_s), every control period, held."""
-
-    def __init__(self, config):
-        systems.LeafSystem.__init__(self, "python_computed_torque")
-        self.model = systems.CdprModel(config.robot)
-        self.distribution = systems.TensionDistribution(self.model)
-        self.kp = config.controller.position_gain_per_s2
-        self.kd = config.controller.velocity_gain_per_s
-        self.mass = self.model.mass_matrix()
-        self.damping = self.model.damping_matrix()
-        names = ("desired_pose", "desired_velocity", "desired_acceleration", "measured_pose", "measured_velocity")
-        self.ports = [self.DeclareVectorInputPort(name, 3) for name in names]
-        self.ports.append(self.DeclareVectorInputPort("realized_sliders", 4))
-        initial = np.append(np.full(4, config.robot.tension_min_n), 0.0)
-        group = self.DeclareDiscreteState(initial)
-        self.DeclareVectorOutputPort("tension_command", 4, self.output, systems.Prerequisites.DiscreteState())
-        self.DeclarePeriodicDiscreteUpdate(config.simulation.control_period_s, 0.0, group, self.update)
-
-    def output(self, context, y):
-        y[:] = context.get_discrete_state(0)[:4]
-
-    def update(self, context, state):
-        xd, vd, ad, x, v, sliders = (port.Eval(context) for port in self.ports)
-        acceleration = ad + self.kp * (xd - x) + self.kd * (vd - v)
-        wrench = self.mass @ acceleration + self.damping @ v
-        solution = self.distribution.Solve(self.model.CalcPullingMap(x, sliders), wrench)
-        state[:4] = solution.tensions_n
-        if not solution.feasible:
-            state[4] += 1.0
 
 
 def run_loop(config, tension_block, seed):
