@@ -268,6 +268,13 @@ rcdpr_add_command_test(NAME tool_sweep_checks_its_seeds EXIT_CODE 2
 if(RCDPR_WITH_MPI)
   set(mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe ${MPIEXEC_PREFLAGS})
   set(mpi_environment "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(RCDPR_SANITIZE)
+    # OpenMPI leaves its own allocations at exit, with stacks the fast unwinder cannot walk (no
+    # frame pointers), so no suppression can single them out: leak checks off for the ranks, memory
+    # errors still checked. The code of ours that only MPI runs (rank_work, rank_jobs) is
+    # leak-checked by its unit tests (experiments_test, scripted ranks).
+    list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   rcdpr_add_command_test(NAME tool_compare_on_mpi_ranks
     MATCH "policy +pos RMSE mm .*\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 " NO_MATCH "pos RMSE mm[^`]*pos RMSE mm"
     COMMAND ${mpirun} $<TARGET_FILE:rcdpr> compare --config ${quick_config} --policies ${out}/policies
