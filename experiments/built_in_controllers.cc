@@ -1,6 +1,7 @@
 #include "experiments/built_in_controllers.h"
 
 #include "experiments/controller_resources.h"
+#include "systems/controllers/lqr_tracking_controller.h"
 
 namespace rcdpr::experiments {
 
@@ -56,6 +57,17 @@ ControllerRegistry BuiltInControllers() {
                                        }};
   computed_torque.compared_by_default = false;
   registry.Register(std::move(computed_torque));
+  // pi0 with its computed torque swapped for the tracking LQR: same sliders, same distribution.
+  ControllerDefinition lqr{"lqr", "Ipopt priors + tracking LQR (sampled-data gain, Bryson weights)",
+                           {{}, true, SliderStart::kInitialPoint}, [](const ControllerResources& r) {
+                             diagrams::ControllerBlocks blocks;
+                             blocks.slider = r.MakeSliderPriors();
+                             blocks.tension = std::make_unique<systems::LqrTrackingController>(
+                                 r.model(), systems::LqrTrackingWeights{}, r.control_period_s());
+                             return blocks;
+                           }};
+  lqr.compared_by_default = false;
+  registry.Register(std::move(lqr));
   return registry;
 }
 

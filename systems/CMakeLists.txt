@@ -46,6 +46,7 @@ rcdpr_add_library(systems
     cdpr/pose_quality.cc
     cdpr/slider_clamp.cc
     controllers/computed_torque_controller.cc
+    controllers/lqr_tracking_controller.cc
     controllers/tension_distribution.cc
   HEADERS
     math/constants.h
@@ -96,6 +97,7 @@ rcdpr_add_library(systems
     cdpr/pose_quality.h
     cdpr/slider_clamp.h
     controllers/computed_torque_controller.h
+    controllers/lqr_tracking_controller.h
     controllers/tension_distribution.h
   DEPENDS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial yaml-cpp)
 # The instruction set the build uses, for the check before main (systems/framework/instruction_set.h).

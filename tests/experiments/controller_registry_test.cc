@@ -22,7 +22,7 @@ diagrams::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resou
 
 TEST(ControllerRegistry, HoldsThePaperPoliciesWithWhatTheyNeed) {
   const ControllerRegistry registry = BuiltInControllers();
-  EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque"}));
+  EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque", "lqr"}));
   EXPECT_EQ(registry.DefaultComparison(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4"}));
   const ControllerNeeds& pi0 = registry.Get("pi0").needs;
   EXPECT_TRUE(pi0.slider_priors);
@@ -64,13 +64,13 @@ TEST(ControllerRegistry, RejectsBadRegistrations) {
   rejects({"mine", "two\nlines", {}, ComputedTorqueBlocks}, "needs a one-line description");
   rejects({"mine", "x", {}, nullptr}, "needs a factory");
   rejects({"mine", "x", {{{"", Agent::kTau}}}, ComputedTorqueBlocks}, "an actor without a file name");
-  EXPECT_EQ(registry.Names().size(), 6u);
+  EXPECT_EQ(registry.Names().size(), 7u);
 }
 
 TEST(ControllerRegistry, NamesTheRegisteredControllersForAnUnknownOne) {
   EXPECT_THAT([] { BuiltInControllers().Get("pi9"); },
               ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, computed-torque)")));
+                  HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, computed-torque, lqr)")));
 }
 
 }  // namespace

@@ -1,0 +1,104 @@
+#include "systems/controllers/lqr_tracking_controller.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "systems/analysis/linear_quadratic_regulator.h"
+
+namespace rcdpr::systems {
+namespace {
+
+// Zero-order-hold discretisation over period T: exp([[A, B], [0, 0]] T) = [[A_d, B_d], [0, I]].
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> DiscretiseWithHold(const LinearSystemMatrices& linear, double period_s) {
+  const Eigen::Index n = linear.A.rows();
+  const Eigen::Index m = linear.B.cols();
+  Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + m, n + m);
+  augmented.topLeftCorner(n, n) = linear.A * period_s;
+  augmented.topRightCorner(n, m) = linear.B * period_s;
+  const Eigen::MatrixXd transition = augmented.exp();
+  return {transition.topLeftCorner(n, n), transition.topRightCorner(n, m)};
+}
+
+Eigen::Matrix<double, 3, 6> DesignGain(const CdprModel& model, const LqrTrackingWeights& weights,
+                                       double control_period_s) {
+  Eigen::Vector3d wrench_scale = weights.wrench_scale;
+  if (wrench_scale.isZero()) wrench_scale = LqrTrackingController::BrysonWrenchScale(model);
+  Eigen::Matrix<double, 6, 1> state_scale;
+  state_scale << weights.pose_error_scale, weights.velocity_error_scale;
+  if (!(state_scale.minCoeff() > 0.0) || !(wrench_scale.minCoeff() > 0.0) || !(control_period_s > 0.0)) {
+    throw std::invalid_argument("LqrTrackingController: the error and wrench scales and the control period must be "
+                                "positive, got a smallest error scale of " + std::to_string(state_scale.minCoeff()) +
+                                ", wrench scale " + std::to_string(wrench_scale.minCoeff()) + " and period " +
+                                std::to_string(control_period_s) + " s");
+  }
+  const Eigen::MatrixXd Q = state_scale.cwiseInverse().cwiseAbs2().asDiagonal();
+  const Eigen::MatrixXd R = wrench_scale.cwiseInverse().cwiseAbs2().asDiagonal();
+  const auto [A_d, B_d] = DiscretiseWithHold(PlatformWrenchDynamics(model), control_period_s);
+  return DiscreteLqr(A_d, B_d, Q, R).K;
+}
+
+}  // namespace
+
+LinearSystemMatrices PlatformWrenchDynamics(const CdprModel& model) {
+  const Eigen::Matrix3d inverse_mass = model.mass_matrix().inverse();
+  LinearSystemMatrices linear;
+  linear.A = Eigen::MatrixXd::Zero(6, 6);
+  linear.A.topRightCorner<3, 3>().setIdentity();
+  linear.A.bottomRightCorner<3, 3>() = -inverse_mass * model.damping_matrix();
+  linear.B = Eigen::MatrixXd::Zero(6, 3);
+  linear.B.bottomRows<3>() = inverse_mass;
+  linear.C = Eigen::MatrixXd::Identity(6, 6);
+  linear.D = Eigen::MatrixXd::Zero(6, 3);
+  return linear;
+}
+
+Eigen::Vector3d LqrTrackingController::BrysonWrenchScale(const CdprModel& model) {
+  const double force_n = model.parameters().tension_max_n - model.parameters().tension_min_n;
+  return {force_n, force_n, force_n * 0.5 * model.parameters().platform_width_m};
+}
+
+LqrTrackingController::LqrTrackingController(const CdprModel& model, const LqrTrackingWeights& weights,
+                                             double control_period_s)
+    : LeafSystem("lqr_tracking"),
+      model_(model),
+      distribution_(model_),
+      gain_(DesignGain(model, weights, control_period_s)) {
+  for (const char* name : {"desired_pose", "desired_velocity", "desired_acceleration", "measured_pose", "measured_velocity"}) {
+    DeclareVectorInputPort(name, 3);
+  }
+  DeclareVectorInputPort("realized_sliders", kNumCables);
+  Eigen::VectorXd initial = Eigen::VectorXd::Zero(kNumCables + 1);
+  initial.head<kNumCables>().setConstant(model.parameters().tension_min_n);
+  const int group = DeclareDiscreteState(initial);
+  DeclareVectorOutputPort(
+      "tension_command", kNumCables,
+      [](const Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0).head<kNumCables>(); },
+      Prerequisites::DiscreteState());
+  DeclarePeriodicDiscreteUpdate(control_period_s, 0.0, group, &LqrTrackingController::Update);
+}
+
+long LqrTrackingController::num_infeasible_steps(const Context& context) const {
+  ValidateContext(context, "LqrTrackingController::num_infeasible_steps");
+  return static_cast<long>(context.get_discrete_state(0)[kNumCables]);
+}
+
+void LqrTrackingController::Update(const Context& context, Eigen::Ref<Eigen::VectorXd> state) const {
+  const Eigen::Vector3d desired_pose = get_input_port(0).Eval(context);
+  const Eigen::Vector3d desired_velocity = get_input_port(1).Eval(context);
+  const Eigen::Vector3d desired_acceleration = get_input_port(2).Eval(context);
+  const Eigen::Vector3d pose = get_input_port(3).Eval(context);
+  const Eigen::Vector3d velocity = get_input_port(4).Eval(context);
+  const Eigen::Vector4d sliders = get_input_port(5).Eval(context);
+  Eigen::Matrix<double, 6, 1> error;
+  error << pose - desired_pose, velocity - desired_velocity;
+  const Eigen::Vector3d wrench =
+      model_.mass_matrix() * desired_acceleration + model_.damping_matrix() * desired_velocity - gain_ * error;
+  const TensionSolution solution = distribution_.Solve(model_.CalcPullingMap(pose, sliders), wrench);
+  state.head<kNumCables>() = solution.tensions_n;
+  if (!solution.feasible) state[kNumCables] += 1.0;
+}
+
+}  // namespace rcdpr::systems
