@@ -11,9 +11,11 @@ namespace rcdpr::experiments {
 //   pi2  pi_{ls,tau}: A_{ls,tau} (end-to-end.policy) as one block          initial point
 //   pi3  dpi_tau o dpi*_ls: dA_tau (tension-priors.policy) on the priors   initial point
 //   pi4  dpi_tau o dpi_ls: dA_tau (tension-slider.policy) on dA_ls (slider.policy)   initial point
-// and the model-based controller with the sliders fixed at 0, "computed-torque" (pi0 without the
-// priors; simulate's default, not in the default comparison). Add your own with Register; the
-// registry's order is the comparison's.
+// and two more model-based controllers, not in the default comparison: "computed-torque", pi0's
+// tension law with the sliders fixed at 0 (simulate's default), and "lqr", the discrete LQR
+// tracking controller on the wrench model with the tension distribution after it, on pi0's priors
+// (systems/controllers/lqr_tracking_controller.h). Add your own with Register; the registry's
+// order is the comparison's.
 ControllerRegistry BuiltInControllers();
 
 }  // namespace rcdpr::experiments
