@@ -13,8 +13,8 @@ py::list OwnedList(py::handle owner) {
   return owner.attr(kOwned).cast<py::list>();
 }
 
-}  // namespace
-
+// Records that `owner` (a Python object) keeps the C++ object of `object` alive, as ownership.h
+// describes: attributes for objects with a __dict__, a keep_alive reference for the others.
 void LinkOwner(py::handle object, py::handle owner) {
   if (!py::hasattr(object, "__dict__")) {
     py::detail::keep_alive_impl(object, owner);
@@ -23,6 +23,8 @@ void LinkOwner(py::handle object, py::handle owner) {
   object.attr(kOwner) = owner;
   OwnedList(owner).append(object);
 }
+
+}  // namespace
 
 std::unique_ptr<systems::System> TakeSystem(py::handle system, py::handle owner) {
   const std::string what = "system '" + system.cast<systems::System&>().get_name() + "'";

@@ -56,9 +56,6 @@ std::unique_ptr<T> TakeHolder(pybind11::handle object, const std::string& what) 
   return taken;
 }
 
-// Records that `owner` (a Python object) keeps the C++ object of `object` alive, as above.
-void LinkOwner(pybind11::handle object, pybind11::handle owner);
-
 // Hands everything `from` owns over to `to` (DiagramBuilder::Build: the builder's systems now
 // belong to the diagram), and makes `from` keep `to` alive.
 void TransferOwned(pybind11::handle from, pybind11::handle to);
