@@ -56,10 +56,9 @@ def test_python_discrete_updates_and_publishes_follow_the_event_semantics():
     counter = Counter()
     simulator = systems.Simulator(counter)
     simulator.AdvanceTo(1.0)
-    # Updates in [0, 1): 100 of them; publishes at 0, 0.1, ..., 1.0 (the end state is published).
+    # Updates in [0, 1): 100 of them; publishes at the ends of steps, 0, 0.1, ..., 1.0 included.
     np.testing.assert_array_equal(simulator.get_context().get_discrete_state(0), [100.0])
-    assert len(counter.published) in (10, 11)
-    np.testing.assert_allclose(counter.published[:10], np.arange(10) * 0.1, atol=1e-12)
+    np.testing.assert_allclose(counter.published, np.arange(11) * 0.1, atol=1e-12)
 
 
 def test_python_exceptions_pass_through_the_simulator():
