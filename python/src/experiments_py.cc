@@ -1,5 +1,5 @@
-// rcdpr.experiments: the experiment configuration, the controller registry (pi0-pi4 and
-// computed-torque), one controller's episode as `rcdpr simulate` runs it, and the agents'
+// rcdpr.experiments: the experiment configuration, the controller registry (pi0-pi4,
+// computed-torque and lqr), one controller's episode as `rcdpr simulate` runs it, and the agents'
 // learning environments.
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -39,7 +39,7 @@ void BindExperiments(py::module_& m) {
       .def("Get", &ControllerRegistry::Get, py::arg("name"), py::return_value_policy::reference_internal)
       .def("Names", &ControllerRegistry::Names)
       .def("DefaultComparison", &ControllerRegistry::DefaultComparison);
-  m.def("BuiltInControllers", &experiments::BuiltInControllers, "pi0-pi4 and computed-torque.");
+  m.def("BuiltInControllers", &experiments::BuiltInControllers, "pi0-pi4, computed-torque and lqr.");
 
   py::class_<ControllerEpisode>(m, "ControllerEpisode",
                                 "One registered controller on the reference of `seed`, as `rcdpr simulate` runs "
