@@ -1,9 +1,13 @@
-// rcdpr.systems, the analysis: IntegratorType, IntegratorConfig, SimulatorStatistics, Simulator.
+// rcdpr.systems, the analysis: IntegratorType, IntegratorConfig, SimulatorStatistics, Simulator,
+// Linearize and the LQR gains (ContinuousLqr, DiscreteLqr).
+#include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include "python/src/bindings.h"
 #include "python/src/ownership.h"
+#include "systems/analysis/linear_quadratic_regulator.h"
+#include "systems/analysis/linearize.h"
 #include "systems/analysis/simulator.h"
 
 namespace py = pybind11;
@@ -52,6 +56,9 @@ void BindAnalysis(py::module_& m) {
            py::arg("system"), py::arg("context"), py::arg("config") = IntegratorConfig(), py::keep_alive<1, 2>(),
            py::keep_alive<3, 1>())
       .def("set_integrator_config", &Simulator::set_integrator_config, py::arg("config"))
+      .def("set_publish_at_initialization", &Simulator::set_publish_at_initialization, py::arg("publish"),
+           "False for a simulator started from a Context.Clone() taken after a run that already published "
+           "at the clone's time (the branch's log then does not repeat that sample).")
       .def("get_integrator_config", &Simulator::get_integrator_config)
       .def(
           "set_monitor",
@@ -79,6 +86,29 @@ void BindAnalysis(py::module_& m) {
         }
         return timings;
       }, "[(system name, calls, cpu_time_s)] of the discrete updates, when measured.");
+
+  py::class_<systems::LinearizeOptions>(m, "LinearizeOptions")
+      .def(py::init<>())
+      .def_readwrite("input_port", &systems::LinearizeOptions::input_port)
+      .def_readwrite("output_port", &systems::LinearizeOptions::output_port)
+      .def_readwrite("relative_step", &systems::LinearizeOptions::relative_step)
+      .def_readwrite("minimum_step", &systems::LinearizeOptions::minimum_step);
+  py::class_<systems::LinearSystemMatrices>(m, "LinearSystemMatrices")
+      .def_readonly("A", &systems::LinearSystemMatrices::A)
+      .def_readonly("B", &systems::LinearSystemMatrices::B)
+      .def_readonly("C", &systems::LinearSystemMatrices::C)
+      .def_readonly("D", &systems::LinearSystemMatrices::D);
+  m.def("Linearize", &systems::Linearize, py::arg("system"), py::arg("operating_point"),
+        py::arg("options") = systems::LinearizeOptions(),
+        "A, B, C, D by central differences about the context's state and the input fixed on options.input_port.");
+
+  py::class_<systems::LqrSolution>(m, "LqrSolution")
+      .def_readonly("K", &systems::LqrSolution::K)
+      .def_readonly("S", &systems::LqrSolution::S);
+  m.def("ContinuousLqr", &systems::ContinuousLqr, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"),
+        "u = -K x for x' = A x + B u and the cost integral of x'Qx + u'Ru (S solves the CARE).");
+  m.def("DiscreteLqr", &systems::DiscreteLqr, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"),
+        "u = -K x for x[k+1] = A x[k] + B u[k] and the cost sum of x'Qx + u'Ru (S solves the DARE).");
 }
 
 }  // namespace rcdpr::python

@@ -133,7 +133,9 @@ void BindContext(py::module_& m) {
       .def("get_subcontext", &Context::get_subcontext, py::arg("index"), py::return_value_policy::reference_internal)
       .def("get_mutable_subcontext", &Context::get_mutable_subcontext, py::arg("index"),
            py::return_value_policy::reference_internal)
-      .def("DescribeSystem", &Context::DescribeSystem);
+      .def("DescribeSystem", &Context::DescribeSystem)
+      .def("Clone", &Context::Clone, py::keep_alive<0, 1>(),
+           "A deep, independent copy of this root context (cache invalidated): a branch of the simulation.");
 }
 
 void BindSystem(py::module_& m) {
