@@ -4,7 +4,10 @@ Adam 3e-4, discount 0.99, tau 0.005, policy noise 0.2 and clip 0.5 of the action
 delay 2, exploration noise 0.1, batch 256, 1,000 warm-up steps, one update per step, 10
 noise-free evaluation episodes every 5,000 steps), one CPU thread. Prints the evaluations and
 the environment steps per second of the whole training, to compare with `pendulum_td3 --seeds 0`.
-Usage: td3_torch.py [steps] [seed]   (needs python3-torch)"""
+With environment "tau" it trains on the rCDPR's A_tau MDP instead (rcdpr.gym.make_agent_env with
+the shipped configuration, as `rcdpr train --agent tau` builds it; the evaluation references are
+the held-out seeds 1000000..), with the same settings: a demonstration, not Table I's.
+Usage: td3_torch.py [steps] [seed] [pendulum|tau]   (needs python3-torch)"""
 import copy
 import sys
 import time
@@ -14,7 +17,7 @@ import torch
 from torch import nn
 
 import rcdpr
-from rcdpr import learning
+from rcdpr import experiments, learning
 
 
 def mlp(inputs, outputs, output_activation=None):
@@ -100,12 +103,21 @@ def evaluate(env, agent, episodes=10):
     return float(np.mean(returns))
 
 
-def main(steps, seed):
+def make_env(name):
+    if name == "pendulum":
+        return rcdpr.gym.Env(learning.PendulumEnv())
+    if name == "tau":
+        config = experiments.LoadExperimentConfig(experiments.ShippedPath("config/default.yaml"))
+        return rcdpr.gym.make_agent_env(config, "tau")
+    raise SystemExit(f"td3_torch.py: unknown environment '{name}' (expected pendulum or tau)")
+
+
+def main(steps, seed, env_name):
     torch.set_num_threads(1)
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
-    env = rcdpr.gym.Env(learning.PendulumEnv())
-    evaluation_env = rcdpr.gym.Env(learning.PendulumEnv())
+    env = make_env(env_name)
+    evaluation_env = make_env(env_name)
     low, high = env.action_space.low, env.action_space.high
     agent = Td3(env.observation_space.shape[0], low, high)
     buffer = Buffer(env.observation_space.shape[0], len(low), steps)
@@ -130,4 +142,5 @@ def main(steps, seed):
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 20000, int(sys.argv[2]) if len(sys.argv) > 2 else 0)
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 20000, int(sys.argv[2]) if len(sys.argv) > 2 else 0,
+         sys.argv[3] if len(sys.argv) > 3 else "pendulum")
