@@ -48,6 +48,7 @@ rcdpr_add_library(systems
     controllers/computed_torque_controller.cc
     controllers/lqr_tracking_controller.cc
     controllers/tension_distribution.cc
+    controllers/wrench_tension_controller.cc
   HEADERS
     math/constants.h
     framework/abstract_value.h
@@ -99,6 +100,7 @@ rcdpr_add_library(systems
     controllers/computed_torque_controller.h
     controllers/lqr_tracking_controller.h
     controllers/tension_distribution.h
+    controllers/wrench_tension_controller.h
   DEPENDS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial yaml-cpp)
 # The instruction set the build uses, for the check before main (systems/framework/instruction_set.h).
 # The file is compiled on its own (per-source definitions keep it out of the unity batches) and

@@ -3,8 +3,7 @@
 #include <Eigen/Core>
 
 #include "systems/cdpr/cdpr_model.h"
-#include "systems/controllers/tension_distribution.h"
-#include "systems/framework/leaf_system.h"
+#include "systems/controllers/wrench_tension_controller.h"
 
 namespace rcdpr::systems {
 
@@ -16,23 +15,15 @@ struct ComputedTorqueGains {
 
 // The model-based reference controller (pi0's tension block): computed torque on eq. (2),
 //   w = M (x_d'' + Kp (x_d - x) + Kd (x_d' - x')) + D x',
-// then tensions by TensionDistribution on P(x, l_s'), sampled every control period and held.
-// Ports: inputs "desired_pose", "desired_velocity", "desired_acceleration" (3 each),
-// "measured_pose", "measured_velocity" (3 each), "realized_sliders" (4); output "tension_command"
-// (4, N, no feedthrough). State: discrete group 0 = [tensions (4), count of control steps whose
-// wrench had no feasible tensions].
-class ComputedTorqueController final : public LeafSystem {
+// then tensions by TensionDistribution on P(x, l_s'), sampled every control period and held (ports
+// and state: WrenchTensionController).
+class ComputedTorqueController final : public WrenchTensionController {
  public:
   ComputedTorqueController(const CdprModel& model, const ComputedTorqueGains& gains, double control_period_s);
 
-  // Control steps so far whose wrench could not be met within the tension limits.
-  long num_infeasible_steps(const Context& context) const;
-
  private:
-  void Update(const Context& context, Eigen::Ref<Eigen::VectorXd> state) const;
+  Eigen::Vector3d CalcWrench(const TrackingSample& sample) const override;
 
-  CdprModel model_;
-  TensionDistribution distribution_;
   ComputedTorqueGains gains_;
 };
 

@@ -62,43 +62,14 @@ Eigen::Vector3d LqrTrackingController::BrysonWrenchScale(const CdprModel& model)
 
 LqrTrackingController::LqrTrackingController(const CdprModel& model, const LqrTrackingWeights& weights,
                                              double control_period_s)
-    : LeafSystem("lqr_tracking"),
-      model_(model),
-      distribution_(model_),
-      gain_(DesignGain(model, weights, control_period_s)) {
-  for (const char* name : {"desired_pose", "desired_velocity", "desired_acceleration", "measured_pose", "measured_velocity"}) {
-    DeclareVectorInputPort(name, 3);
-  }
-  DeclareVectorInputPort("realized_sliders", kNumCables);
-  Eigen::VectorXd initial = Eigen::VectorXd::Zero(kNumCables + 1);
-  initial.head<kNumCables>().setConstant(model.parameters().tension_min_n);
-  const int group = DeclareDiscreteState(initial);
-  DeclareVectorOutputPort(
-      "tension_command", kNumCables,
-      [](const Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0).head<kNumCables>(); },
-      Prerequisites::DiscreteState());
-  DeclarePeriodicDiscreteUpdate(control_period_s, 0.0, group, &LqrTrackingController::Update);
-}
+    : WrenchTensionController("lqr_tracking", model, control_period_s),
+      gain_(DesignGain(model, weights, control_period_s)) {}
 
-long LqrTrackingController::num_infeasible_steps(const Context& context) const {
-  ValidateContext(context, "LqrTrackingController::num_infeasible_steps");
-  return static_cast<long>(context.get_discrete_state(0)[kNumCables]);
-}
-
-void LqrTrackingController::Update(const Context& context, Eigen::Ref<Eigen::VectorXd> state) const {
-  const Eigen::Vector3d desired_pose = get_input_port(0).Eval(context);
-  const Eigen::Vector3d desired_velocity = get_input_port(1).Eval(context);
-  const Eigen::Vector3d desired_acceleration = get_input_port(2).Eval(context);
-  const Eigen::Vector3d pose = get_input_port(3).Eval(context);
-  const Eigen::Vector3d velocity = get_input_port(4).Eval(context);
-  const Eigen::Vector4d sliders = get_input_port(5).Eval(context);
+Eigen::Vector3d LqrTrackingController::CalcWrench(const TrackingSample& sample) const {
   Eigen::Matrix<double, 6, 1> error;
-  error << pose - desired_pose, velocity - desired_velocity;
-  const Eigen::Vector3d wrench =
-      model_.mass_matrix() * desired_acceleration + model_.damping_matrix() * desired_velocity - gain_ * error;
-  const TensionSolution solution = distribution_.Solve(model_.CalcPullingMap(pose, sliders), wrench);
-  state.head<kNumCables>() = solution.tensions_n;
-  if (!solution.feasible) state[kNumCables] += 1.0;
+  error << sample.pose - sample.desired_pose, sample.velocity - sample.desired_velocity;
+  return model().mass_matrix() * sample.desired_acceleration + model().damping_matrix() * sample.desired_velocity -
+         gain_ * error;
 }
 
 }  // namespace rcdpr::systems

@@ -4,8 +4,7 @@
 
 #include "systems/analysis/linearize.h"
 #include "systems/cdpr/cdpr_model.h"
-#include "systems/controllers/tension_distribution.h"
-#include "systems/framework/leaf_system.h"
+#include "systems/controllers/wrench_tension_controller.h"
 
 namespace rcdpr::systems {
 
@@ -32,11 +31,9 @@ LinearSystemMatrices PlatformWrenchDynamics(const CdprModel& model);
 // whose feed-forward makes the error obey M e'' + D e' = -K e; K is the discrete LQR gain
 // (DiscreteLqr) of PlatformWrenchDynamics discretised with a zero-order hold over T (the wrench is
 // held between samples), with the weights of LqrTrackingWeights. The tensions follow from the
-// TensionDistribution on P(x, l_s'), as for computed torque. Ports: inputs "desired_pose",
-// "desired_velocity", "desired_acceleration", "measured_pose", "measured_velocity" (3 each),
-// "realized_sliders" (4); output "tension_command" (4, N, no feedthrough). State: discrete group
-// 0 = [tensions (4), count of control steps whose wrench had no feasible tensions].
-class LqrTrackingController final : public LeafSystem {
+// TensionDistribution on P(x, l_s'), as for computed torque (ports and state:
+// WrenchTensionController).
+class LqrTrackingController final : public WrenchTensionController {
  public:
   LqrTrackingController(const CdprModel& model, const LqrTrackingWeights& weights, double control_period_s);
 
@@ -46,13 +43,10 @@ class LqrTrackingController final : public LeafSystem {
 
   // The gain K (3 x 6) on [pose error, velocity error].
   const Eigen::Matrix<double, 3, 6>& gain() const { return gain_; }
-  long num_infeasible_steps(const Context& context) const;
 
  private:
-  void Update(const Context& context, Eigen::Ref<Eigen::VectorXd> state) const;
+  Eigen::Vector3d CalcWrench(const TrackingSample& sample) const override;
 
-  CdprModel model_;
-  TensionDistribution distribution_;
   Eigen::Matrix<double, 3, 6> gain_;
 };
 

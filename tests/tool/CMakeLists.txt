@@ -275,8 +275,10 @@ if(RCDPR_WITH_MPI)
     # leak-checked by its unit tests (experiments_test, scripted ranks).
     list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
+  # The table once (rank 0 reports); its content is checked through summary.csv below (the ranks'
+  # standard error, where OpenMPI may write a line, is mixed into the output matched here).
   rcdpr_add_command_test(NAME tool_compare_on_mpi_ranks
-    MATCH "policy +pos RMSE mm .*\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 " NO_MATCH "pos RMSE mm[^`]*pos RMSE mm"
+    MATCH "3 references \\(seeds 2000000..2000002\\), 2 MPI ranks" NO_MATCH "pos RMSE mm[^`]*pos RMSE mm"
     COMMAND ${mpirun} $<TARGET_FILE:rcdpr> compare --config ${quick_config} --policies ${out}/policies
             --trajectories 3 --out ${out}/compare_mpi --no-plot)
   set_tests_properties(tool_compare_on_mpi_ranks PROPERTIES FIXTURES_REQUIRED gathered_policies
