@@ -106,10 +106,7 @@ bool CommandLine::Given(const std::string& name) const {
   return values_.count(name) != 0;
 }
 
-bool CommandLine::GetSwitch(const std::string& name) const {
-  Find(name);
-  return values_.count(name) != 0;
-}
+bool CommandLine::GetSwitch(const std::string& name) const { return Given(name); }
 
 std::string CommandLine::Get(const std::string& name) const {
   const Flag& flag = Find(name);

@@ -13,8 +13,6 @@
 namespace rcdpr::experiments {
 namespace {
 
-enum class State { kWaiting, kRunning, kSucceeded, kFailed };
-
 [[noreturn]] void RunChild(int job, const std::function<int(int)>& run) {
   int status = 1;
   try {
@@ -30,6 +28,15 @@ enum class State { kWaiting, kRunning, kSucceeded, kFailed };
 
 }  // namespace
 
+JobReadiness Readiness(const std::vector<int>& after, const std::vector<JobState>& state) {
+  bool ready = true;
+  for (int d : after) {
+    if (state[d] == JobState::kFailed) return JobReadiness::kDoomed;
+    ready = ready && state[d] == JobState::kSucceeded;
+  }
+  return ready ? JobReadiness::kReady : JobReadiness::kWaiting;
+}
+
 int RunJobsInProcesses(int count, int parallel, const std::vector<std::vector<int>>& after,
                        const std::function<int(int job)>& run,
                        const std::function<void(int job, bool succeeded, double seconds)>& done) {
@@ -37,7 +44,7 @@ int RunJobsInProcesses(int count, int parallel, const std::vector<std::vector<in
   if (static_cast<int>(after.size()) != count) {
     throw std::invalid_argument("RunJobsInProcesses: one dependency list per job");
   }
-  std::vector<State> state(count, State::kWaiting);
+  std::vector<JobState> state(count, JobState::kWaiting);
   std::map<pid_t, std::pair<int, std::chrono::steady_clock::time_point>> running;
   int failed = 0;
   std::fflush(nullptr);
@@ -47,23 +54,19 @@ int RunJobsInProcesses(int count, int parallel, const std::vector<std::vector<in
     while (changed) {
       changed = false;
       for (int j = 0; j < count; ++j) {
-        if (state[j] != State::kWaiting) continue;
-        bool ready = true, doomed = false;
-        for (int d : after[j]) {
-          ready = ready && state[d] == State::kSucceeded;
-          doomed = doomed || state[d] == State::kFailed;
-        }
-        if (doomed) {
-          state[j] = State::kFailed;
+        if (state[j] != JobState::kWaiting) continue;
+        const JobReadiness readiness = Readiness(after[j], state);
+        if (readiness == JobReadiness::kDoomed) {
+          state[j] = JobState::kFailed;
           ++failed;
           done(j, false, 0.0);
           changed = true;
-        } else if (ready && static_cast<int>(running.size()) < parallel) {
+        } else if (readiness == JobReadiness::kReady && static_cast<int>(running.size()) < parallel) {
           std::fflush(nullptr);  // else the child would write the parent's buffered output again
           const pid_t pid = ::fork();
           if (pid < 0) throw std::runtime_error(std::string("RunJobsInProcesses: fork: ") + std::strerror(errno));
           if (pid == 0) RunChild(j, run);
-          state[j] = State::kRunning;
+          state[j] = JobState::kRunning;
           running[pid] = {j, std::chrono::steady_clock::now()};
           changed = true;
         }
@@ -81,12 +84,12 @@ int RunJobsInProcesses(int count, int parallel, const std::vector<std::vector<in
     const auto [job, start] = found->second;
     running.erase(found);
     const bool succeeded = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    state[job] = succeeded ? State::kSucceeded : State::kFailed;
+    state[job] = succeeded ? JobState::kSucceeded : JobState::kFailed;
     if (!succeeded) ++failed;
     done(job, succeeded, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   for (int j = 0; j < count; ++j) {
-    if (state[j] != State::kWaiting) continue;  // a dependency cycle
+    if (state[j] != JobState::kWaiting) continue;  // a dependency cycle
     ++failed;
     done(j, false, 0.0);
   }

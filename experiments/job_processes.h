@@ -6,6 +6,13 @@
 
 namespace rcdpr::experiments {
 
+// A job of RunJobsInProcesses or RunJobsOnRanks (rank_jobs.h).
+enum class JobState { kWaiting, kRunning, kSucceeded, kFailed };
+// What a waiting job may do: start (every job it waits for succeeded), fail without running (one
+// of them failed), or wait.
+enum class JobReadiness { kReady, kDoomed, kWaiting };
+JobReadiness Readiness(const std::vector<int>& after, const std::vector<JobState>& state);
+
 // Runs jobs 0 .. count-1, each in its own forked process, at most `parallel` at a time, a job
 // only once every job it depends on (`after[j]`) has succeeded; `run(j)` is the job (its return
 // value is the process's exit status, an exception exits 1 after printing its message to

@@ -65,6 +65,4 @@ class MpiProcessGroup final : public ProcessGroup {
 
 std::unique_ptr<ProcessGroup> JoinMpiJob(int) { return std::make_unique<MpiProcessGroup>(); }
 
-bool MpiAvailable() { return true; }
-
 }  // namespace rcdpr::experiments::internal

@@ -11,6 +11,4 @@ namespace rcdpr::experiments::internal {
 // mpi_job.cc in a build with MPI and by mpi_job_unavailable.cc without it.
 std::unique_ptr<ProcessGroup> JoinMpiJob(int launched_ranks);
 
-bool MpiAvailable();
-
 }  // namespace rcdpr::experiments::internal

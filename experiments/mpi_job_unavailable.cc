@@ -13,6 +13,4 @@ std::unique_ptr<ProcessGroup> JoinMpiJob(int launched_ranks) {
       "libopenmpi-dev and configure again, or run without mpirun");
 }
 
-bool MpiAvailable() { return false; }
-
 }  // namespace rcdpr::experiments::internal

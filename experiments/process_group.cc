@@ -28,6 +28,4 @@ const ProcessGroup* LaunchedProcessGroup() {
   return group.get();
 }
 
-bool BuiltWithMpi() { return internal::MpiAvailable(); }
-
 }  // namespace rcdpr::experiments

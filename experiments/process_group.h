@@ -27,7 +27,4 @@ class ProcessGroup {
 // several ranks but this build has no MPI (each rank would run the whole experiment).
 const ProcessGroup* LaunchedProcessGroup();
 
-// Whether this build runs on MPI ranks (MPI was found when it was configured).
-bool BuiltWithMpi();
-
 }  // namespace rcdpr::experiments

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "experiments/job_processes.h"
+
 namespace rcdpr::experiments {
 namespace {
 
@@ -14,8 +16,6 @@ int Root(std::vector<int>* parent, int j) {
   while ((*parent)[j] != j) j = (*parent)[j] = (*parent)[(*parent)[j]];
   return j;
 }
-
-enum class JobState { kWaiting, kSucceeded, kFailed };
 
 }  // namespace
 
@@ -51,14 +51,10 @@ int RunJobsOnRanks(const ProcessGroup& group, const std::vector<std::vector<int>
     progress = false;
     for (int j = 0; j < count; ++j) {
       if (rank[j] != group.Rank() || state[j] != JobState::kWaiting) continue;
-      bool ready = true, doomed = false;
-      for (int d : after[j]) {
-        ready = ready && state[d] == JobState::kSucceeded;
-        doomed = doomed || state[d] == JobState::kFailed;
-      }
-      if (!ready && !doomed) continue;
+      const JobReadiness readiness = Readiness(after[j], state);
+      if (readiness == JobReadiness::kWaiting) continue;
       progress = true;
-      if (doomed) {
+      if (readiness == JobReadiness::kDoomed) {
         state[j] = JobState::kFailed;
         ++failed;
         done(j, false, 0.0);
