@@ -6,18 +6,7 @@ import pytest
 
 from rcdpr import diagrams, systems
 
-
-def rk4_config(step_s):
-    config = systems.IntegratorConfig()
-    config.type = systems.IntegratorType.kRungeKutta4
-    config.fixed_step_s = step_s
-    return config
-
-
-def cvode_config():
-    config = systems.IntegratorConfig()
-    config.relative_tolerance, config.absolute_tolerance = 1e-10, 1e-12
-    return config
+from integrator_configs import rk4_config, cvode_config
 
 
 def oscillator():

@@ -6,12 +6,7 @@ import pytest
 
 from rcdpr import diagrams, systems
 
-
-def rk4_config(step_s):
-    config = systems.IntegratorConfig()
-    config.type = systems.IntegratorType.kRungeKutta4
-    config.fixed_step_s = step_s
-    return config
+from integrator_configs import rk4_config
 
 
 def damped_oscillator():
