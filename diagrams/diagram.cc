@@ -32,14 +32,24 @@ Diagram::Diagram(std::string name, std::vector<std::unique_ptr<System>> subsyste
   }
   for (std::size_t k = 0; k < exported_inputs_.size(); ++k) {
     const PortRef& first = exported_inputs_[k].front();
-    AddInputPort(input_names[k], subsystems_[first.subsystem]->get_input_port(first.port).size());
+    const systems::InputPort& inner = subsystems_[first.subsystem]->get_input_port(first.port);
+    if (inner.is_abstract()) {
+      AddAbstractInputPort(input_names[k], inner.shared_abstract_model());
+    } else {
+      AddInputPort(input_names[k], inner.size());
+    }
     for (const PortRef& ref : exported_inputs_[k]) {
       input_sources_[ref.subsystem][ref.port] = {SubsystemInputSource::Kind::kDiagramInput, -1, static_cast<int>(k)};
     }
   }
   for (std::size_t k = 0; k < exported_outputs_.size(); ++k) {
     const PortRef& ref = exported_outputs_[k];
-    AddOutputPort(output_names[k], subsystems_[ref.subsystem]->get_output_port(ref.port).size());
+    const systems::OutputPort& inner = subsystems_[ref.subsystem]->get_output_port(ref.port);
+    if (inner.is_abstract()) {
+      AddAbstractOutputPort(output_names[k], inner.shared_abstract_model());
+    } else {
+      AddOutputPort(output_names[k], inner.size());
+    }
   }
   ComputeFeedthrough();
 }

@@ -7,6 +7,14 @@
 #include <stdexcept>
 
 namespace rcdpr::diagrams {
+namespace {
+
+// Whether two ports carry the same abstract type (both abstract, one C++ type).
+bool SameAbstractType(const systems::AbstractValue* a, const systems::AbstractValue* b) {
+  return a != nullptr && b != nullptr && a->type() == b->type();
+}
+
+}  // namespace
 
 using systems::InputPort;
 using systems::OutputPort;
@@ -134,7 +142,13 @@ void DiagramBuilder::CheckConnections(std::vector<std::string>* errors) const {
         registered = false;
       }
     }
-    if (registered && c.output->size() != c.input->size()) {
+    if (registered && (c.output->is_abstract() || c.input->is_abstract())) {
+      if (!SameAbstractType(c.output->shared_abstract_model().get(), c.input->shared_abstract_model().get())) {
+        errors->push_back("Connect: mismatched types connecting " + c.output->Describe() + " (" +
+                          c.output->DescribeType() + ") to " + c.input->Describe() + " (" + c.input->DescribeType() +
+                          ")");
+      }
+    } else if (registered && c.output->size() != c.input->size()) {
       errors->push_back("Connect: mismatched sizes connecting output port '" + c.output->get_name() + "' (size " +
                         std::to_string(c.output->size()) + ") of system '" + c.output->get_system().get_name() +
                         "' to input port '" + c.input->get_name() + "' (size " + std::to_string(c.input->size()) +
@@ -169,7 +183,13 @@ void DiagramBuilder::CheckExports(std::vector<std::string>* errors) const {
         errors->push_back("ExportInput: system '" + input->get_system().get_name() + "' (exporting " +
                           input->Describe() + " as '" + e.name + "') was not added to this builder");
       }
-      if (input->size() != e.inputs.front()->size()) {
+      const InputPort& first = *e.inputs.front();
+      if (input->is_abstract() || first.is_abstract()) {
+        if (!SameAbstractType(input->shared_abstract_model().get(), first.shared_abstract_model().get())) {
+          errors->push_back("ExportInput: diagram input '" + e.name + "' feeds " + first.Describe() + " (" +
+                            first.DescribeType() + ") and " + input->Describe() + " (" + input->DescribeType() + ")");
+        }
+      } else if (input->size() != first.size()) {
         errors->push_back("ExportInput: diagram input '" + e.name + "' feeds " + e.inputs.front()->Describe() +
                           " (size " + std::to_string(e.inputs.front()->size()) + ") and " + input->Describe() +
                           " (size " + std::to_string(input->size()) + ")");

@@ -15,7 +15,8 @@ namespace rcdpr::diagrams {
 // Assembles a Diagram: add systems, connect output ports to input ports, export the inputs and
 // outputs the diagram shows outside, then Build(). Connect and Export only record; Build()
 // validates everything at once and throws one std::logic_error listing every problem: empty or
-// duplicate system names, ports of systems not added to this builder, size mismatches, an input
+// duplicate system names, ports of systems not added to this builder, size mismatches, type
+// mismatches (a vector port with an abstract one, abstract ports of two C++ types), an input
 // fed twice, duplicate exported names, and algebraic loops (cycles through direct-feedthrough
 // ports), each naming the systems and ports involved.
 class DiagramBuilder {

@@ -45,7 +45,7 @@ PolicyBlock::PolicyBlock(const ActorPolicy& policy, const systems::CdprModel& mo
   }
   const Eigen::VectorXd middle = policy.action_bounds().center().cast<double>();
   const int group = DeclareDiscreteState(middle);
-  DeclareAbstractState(Workspace{policy, Eigen::VectorXd::Zero(kObservationSize), middle});
+  DeclareScratch(Workspace{policy, Eigen::VectorXd::Zero(kObservationSize), middle});
   for (const ActionOutput& output : outputs) {
     DeclareVectorOutputPort(
         output.name, output.size,
@@ -58,7 +58,7 @@ PolicyBlock::PolicyBlock(const ActorPolicy& policy, const systems::CdprModel& mo
 }
 
 void PolicyBlock::Act(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> held_action) const {
-  Workspace& workspace = context.get_mutable_abstract_state<Workspace>(0);
+  Workspace& workspace = context.get_mutable_scratch<Workspace>(0);
   CalcObservation(model_, scaling_, ReadObservationInputs(context), workspace.observation);
   workspace.policy.CalcAction(workspace.observation, workspace.action);
   held_action = workspace.action;

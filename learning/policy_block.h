@@ -18,7 +18,7 @@ namespace rcdpr::learning {
 // "realized_tensions", "realized_sliders" (4 each), the closed-loop signals of those names
 // (ObservationInputBlock); one output per ActionOutput, named by it (no feedthrough): for the agents
 // of Table I, learning::ActionOutputsOf gives "slider_command" and/or "tension_command".
-// State: discrete group 0, the held action (initially the middle of the action box); abstract state
+// State: discrete group 0, the held action (initially the middle of the action box); scratch
 // 0, the policy with its inference workspace.
 class PolicyBlock final : public ObservationInputBlock {
  public:

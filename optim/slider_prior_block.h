@@ -14,14 +14,24 @@ namespace rcdpr::optim {
 // control period it computes the slider prior l_s*(x_d) for the desired pose, warm-started from the
 // previous one, and holds it. Ipopt failures or infeasible poses never stop a simulation: the block
 // keeps its last good sliders and counts the event. Ports: input "desired_pose" (3), output
-// "slider_command" (4, m, no feedthrough). State: discrete group 0 = [l_s* (4), has_solution];
-// abstract state 0 = the solver and its counters (one per Context).
+// "slider_command" (4, m, no feedthrough). State: abstract state 0, the held SliderHold; scratch 0,
+// the solver and its counters (one per Context).
 class SliderPriorBlock final : public systems::LeafSystem {
  public:
   struct Statistics {
     long solves = 0;
     long failures = 0;         // solves that kept the previous sliders
     long global_searches = 0;  // solves that ran the global stage
+  };
+
+  // What the block holds between updates: the last good prior, and whether there is one yet
+  // (before the first solve, the next solve is cold).
+  struct SliderHold {
+    Eigen::Vector4d sliders_m = Eigen::Vector4d::Zero();
+    bool has_solution = false;
+    bool operator==(const SliderHold& other) const {
+      return has_solution == other.has_solution && sliders_m == other.sliders_m;
+    }
   };
 
   SliderPriorBlock(const systems::CdprModel& model, const PriorConfig& config, double control_period_s);
@@ -31,9 +41,11 @@ class SliderPriorBlock final : public systems::LeafSystem {
   void SetInitialSolution(systems::Context* context, const Eigen::Vector4d& sliders_m) const;
   Statistics GetStatistics(const systems::Context& context) const;
 
-  // One update of the block: the prior for `desired_pose`, warm-started from `state` = [l_s* (4),
-  // has_solution] when it has a solution; a failed solve keeps the last good sliders.
-  static void Step(SliderPriorSolver* solver, const Eigen::Vector3d& desired_pose, Eigen::Ref<Eigen::VectorXd> state,
+  SliderHold GetHold(const systems::Context& context) const;
+
+  // One update of the block: the prior for `desired_pose`, warm-started from `hold` when it has a
+  // solution; a failed solve keeps the last good sliders.
+  static void Step(SliderPriorSolver* solver, const Eigen::Vector3d& desired_pose, SliderHold* hold,
                    Statistics* statistics);
 
  private:
@@ -45,7 +57,7 @@ class SliderPriorBlock final : public systems::LeafSystem {
     Workspace& operator=(const Workspace&) = delete;
   };
 
-  void Update(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> state) const;
+  void Update(const systems::Context& context, SliderHold* hold) const;
 };
 
 // The paper's initial-point numerical optimisation: the slider prior at the first pose of an

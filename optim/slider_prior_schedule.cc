@@ -11,14 +11,13 @@ SliderPriorSchedule ComputeSliderPriorSchedule(const systems::CdprModel& model, 
   SliderPriorSchedule schedule;
   schedule.initial_sliders_m = initial_sliders_m;
   SliderPriorSolver solver(model, config);
-  Eigen::VectorXd state(5);
-  state << initial_sliders_m, 1.0;
+  SliderPriorBlock::SliderHold hold{initial_sliders_m, true};
   const double start_s = systems::ThreadCpuTime();
   for (long k = 0;; ++k) {
     const double time_s = systems::PeriodicEventTime(0.0, control_period_s, k);
     if (time_s > duration_s || systems::SameInstant(time_s, duration_s)) break;
-    SliderPriorBlock::Step(&solver, reference.Evaluate(time_s).pose, state, &schedule.statistics);
-    schedule.sliders_m.push_back(state.head<4>());
+    SliderPriorBlock::Step(&solver, reference.Evaluate(time_s).pose, &hold, &schedule.statistics);
+    schedule.sliders_m.push_back(hold.sliders_m);
   }
   schedule.solve_cpu_s = systems::ThreadCpuTime() - start_s;
   return schedule;

@@ -12,6 +12,7 @@ rcdpr_add_library(systems
     framework/random_generator.cc
     framework/split_mix64.cc
     framework/system.cc
+    framework/type_name.cc
     analysis/cvode_integrator.cc
     analysis/integrator.cc
     analysis/linear_quadratic_regulator.cc
@@ -60,10 +61,12 @@ rcdpr_add_library(systems
     framework/leaf_system.h
     framework/output_port.h
     framework/periodic_event.h
+    framework/port_type.h
     framework/prerequisites.h
     framework/random_generator.h
     framework/split_mix64.h
     framework/system.h
+    framework/type_name.h
     analysis/cvode_integrator.h
     analysis/integrator.h
     analysis/linear_quadratic_regulator.h

@@ -40,6 +40,7 @@ void BindPrerequisites(py::module_& m) {
       .def_static("Time", &Prerequisites::Time)
       .def_static("ContinuousState", &Prerequisites::ContinuousState)
       .def_static("DiscreteState", &Prerequisites::DiscreteState)
+      .def_static("AbstractState", &Prerequisites::AbstractState)
       .def_static("State", &Prerequisites::State)
       .def_static("Parameters", &Prerequisites::Parameters)
       .def_static("Input", &Prerequisites::Input, py::arg("port"))
@@ -54,6 +55,8 @@ void BindPorts(py::module_& m) {
       .def("get_name", &InputPort::get_name)
       .def("get_index", &InputPort::get_index)
       .def("size", &InputPort::size)
+      .def("is_abstract", &InputPort::is_abstract)
+      .def("DescribeType", &InputPort::DescribeType)
       .def("get_system", &InputPort::get_system, py::return_value_policy::reference_internal)
       .def(
           "Eval",
@@ -73,6 +76,8 @@ void BindPorts(py::module_& m) {
       .def("get_name", &OutputPort::get_name)
       .def("get_index", &OutputPort::get_index)
       .def("size", &OutputPort::size)
+      .def("is_abstract", &OutputPort::is_abstract)
+      .def("DescribeType", &OutputPort::DescribeType)
       .def("get_system", &OutputPort::get_system, py::return_value_policy::reference_internal)
       .def(
           "Eval",
@@ -178,7 +183,9 @@ void BindLeafSystem(py::module_& m) {
       "continuous state.")
       .def(py::init_alias<std::string>(), py::arg("name"))
       .def("num_numeric_parameters", &LeafSystem::num_numeric_parameters)
+      .def("num_abstract_parameters", &LeafSystem::num_abstract_parameters)
       .def("num_abstract_states", &LeafSystem::num_abstract_states)
+      .def("num_scratch", &LeafSystem::num_scratch)
       .def(
           "DeclareVectorInputPort",
           [](LeafSystem& self, std::string name, int size) -> const InputPort& {

@@ -66,7 +66,12 @@ void Simulator::CollectEvents(Context* context) {
   const auto* leaf = dynamic_cast<const LeafSystem*>(&context->get_system());
   if (leaf == nullptr) return;
   for (const PeriodicDiscreteUpdate& event : leaf->periodic_discrete_updates()) {
-    updates_.push_back({context, &event, 0, Eigen::VectorXd(context->get_discrete_state(event.group).size())});
+    updates_.push_back({context, event.period_s, event.offset_s, &event, nullptr, 0,
+                        Eigen::VectorXd(context->get_discrete_state(event.group).size()), nullptr});
+  }
+  for (const PeriodicAbstractUpdate& event : leaf->periodic_abstract_updates()) {
+    updates_.push_back({context, event.period_s, event.offset_s, nullptr, &event, 0, Eigen::VectorXd(),
+                        context->get_abstract_state_value(event.index).Clone()});
   }
   for (const PeriodicPublish& event : leaf->periodic_publishes()) publishes_.push_back({context, &event, 0});
   for (const PublishCallback& publish : leaf->per_step_publishes()) step_publishes_.push_back({context, &publish});
@@ -80,7 +85,7 @@ void Simulator::Initialize() {
   due_.clear();
   due_.reserve(updates_.size());
   const double now_s = context_->get_time();
-  for (TimedUpdate& u : updates_) u.next_index = FirstIndexAtOrAfter(u.event->offset_s, u.event->period_s, now_s);
+  for (TimedUpdate& u : updates_) u.next_index = FirstIndexAtOrAfter(u.offset_s, u.period_s, now_s);
   for (TimedPublish& p : publishes_) p.next_index = FirstIndexAtOrAfter(p.event->offset_s, p.event->period_s, now_s);
   if (context_->num_continuous_states() > 0) {
     integrator_->Reset(*context_);
@@ -116,13 +121,12 @@ std::vector<Simulator::UpdateTiming> Simulator::GetUpdateTimings() const {
 void Simulator::ApplyDueDiscreteUpdates(double time_s) {
   due_.clear();
   for (TimedUpdate& u : updates_) {
-    if (SameInstant(PeriodicEventTime(u.event->offset_s, u.event->period_s, u.next_index), time_s)) due_.push_back(&u);
+    if (SameInstant(PeriodicEventTime(u.offset_s, u.period_s, u.next_index), time_s)) due_.push_back(&u);
   }
   // Compute every update from the pre-update state, then write them together.
   for (TimedUpdate* u : due_) {
-    u->next_value = u->leaf->get_discrete_state(u->event->group);
     const double start_s = measure_update_time_ ? ThreadCpuTime() : 0.0;
-    u->event->update(*u->leaf, u->next_value);
+    ComputeUpdate(u);
     if (measure_update_time_) {
       u->cpu_time_s += ThreadCpuTime() - start_s;
       ++u->calls;
@@ -130,10 +134,32 @@ void Simulator::ApplyDueDiscreteUpdates(double time_s) {
     ++statistics_.discrete_updates;
   }
   for (TimedUpdate* u : due_) {
-    if (u->next_value != u->leaf->get_discrete_state(u->event->group)) {
-      u->leaf->get_mutable_discrete_state(u->event->group) = u->next_value;
-    }
+    WriteUpdate(u);
     ++u->next_index;
+  }
+}
+
+void Simulator::ComputeUpdate(TimedUpdate* u) {
+  if (u->discrete != nullptr) {
+    u->next_value = u->leaf->get_discrete_state(u->discrete->group);
+    u->discrete->update(*u->leaf, u->next_value);
+    return;
+  }
+  u->next_abstract->SetFrom(u->leaf->get_abstract_state_value(u->abstract->index));
+  u->abstract->update(*u->leaf, u->next_abstract.get());
+}
+
+// Writes only what changed, so that an update that keeps its value invalidates nothing and
+// leaves the integrator running.
+void Simulator::WriteUpdate(TimedUpdate* u) {
+  if (u->discrete != nullptr) {
+    if (u->next_value != u->leaf->get_discrete_state(u->discrete->group)) {
+      u->leaf->get_mutable_discrete_state(u->discrete->group) = u->next_value;
+    }
+    return;
+  }
+  if (!u->next_abstract->Equals(u->leaf->get_abstract_state_value(u->abstract->index))) {
+    u->leaf->get_mutable_abstract_state_value(u->abstract->index).SetFrom(*u->next_abstract);
   }
 }
 
@@ -158,12 +184,12 @@ double Simulator::NextEventTime(double end_time_s) const {
   auto snap = [&](double t) {
     if (SameInstant(t, end_time_s)) next_s = t;
   };
-  for (const TimedUpdate& u : updates_) snap(PeriodicEventTime(u.event->offset_s, u.event->period_s, u.next_index));
+  for (const TimedUpdate& u : updates_) snap(PeriodicEventTime(u.offset_s, u.period_s, u.next_index));
   for (const TimedPublish& p : publishes_) snap(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index));
   auto consider = [&](double t) {
     if (t < next_s && !SameInstant(t, next_s)) next_s = t;
   };
-  for (const TimedUpdate& u : updates_) consider(PeriodicEventTime(u.event->offset_s, u.event->period_s, u.next_index));
+  for (const TimedUpdate& u : updates_) consider(PeriodicEventTime(u.offset_s, u.period_s, u.next_index));
   for (const TimedPublish& p : publishes_) consider(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index));
   return next_s;
 }

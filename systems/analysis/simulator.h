@@ -34,7 +34,8 @@ struct SimulatorStatistics {
 };
 
 // Advances a System in time. Between event times it integrates the continuous state (CVODE BDF or
-// Adams, or fixed-step RK4); at each event time it runs the periodic discrete updates due then.
+// Adams, or fixed-step RK4); at each event time it runs the periodic discrete and abstract updates
+// due then.
 //
 // Timing. Event k of a periodic event fires at offset + k * period, computed from the integer k (so
 // times never drift) and rounded to a whole nanosecond (so one instant is one double, whichever
@@ -44,8 +45,9 @@ struct SimulatorStatistics {
 // fires exactly 10,000 times in AdvanceTo(10), and advancing in pieces integrates exactly the same
 // intervals as advancing at once.
 //
-// Order at one instant. All discrete updates due at the same time read the state from before any
-// of them (simultaneous semantics), then their results are written together; so the result does
+// Order at one instant. All discrete and abstract updates due at the same time read the state from
+// before any of them (simultaneous semantics), then their results are written together, each only
+// if it changed the value; so the result does
 // not depend on an order. Updates are computed in subsystem order. Publish events see the state at
 // the end of a step: periodic publishes due then, then per-step publishes, then the monitor.
 //
@@ -95,11 +97,16 @@ class Simulator {
   std::vector<UpdateTiming> GetUpdateTimings() const;
 
  private:
+  // A periodic update of a discrete group (`discrete`) or of an abstract state (`abstract`).
   struct TimedUpdate {
     Context* leaf;
-    const PeriodicDiscreteUpdate* event;
+    double period_s;
+    double offset_s;
+    const PeriodicDiscreteUpdate* discrete;
+    const PeriodicAbstractUpdate* abstract;
     long next_index;
-    Eigen::VectorXd next_value;  // scratch: the value the update computes
+    Eigen::VectorXd next_value;                   // the value a discrete update computes
+    std::unique_ptr<AbstractValue> next_abstract;  // the value an abstract update computes
     long calls = 0;
     double cpu_time_s = 0.0;
   };
@@ -115,6 +122,8 @@ class Simulator {
 
   void CollectEvents(Context* context);
   void ApplyDueDiscreteUpdates(double time_s);
+  static void ComputeUpdate(TimedUpdate* update);
+  static void WriteUpdate(TimedUpdate* update);
   void DispatchPublishes(double time_s);
   double NextEventTime(double end_time_s) const;
 

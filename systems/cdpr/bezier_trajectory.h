@@ -20,8 +20,8 @@ struct TrajectorySample {
 // segment; scaling all times by a common factor leaves the path and scales every speed, which sets
 // the peak exactly. After the end it holds the last waypoint at rest.
 //
-// The whole curve is stored in one flat vector (see flat_data), so that a block can keep it as a
-// numeric parameter in its Context.
+// The whole curve is stored in one flat vector (see flat_data), which EvaluateFlat reads without
+// allocating.
 class BezierTrajectory {
  public:
   // Throws std::invalid_argument for fewer than 2 waypoints, coincident consecutive waypoints or a

@@ -27,7 +27,7 @@ BezierTrajectorySource::BezierTrajectorySource(const CdprModel& model, const Tra
         "BezierTrajectorySource: needs >= 2 waypoints, 0 < spacing_min <= spacing_max, peak speed > 0, "
         "0 <= workspace margin < half the frame, kappa margin < 1 and max_attempts >= 1");
   }
-  DeclareNumericParameter(Eigen::VectorXd::Zero(BezierTrajectory::FlatSize(config.num_waypoints)));
+  DeclareAbstractParameter(std::optional<BezierTrajectory>());
   const char* names[3] = {"pose", "velocity", "acceleration"};
   for (int which = 0; which < 3; ++which) {
     DeclareVectorOutputPort(
@@ -98,22 +98,29 @@ void BezierTrajectorySource::SetTrajectory(Context* context, const BezierTraject
                                 std::to_string(config_.num_waypoints) + " waypoints, got a trajectory with " +
                                 std::to_string(trajectory.num_waypoints()));
   }
-  context->SetNumericParameter(0, trajectory.flat_data());
+  context->get_mutable_abstract_parameter<std::optional<BezierTrajectory>>(0) = trajectory;
 }
 
 BezierTrajectory BezierTrajectorySource::GetTrajectory(const Context& context) const {
   ValidateContext(context, "BezierTrajectorySource::GetTrajectory");
-  return BezierTrajectory::FromFlatData(context.get_numeric_parameter(0));
+  return Trajectory(context);
 }
 
 double BezierTrajectorySource::GetDuration(const Context& context) const {
   ValidateContext(context, "BezierTrajectorySource::GetDuration");
-  const Eigen::VectorXd& data = context.get_numeric_parameter(0);
-  return data[static_cast<int>(data[0])];
+  return Trajectory(context).duration_s();
+}
+
+const BezierTrajectory& BezierTrajectorySource::Trajectory(const Context& context) const {
+  const auto& trajectory = context.get_abstract_parameter<std::optional<BezierTrajectory>>(0);
+  if (!trajectory.has_value()) {
+    throw std::logic_error("BezierTrajectorySource: " + context.DescribeSystem() + " has no trajectory");
+  }
+  return *trajectory;
 }
 
 void BezierTrajectorySource::CalcOutput(const Context& context, int which, Eigen::Ref<Eigen::VectorXd> value) const {
-  const TrajectorySample sample = BezierTrajectory::EvaluateFlat(context.get_numeric_parameter(0), context.get_time());
+  const TrajectorySample sample = Trajectory(context).Evaluate(context.get_time());
   value = which == 0 ? sample.pose : which == 1 ? sample.velocity : sample.acceleration;
 }
 

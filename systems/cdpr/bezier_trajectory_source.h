@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "systems/cdpr/bezier_trajectory.h"
 #include "systems/cdpr/cdpr_model.h"
@@ -26,7 +27,8 @@ struct TrajectoryConfig {
 // violates this is rejected. The draws come from RandomGenerator(seed) in this order, so a seed
 // gives the same reference everywhere: the first waypoint x, then y, each Uniform(margin,
 // side - margin); each next one a heading Uniform(-pi, pi), then a distance Uniform(min, max). Ports: outputs "pose", "velocity", "acceleration" (3 each, phi_d = 0;
-// depend on time and the trajectory). State: numeric parameter 0, the trajectory's flat data.
+// depend on time and the trajectory). Parameters: abstract parameter 0, the trajectory (drawn when
+// a context is created or re-seeded, so it is never empty in a context).
 class BezierTrajectorySource final : public LeafSystem {
  public:
   BezierTrajectorySource(const CdprModel& model, const TrajectoryConfig& config);
@@ -46,6 +48,7 @@ class BezierTrajectorySource final : public LeafSystem {
 
  private:
   void CalcOutput(const Context& context, int which, Eigen::Ref<Eigen::VectorXd> value) const;
+  const BezierTrajectory& Trajectory(const Context& context) const;
 
   CdprModel model_;
   TrajectoryConfig config_;

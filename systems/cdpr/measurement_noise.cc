@@ -18,7 +18,7 @@ MeasurementNoise::MeasurementNoise(const Eigen::Matrix<double, 6, 1>& sigmas, do
   DeclareVectorInputPort("pose", 3);
   DeclareVectorInputPort("velocity", 3);
   const int group = DeclareDiscreteState(6);
-  DeclareAbstractState(RandomGenerator());
+  DeclareScratch(RandomGenerator());
   for (int channel = 0; channel < 2; ++channel) {
     DeclareVectorOutputPort(
         channel == 0 ? "measured_pose" : "measured_velocity", 3,
@@ -29,12 +29,12 @@ MeasurementNoise::MeasurementNoise(const Eigen::Matrix<double, 6, 1>& sigmas, do
 }
 
 void MeasurementNoise::SetRandomState(Context* context) const {
-  context->get_mutable_abstract_state<RandomGenerator>(0) = RandomGenerator(context->get_random_seed());
+  context->get_mutable_scratch<RandomGenerator>(0) = RandomGenerator(context->get_random_seed());
   Draw(*context, context->get_mutable_discrete_state(0));
 }
 
 void MeasurementNoise::Draw(const Context& context, Eigen::Ref<Eigen::VectorXd> sample) const {
-  auto& generator = context.get_mutable_abstract_state<RandomGenerator>(0);
+  auto& generator = context.get_mutable_scratch<RandomGenerator>(0);
   for (int i = 0; i < 6; ++i) sample[i] = generator.Normal();
 }
 

@@ -12,7 +12,7 @@ namespace rcdpr::systems {
 // held; a channel with sigma 0 passes its input through exactly. Ports: inputs "pose" (3),
 // "velocity" (3); outputs "measured_pose" (3), "measured_velocity" (3), each the input plus
 // sigma .* n. State: discrete group 0, the standard-normal sample n (6, drawn in channel order
-// by RandomGenerator::Normal); abstract state 0, the RandomGenerator, seeded from the Context's
+// by RandomGenerator::Normal); scratch 0, the RandomGenerator, seeded from the Context's
 // random seed.
 class MeasurementNoise final : public LeafSystem {
  public:

@@ -43,8 +43,15 @@ std::unique_ptr<Context> Context::Clone() const {
 
 void Context::CopyOwnDataFrom(const Context& source) {
   parameters_ = source.parameters_;
+  for (std::size_t i = 0; i < abstract_parameters_.size(); ++i) {
+    abstract_parameters_[i] = source.abstract_parameters_[i]->Clone();
+  }
   for (std::size_t i = 0; i < abstract_states_.size(); ++i) abstract_states_[i] = source.abstract_states_[i]->Clone();
+  for (std::size_t i = 0; i < scratch_.size(); ++i) scratch_[i] = source.scratch_[i]->Clone();
   fixed_values_ = source.fixed_values_;
+  for (std::size_t i = 0; i < fixed_abstract_values_.size(); ++i) {
+    if (source.fixed_abstract_values_[i] != nullptr) fixed_abstract_values_[i] = source.fixed_abstract_values_[i]->Clone();
+  }
   fixed_ = source.fixed_;
   random_seed_ = source.random_seed_;
   for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->CopyOwnDataFrom(*source.children_[i]);
@@ -152,13 +159,38 @@ std::string Context::DescribeSystem() const {
   return text;
 }
 
-AbstractValue& Context::abstract_state(int index) const {
-  if (index < 0 || index >= num_abstract_states()) {
-    throw std::out_of_range("Context::get_abstract_state: " + DescribeSystem() + " has " +
-                            std::to_string(num_abstract_states()) + " abstract states, asked for index " +
-                            std::to_string(index));
+namespace {
+
+// The message is built only on failure, so that the lookup costs nothing on the hot path.
+template <class Values>
+AbstractValue& AbstractAt(const Values& values, int index, const char* caller, const char* kind,
+                          const Context& context) {
+  if (index < 0 || index >= static_cast<int>(values.size())) {
+    throw std::out_of_range(std::string(caller) + ": " + context.DescribeSystem() + " has " +
+                            std::to_string(values.size()) + " " + kind + ", asked for index " + std::to_string(index));
   }
-  return *abstract_states_[index];
+  return *values[index];
+}
+
+}  // namespace
+
+AbstractValue& Context::abstract_parameter(int index, const char* caller) const {
+  return AbstractAt(abstract_parameters_, index, caller, "abstract parameters", *this);
+}
+
+const AbstractValue& Context::get_abstract_state_value(int index) const {
+  return AbstractAt(abstract_states_, index, "Context::get_abstract_state", "abstract states", *this);
+}
+
+AbstractValue& Context::get_mutable_abstract_state_value(int index) {
+  AbstractValue& value =
+      AbstractAt(abstract_states_, index, "Context::get_mutable_abstract_state", "abstract states", *this);
+  InvalidateTicket(ticket_abstract_state_, true);
+  return value;
+}
+
+AbstractValue& Context::scratch(int index) const {
+  return AbstractAt(scratch_, index, "Context::get_scratch", "scratch values", *this);
 }
 
 void Context::CheckGroupIndex(int group, const char* caller) const {
@@ -177,9 +209,8 @@ void Context::CheckParameterIndex(int index, const char* caller) const {
   }
 }
 
-const Eigen::VectorXd& Context::EvalInput(int port) const {
+const Context& Context::FixedOwnerOfInput(int port) const {
   const internal::InputSource& source = input_sources_[port];
-  if (source.upstream != nullptr) return source.upstream->EvalLeafOutput(source.upstream_output);
   const Context& owner = *source.fixed_owner;
   if (!owner.fixed_[source.fixed_port]) {
     std::string message = "InputPort::Eval: " + system_->get_input_port(port).Describe();
@@ -188,13 +219,31 @@ const Eigen::VectorXd& Context::EvalInput(int port) const {
     }
     throw std::logic_error(message + " is neither connected nor fixed");
   }
-  return owner.fixed_values_[source.fixed_port];
+  return owner;
+}
+
+const Eigen::VectorXd& Context::EvalInput(int port) const {
+  const internal::InputSource& source = input_sources_[port];
+  if (source.upstream != nullptr) return source.upstream->EvalLeafOutput(source.upstream_output);
+  return FixedOwnerOfInput(port).fixed_values_[source.fixed_port];
+}
+
+const AbstractValue& Context::EvalAbstractInput(int port) const {
+  const internal::InputSource& source = input_sources_[port];
+  if (source.upstream != nullptr) return source.upstream->EvalLeafAbstractOutput(source.upstream_output);
+  return *FixedOwnerOfInput(port).fixed_abstract_values_[source.fixed_port];
 }
 
 const Eigen::VectorXd& Context::EvalOutput(int port) const {
   if (leaf_ != nullptr) return EvalLeafOutput(port);
   const internal::OutputSource& source = output_sources_[port];
   return source.leaf->EvalLeafOutput(source.output);
+}
+
+const AbstractValue& Context::EvalAbstractOutput(int port) const {
+  if (leaf_ != nullptr) return EvalLeafAbstractOutput(port);
+  const internal::OutputSource& source = output_sources_[port];
+  return source.leaf->EvalLeafAbstractOutput(source.output);
 }
 
 const Eigen::VectorXd& Context::EvalLeafOutput(int port) const {
@@ -206,19 +255,38 @@ const Eigen::VectorXd& Context::EvalLeafOutput(int port) const {
   return entry.value;
 }
 
-void Context::FixInput(int port, const Eigen::Ref<const Eigen::VectorXd>& value) {
-  if (!fixable_[port]) {
-    // Explain at the level of the diagram that holds this system.
-    const System& parent = *parent_->system_;
-    const SubsystemInputSource source = parent.GetSubsystemInputSource(index_in_parent_, port);
-    const std::string where =
-        source.kind == SubsystemInputSource::Kind::kSubsystemOutput
-            ? "it is connected to " + parent.get_subsystem(source.subsystem).get_output_port(source.port).Describe()
-            : "it is exported as " + parent.get_input_port(source.port).Describe() + "; fix that port instead";
-    throw std::logic_error("InputPort::FixValue: cannot fix " + system_->get_input_port(port).Describe() + ": " +
-                           where);
+const AbstractValue& Context::EvalLeafAbstractOutput(int port) const {
+  internal::CacheEntry& entry = cache_[port];
+  if (!entry.valid) {
+    leaf_->CalcAbstractOutput(*this, port, entry.abstract_value.get());
+    entry.valid = true;
   }
+  return *entry.abstract_value;
+}
+
+void Context::CheckFixable(int port, const char* caller) const {
+  if (fixable_[port]) return;
+  // Explain at the level of the diagram that holds this system.
+  const System& parent = *parent_->system_;
+  const SubsystemInputSource source = parent.GetSubsystemInputSource(index_in_parent_, port);
+  const std::string where =
+      source.kind == SubsystemInputSource::Kind::kSubsystemOutput
+          ? "it is connected to " + parent.get_subsystem(source.subsystem).get_output_port(source.port).Describe()
+          : "it is exported as " + parent.get_input_port(source.port).Describe() + "; fix that port instead";
+  throw std::logic_error(std::string(caller) + ": cannot fix " + system_->get_input_port(port).Describe() + ": " +
+                         where);
+}
+
+void Context::FixInput(int port, const Eigen::Ref<const Eigen::VectorXd>& value) {
+  CheckFixable(port, "InputPort::FixValue");
   fixed_values_[port] = value;
+  fixed_[port] = true;
+  InvalidateTicket(ticket_fixed_inputs_[port], true);
+}
+
+void Context::FixAbstractInput(int port, const AbstractValue& value) {
+  CheckFixable(port, "InputPort::FixAbstractValue");
+  fixed_abstract_values_[port]->SetFrom(value);
   fixed_[port] = true;
   InvalidateTicket(ticket_fixed_inputs_[port], true);
 }

@@ -21,9 +21,11 @@ namespace internal {
 
 class ContextTreeBuilder;
 
-// One output value of one leaf system in one Context.
+// One output value of one leaf system in one Context: `value` for a vector port, `abstract_value`
+// for an abstract one.
 struct CacheEntry {
   Eigen::VectorXd value;
+  std::unique_ptr<AbstractValue> abstract_value;
   bool valid = false;
 };
 
@@ -52,8 +54,9 @@ struct Ticket {
 
 }  // namespace internal
 
-// All run-time data of one System: time, continuous state, discrete state groups, numeric
-// parameters, abstract state, fixed input values, the random seed and the output cache. A Context
+// All run-time data of one System: time, continuous state, discrete state groups, abstract state,
+// numeric and abstract parameters, scratch, fixed input values, the random seed and the output
+// cache. A Context
 // of a Diagram is a tree of subcontexts, one per subsystem; state is stored once, contiguously, in
 // the root, and each subcontext views its slice. A System is const and shared; each simulation
 // (each thread) has its own Context.
@@ -69,9 +72,9 @@ class Context {
   const System& get_system() const { return *system_; }
   bool is_root() const { return parent_ == nullptr; }
 
-  // A deep, independent copy of this root context: time, continuous and discrete state, numeric
-  // parameters, abstract state (random engines included, so that a branch draws the numbers the
-  // original would), fixed input values and random seeds, in a context built afresh for the same
+  // A deep, independent copy of this root context: time, continuous, discrete and abstract state,
+  // numeric and abstract parameters, scratch (random engines included, so that a branch draws the
+  // numbers the original would), fixed input values and random seeds, in a context built afresh for the same
   // system. The cache is not copied: every cached output of the copy starts invalid and is
   // recomputed on demand, to the same values. Throws std::logic_error for a subcontext (its data
   // lives in its root). A Simulator can take the copy and continue from it.
@@ -100,17 +103,48 @@ class Context {
   Eigen::VectorXd& get_mutable_numeric_parameter(int index);
   void SetNumericParameter(int index, const Eigen::Ref<const Eigen::VectorXd>& value);
 
-  // Abstract state exists on leaf contexts. It holds bookkeeping that no output or derivative
-  // depends on (logs, random engines, solver workspaces), so it is never part of caching and is
-  // mutable through a const Context: event callbacks, which see a const Context, update it.
+  // Abstract parameters exist on leaf contexts: values of any C++ type (a trajectory, a map), part
+  // of what Prerequisites::Parameters() covers. Mutable access counts as a change.
+  int num_abstract_parameters() const { return static_cast<int>(abstract_parameters_.size()); }
+  template <class T>
+  const T& get_abstract_parameter(int index) const {
+    return abstract_parameter(index, "Context::get_abstract_parameter").get_value<T>();
+  }
+  template <class T>
+  T& get_mutable_abstract_parameter(int index) {
+    AbstractValue& value = abstract_parameter(index, "Context::get_mutable_abstract_parameter");
+    InvalidateTicket(ticket_parameters_, true);
+    return value.get_mutable_value<T>();
+  }
+
+  // Abstract state exists on leaf contexts: state of any C++ type, cached like the rest of the
+  // state (what declares Prerequisites::AbstractState() is recomputed after it changed) and
+  // changed only through a mutable Context: by the user, or by a periodic abstract update (see
+  // LeafSystem::DeclarePeriodicAbstractUpdate). Mutable access counts as a change.
   int num_abstract_states() const { return static_cast<int>(abstract_states_.size()); }
   template <class T>
   const T& get_abstract_state(int index) const {
-    return abstract_state(index).get_value<T>();
+    return get_abstract_state_value(index).get_value<T>();
   }
   template <class T>
-  T& get_mutable_abstract_state(int index) const {
-    return abstract_state(index).get_mutable_value<T>();
+  T& get_mutable_abstract_state(int index) {
+    return get_mutable_abstract_state_value(index).get_mutable_value<T>();
+  }
+  const AbstractValue& get_abstract_state_value(int index) const;
+  AbstractValue& get_mutable_abstract_state_value(int index);
+
+  // Scratch exists on leaf contexts: per-context working memory of a system's callbacks (logs,
+  // solver workspaces with their warm starts, random engines whose draws an update writes into
+  // state). It is not state: nothing is cached on it, it is mutable through a const Context (event
+  // callbacks see one), and an output or derivative must not depend on what it holds.
+  int num_scratch() const { return static_cast<int>(scratch_.size()); }
+  template <class T>
+  const T& get_scratch(int index) const {
+    return scratch(index).get_value<T>();
+  }
+  template <class T>
+  T& get_mutable_scratch(int index) const {
+    return scratch(index).get_mutable_value<T>();
   }
 
   // The seed from which this context's random systems draw; setting it on a diagram context
@@ -142,15 +176,24 @@ class Context {
   // subcontexts') from `source`, a context of the same system at the same place in its tree.
   void CopyOwnDataFrom(const Context& source);
 
-  // Abstract state is mutable through a const Context (see above).
-  AbstractValue& abstract_state(int index) const;
+  AbstractValue& abstract_parameter(int index, const char* caller) const;
+  // Scratch is mutable through a const Context (see above).
+  AbstractValue& scratch(int index) const;
   void CheckGroupIndex(int group, const char* caller) const;
   void CheckParameterIndex(int index, const char* caller) const;
 
   const Eigen::VectorXd& EvalInput(int port) const;
   const Eigen::VectorXd& EvalOutput(int port) const;
   const Eigen::VectorXd& EvalLeafOutput(int port) const;
+  const AbstractValue& EvalAbstractInput(int port) const;
+  const AbstractValue& EvalAbstractOutput(int port) const;
+  const AbstractValue& EvalLeafAbstractOutput(int port) const;
+  // The context whose fixed value input `port` reads; throws when the port is neither connected
+  // nor fixed.
+  const Context& FixedOwnerOfInput(int port) const;
   void FixInput(int port, const Eigen::Ref<const Eigen::VectorXd>& value);
+  void FixAbstractInput(int port, const AbstractValue& value);
+  void CheckFixable(int port, const char* caller) const;
 
   void InvalidateTicket(int ticket, bool counts_as_outside_change);
   void InvalidateContinuousState();
@@ -185,13 +228,16 @@ class Context {
 
   // Leaf data.
   std::vector<Eigen::VectorXd> parameters_;
+  std::vector<std::unique_ptr<AbstractValue>> abstract_parameters_;
   std::vector<std::unique_ptr<AbstractValue>> abstract_states_;
+  std::vector<std::unique_ptr<AbstractValue>> scratch_;
   mutable std::vector<internal::CacheEntry> cache_;
 
   // Inputs and outputs, resolved through the diagram tree.
   std::vector<internal::InputSource> input_sources_;
   std::vector<internal::OutputSource> output_sources_;  // diagram contexts only
   std::vector<Eigen::VectorXd> fixed_values_;
+  std::vector<std::unique_ptr<AbstractValue>> fixed_abstract_values_;  // null for vector ports
   std::vector<char> fixed_;
   std::vector<char> fixable_;
 
@@ -199,6 +245,7 @@ class Context {
   int ticket_continuous_ = -1;
   int ticket_discrete_ = -1;
   int ticket_parameters_ = -1;
+  int ticket_abstract_state_ = -1;
   std::vector<int> ticket_fixed_inputs_;
 
   std::uint64_t random_seed_ = 0;

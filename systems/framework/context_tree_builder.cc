@@ -7,6 +7,13 @@
 #include "systems/framework/system.h"
 
 namespace rcdpr::systems::internal {
+namespace {
+
+// The tickets of each context, consecutive from its continuous-state ticket: continuous state,
+// discrete state, parameters (numeric and abstract), abstract state.
+constexpr int kTicketsPerContext = 4;
+
+}  // namespace
 
 // The dependency graph of one context tree. Nodes are the cached outputs of every leaf and the
 // time derivatives of every leaf with continuous state; tickets seed it; an edge runs from a
@@ -82,10 +89,17 @@ void ContextTreeBuilder::DependencyGraph::LayOutState() {
       discrete_offset += size;
     }
     leaf->parameters_.resize(system.num_numeric_parameters());
+    leaf->abstract_parameters_.resize(system.num_abstract_parameters());
     leaf->abstract_states_.resize(system.num_abstract_states());
+    leaf->scratch_.resize(system.num_scratch());
     leaf->cache_.resize(system.num_output_ports());
     for (int o = 0; o < system.num_output_ports(); ++o) {
-      leaf->cache_[o].value = Eigen::VectorXd::Zero(system.get_output_port(o).size());
+      const OutputPort& port = system.get_output_port(o);
+      if (port.is_abstract()) {
+        leaf->cache_[o].abstract_value = port.abstract_model().Clone();
+      } else {
+        leaf->cache_[o].value = Eigen::VectorXd::Zero(port.size());
+      }
     }
   }
   root_->continuous_storage_ = Eigen::VectorXd::Zero(continuous_offset);
@@ -115,10 +129,16 @@ void ContextTreeBuilder::DependencyGraph::ResolvePorts() {
     const System& system = *context->system_;
     const int num_inputs = system.num_input_ports();
     context->fixed_values_.resize(num_inputs);
+    context->fixed_abstract_values_.resize(num_inputs);
     context->fixed_.assign(num_inputs, 0);
     context->fixable_.assign(num_inputs, 0);
     for (int p = 0; p < num_inputs; ++p) {
-      context->fixed_values_[p] = Eigen::VectorXd::Zero(system.get_input_port(p).size());
+      const InputPort& port = system.get_input_port(p);
+      if (port.is_abstract()) {
+        context->fixed_abstract_values_[p] = port.abstract_model().Clone();
+      } else {
+        context->fixed_values_[p] = Eigen::VectorXd::Zero(port.size());
+      }
       bool fixable = context->parent_ == nullptr;
       if (!fixable) {
         const SubsystemInputSource source =
@@ -173,7 +193,8 @@ void ContextTreeBuilder::DependencyGraph::CreateTickets() {
     context->ticket_continuous_ = static_cast<int>(ticket_seeds_.size());
     context->ticket_discrete_ = context->ticket_continuous_ + 1;
     context->ticket_parameters_ = context->ticket_continuous_ + 2;
-    ticket_seeds_.resize(ticket_seeds_.size() + 3);
+    context->ticket_abstract_state_ = context->ticket_continuous_ + 3;
+    ticket_seeds_.resize(ticket_seeds_.size() + kTicketsPerContext);
     for (int p = 0; p < context->system_->num_input_ports(); ++p) {
       context->ticket_fixed_inputs_.push_back(static_cast<int>(ticket_seeds_.size()));
       ticket_seeds_.emplace_back();
@@ -206,7 +227,8 @@ void ContextTreeBuilder::DependencyGraph::SeedLeafTickets() {
     const LeafSystem& system = Leaf(leaf);
     // Time derivatives depend on everything.
     const int derivative = DerivativeNode(leaf);
-    for (int ticket : {0, leaf->ticket_continuous_, leaf->ticket_discrete_, leaf->ticket_parameters_}) {
+    for (int ticket : {0, leaf->ticket_continuous_, leaf->ticket_discrete_, leaf->ticket_parameters_,
+                       leaf->ticket_abstract_state_}) {
       if (derivative >= 0) ticket_seeds_[ticket].push_back(derivative);
     }
     for (int o = 0; o < system.num_output_ports(); ++o) {
@@ -216,6 +238,7 @@ void ContextTreeBuilder::DependencyGraph::SeedLeafTickets() {
       if (prerequisites.continuous_state()) ticket_seeds_[leaf->ticket_continuous_].push_back(node);
       if (prerequisites.discrete_state()) ticket_seeds_[leaf->ticket_discrete_].push_back(node);
       if (prerequisites.parameters()) ticket_seeds_[leaf->ticket_parameters_].push_back(node);
+      if (prerequisites.abstract_state()) ticket_seeds_[leaf->ticket_abstract_state_].push_back(node);
     }
     for (int p = 0; p < system.num_input_ports(); ++p) {
       const InputSource& source = leaf->input_sources_[p];
@@ -229,11 +252,12 @@ void ContextTreeBuilder::DependencyGraph::SeedLeafTickets() {
       }
     }
   }
-  // A diagram's state and parameter tickets cover all of its leaves.
+  // A diagram's state and parameter tickets (the context's kTicketsPerContext consecutive tickets)
+  // cover all of its leaves.
   for (auto it = contexts_.rbegin(); it != contexts_.rend(); ++it) {
     Context* context = *it;
     for (const auto& child : context->children_) {
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < kTicketsPerContext; ++k) {
         const auto& from = ticket_seeds_[child->ticket_continuous_ + k];
         auto& to = ticket_seeds_[context->ticket_continuous_ + k];
         to.insert(to.end(), from.begin(), from.end());
@@ -273,9 +297,15 @@ void ContextTreeBuilder::ResetLeaf(Context* leaf) {
   for (int i = 0; i < system.num_numeric_parameters(); ++i) {
     leaf->get_mutable_numeric_parameter(i) = system.default_numeric_parameter(i);
   }
+  for (int i = 0; i < system.num_abstract_parameters(); ++i) {
+    leaf->abstract_parameters_[i] = system.abstract_parameter_model(i).Clone();
+  }
+  if (system.num_abstract_parameters() > 0) leaf->InvalidateTicket(leaf->ticket_parameters_, true);
   for (int i = 0; i < system.num_abstract_states(); ++i) {
     leaf->abstract_states_[i] = system.abstract_state_model(i).Clone();
   }
+  if (system.num_abstract_states() > 0) leaf->InvalidateTicket(leaf->ticket_abstract_state_, true);
+  for (int i = 0; i < system.num_scratch(); ++i) leaf->scratch_[i] = system.scratch_model(i).Clone();
 }
 
 void ContextTreeBuilder::ResetToDefaults(Context* context) {

@@ -30,13 +30,30 @@ const Eigen::VectorXd& LeafSystem::default_numeric_parameter(int index) const {
   return default_parameters_[index];
 }
 
-const AbstractValue& LeafSystem::abstract_state_model(int index) const {
-  if (index < 0 || index >= num_abstract_states()) {
-    throw std::out_of_range("LeafSystem::abstract_state_model: system '" + get_name() + "' has " +
-                            std::to_string(num_abstract_states()) + " abstract states, asked for index " +
-                            std::to_string(index));
+namespace {
+
+const AbstractValue& ModelAt(const std::vector<std::unique_ptr<AbstractValue>>& models, int index, const char* caller,
+                             const char* kind, const std::string& system) {
+  if (index < 0 || index >= static_cast<int>(models.size())) {
+    throw std::out_of_range(std::string(caller) + ": system '" + system + "' has " + std::to_string(models.size()) +
+                            " " + kind + ", asked for index " + std::to_string(index));
   }
-  return *abstract_models_[index];
+  return *models[index];
+}
+
+}  // namespace
+
+const AbstractValue& LeafSystem::abstract_parameter_model(int index) const {
+  return ModelAt(abstract_parameter_models_, index, "LeafSystem::abstract_parameter_model", "abstract parameters",
+                 get_name());
+}
+
+const AbstractValue& LeafSystem::abstract_state_model(int index) const {
+  return ModelAt(abstract_state_models_, index, "LeafSystem::abstract_state_model", "abstract states", get_name());
+}
+
+const AbstractValue& LeafSystem::scratch_model(int index) const {
+  return ModelAt(scratch_models_, index, "LeafSystem::scratch_model", "scratch values", get_name());
 }
 
 const Prerequisites& LeafSystem::output_prerequisites(int output) const {
@@ -46,6 +63,10 @@ const Prerequisites& LeafSystem::output_prerequisites(int output) const {
 
 void LeafSystem::CalcOutput(const Context& context, int output, Eigen::Ref<Eigen::VectorXd> value) const {
   output_calcs_[output](context, value);
+}
+
+void LeafSystem::CalcAbstractOutput(const Context& context, int output, AbstractValue* value) const {
+  abstract_output_calcs_[output](context, value);
 }
 
 void LeafSystem::DoCalcTimeDerivatives(const Context& /*context*/, Eigen::Ref<Eigen::VectorXd> /*derivatives*/) const {
@@ -62,14 +83,30 @@ const InputPort& LeafSystem::DeclareVectorInputPort(std::string name, int size) 
 
 const OutputPort& LeafSystem::DeclareVectorOutputPort(std::string name, int size, OutputCalc calc,
                                                       Prerequisites prerequisites) {
-  if (!calc) {
-    throw std::invalid_argument("LeafSystem::DeclareVectorOutputPort: output port '" + name + "' of system '" +
-                                get_name() + "' has no calc function");
-  }
+  if (!calc) ThrowNoCalc(name);
   const OutputPort& port = AddOutputPort(std::move(name), size);
   output_calcs_.push_back(std::move(calc));
+  abstract_output_calcs_.emplace_back();
   output_prerequisites_.push_back(std::move(prerequisites));
   return port;
+}
+
+const OutputPort& LeafSystem::DeclareAbstractOutputPortValue(std::string name, std::shared_ptr<const AbstractValue> model,
+                                                             AbstractOutputCalc calc, Prerequisites prerequisites) {
+  const OutputPort& port = AddAbstractOutputPort(std::move(name), std::move(model));
+  output_calcs_.emplace_back();
+  abstract_output_calcs_.push_back(std::move(calc));
+  output_prerequisites_.push_back(std::move(prerequisites));
+  return port;
+}
+
+void LeafSystem::ThrowNoCalc(const std::string& port_name) const {
+  throw std::invalid_argument("LeafSystem::Declare*OutputPort: output port '" + port_name + "' of system '" +
+                              get_name() + "' has no calc function");
+}
+
+void LeafSystem::ThrowNoUpdate(const char* caller) const {
+  throw std::invalid_argument(std::string(caller) + ": system '" + get_name() + "' gave no update callback");
 }
 
 void LeafSystem::DeclareContinuousState(int size) {
@@ -106,11 +143,6 @@ int LeafSystem::DeclareNumericParameter(const Eigen::VectorXd& default_value) {
   return num_numeric_parameters() - 1;
 }
 
-int LeafSystem::DeclareAbstractStateValue(std::unique_ptr<AbstractValue> model) {
-  abstract_models_.push_back(std::move(model));
-  return num_abstract_states() - 1;
-}
-
 void LeafSystem::CheckPeriod(double period_s, double offset_s, const char* caller) const {
   if (!(std::isfinite(period_s) && period_s > 0.0) || !(std::isfinite(offset_s) && offset_s >= 0.0)) {
     throw std::invalid_argument(std::string(caller) + ": system '" + get_name() +
@@ -129,11 +161,22 @@ void LeafSystem::DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
                              " of system '" + get_name() + "' already has an update event");
     }
   }
-  if (!update) {
-    throw std::invalid_argument("LeafSystem::DeclarePeriodicDiscreteUpdate: system '" + get_name() +
-                                "' gave no update callback");
-  }
+  if (!update) ThrowNoUpdate("LeafSystem::DeclarePeriodicDiscreteUpdate");
   discrete_updates_.push_back({period_s, offset_s, group, std::move(update)});
+}
+
+void LeafSystem::DeclarePeriodicAbstractUpdate(double period_s, double offset_s, int index,
+                                               AbstractUpdateCallback update) {
+  CheckPeriod(period_s, offset_s, "LeafSystem::DeclarePeriodicAbstractUpdate");
+  abstract_state_model(index);
+  for (const auto& existing : abstract_updates_) {
+    if (existing.index == index) {
+      throw std::logic_error("LeafSystem::DeclarePeriodicAbstractUpdate: abstract state " + std::to_string(index) +
+                             " of system '" + get_name() + "' already has an update event");
+    }
+  }
+  if (!update) ThrowNoUpdate("LeafSystem::DeclarePeriodicAbstractUpdate");
+  abstract_updates_.push_back({period_s, offset_s, index, std::move(update)});
 }
 
 void LeafSystem::DeclarePeriodicPublish(double period_s, double offset_s, PublishCallback publish) {

@@ -14,18 +14,23 @@
 
 namespace rcdpr::systems {
 
-// The base class of every block users write. In its constructor a subclass declares its ports,
-// state, parameters and events (the Declare* methods, usable only there); it implements the
-// computations as const callbacks that read a Context. Outputs are cached per Context and
-// recomputed only when one of their declared Prerequisites changed.
+// The base class of every block users write. In its constructor a subclass declares its ports
+// (vector or abstract), state (continuous, discrete, abstract), parameters (numeric, abstract),
+// scratch and events (the Declare* methods, usable only there); it implements the computations as
+// const callbacks that read a Context. Outputs are cached per Context and recomputed only when one
+// of their declared Prerequisites changed.
 class LeafSystem : public System {
  public:
   using OutputCalc = std::function<void(const Context&, Eigen::Ref<Eigen::VectorXd>)>;
+  // Computes an abstract output into the value cached for it (of the port's type).
+  using AbstractOutputCalc = std::function<void(const Context&, AbstractValue*)>;
 
   int num_continuous_states() const final { return static_cast<int>(default_continuous_state_.size()); }
   int num_discrete_state_groups() const final { return static_cast<int>(default_discrete_states_.size()); }
   int num_numeric_parameters() const { return static_cast<int>(default_parameters_.size()); }
-  int num_abstract_states() const { return static_cast<int>(abstract_models_.size()); }
+  int num_abstract_parameters() const { return static_cast<int>(abstract_parameter_models_.size()); }
+  int num_abstract_states() const { return static_cast<int>(abstract_state_models_.size()); }
+  int num_scratch() const { return static_cast<int>(scratch_models_.size()); }
 
   bool HasDirectFeedthrough(int input, int output) const final;
 
@@ -33,14 +38,19 @@ class LeafSystem : public System {
   const Eigen::VectorXd& default_continuous_state() const { return default_continuous_state_; }
   const Eigen::VectorXd& default_discrete_state(int group) const;
   const Eigen::VectorXd& default_numeric_parameter(int index) const;
+  const AbstractValue& abstract_parameter_model(int index) const;
   const AbstractValue& abstract_state_model(int index) const;
+  const AbstractValue& scratch_model(int index) const;
   const Prerequisites& output_prerequisites(int output) const;
   const std::vector<PeriodicDiscreteUpdate>& periodic_discrete_updates() const { return discrete_updates_; }
+  const std::vector<PeriodicAbstractUpdate>& periodic_abstract_updates() const { return abstract_updates_; }
   const std::vector<PeriodicPublish>& periodic_publishes() const { return periodic_publishes_; }
   const std::vector<PublishCallback>& per_step_publishes() const { return per_step_publishes_; }
 
-  // Computes output `output` into `value` (sized already). Called by the Context's cache.
+  // Computes vector output `output` into `value` (sized already). Called by the Context's cache.
   void CalcOutput(const Context& context, int output, Eigen::Ref<Eigen::VectorXd> value) const;
+  // Computes abstract output `output` into `value` (of the port's type).
+  void CalcAbstractOutput(const Context& context, int output, AbstractValue* value) const;
   // The hook behind CalcTimeDerivatives; the default throws (for systems with continuous state
   // that forgot to implement it).
   virtual void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const;
@@ -65,6 +75,25 @@ class LeafSystem : public System {
         std::move(prerequisites));
   }
 
+  // An input port carrying values of type T; `model` is the value a fixed input starts from.
+  template <class T>
+  const InputPort& DeclareAbstractInputPort(std::string name, T model) {
+    return AddAbstractInputPort(std::move(name), std::make_shared<const Value<T>>(std::move(model)));
+  }
+  // An output port carrying values of type T: each Context caches one, starting as a copy of
+  // `model`, which `calc` overwrites (so a T that holds storage keeps it between evaluations).
+  template <class T>
+  const OutputPort& DeclareAbstractOutputPort(std::string name, T model, std::function<void(const Context&, T*)> calc,
+                                              Prerequisites prerequisites = Prerequisites::Everything()) {
+    if (!calc) ThrowNoCalc(name);
+    return DeclareAbstractOutputPortValue(
+        std::move(name), std::make_shared<const Value<T>>(std::move(model)),
+        [calc = std::move(calc)](const Context& context, AbstractValue* value) {
+          calc(context, &value->get_mutable_value<T>());
+        },
+        std::move(prerequisites));
+  }
+
   void DeclareContinuousState(int size);
   void DeclareContinuousState(const Eigen::VectorXd& initial_state);
   // Returns the index of the new group.
@@ -72,10 +101,25 @@ class LeafSystem : public System {
   int DeclareDiscreteState(const Eigen::VectorXd& initial_state);
   // Returns the index of the new parameter.
   int DeclareNumericParameter(const Eigen::VectorXd& default_value);
-  // Returns the index of the new abstract state; each Context starts with a copy of `model`.
+  // Returns the index of the new abstract parameter; each Context starts with a copy of `model`.
+  template <class T>
+  int DeclareAbstractParameter(T model) {
+    abstract_parameter_models_.push_back(std::make_unique<Value<T>>(std::move(model)));
+    return num_abstract_parameters() - 1;
+  }
+  // Returns the index of the new abstract state (see Context::get_abstract_state); each Context
+  // starts with a copy of `model`.
   template <class T>
   int DeclareAbstractState(T model) {
-    return DeclareAbstractStateValue(std::make_unique<Value<T>>(std::move(model)));
+    abstract_state_models_.push_back(std::make_unique<Value<T>>(std::move(model)));
+    return num_abstract_states() - 1;
+  }
+  // Returns the index of the new scratch value (see Context::get_scratch); each Context starts
+  // with a copy of `model`.
+  template <class T>
+  int DeclareScratch(T model) {
+    scratch_models_.push_back(std::make_unique<Value<T>>(std::move(model)));
+    return num_scratch() - 1;
   }
 
   // Updates discrete group `group` at offset_s + k * period_s (k = 0, 1, ...). Each group is
@@ -90,21 +134,42 @@ class LeafSystem : public System {
                                     (self->*update)(context, next);
                                   });
   }
+  // Updates abstract state `index` (of type T) at offset_s + k * period_s, with the discrete
+  // updates' simultaneous semantics. The new value is written (and what depends on it
+  // invalidated) only when it differs from the old one by T's operator== (always, for a T without
+  // one). Each abstract state is updated by one event at most.
+  void DeclarePeriodicAbstractUpdate(double period_s, double offset_s, int index, AbstractUpdateCallback update);
+  template <class T>
+  void DeclarePeriodicAbstractUpdate(double period_s, double offset_s, int index,
+                                     std::function<void(const Context&, T*)> update) {
+    if (!update) ThrowNoUpdate("LeafSystem::DeclarePeriodicAbstractUpdate");
+    DeclarePeriodicAbstractUpdate(period_s, offset_s, index,
+                                  [update = std::move(update)](const Context& context, AbstractValue* next) {
+                                    update(context, &next->get_mutable_value<T>());
+                                  });
+  }
   void DeclarePeriodicPublish(double period_s, double offset_s, PublishCallback publish);
   // Publishes at the end of every simulator step (and once at Simulator::Initialize).
   void DeclarePerStepPublish(PublishCallback publish);
 
  private:
-  int DeclareAbstractStateValue(std::unique_ptr<AbstractValue> model);
+  const OutputPort& DeclareAbstractOutputPortValue(std::string name, std::shared_ptr<const AbstractValue> model,
+                                                  AbstractOutputCalc calc, Prerequisites prerequisites);
   void CheckPeriod(double period_s, double offset_s, const char* caller) const;
+  [[noreturn]] void ThrowNoCalc(const std::string& port_name) const;
+  [[noreturn]] void ThrowNoUpdate(const char* caller) const;
 
   Eigen::VectorXd default_continuous_state_;
   std::vector<Eigen::VectorXd> default_discrete_states_;
   std::vector<Eigen::VectorXd> default_parameters_;
-  std::vector<std::unique_ptr<AbstractValue>> abstract_models_;
-  std::vector<OutputCalc> output_calcs_;
+  std::vector<std::unique_ptr<AbstractValue>> abstract_parameter_models_;
+  std::vector<std::unique_ptr<AbstractValue>> abstract_state_models_;
+  std::vector<std::unique_ptr<AbstractValue>> scratch_models_;
+  std::vector<OutputCalc> output_calcs_;                 // empty for abstract ports
+  std::vector<AbstractOutputCalc> abstract_output_calcs_;  // empty for vector ports
   std::vector<Prerequisites> output_prerequisites_;
   std::vector<PeriodicDiscreteUpdate> discrete_updates_;
+  std::vector<PeriodicAbstractUpdate> abstract_updates_;
   std::vector<PeriodicPublish> periodic_publishes_;
   std::vector<PublishCallback> per_step_publishes_;
 };

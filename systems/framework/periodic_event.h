@@ -6,11 +6,15 @@
 
 namespace rcdpr::systems {
 
+class AbstractValue;
 class Context;
 
 // The callback of a periodic discrete update: reads the (pre-update) context and writes the next
 // value of one discrete state group into `next`, which holds the current value on entry.
 using DiscreteUpdateCallback = std::function<void(const Context&, Eigen::Ref<Eigen::VectorXd> next)>;
+// The callback of a periodic abstract update: reads the (pre-update) context and writes the next
+// value of one abstract state into `next`, which holds the current value on entry.
+using AbstractUpdateCallback = std::function<void(const Context&, AbstractValue* next)>;
 // The callback of a publish event: observes the context (logging, printing); never changes state.
 using PublishCallback = std::function<void(const Context&)>;
 
@@ -20,6 +24,14 @@ struct PeriodicDiscreteUpdate {
   double offset_s;
   int group;
   DiscreteUpdateCallback update;
+};
+
+// An update of one abstract state at times offset_s + k * period_s.
+struct PeriodicAbstractUpdate {
+  double period_s;
+  double offset_s;
+  int index;
+  AbstractUpdateCallback update;
 };
 
 // A publish event at times offset_s + k * period_s.

@@ -24,6 +24,12 @@ Prerequisites Prerequisites::DiscreteState() {
   return p;
 }
 
+Prerequisites Prerequisites::AbstractState() {
+  Prerequisites p;
+  p.abstract_state_ = true;
+  return p;
+}
+
 Prerequisites Prerequisites::Parameters() {
   Prerequisites p;
   p.parameters_ = true;
@@ -55,6 +61,7 @@ Prerequisites Prerequisites::operator|(const Prerequisites& other) const {
   p.time_ = time_ || other.time_;
   p.continuous_state_ = continuous_state_ || other.continuous_state_;
   p.discrete_state_ = discrete_state_ || other.discrete_state_;
+  p.abstract_state_ = abstract_state_ || other.abstract_state_;
   p.parameters_ = parameters_ || other.parameters_;
   p.all_inputs_ = all_inputs_ || other.all_inputs_;
   p.inputs_.insert(p.inputs_.end(), other.inputs_.begin(), other.inputs_.end());

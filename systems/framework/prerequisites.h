@@ -14,7 +14,9 @@ class Prerequisites {
   static Prerequisites Time();
   static Prerequisites ContinuousState();
   static Prerequisites DiscreteState();
-  static Prerequisites State() { return ContinuousState() | DiscreteState(); }
+  static Prerequisites AbstractState();
+  static Prerequisites State() { return ContinuousState() | DiscreteState() | AbstractState(); }
+  // Numeric and abstract parameters.
   static Prerequisites Parameters();
   static Prerequisites Input(int port);
   static Prerequisites AllInputs();
@@ -26,6 +28,7 @@ class Prerequisites {
   bool time() const { return time_; }
   bool continuous_state() const { return continuous_state_; }
   bool discrete_state() const { return discrete_state_; }
+  bool abstract_state() const { return abstract_state_; }
   bool parameters() const { return parameters_; }
   bool all_inputs() const { return all_inputs_; }
   // True when the value depends on input port `port` (direct feedthrough from it).
@@ -35,6 +38,7 @@ class Prerequisites {
   bool time_ = false;
   bool continuous_state_ = false;
   bool discrete_state_ = false;
+  bool abstract_state_ = false;
   bool parameters_ = false;
   bool all_inputs_ = false;
   std::vector<int> inputs_;

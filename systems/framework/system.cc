@@ -117,12 +117,24 @@ const InputPort& System::AddInputPort(std::string name, int size) {
     throw std::invalid_argument("System::AddInputPort: input port '" + name + "' of system '" + name_ +
                                 "' must have size >= 0, got " + std::to_string(size));
   }
+  return AddInputPortOfType(std::move(name), size, nullptr);
+}
+
+const InputPort& System::AddAbstractInputPort(std::string name, std::shared_ptr<const AbstractValue> model) {
+  if (model == nullptr) {
+    throw std::invalid_argument("System::AddAbstractInputPort: input port '" + name + "' of system '" + name_ +
+                                "' needs a model value");
+  }
+  return AddInputPortOfType(std::move(name), 0, std::move(model));
+}
+
+const InputPort& System::AddInputPortOfType(std::string name, int size, std::shared_ptr<const AbstractValue> model) {
   for (const auto& port : input_ports_) {
     if (port->get_name() == name) {
       throw std::invalid_argument("System::AddInputPort: system '" + name_ + "' already has an input port '" + name + "'");
     }
   }
-  input_ports_.push_back(std::make_unique<InputPort>(this, num_input_ports(), std::move(name), size));
+  input_ports_.push_back(std::make_unique<InputPort>(this, num_input_ports(), std::move(name), size, std::move(model)));
   return *input_ports_.back();
 }
 
@@ -131,12 +143,24 @@ const OutputPort& System::AddOutputPort(std::string name, int size) {
     throw std::invalid_argument("System::AddOutputPort: output port '" + name + "' of system '" + name_ +
                                 "' must have size >= 0, got " + std::to_string(size));
   }
+  return AddOutputPortOfType(std::move(name), size, nullptr);
+}
+
+const OutputPort& System::AddAbstractOutputPort(std::string name, std::shared_ptr<const AbstractValue> model) {
+  if (model == nullptr) {
+    throw std::invalid_argument("System::AddAbstractOutputPort: output port '" + name + "' of system '" + name_ +
+                                "' needs a model value");
+  }
+  return AddOutputPortOfType(std::move(name), 0, std::move(model));
+}
+
+const OutputPort& System::AddOutputPortOfType(std::string name, int size, std::shared_ptr<const AbstractValue> model) {
   for (const auto& port : output_ports_) {
     if (port->get_name() == name) {
       throw std::invalid_argument("System::AddOutputPort: system '" + name_ + "' already has an output port '" + name + "'");
     }
   }
-  output_ports_.push_back(std::make_unique<OutputPort>(this, num_output_ports(), std::move(name), size));
+  output_ports_.push_back(std::make_unique<OutputPort>(this, num_output_ports(), std::move(name), size, std::move(model)));
   return *output_ports_.back();
 }
 

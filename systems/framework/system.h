@@ -26,7 +26,7 @@ struct SubsystemOutputRef {
   int port = -1;
 };
 
-// The common interface of leaf systems and diagrams: named vector input and output ports,
+// The common interface of leaf systems and diagrams: named input and output ports (vector or abstract),
 // continuous state, discrete state groups, time derivatives, direct-feedthrough information and
 // GraphViz drawing. A System holds no run-time data; all of that lives in a Context made by
 // CreateDefaultContext. Systems are neither copyable nor movable, so that ports and callbacks can
@@ -95,8 +95,13 @@ class System {
 
   const InputPort& AddInputPort(std::string name, int size);
   const OutputPort& AddOutputPort(std::string name, int size);
+  // Ports carrying an abstract value of the model's type.
+  const InputPort& AddAbstractInputPort(std::string name, std::shared_ptr<const AbstractValue> model);
+  const OutputPort& AddAbstractOutputPort(std::string name, std::shared_ptr<const AbstractValue> model);
 
  private:
+  const InputPort& AddInputPortOfType(std::string name, int size, std::shared_ptr<const AbstractValue> model);
+  const OutputPort& AddOutputPortOfType(std::string name, int size, std::shared_ptr<const AbstractValue> model);
   [[noreturn]] void ThrowBadPortIndex(const char* caller, const char* kind, int index) const;
   [[noreturn]] void ThrowWrongContext(const Context& context, const char* caller) const;
 

@@ -11,7 +11,7 @@ VectorLogSink::VectorLogSink(int size, double publish_period_s, int reserve_samp
                                 std::to_string(publish_period_s));
   }
   DeclareVectorInputPort("data", size);
-  DeclareAbstractState(VectorLog(size, reserve_samples));
+  DeclareScratch(VectorLog(size, reserve_samples));
   auto record = [this](const Context& context) { Record(context); };
   if (publish_period_s > 0.0) {
     DeclarePeriodicPublish(publish_period_s, 0.0, record);
@@ -22,16 +22,16 @@ VectorLogSink::VectorLogSink(int size, double publish_period_s, int reserve_samp
 
 const VectorLog& VectorLogSink::GetLog(const Context& context) const {
   ValidateContext(context, "VectorLogSink::GetLog");
-  return context.get_abstract_state<VectorLog>(0);
+  return context.get_scratch<VectorLog>(0);
 }
 
 VectorLog& VectorLogSink::GetMutableLog(const Context& context) const {
   ValidateContext(context, "VectorLogSink::GetMutableLog");
-  return context.get_mutable_abstract_state<VectorLog>(0);
+  return context.get_mutable_scratch<VectorLog>(0);
 }
 
 void VectorLogSink::Record(const Context& context) const {
-  context.get_mutable_abstract_state<VectorLog>(0).AddSample(context.get_time(), get_input_port(0).Eval(context));
+  context.get_mutable_scratch<VectorLog>(0).AddSample(context.get_time(), get_input_port(0).Eval(context));
 }
 
 }  // namespace rcdpr::systems

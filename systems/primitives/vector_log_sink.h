@@ -5,7 +5,7 @@
 
 namespace rcdpr::systems {
 
-// Records its input with the time, into a VectorLog kept in the Context (abstract state 0).
+// Records its input with the time, into a VectorLog kept in the Context (scratch 0).
 // Ports: input "data" (size n). With publish_period_s > 0 it samples at t = k * period (including
 // t = 0 at Simulator::Initialize); with 0 it samples at every simulator step. `reserve_samples`
 // pre-sizes the log so that recording does not allocate.

@@ -87,10 +87,10 @@ TEST(ContextClone, RandomEnginesContinueTheSameSequence) {
   RandomSource source(RandomSource::Distribution::kGaussian, 1, 0.1);
   auto original = source.CreateDefaultContext();
   original->SetRandomSeed(7);
-  original->get_mutable_abstract_state<RandomGenerator>(0).Normal();  // move away from the seed's start
+  original->get_mutable_scratch<RandomGenerator>(0).Normal();  // move away from the seed's start
   auto copy = original->Clone();
-  RandomGenerator& original_engine = original->get_mutable_abstract_state<RandomGenerator>(0);
-  RandomGenerator& copy_engine = copy->get_mutable_abstract_state<RandomGenerator>(0);
+  RandomGenerator& original_engine = original->get_mutable_scratch<RandomGenerator>(0);
+  RandomGenerator& copy_engine = copy->get_mutable_scratch<RandomGenerator>(0);
   EXPECT_NE(&original_engine, &copy_engine);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(original_engine.NextU64(), copy_engine.NextU64()) << "draw " << i;
 }

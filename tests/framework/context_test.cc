@@ -12,8 +12,9 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-// A leaf with every kind of state: 2 continuous states, groups of size 1 and 3, a parameter and
-// an abstract state. Output "sum" = sum of everything numeric, prerequisites: state + parameters.
+// A leaf with every kind of state: 2 continuous states, groups of size 1 and 3, a parameter, an
+// abstract state and a scratch value. Output "sum" = sum of everything numeric, prerequisites:
+// state + parameters.
 class EverythingSystem final : public LeafSystem {
  public:
   EverythingSystem() : LeafSystem("everything") {
@@ -22,6 +23,7 @@ class EverythingSystem final : public LeafSystem {
     DeclareDiscreteState(Eigen::Vector3d(4.0, 5.0, 6.0));
     DeclareNumericParameter(Eigen::VectorXd::Constant(1, 10.0));
     DeclareAbstractState(std::string("model"));
+    DeclareScratch(std::string("scratch"));
     DeclareVectorOutputPort(
         "sum", 1,
         [this](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
@@ -64,9 +66,12 @@ TEST(Context, CachesOutputsUntilAPrerequisiteChanges) {
   context->SetNumericParameter(0, Eigen::VectorXd::Constant(1, 0.0));
   EXPECT_EQ(system.get_output_port(0).Eval(*context)[0], 105.0);
   EXPECT_EQ(system.calls_, 4);
-  context->get_mutable_abstract_state<std::string>(0) = "changed";  // never a prerequisite
+  context->get_mutable_scratch<std::string>(0) = "changed";  // scratch is never a prerequisite
   system.get_output_port(0).Eval(*context);
   EXPECT_EQ(system.calls_, 4);
+  context->get_mutable_abstract_state<std::string>(0) = "changed";  // part of Prerequisites::State()
+  system.get_output_port(0).Eval(*context);
+  EXPECT_EQ(system.calls_, 5);
 }
 
 TEST(Context, InputChangesInvalidateFeedthroughOutputs) {
@@ -102,7 +107,7 @@ TEST(Context, RejectsWrongSizesAndIndices) {
   EXPECT_THAT([&] { context->SetNumericParameter(0, Eigen::Vector2d::Zero()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("parameter 0 of system 'everything' has size 1")));
   EXPECT_THAT([&] { context->get_abstract_state<double>(0); },
-              ThrowsMessage<std::logic_error>(HasSubstr("the stored value is not a")));
+              ThrowsMessage<std::logic_error>(HasSubstr(", not a double")));
   test::CountingPassThrough other(2);
   EXPECT_THAT([&] { other.get_input_port(0).FixValue(context.get(), Eigen::Vector2d::Zero()); },
               ThrowsMessage<std::logic_error>(
@@ -122,9 +127,11 @@ TEST(Context, SetDefaultContextRestoresEverythingButFixedInputs) {
   auto context = system.CreateDefaultContext();
   context->SetContinuousState(Eigen::Vector2d::Zero());
   context->get_mutable_abstract_state<std::string>(0) = "changed";
+  context->get_mutable_scratch<std::string>(0) = "changed";
   system.SetDefaultContext(context.get());
   EXPECT_EQ(context->get_continuous_state(), Eigen::Vector2d(1.0, 2.0));
   EXPECT_EQ(context->get_abstract_state<std::string>(0), "model");
+  EXPECT_EQ(context->get_scratch<std::string>(0), "scratch");
   EXPECT_EQ(system.get_output_port(0).Eval(*context)[0], 31.0);
 }
 
