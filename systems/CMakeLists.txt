@@ -12,6 +12,7 @@ rcdpr_add_library(systems
     framework/random_generator.cc
     framework/split_mix64.cc
     framework/system.cc
+    framework/witness_function.cc
     analysis/cvode_integrator.cc
     analysis/integrator.cc
     analysis/linear_quadratic_regulator.cc
@@ -19,6 +20,7 @@ rcdpr_add_library(systems
     analysis/runge_kutta4_integrator.cc
     analysis/simulator.cc
     analysis/thread_cpu_time.cc
+    analysis/witness_search.cc
     primitives/adder.cc
     primitives/constant_vector_source.cc
     primitives/demultiplexer.cc
@@ -64,6 +66,7 @@ rcdpr_add_library(systems
     framework/random_generator.h
     framework/split_mix64.h
     framework/system.h
+    framework/witness_function.h
     analysis/cvode_integrator.h
     analysis/integrator.h
     analysis/linear_quadratic_regulator.h
@@ -71,6 +74,7 @@ rcdpr_add_library(systems
     analysis/runge_kutta4_integrator.h
     analysis/simulator.h
     analysis/thread_cpu_time.h
+    analysis/witness_search.h
     primitives/adder.h
     primitives/constant_vector_source.h
     primitives/demultiplexer.h

@@ -33,7 +33,8 @@ void BindAnalysis(py::module_& m) {
       .def_readwrite("absolute_tolerance", &IntegratorConfig::absolute_tolerance)
       .def_readwrite("max_step_s", &IntegratorConfig::max_step_s)
       .def_readwrite("max_steps_per_interval", &IntegratorConfig::max_steps_per_interval)
-      .def_readwrite("fixed_step_s", &IntegratorConfig::fixed_step_s);
+      .def_readwrite("fixed_step_s", &IntegratorConfig::fixed_step_s)
+      .def_readwrite("witness_time_tolerance_s", &IntegratorConfig::witness_time_tolerance_s);
 
   py::class_<SimulatorStatistics>(m, "SimulatorStatistics")
       .def_readonly("steps", &SimulatorStatistics::steps)
@@ -41,7 +42,8 @@ void BindAnalysis(py::module_& m) {
       .def_readonly("derivative_evaluations", &SimulatorStatistics::derivative_evaluations)
       .def_readonly("discrete_updates", &SimulatorStatistics::discrete_updates)
       .def_readonly("publishes", &SimulatorStatistics::publishes)
-      .def_readonly("integrator_resets", &SimulatorStatistics::integrator_resets);
+      .def_readonly("integrator_resets", &SimulatorStatistics::integrator_resets)
+      .def_readonly("witness_events", &SimulatorStatistics::witness_events);
 
   py::class_<Simulator>(m, "Simulator",
                         "Advances a System in time (see systems/analysis/simulator.h for the event semantics). "

@@ -43,6 +43,7 @@ void CvodeIntegrator::FreeAll() {
   jacobian_ = nullptr;
   state_ = nullptr;
   sundials_context_ = nullptr;
+  num_root_functions_ = 0;
 }
 
 void CvodeIntegrator::Check(int flag, const char* call, double time_s) const {
@@ -85,10 +86,36 @@ void CvodeIntegrator::Create(const Context& context) {
     nonlinear_solver_ = SUNNonlinSol_FixedPoint(state_, 0, sundials_context_);
     Check(CVodeSetNonlinearSolver(cvode_memory_, nonlinear_solver_), "CVodeSetNonlinearSolver", t0);
   }
+  if (!witness_search_.empty()) InitRootFinding(t0);
+}
+
+void CvodeIntegrator::InitRootFinding(double t0) {
+  const int n = static_cast<int>(witness_search_.witnesses().size());
+  root_directions_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    switch (witness_search_.witnesses()[i].witness->direction) {
+      case WitnessDirection::kPositiveGoing: root_directions_[i] = 1; break;
+      case WitnessDirection::kNegativeGoing: root_directions_[i] = -1; break;
+      case WitnessDirection::kCrossesZero: root_directions_[i] = 0; break;
+    }
+  }
+  roots_found_.assign(n, 0);
+  triggered_.clear();
+  triggered_.reserve(n);
+  last_witness_values_.resize(n);
+  current_witness_values_.resize(n);
+  Check(CVodeRootInit(cvode_memory_, n, &CvodeIntegrator::RootFunction), "CVodeRootInit", t0);
+  Check(CVodeSetRootDirection(cvode_memory_, root_directions_.data()), "CVodeSetRootDirection", t0);
+  // A witness that is zero at the start is left out until it moves away from zero: expected
+  // (a crossing that just happened), so no warning.
+  Check(CVodeSetNoInactiveRootWarn(cvode_memory_), "CVodeSetNoInactiveRootWarn", t0);
+  num_root_functions_ = n;
+  cvode_evaluates_witnesses_at_start_ = true;
 }
 
 void CvodeIntegrator::Reset(const Context& context) {
-  if (cvode_memory_ == nullptr || size_ != context.num_continuous_states()) {
+  if (cvode_memory_ == nullptr || size_ != context.num_continuous_states() ||
+      num_root_functions_ != static_cast<int>(witness_search_.witnesses().size())) {
     Create(context);
     steps_before_reset_ = 0;
     return;
@@ -97,12 +124,20 @@ void CvodeIntegrator::Reset(const Context& context) {
   const double t0 = context.get_time();
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(state_), size_) = context.get_continuous_state();
   Check(CVodeReInit(cvode_memory_, t0, state_), "CVodeReInit", t0);
+  cvode_evaluates_witnesses_at_start_ = true;
 }
 
-void CvodeIntegrator::IntegrateTo(Context* context, double end_time_s) {
+bool CvodeIntegrator::WitnessesMovedSinceLastReturn() {
+  if (cvode_evaluates_witnesses_at_start_) return false;
+  witness_search_.Evaluate(current_witness_values_);
+  return last_witness_time_s_ != active_context_->get_time() || current_witness_values_ != last_witness_values_;
+}
+
+IntegrationResult CvodeIntegrator::IntegrateTo(Context* context, double end_time_s) {
   if (cvode_memory_ == nullptr) Reset(*context);
-  if (end_time_s <= context->get_time()) return;
+  if (end_time_s <= context->get_time()) return Reached(context->get_time());
   active_context_ = context;
+  if (num_root_functions_ > 0 && WitnessesMovedSinceLastReturn()) Reset(*context);
   callback_error_ = nullptr;
   last_cvode_message_.clear();
   sunrealtype reached = context->get_time();
@@ -110,7 +145,20 @@ void CvodeIntegrator::IntegrateTo(Context* context, double end_time_s) {
   active_context_ = nullptr;
   if (callback_error_) std::rethrow_exception(callback_error_);
   Check(flag, "CVode", reached);
-  context->SetTimeAndContinuousState(end_time_s, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(state_), size_));
+  const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer(state_), size_);
+  if (flag == CV_ROOT_RETURN) {
+    Check(CVodeGetRootInfo(cvode_memory_, roots_found_.data()), "CVodeGetRootInfo", reached);
+    triggered_.clear();
+    for (int i = 0; i < num_root_functions_; ++i) {
+      if (roots_found_[i] != 0) triggered_.push_back(i);
+    }
+    context->SetTimeAndContinuousState(reached, state);
+    cvode_evaluates_witnesses_at_start_ = true;
+    return {reached, triggered_};
+  }
+  context->SetTimeAndContinuousState(end_time_s, state);
+  cvode_evaluates_witnesses_at_start_ = false;
+  return Reached(end_time_s);
 }
 
 long CvodeIntegrator::num_steps() const {
@@ -138,6 +186,21 @@ int CvodeIntegrator::DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vec
       Eigen::Map<Eigen::VectorXd>(SM_COLUMN_D(jacobian, j), n) = (shifted_derivatives - derivatives) / increment;
       shifted[j] = state[j];
     }
+    return 0;
+  } catch (...) {
+    self->callback_error_ = std::current_exception();
+    return -1;
+  }
+}
+
+int CvodeIntegrator::RootFunction(sunrealtype t, N_Vector y, sunrealtype* values, void* user_data) {
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try {
+    self->active_context_->SetTimeAndContinuousState(t, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), self->size_));
+    Eigen::Map<Eigen::VectorXd> witness_values(values, self->num_root_functions_);
+    self->witness_search_.Evaluate(witness_values);
+    self->last_witness_values_ = witness_values;
+    self->last_witness_time_s_ = t;
     return 0;
   } catch (...) {
     self->callback_error_ = std::current_exception();

@@ -25,7 +25,7 @@ long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
 
 std::unique_ptr<Integrator> MakeIntegrator(const System& system, const IntegratorConfig& config) {
   if (config.type == IntegratorType::kRungeKutta4) {
-    return std::make_unique<RungeKutta4Integrator>(system, config.fixed_step_s);
+    return std::make_unique<RungeKutta4Integrator>(system, config.fixed_step_s, config.witness_time_tolerance_s);
   }
   CvodeIntegrator::Settings settings;
   settings.method = config.type == IntegratorType::kCvodeBdf ? CvodeIntegrator::Method::kBdf
@@ -47,6 +47,12 @@ Simulator::Simulator(const System& system, std::unique_ptr<Context> context, con
 }
 
 void Simulator::set_integrator_config(const IntegratorConfig& config) {
+  if (!(std::isfinite(config.witness_time_tolerance_s) && config.witness_time_tolerance_s > 0.0)) {
+    std::ostringstream message;
+    message << "Simulator: the witness time tolerance must be finite and > 0 s, got "
+            << config.witness_time_tolerance_s;
+    throw std::invalid_argument(message.str());
+  }
   integrator_ = MakeIntegrator(system_, config);
   config_ = config;
   initialized_ = false;
@@ -70,26 +76,45 @@ void Simulator::CollectEvents(Context* context) {
   }
   for (const PeriodicPublish& event : leaf->periodic_publishes()) publishes_.push_back({context, &event, 0});
   for (const PublishCallback& publish : leaf->per_step_publishes()) step_publishes_.push_back({context, &publish});
+  for (const WitnessFunction& witness : leaf->witness_functions()) {
+    const Eigen::Index size = witness.update ? context->get_discrete_state(witness.group).size() : 0;
+    witnesses_.push_back({{context, &witness}, Eigen::VectorXd(size)});
+  }
+  for (const InitializationDiscreteUpdate& event : leaf->initialization_discrete_updates()) {
+    initialization_updates_.push_back({context, &event, Eigen::VectorXd(context->get_discrete_state(event.group).size())});
+  }
 }
 
 void Simulator::Initialize() {
   updates_.clear();
   publishes_.clear();
   step_publishes_.clear();
+  witnesses_.clear();
+  initialization_updates_.clear();
   CollectEvents(context_.get());
   due_.clear();
   due_.reserve(updates_.size());
+  pending_witness_updates_.clear();
+  pending_witness_updates_.reserve(witnesses_.size());
+  std::vector<ContextWitness> watched;
+  for (const WitnessEvent& w : witnesses_) watched.push_back(w.witness);
   const double now_s = context_->get_time();
   for (TimedUpdate& u : updates_) u.next_index = FirstIndexAtOrAfter(u.event->offset_s, u.event->period_s, now_s);
   for (TimedPublish& p : publishes_) p.next_index = FirstIndexAtOrAfter(p.event->offset_s, p.event->period_s, now_s);
+  ApplyInitializationUpdates();
   if (context_->num_continuous_states() > 0) {
+    integrator_->SetWitnesses(std::move(watched));
+    time_only_witnesses_.SetWitnesses({});
     integrator_->Reset(*context_);
     ++statistics_.integrator_resets;
+  } else {
+    integrator_->SetWitnesses({});
+    time_only_witnesses_.SetWitnesses(std::move(watched));
   }
   integrator_inputs_version_ = context_->get_derivative_inputs_version();
   initialized_ = true;
   if (publish_at_initialization_) {
-    DispatchPublishes(now_s);
+    DispatchPublishes(now_s, nullptr);
     return;
   }
   for (TimedPublish& p : publishes_) {
@@ -110,7 +135,56 @@ std::vector<Simulator::UpdateTiming> Simulator::GetUpdateTimings() const {
     found->calls += u.calls;
     found->cpu_time_s += u.cpu_time_s;
   }
+  for (const WitnessEvent& w : witnesses_) {
+    if (w.calls == 0) continue;
+    const System* system = &w.witness.leaf->get_system();
+    auto found = std::find_if(timings.begin(), timings.end(), [system](const auto& t) { return t.system == system; });
+    if (found == timings.end()) {
+      timings.push_back({system, 0, 0.0});
+      found = timings.end() - 1;
+    }
+    found->calls += w.calls;
+    found->cpu_time_s += w.cpu_time_s;
+  }
   return timings;
+}
+
+void Simulator::ApplyInitializationUpdates() {
+  // As at an event time: every update reads the state from before any of them.
+  for (InitializationUpdate& u : initialization_updates_) {
+    u.next_value = u.leaf->get_discrete_state(u.event->group);
+    u.event->update(*u.leaf, u.next_value);
+    ++statistics_.discrete_updates;
+  }
+  for (InitializationUpdate& u : initialization_updates_) {
+    if (u.next_value != u.leaf->get_discrete_state(u.event->group)) {
+      u.leaf->get_mutable_discrete_state(u.event->group) = u.next_value;
+    }
+  }
+}
+
+void Simulator::CalcWitnessUpdate(int index) {
+  WitnessEvent& w = witnesses_[index];
+  const WitnessFunction& witness = *w.witness.witness;
+  // A witness of a group that an earlier triggered witness also updates continues from its value.
+  const Eigen::VectorXd* earlier = nullptr;
+  for (int j : pending_witness_updates_) {
+    if (j == index) break;
+    const ContextWitness& other = witnesses_[j].witness;
+    if (other.leaf == w.witness.leaf && other.witness->group == witness.group) earlier = &witnesses_[j].next_value;
+  }
+  if (earlier != nullptr) {
+    w.next_value = *earlier;
+  } else {
+    w.next_value = w.witness.leaf->get_discrete_state(witness.group);
+  }
+  const double start_s = measure_update_time_ ? ThreadCpuTime() : 0.0;
+  witness.update(*w.witness.leaf, w.next_value);
+  if (measure_update_time_) {
+    w.cpu_time_s += ThreadCpuTime() - start_s;
+    ++w.calls;
+  }
+  ++statistics_.discrete_updates;
 }
 
 void Simulator::ApplyDueDiscreteUpdates(double time_s) {
@@ -129,20 +203,37 @@ void Simulator::ApplyDueDiscreteUpdates(double time_s) {
     }
     ++statistics_.discrete_updates;
   }
+  for (int index : pending_witness_updates_) CalcWitnessUpdate(index);
   for (TimedUpdate* u : due_) {
     if (u->next_value != u->leaf->get_discrete_state(u->event->group)) {
       u->leaf->get_mutable_discrete_state(u->event->group) = u->next_value;
     }
     ++u->next_index;
   }
+  for (int index : pending_witness_updates_) {
+    const WitnessEvent& w = witnesses_[index];
+    const int group = w.witness.witness->group;
+    if (w.next_value != w.witness.leaf->get_discrete_state(group)) {
+      w.witness.leaf->get_mutable_discrete_state(group) = w.next_value;
+    }
+  }
+  pending_witness_updates_.clear();
 }
 
-void Simulator::DispatchPublishes(double time_s) {
+void Simulator::DispatchPublishes(double time_s, const std::vector<int>* triggered) {
   for (TimedPublish& p : publishes_) {
     if (!SameInstant(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index), time_s)) continue;
     p.event->publish(*p.leaf);
     ++p.next_index;
     ++statistics_.publishes;
+  }
+  if (triggered != nullptr) {
+    for (int index : *triggered) {
+      const ContextWitness& w = witnesses_[index].witness;
+      if (!w.witness->publish) continue;
+      w.witness->publish(*w.leaf);
+      ++statistics_.publishes;
+    }
   }
   for (const StepPublish& p : step_publishes_) {
     (*p.publish)(*p.leaf);
@@ -168,6 +259,21 @@ double Simulator::NextEventTime(double end_time_s) const {
   return next_s;
 }
 
+double Simulator::AdvanceTimeOnly(double end_time_s, const std::vector<int>** triggered) {
+  if (time_only_witnesses_.empty()) {
+    context_->SetTime(end_time_s);
+    return end_time_s;
+  }
+  const double start_s = context_->get_time();
+  time_only_witnesses_.EvaluateStart();
+  context_->SetTime(end_time_s);
+  if (!time_only_witnesses_.EvaluateEnd()) return end_time_s;
+  const double reached_s = time_only_witnesses_.Bisect(start_s, end_time_s, config_.witness_time_tolerance_s,
+                                                       [this](double time_s) { context_->SetTime(time_s); });
+  *triggered = &time_only_witnesses_.triggered();
+  return reached_s;
+}
+
 void Simulator::AdvanceTo(double end_time_s) {
   if (!initialized_) Initialize();
   double now_s = context_->get_time();
@@ -182,19 +288,27 @@ void Simulator::AdvanceTo(double end_time_s) {
   while (!SameInstant(now_s, end_time_s)) {
     ApplyDueDiscreteUpdates(now_s);
     const double next_s = NextEventTime(end_time_s);
+    const std::vector<int>* triggered = nullptr;
     if (has_continuous_state) {
       if (context_->get_derivative_inputs_version() != integrator_inputs_version_) {
         integrator_->Reset(*context_);
         ++statistics_.integrator_resets;
         integrator_inputs_version_ = context_->get_derivative_inputs_version();
       }
-      integrator_->IntegrateTo(context_.get(), next_s);
+      const IntegrationResult result = integrator_->IntegrateTo(context_.get(), next_s);
+      now_s = result.time_s;
+      triggered = &result.triggered;
     } else {
-      context_->SetTime(next_s);
+      now_s = AdvanceTimeOnly(next_s, &triggered);
     }
-    now_s = next_s;
     ++statistics_.steps;
-    DispatchPublishes(now_s);
+    if (triggered != nullptr) {
+      for (int index : *triggered) {
+        ++statistics_.witness_events;
+        if (witnesses_[index].witness.witness->update) pending_witness_updates_.push_back(index);
+      }
+    }
+    DispatchPublishes(now_s, triggered);
   }
   statistics_.integrator_steps = integrator_->num_steps() - integrator_steps_offset_;
   statistics_.derivative_evaluations = integrator_->num_derivative_evaluations() - derivative_evaluations_offset_;

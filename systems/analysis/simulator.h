@@ -22,6 +22,10 @@ struct IntegratorConfig {
   double max_step_s = 0.0;           // CVODE: 0 means no limit
   long max_steps_per_interval = 100000;
   double fixed_step_s = 1e-3;  // RK4
+  // RK4, and systems without continuous state: a witness crossing is located by bisection to a
+  // bracket at most this wide, and the step ends at its right end (CVODE locates roots itself,
+  // to about 100 machine epsilons of the time).
+  double witness_time_tolerance_s = 1e-10;
 };
 
 struct SimulatorStatistics {
@@ -29,12 +33,14 @@ struct SimulatorStatistics {
   long integrator_steps = 0;      // internal steps of the integrator
   long derivative_evaluations = 0;
   long discrete_updates = 0;      // discrete update callbacks run
-  long publishes = 0;             // publish callbacks run (periodic and per-step)
+  long publishes = 0;             // publish callbacks run (periodic, witness and per-step)
   long integrator_resets = 0;     // integrator (re)initialisations
+  long witness_events = 0;        // witness crossings that triggered an action
 };
 
 // Advances a System in time. Between event times it integrates the continuous state (CVODE BDF or
 // Adams, or fixed-step RK4); at each event time it runs the periodic discrete updates due then.
+// Witness functions (zero-crossing events, witness_function.h) end a step where they trigger.
 //
 // Timing. Event k of a periodic event fires at offset + k * period, computed from the integer k (so
 // times never drift) and rounded to a whole nanosecond (so one instant is one double, whichever
@@ -44,10 +50,24 @@ struct SimulatorStatistics {
 // fires exactly 10,000 times in AdvanceTo(10), and advancing in pieces integrates exactly the same
 // intervals as advancing at once.
 //
+// Witnesses. The integrator watches every witness of the diagram and ends its step just after the
+// first crossing: CVODE's root finding, or bisection for RK4 and for a system without continuous
+// state (to IntegratorConfig::witness_time_tolerance_s), in each case at the bracket's right end,
+// where the witness has its new sign. A crossing is thus a step end like an event time: the
+// triggered witnesses' publishes run with that step's publishes, and their discrete updates run at
+// the start of the next step, together with the periodic updates due then. When AdvanceTo ends at
+// a crossing (or the crossing is its end time's instant), those updates wait for the next
+// AdvanceTo, as periodic updates at the end time do; Initialize drops them (they are not part of
+// the Context, so a Context::Clone does not carry them either). Initialize runs the initialization
+// updates (LeafSystem::DeclareInitializationDiscreteUpdate) first, whether it publishes or not, so
+// that a block can set its state from the start time.
+//
 // Order at one instant. All discrete updates due at the same time read the state from before any
 // of them (simultaneous semantics), then their results are written together; so the result does
-// not depend on an order. Updates are computed in subsystem order. Publish events see the state at
-// the end of a step: periodic publishes due then, then per-step publishes, then the monitor.
+// not depend on an order. Updates are computed in subsystem order; witness updates of one group that
+// trigger together run in declaration order on one value. Publish events see the state at the end
+// of a step: periodic publishes due then, then the triggered witnesses' publishes, then per-step
+// publishes, then the monitor.
 //
 // The integrator is reset only when something its derivatives see changed other than through
 // integration (Context::get_derivative_inputs_version): a discrete update that changed a value,
@@ -74,8 +94,9 @@ class Simulator {
   // Called after Initialize and after every step.
   void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
 
-  // Prepares events from the context's current time and state and resets the integrator;
-  // publishes once. Call again after changing the context by hand to start a new run.
+  // Prepares events from the context's current time and state, runs the initialization updates
+  // and resets the integrator; publishes once. Call again after changing the context by hand to
+  // start a new run.
   void Initialize();
   void AdvanceTo(double end_time_s);
   // Whether Initialize publishes (on by default). Off for a simulator continuing from a Context
@@ -88,8 +109,8 @@ class Simulator {
   Context& get_mutable_context() { return *context_; }
   const SimulatorStatistics& get_statistics() const { return statistics_; }
   void ResetStatistics();
-  // Measures the CPU time of every discrete update callback (two clock reads per update; off by
-  // default). Takes effect at the next Initialize.
+  // Measures the CPU time of every periodic and witness discrete update callback (two clock reads
+  // per update; off by default). Takes effect at the next Initialize.
   void set_measure_update_time(bool measure) { measure_update_time_ = measure; }
   // Per leaf system with discrete updates, accumulated since Initialize (empty unless measured).
   std::vector<UpdateTiming> GetUpdateTimings() const;
@@ -112,10 +133,28 @@ class Simulator {
     const Context* leaf;
     const PublishCallback* publish;
   };
+  struct WitnessEvent {
+    ContextWitness witness;
+    Eigen::VectorXd next_value;  // scratch of a discrete update
+    long calls = 0;
+    double cpu_time_s = 0.0;
+  };
+  struct InitializationUpdate {
+    Context* leaf;
+    const InitializationDiscreteUpdate* event;
+    Eigen::VectorXd next_value;
+  };
 
   void CollectEvents(Context* context);
+  void ApplyInitializationUpdates();
   void ApplyDueDiscreteUpdates(double time_s);
-  void DispatchPublishes(double time_s);
+  // Runs the update of pending witness `index` into its scratch value.
+  void CalcWitnessUpdate(int index);
+  // `triggered`: the witnesses (indices into witnesses_) whose crossing ended the step, or null.
+  void DispatchPublishes(double time_s, const std::vector<int>* triggered);
+  // The time-only counterpart of the integrator for a system without continuous state: moves the
+  // time to `end_time_s`, or to the first witness crossing before it.
+  double AdvanceTimeOnly(double end_time_s, const std::vector<int>** triggered);
   double NextEventTime(double end_time_s) const;
 
   const System& system_;
@@ -127,6 +166,10 @@ class Simulator {
   std::vector<TimedPublish> publishes_;
   std::vector<StepPublish> step_publishes_;
   std::vector<TimedUpdate*> due_;
+  std::vector<WitnessEvent> witnesses_;
+  std::vector<InitializationUpdate> initialization_updates_;
+  std::vector<int> pending_witness_updates_;  // triggered at the last step end, run at the next step start
+  WitnessSearch time_only_witnesses_;
   std::uint64_t integrator_inputs_version_ = 0;
   bool initialized_ = false;
   bool publish_at_initialization_ = true;

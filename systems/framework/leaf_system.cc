@@ -129,6 +129,11 @@ void LeafSystem::DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
                              " of system '" + get_name() + "' already has an update event");
     }
   }
+  if (const WitnessFunction* witness = WitnessOfGroup(group)) {
+    throw std::logic_error("LeafSystem::DeclarePeriodicDiscreteUpdate: discrete group " + std::to_string(group) +
+                           " of system '" + get_name() + "' is updated by witness '" + witness->name +
+                           "' (a group is updated by witnesses or by one periodic event)");
+  }
   if (!update) {
     throw std::invalid_argument("LeafSystem::DeclarePeriodicDiscreteUpdate: system '" + get_name() +
                                 "' gave no update callback");
@@ -151,6 +156,75 @@ void LeafSystem::DeclarePerStepPublish(PublishCallback publish) {
                                 "' gave no publish callback");
   }
   per_step_publishes_.push_back(std::move(publish));
+}
+
+void LeafSystem::CheckWitness(const std::string& name, const WitnessFunction::Calc& calc, bool has_action,
+                              const char* action) const {
+  const std::string caller = "LeafSystem::DeclareWitnessFunction: ";
+  if (name.empty()) throw std::invalid_argument(caller + "system '" + get_name() + "' gave a witness without a name");
+  for (const WitnessFunction& existing : witness_functions_) {
+    if (existing.name == name) {
+      throw std::logic_error(caller + "system '" + get_name() + "' already has a witness named '" + name + "'");
+    }
+  }
+  if (!calc) {
+    throw std::invalid_argument(caller + "witness '" + name + "' of system '" + get_name() + "' has no calc function");
+  }
+  if (!has_action) {
+    throw std::invalid_argument(caller + "witness '" + name + "' of system '" + get_name() + "' has no " + action +
+                                " callback");
+  }
+}
+
+void LeafSystem::CheckGroupOfEvent(int group, const std::string& event, const char* caller) const {
+  if (group < 0 || group >= num_discrete_state_groups()) {
+    throw std::invalid_argument(std::string(caller) + ": " + event + " of system '" + get_name() +
+                                "' updates discrete group " + std::to_string(group) + ", but the system has " +
+                                std::to_string(num_discrete_state_groups()) + " discrete state groups");
+  }
+}
+
+const WitnessFunction* LeafSystem::WitnessOfGroup(int group) const {
+  for (const WitnessFunction& witness : witness_functions_) {
+    if (witness.update && witness.group == group) return &witness;
+  }
+  return nullptr;
+}
+
+void LeafSystem::DeclareWitnessFunction(std::string name, WitnessDirection direction, WitnessFunction::Calc calc,
+                                        PublishCallback publish) {
+  CheckWitness(name, calc, static_cast<bool>(publish), "publish");
+  witness_functions_.push_back({std::move(name), direction, std::move(calc), std::move(publish), -1, nullptr});
+}
+
+void LeafSystem::DeclareWitnessFunction(std::string name, WitnessDirection direction, WitnessFunction::Calc calc,
+                                        int group, DiscreteUpdateCallback update) {
+  CheckWitness(name, calc, static_cast<bool>(update), "update");
+  CheckGroupOfEvent(group, "witness '" + name + "'", "LeafSystem::DeclareWitnessFunction");
+  for (const PeriodicDiscreteUpdate& periodic : discrete_updates_) {
+    if (periodic.group == group) {
+      throw std::logic_error("LeafSystem::DeclareWitnessFunction: witness '" + name + "' of system '" + get_name() +
+                             "' updates discrete group " + std::to_string(group) +
+                             ", which a periodic discrete update already updates (a group is updated by witnesses "
+                             "or by one periodic event)");
+    }
+  }
+  witness_functions_.push_back({std::move(name), direction, std::move(calc), nullptr, group, std::move(update)});
+}
+
+void LeafSystem::DeclareInitializationDiscreteUpdate(int group, DiscreteUpdateCallback update) {
+  const char* caller = "LeafSystem::DeclareInitializationDiscreteUpdate";
+  CheckGroupOfEvent(group, "the initialization update", caller);
+  if (!update) {
+    throw std::invalid_argument(std::string(caller) + ": system '" + get_name() + "' gave no update callback");
+  }
+  for (const InitializationDiscreteUpdate& existing : initialization_updates_) {
+    if (existing.group == group) {
+      throw std::logic_error(std::string(caller) + ": discrete group " + std::to_string(group) + " of system '" +
+                             get_name() + "' already has an initialization update");
+    }
+  }
+  initialization_updates_.push_back({group, std::move(update)});
 }
 
 }  // namespace rcdpr::systems

@@ -11,6 +11,7 @@
 #include "systems/framework/periodic_event.h"
 #include "systems/framework/prerequisites.h"
 #include "systems/framework/system.h"
+#include "systems/framework/witness_function.h"
 
 namespace rcdpr::systems {
 
@@ -107,6 +108,36 @@ class LeafSystem : public System {
   std::vector<PeriodicDiscreteUpdate> discrete_updates_;
   std::vector<PeriodicPublish> periodic_publishes_;
   std::vector<PublishCallback> per_step_publishes_;
+
+  // Zero-crossing events (witness functions) and initialization updates; see witness_function.h
+  // and the Simulator for when they run.
+ public:
+  const std::vector<WitnessFunction>& witness_functions() const { return witness_functions_; }
+  const std::vector<InitializationDiscreteUpdate>& initialization_discrete_updates() const {
+    return initialization_updates_;
+  }
+
+ protected:
+  // A witness whose crossing publishes.
+  void DeclareWitnessFunction(std::string name, WitnessDirection direction, WitnessFunction::Calc calc,
+                              PublishCallback publish);
+  // A witness whose crossing updates discrete group `group`. A group is updated either by
+  // witnesses or by one periodic event, not both; when several witnesses of one group trigger at
+  // once, their callbacks run in declaration order on one `next`, each reading the pre-update context.
+  void DeclareWitnessFunction(std::string name, WitnessDirection direction, WitnessFunction::Calc calc, int group,
+                              DiscreteUpdateCallback update);
+  // Updates `group` once in Simulator::Initialize, before its publishes (one per group).
+  void DeclareInitializationDiscreteUpdate(int group, DiscreteUpdateCallback update);
+
+ private:
+  void CheckWitness(const std::string& name, const WitnessFunction::Calc& calc, bool has_action,
+                    const char* action) const;
+  void CheckGroupOfEvent(int group, const std::string& event, const char* caller) const;
+  // The first witness that updates `group`, or null.
+  const WitnessFunction* WitnessOfGroup(int group) const;
+
+  std::vector<WitnessFunction> witness_functions_;
+  std::vector<InitializationDiscreteUpdate> initialization_updates_;
 };
 
 }  // namespace rcdpr::systems
