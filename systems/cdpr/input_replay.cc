@@ -21,18 +21,36 @@ InputReplay::InputReplay(const Eigen::VectorXd& times_s, const Eigen::MatrixXd& 
                                   " has t = " + std::to_string(times_s[k]) + " after " + std::to_string(times_s[k - 1]));
     }
   }
+  const int row_group = DeclareDiscreteState(1);
+  const auto set_row = [this](const Context& context, Eigen::Ref<Eigen::VectorXd> next) { SetRowFromTime(context, next); };
+  DeclareInitializationDiscreteUpdate(row_group, set_row);
+  // Right after the crossing t is at or past times[k + 1], so the row at t is the next one (or a
+  // later one, should the crossing step over several).
+  DeclareWitnessFunction(
+      "next_row", WitnessDirection::kPositiveGoing,
+      [this](const Context& context) {
+        const int row = HeldRow(context);
+        return row + 1 < times_s_.size() ? context.get_time() - times_s_[row + 1] : -1.0;
+      },
+      row_group, set_row);
   DeclareVectorOutputPort(
       "tension_command", 4,
       [this](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
-        y = commands_.row(RowAt(context.get_time())).head<4>().transpose();
+        y = commands_.row(HeldRow(context)).head<4>().transpose();
       },
-      Prerequisites::Time());
+      Prerequisites::DiscreteState());
   DeclareVectorOutputPort(
       "slider_command", 4,
       [this](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
-        y = commands_.row(RowAt(context.get_time())).tail<4>().transpose();
+        y = commands_.row(HeldRow(context)).tail<4>().transpose();
       },
-      Prerequisites::Time());
+      Prerequisites::DiscreteState());
+}
+
+int InputReplay::HeldRow(const Context& context) const { return static_cast<int>(context.get_discrete_state(0)[0]); }
+
+void InputReplay::SetRowFromTime(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
+  next[0] = RowAt(context.get_time());
 }
 
 int InputReplay::RowAt(double time_s) const {

@@ -10,9 +10,13 @@
 namespace rcdpr::systems {
 
 // Replays recorded actuator commands with a zero-order hold: row k of `commands` (tau1..tau4,
-// ls1..ls4) holds from times[k] to times[k + 1], the last row after its time. The combined
-// controller block of `rcdpr simulate --controller open-loop`. Ports: outputs "tension_command"
-// (4, N) and "slider_command" (4, m), depending on time only.
+// ls1..ls4) holds from times[k] to times[k + 1], the last row after its time (the first also
+// before its time). The combined controller block of `rcdpr simulate --controller open-loop`.
+// Ports: outputs "tension_command" (4, N) and "slider_command" (4, m), reading the state only.
+// State: discrete group 0, the row k held. Simulator::Initialize sets it from the start time; a
+// positive-going witness t - times[k + 1] advances it, so the simulator ends a step at each
+// switch, whatever its step grid (the file's times need not fall on it), and the integrator
+// restarts from the switch.
 class InputReplay final : public LeafSystem {
  public:
   // Throws std::invalid_argument unless times increase strictly and commands has 8 columns.
@@ -20,6 +24,8 @@ class InputReplay final : public LeafSystem {
 
  private:
   int RowAt(double time_s) const;
+  int HeldRow(const Context& context) const;
+  void SetRowFromTime(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const;
 
   Eigen::VectorXd times_s_;
   Eigen::MatrixXd commands_;

@@ -3,6 +3,7 @@
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
+#include "systems/cdpr/input_replay.h"
 #include "systems/plants/mass_spring_damper.h"
 #include "systems/primitives/adder.h"
 #include "systems/primitives/demultiplexer.h"
@@ -17,7 +18,20 @@ namespace {
 
 // A plant under noisy sampled state feedback: u = first element of hold(gain .* x + noise), the
 // hold at 1 ms, the noise redrawn every 10 ms, the plant state logged at every step.
-std::unique_ptr<diagrams::Diagram> MakeLoop() {
+// Counts the sign changes of its input's first element (a publish witness; count in abstract state 0).
+class ZeroCrossingCounter final : public LeafSystem {
+ public:
+  ZeroCrossingCounter() : LeafSystem("zero_crossings") {
+    DeclareVectorInputPort("x", 2);
+    DeclareAbstractState(0L);
+    DeclareWitnessFunction(
+        "sign_change", WitnessDirection::kCrossesZero,
+        [this](const Context& context) { return get_input_port(0).Eval(context)[0]; },
+        [](const Context& context) { ++context.get_mutable_abstract_state<long>(0); });
+  }
+};
+
+std::unique_ptr<diagrams::Diagram> MakeLoop(bool with_witnesses) {
   diagrams::DiagramBuilder builder;
   auto* plant = builder.AddSystem<MassSpringDamper>(1.0, 4.0, 0.4);
   auto* gain = builder.AddSystem<Gain>(Eigen::Vector2d(-0.5, -0.2));
@@ -33,25 +47,40 @@ std::unique_ptr<diagrams::Diagram> MakeLoop() {
   builder.Connect(*hold, *split);
   builder.Connect(split->get_output_port(0), plant->get_input_port(0));
   builder.Connect(*plant, *log);
+  if (with_witnesses) {
+    // A state witness that publishes, and a replay switching every 7.3 ms (time witnesses with a
+    // discrete update, seen by no derivative).
+    auto* crossings = builder.AddSystem<ZeroCrossingCounter>();
+    builder.Connect(*plant, *crossings);
+    const Eigen::VectorXd times = Eigen::VectorXd::LinSpaced(300, 0.0, 299 * 0.0073);
+    builder.AddSystem<InputReplay>(times, Eigen::MatrixXd::Random(300, 8));
+  }
   return builder.Build("loop");
 }
 
 class SimulatorAllocation : public ::testing::TestWithParam<IntegratorType> {};
 
 TEST_P(SimulatorAllocation, SteadyStateAdvanceToDoesNotAllocate) {
-  auto diagram = MakeLoop();
-  IntegratorConfig config;
-  config.type = GetParam();
-  Simulator simulator(*diagram, nullptr, config);
-  simulator.AdvanceTo(0.5);  // warm up: first-time setup may allocate
-  int64_t allocations = 0;
-  {
-    const test::AllocationCounter counter;
-    simulator.AdvanceTo(1.5);
-    allocations = counter.count();
+  for (bool with_witnesses : {false, true}) {
+    auto diagram = MakeLoop(with_witnesses);
+    IntegratorConfig config;
+    config.type = GetParam();
+    Simulator simulator(*diagram, nullptr, config);
+    simulator.AdvanceTo(0.5);  // warm up: first-time setup may allocate
+    const long witness_events_before = simulator.get_statistics().witness_events;
+    int64_t allocations = 0;
+    {
+      const test::AllocationCounter counter;
+      simulator.AdvanceTo(1.5);
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0) << (with_witnesses ? "with" : "without") << " witnesses";
+    EXPECT_GT(simulator.get_statistics().steps, 1000);
+    // About 137 replay switches in the second, and the plant's oscillation crossing zero.
+    if (with_witnesses) {
+      EXPECT_GT(simulator.get_statistics().witness_events - witness_events_before, 130);
+    }
   }
-  EXPECT_EQ(allocations, 0);
-  EXPECT_GT(simulator.get_statistics().steps, 1000);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllIntegrators, SimulatorAllocation,

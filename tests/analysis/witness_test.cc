@@ -10,6 +10,7 @@
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
+#include "systems/cdpr/input_replay.h"
 #include "systems/framework/leaf_system.h"
 #include "systems/primitives/zero_order_hold.h"
 #include "tests/test_utilities/counting_system.h"
@@ -285,6 +286,32 @@ TEST(WitnessFunction, TriggeringRuleFollowsDrake) {
   EXPECT_TRUE(WitnessTriggers(D::kCrossesZero, 1.0, 0.0));
   EXPECT_FALSE(WitnessTriggers(D::kCrossesZero, 0.0, 0.0));
   EXPECT_FALSE(WitnessTriggers(D::kCrossesZero, 1.0, 2.0));
+}
+
+// A replay alone has no continuous state: the simulator finds its switches by bisection on time.
+TEST(WitnessFunction, WithoutContinuousStateSwitchesAtTimesOffAnyGrid) {
+  Eigen::VectorXd times(4);
+  times << 0.0, 0.0123, 0.0371, 0.05;
+  Eigen::MatrixXd commands(4, 8);
+  for (int r = 0; r < 4; ++r) commands.row(r).setConstant(r + 1.0);
+  const InputReplay replay(times, commands);
+  Simulator simulator(replay);
+  std::vector<double> step_ends;
+  simulator.set_monitor([&](const Context& context) { step_ends.push_back(context.get_time()); });
+  const OutputPort& tensions = replay.GetOutputPort("tension_command");
+  for (int row = 1; row < 4; ++row) {
+    simulator.AdvanceTo(times[row] - 1e-9);
+    EXPECT_EQ(tensions.Eval(simulator.get_context())[0], row) << "just before t = " << times[row];
+    simulator.AdvanceTo(times[row] + 1e-9);
+    EXPECT_EQ(tensions.Eval(simulator.get_context())[0], row + 1.0) << "just after t = " << times[row];
+    // A step ended at the switch, within the tolerance after it.
+    const double switch_s = step_ends[step_ends.size() - 2];
+    EXPECT_GE(switch_s, times[row]);
+    EXPECT_LE(switch_s - times[row], IntegratorConfig{}.witness_time_tolerance_s);
+  }
+  simulator.AdvanceTo(10.0);
+  EXPECT_EQ(tensions.Eval(simulator.get_context())[0], 4.0);
+  EXPECT_EQ(simulator.get_statistics().witness_events, 3);
 }
 
 TEST(WitnessFunction, EndTimeAtTheCrossingLeavesTheUpdatePendingUntilTheNextAdvance) {
