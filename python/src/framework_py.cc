@@ -1,5 +1,8 @@
-// rcdpr.systems, the framework: Prerequisites, InputPort, OutputPort, Context, System and
+// rcdpr.systems, the framework: Prerequisites, WitnessDirection, InputPort, OutputPort, Context, System and
 // LeafSystem (subclassable from Python, see py_leaf_system.h).
+#include <optional>
+#include <stdexcept>
+
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -174,6 +177,14 @@ void BindSystem(py::module_& m) {
       .def("get_subsystem", &System::get_subsystem, py::arg("index"), py::return_value_policy::reference_internal);
 }
 
+void BindWitnessDirection(py::module_& m) {
+  py::enum_<systems::WitnessDirection>(m, "WitnessDirection",
+                                       "Which sign changes of a witness trigger it (w(t0) < 0 <= w(t1) is positive-going).")
+      .value("kPositiveGoing", systems::WitnessDirection::kPositiveGoing)
+      .value("kNegativeGoing", systems::WitnessDirection::kNegativeGoing)
+      .value("kCrossesZero", systems::WitnessDirection::kCrossesZero);
+}
+
 void BindLeafSystem(py::module_& m) {
   py::class_<LeafSystem, PyLeafSystem, System>(
       m, "LeafSystem",
@@ -239,6 +250,32 @@ void BindLeafSystem(py::module_& m) {
           },
           py::arg("period_s"), py::arg("offset_s"), py::arg("group"), py::arg("update"))
       .def(
+          "DeclareWitnessFunction",
+          [](LeafSystem& self, std::string name, systems::WitnessDirection direction, py::function calc,
+             std::optional<py::function> publish, int group, std::optional<py::function> update) {
+            PyLeafSystem& block = AsPythonBlock(self, "DeclareWitnessFunction");
+            if (publish.has_value() == update.has_value()) {
+              throw std::invalid_argument("LeafSystem.DeclareWitnessFunction: witness '" + name + "' of system '" +
+                                          self.get_name() + "' needs exactly one action: publish=f or group=g, update=f");
+            }
+            if (publish.has_value()) {
+              block.DeclarePythonWitnessPublish(std::move(name), direction, std::move(calc), std::move(*publish));
+            } else {
+              block.DeclarePythonWitnessUpdate(std::move(name), direction, std::move(calc), group, std::move(*update));
+            }
+          },
+          py::arg("name"), py::arg("direction"), py::arg("calc"), py::kw_only(), py::arg("publish") = py::none(),
+          py::arg("group") = -1, py::arg("update") = py::none(),
+          "A zero-crossing event: calc(context) -> float; its action is publish(context), or update(context, next) "
+          "of discrete group `group`. The simulator ends a step just after the crossing.")
+      .def(
+          "DeclareInitializationDiscreteUpdate",
+          [](LeafSystem& self, int group, py::function update) {
+            AsPythonBlock(self, "DeclareInitializationDiscreteUpdate")
+                .DeclarePythonInitializationDiscreteUpdate(group, std::move(update));
+          },
+          py::arg("group"), py::arg("update"))
+      .def(
           "DeclarePeriodicPublish",
           [](LeafSystem& self, double period_s, double offset_s, py::function publish) {
             AsPythonBlock(self, "DeclarePeriodicPublish")
@@ -257,6 +294,7 @@ void BindLeafSystem(py::module_& m) {
 
 void BindFramework(py::module_& m) {
   BindPrerequisites(m);
+  BindWitnessDirection(m);
   BindPorts(m);
   BindContext(m);
   BindSystem(m);

@@ -60,6 +60,38 @@ void PyLeafSystem::DeclarePythonPerStepPublish(py::function publish) {
   });
 }
 
+systems::WitnessFunction::Calc PyLeafSystem::WitnessCalc(Callback calc) {
+  return [calc](const systems::Context& context) {
+    return calc(py::cast(&context, py::return_value_policy::reference)).cast<double>();
+  };
+}
+
+void PyLeafSystem::DeclarePythonWitnessPublish(std::string name, systems::WitnessDirection direction, py::function calc,
+                                               py::function publish) {
+  Callback action(this, std::move(publish));
+  DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))),
+                         [action](const systems::Context& context) {
+                           action(py::cast(&context, py::return_value_policy::reference));
+                         });
+}
+
+void PyLeafSystem::DeclarePythonWitnessUpdate(std::string name, systems::WitnessDirection direction, py::function calc,
+                                              int group, py::function update) {
+  Callback action(this, std::move(update));
+  DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))), group,
+                         [action](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+                           action(py::cast(&context, py::return_value_policy::reference), WritableView(next));
+                         });
+}
+
+void PyLeafSystem::DeclarePythonInitializationDiscreteUpdate(int group, py::function update) {
+  Callback callback(this, std::move(update));
+  DeclareInitializationDiscreteUpdate(group, [callback](const systems::Context& context,
+                                                         Eigen::Ref<Eigen::VectorXd> next) {
+    callback(py::cast(&context, py::return_value_policy::reference), WritableView(next));
+  });
+}
+
 void PyLeafSystem::DoCalcTimeDerivatives(const systems::Context& context,
                                          Eigen::Ref<Eigen::VectorXd> derivatives) const {
   py::function override = py::get_override(static_cast<const systems::LeafSystem*>(this), "DoCalcTimeDerivatives");

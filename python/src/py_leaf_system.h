@@ -2,7 +2,7 @@
 
 // A LeafSystem written in Python: the class that Python subclasses of rcdpr.systems.LeafSystem
 // instantiate. It makes the Declare* methods callable from the subclass's __init__, turns Python
-// callables into the framework's callbacks (outputs, discrete updates, publishes) and forwards
+// callables into the framework's callbacks (outputs, discrete updates, publishes, witnesses) and forwards
 // DoCalcTimeDerivatives to a Python override. Callbacks receive the Context and a writable NumPy
 // view of the buffer to fill (valid during the call only).
 //
@@ -33,6 +33,13 @@ class PyLeafSystem final : public systems::LeafSystem {
   void DeclarePythonPeriodicDiscreteUpdate(double period_s, double offset_s, int group, pybind11::function update);
   void DeclarePythonPeriodicPublish(double period_s, double offset_s, pybind11::function publish);
   void DeclarePythonPerStepPublish(pybind11::function publish);
+  // A witness whose action is a publish (f(context)) or, with `update`, a discrete update of
+  // `group` (f(context, next)); `calc(context)` returns the witness value.
+  void DeclarePythonWitnessPublish(std::string name, systems::WitnessDirection direction, pybind11::function calc,
+                                   pybind11::function publish);
+  void DeclarePythonWitnessUpdate(std::string name, systems::WitnessDirection direction, pybind11::function calc,
+                                  int group, pybind11::function update);
+  void DeclarePythonInitializationDiscreteUpdate(int group, pybind11::function update);
 
   void DoCalcTimeDerivatives(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override;
 
@@ -46,12 +53,9 @@ class PyLeafSystem final : public systems::LeafSystem {
    public:
     Callback(const PyLeafSystem* block, pybind11::function callable);
     template <class... Args>
-    void operator()(Args&&... args) const {
-      if (method_of_block_) {
-        function_(block_->PythonSelf(), std::forward<Args>(args)...);
-      } else {
-        function_(std::forward<Args>(args)...);
-      }
+    pybind11::object operator()(Args&&... args) const {
+      if (method_of_block_) return function_(block_->PythonSelf(), std::forward<Args>(args)...);
+      return function_(std::forward<Args>(args)...);
     }
 
    private:
@@ -59,6 +63,9 @@ class PyLeafSystem final : public systems::LeafSystem {
     pybind11::function function_;
     bool method_of_block_ = false;
   };
+
+  // A Python witness value as the framework takes it: a float (a NumPy scalar or an int will do).
+  static systems::WitnessFunction::Calc WitnessCalc(Callback calc);
 };
 
 }  // namespace rcdpr::python

@@ -1,12 +1,14 @@
 // libFuzzer target: the CSV reader and the recorded-inputs format of simulate --inputs
-// (systems::ParseRecordedInputs), then the replay block built from what it accepts. Every problem
-// must be a std::runtime_error naming the file; any other exception, a crash, a hang or a
-// sanitizer report is a finding.
+// (systems::ParseRecordedInputs), then the replay block built from what it accepts and simulated
+// past its last time (each row switched by its witness). Every problem must be a
+// std::runtime_error naming the file; any other exception, a crash, a hang, a sanitizer report or
+// a replay that does not end on the last row is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 
+#include "systems/analysis/simulator.h"
 #include "systems/cdpr/input_replay.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -15,9 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const rcdpr::systems::RecordedInputs inputs = rcdpr::systems::ParseRecordedInputs(text, "fuzz.csv");
     // What the reader accepts, the block accepts (its own checks are a subset).
     const rcdpr::systems::InputReplay replay(inputs.times_s, inputs.commands);
-    auto context = replay.CreateDefaultContext();
-    context->SetTime(inputs.times_s[inputs.times_s.size() - 1]);
-    if (!replay.GetOutputPort("tension_command").Eval(*context).allFinite()) __builtin_trap();
+    rcdpr::systems::Simulator simulator(replay);
+    const Eigen::Index last = inputs.times_s.size() - 1;
+    simulator.AdvanceTo(inputs.times_s[last] + 1.0);
+    const Eigen::VectorXd& tensions = replay.GetOutputPort("tension_command").Eval(simulator.get_context());
+    if (tensions != inputs.commands.row(last).head<4>().transpose()) __builtin_trap();
   } catch (const std::runtime_error&) {
   }
   return 0;
