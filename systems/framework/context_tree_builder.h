@@ -16,7 +16,8 @@ namespace internal {
 class ContextTreeBuilder {
  public:
   static std::unique_ptr<Context> Build(const System& system);
-  // Restores defaults of state, parameters and abstract state in every leaf of `context`.
+  // Restores defaults of state (abstract included), parameters and scratch in every leaf of
+  // `context`.
   static void ResetToDefaults(Context* context);
 
  private:

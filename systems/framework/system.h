@@ -59,8 +59,8 @@ class System {
 
   // A new root context with default state and parameters, time 0 and random seed 0.
   std::unique_ptr<Context> CreateDefaultContext() const;
-  // Resets `context` (of this system) to time 0, default state, parameters and abstract state,
-  // then re-applies its random seed. Fixed input values are kept.
+  // Resets `context` (of this system) to time 0, default state (abstract included), parameters
+  // and scratch, then re-applies its random seed. Fixed input values are kept.
   void SetDefaultContext(Context* context) const;
 
   // Writes d/dt of the continuous state of `context` into `derivatives`.

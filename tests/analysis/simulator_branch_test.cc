@@ -10,7 +10,7 @@ namespace rcdpr::systems {
 namespace {
 
 // Branching a simulation: the rCDPR closed loop (computed torque, measurement noise drawn from
-// random engines in abstract state) run to t1, its context cloned, and both the original and a
+// random engines in scratch) run to t1, its context cloned, and both the original and a
 // new simulator on the clone continued to t2. Determinism makes the two branches equal to the
 // last bit: same state, same log, same noise draws.
 class SimulatorBranch : public ::testing::Test {
