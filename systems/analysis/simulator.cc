@@ -23,6 +23,24 @@ long FirstIndexAtOrAfter(double offset_s, double period_s, double time_s) {
   return index;
 }
 
+// Writes `value` into discrete group `group` of `leaf` only if it differs, so that an update that
+// keeps its value invalidates nothing and leaves the integrator running.
+void WriteGroupIfChanged(Context* leaf, int group, const Eigen::VectorXd& value) {
+  if (value != leaf->get_discrete_state(group)) leaf->get_mutable_discrete_state(group) = value;
+}
+
+// Adds one event's calls and CPU time to the entry of its system in `timings`.
+void AddTiming(const System* system, long calls, double cpu_time_s, std::vector<Simulator::UpdateTiming>* timings) {
+  if (calls == 0) return;
+  auto found = std::find_if(timings->begin(), timings->end(), [system](const auto& t) { return t.system == system; });
+  if (found == timings->end()) {
+    timings->push_back({system, 0, 0.0});
+    found = timings->end() - 1;
+  }
+  found->calls += calls;
+  found->cpu_time_s += cpu_time_s;
+}
+
 std::unique_ptr<Integrator> MakeIntegrator(const System& system, const IntegratorConfig& config) {
   if (config.type == IntegratorType::kRungeKutta4) {
     return std::make_unique<RungeKutta4Integrator>(system, config.fixed_step_s, config.witness_time_tolerance_s);
@@ -129,27 +147,9 @@ void Simulator::Initialize() {
 
 std::vector<Simulator::UpdateTiming> Simulator::GetUpdateTimings() const {
   std::vector<UpdateTiming> timings;
-  for (const TimedUpdate& u : updates_) {
-    if (u.calls == 0) continue;
-    const System* system = &u.leaf->get_system();
-    auto found = std::find_if(timings.begin(), timings.end(), [system](const auto& t) { return t.system == system; });
-    if (found == timings.end()) {
-      timings.push_back({system, 0, 0.0});
-      found = timings.end() - 1;
-    }
-    found->calls += u.calls;
-    found->cpu_time_s += u.cpu_time_s;
-  }
+  for (const TimedUpdate& u : updates_) AddTiming(&u.leaf->get_system(), u.calls, u.cpu_time_s, &timings);
   for (const WitnessEvent& w : witnesses_) {
-    if (w.calls == 0) continue;
-    const System* system = &w.witness.leaf->get_system();
-    auto found = std::find_if(timings.begin(), timings.end(), [system](const auto& t) { return t.system == system; });
-    if (found == timings.end()) {
-      timings.push_back({system, 0, 0.0});
-      found = timings.end() - 1;
-    }
-    found->calls += w.calls;
-    found->cpu_time_s += w.cpu_time_s;
+    AddTiming(&w.witness.leaf->get_system(), w.calls, w.cpu_time_s, &timings);
   }
   return timings;
 }
@@ -161,11 +161,7 @@ void Simulator::ApplyInitializationUpdates() {
     u.event->update(*u.leaf, u.next_value);
     ++statistics_.discrete_updates;
   }
-  for (InitializationUpdate& u : initialization_updates_) {
-    if (u.next_value != u.leaf->get_discrete_state(u.event->group)) {
-      u.leaf->get_mutable_discrete_state(u.event->group) = u.next_value;
-    }
-  }
+  for (InitializationUpdate& u : initialization_updates_) WriteGroupIfChanged(u.leaf, u.event->group, u.next_value);
 }
 
 void Simulator::CalcWitnessUpdate(int index) {
@@ -214,10 +210,7 @@ void Simulator::ApplyDueDiscreteUpdates(double time_s) {
   }
   for (int index : pending_witness_updates_) {
     const WitnessEvent& w = witnesses_[index];
-    const int group = w.witness.witness->group;
-    if (w.next_value != w.witness.leaf->get_discrete_state(group)) {
-      w.witness.leaf->get_mutable_discrete_state(group) = w.next_value;
-    }
+    WriteGroupIfChanged(w.witness.leaf, w.witness.witness->group, w.next_value);
   }
   pending_witness_updates_.clear();
 }
@@ -232,13 +225,10 @@ void Simulator::ComputeUpdate(TimedUpdate* u) {
   u->abstract->update(*u->leaf, u->next_abstract.get());
 }
 
-// Writes only what changed, so that an update that keeps its value invalidates nothing and
-// leaves the integrator running.
+// Writes only what changed (see WriteGroupIfChanged).
 void Simulator::WriteUpdate(TimedUpdate* u) {
   if (u->discrete != nullptr) {
-    if (u->next_value != u->leaf->get_discrete_state(u->discrete->group)) {
-      u->leaf->get_mutable_discrete_state(u->discrete->group) = u->next_value;
-    }
+    WriteGroupIfChanged(u->leaf, u->discrete->group, u->next_value);
     return;
   }
   if (!u->next_abstract->Equals(u->leaf->get_abstract_state_value(u->abstract->index))) {
