@@ -19,7 +19,9 @@ int RunGraphCommand(const std::string& program, const ControllerRegistry& regist
           program + " graph | dot -Tsvg > loop.svg",
       {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
        {"controller", "NAME", "a registered controller", registry.Has("computed-torque") ? "computed-torque" : ""},
-       {"policies", "DIR", "trained policies of learned controllers", ShippedPath("policies")}});
+       {"policies", "DIR",
+        "trained policies of learned controllers (of a folder of seed-<n> folders: the lowest seed's)",
+        ShippedPath("policies")}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;

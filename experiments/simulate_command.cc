@@ -43,7 +43,9 @@ CommandLine MakeSimulateCommandLine(const std::string& command, const Controller
       "without noise. With --expect it exits with status 1, naming each failed bound, unless all hold.",
       {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
        {"controller", "NAME", Join(registry.Names(), ", ") + " or open-loop", DefaultController(registry)},
-       {"policies", "DIR", "trained policies of learned controllers", ShippedPath("policies")},
+       {"policies", "DIR",
+        "trained policies of learned controllers (of a folder of seed-<n> folders: the lowest seed's)",
+        ShippedPath("policies")},
        {"sliders", "NAME",
         "own (the controller's), fixed (at 0) or prior (Ipopt slider priors, started at the initial-point "
         "optimum)",
@@ -176,6 +178,7 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
   } else {
     const ControllerDefinition definition = WithSliders(registry.Get(controller), sliders);
     const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&definition}, config);
+    if (!definition.needs.actors.empty()) std::printf("actors from %s\n", actors.directory().c_str());
     ControllerSimulationOptions options;
     options.measurement_noise = !line.GetSwitch("no-noise");
     options.play_back_shared_priors = false;

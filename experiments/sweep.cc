@@ -32,7 +32,12 @@ AgentTrainingSpec TrainingSpec(const SweepJob& job, const SweepSpec& spec) {
   training.episodes = spec.episodes;
   training.out_dir = job.directory;
   training.config_path = spec.config_path;
-  training.command = "rcdpr sweep: " + job.training.name + ", seed " + std::to_string(job.seed);
+  // The rcdpr train command that trains the same actor (training is deterministic for a seed).
+  training.command = "rcdpr train --agent " + learning::AgentName(job.training.agent) +
+                     (training.slider_policy.empty() ? "" : " --slider-policy " + training.slider_policy) +
+                     " --config " + spec.config_path + " --seed " + std::to_string(job.seed) +
+                     (spec.episodes ? " --episodes " + std::to_string(*spec.episodes) : "") + " --out " +
+                     job.directory + " (rcdpr sweep: " + job.training.name + ")";
   const fs::path checkpoint = fs::path(job.directory) / "checkpoint.ckpt";
   if (fs::exists(checkpoint)) training.resume = checkpoint.string();
   return training;

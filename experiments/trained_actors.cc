@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "experiments/policy_sets.h"
 #include "experiments/training_setting.h"
 #include "learning/observation.h"
 
@@ -12,7 +13,7 @@ TrainedActors TrainedActors::Load(const std::string& directory,
                                   const std::vector<const ControllerDefinition*>& controllers,
                                   const ExperimentConfig& config) {
   TrainedActors trained;
-  trained.directory_ = directory;
+  trained.directory_ = FindPolicySets(directory).front().directory;
   std::vector<std::pair<const ControllerDefinition*, ActorFile>> wanted;
   std::string needed;
   for (const ControllerDefinition* controller : controllers) {
@@ -31,7 +32,7 @@ TrainedActors TrainedActors::Load(const std::string& directory,
   }
   for (const auto& [controller, actor] : wanted) {
     if (trained.actors_.count(actor.file) != 0) continue;
-    const std::filesystem::path path = std::filesystem::path(directory) / actor.file;
+    const std::filesystem::path path = std::filesystem::path(trained.directory_) / actor.file;
     if (!std::filesystem::exists(path)) {
       throw std::runtime_error(path.string() + ": no such policy file (the chosen controllers need " + needed +
                                "; make them with rcdpr train)");

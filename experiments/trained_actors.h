@@ -20,8 +20,10 @@ namespace rcdpr::experiments {
 class TrainedActors {
  public:
   TrainedActors() = default;
-  // Throws std::runtime_error naming a missing or mismatched file (and the files the controllers
-  // need), and std::invalid_argument when two controllers declare one file as different agents.
+  // From a folder of training seeds (seed-<n> subfolders, FindPolicySets), the lowest seed's
+  // actors; directory() tells which folder was read. Throws std::runtime_error naming a missing or
+  // mismatched file (and the files the controllers need), and std::invalid_argument when two
+  // controllers declare one file as different agents.
   static TrainedActors Load(const std::string& directory, const std::vector<const ControllerDefinition*>& controllers,
                             const ExperimentConfig& config);
 
@@ -29,7 +31,7 @@ class TrainedActors {
   // used an actor it did not declare).
   const learning::ActorPolicy& Get(const std::string& file) const;
   learning::Agent AgentOf(const std::string& file) const;
-  const std::string& directory() const { return directory_; }
+  const std::string& directory() const { return directory_; }  // the folder the actors came from
 
  private:
   struct Entry {

@@ -66,6 +66,11 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
     angular_velocity_scale_rad_per_s: 1.0
     position_error_scale_m: 0.01
     velocity_error_scale_m_per_s: 0.05
+  # The rewards' e_x and its velocity counterpart are the pose error [x, y, phi] of eq. (2): the
+  # orientation per 0.05 rad (2.9 deg) and its rate per 0.25 rad/s, beside x and y per 10 mm and
+  # 50 mm/s. Without it the learned policies turned the platform by up to 23 deg (issue 13). Remove
+  # the line for the x-y-only reading of the first stage (examples/policies/xy-only/).
+  pose_error: {orientation_scale_rad: 0.05, angular_velocity_scale_rad_per_s: 0.25}
   max_position_error_m: 0.1  # a larger tracking error ends an episode (no bootstrap)
   termination_reward_per_step: -10.0  # charged for every step the reference had left: the position term at 0.1 m
   evaluation_trajectories: 10
@@ -92,11 +97,13 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
     tension:                 # dA_tau, eq. (11)
       reward: {w1: 1.0, w2: 0.2, w3: 0.5}
       # On the slider agent's sliders (pi4): Table I as is; with the actor learning rate of 1e-5
-      # the discount of 0.99 tracks better than 0.9 (seed 0: 4.1 against 7.7 mm).
-      td3: {}
-      # On the Ipopt priors (pi3), over the above. Table I's 1e-5 ends its 1000 episodes in a
-      # tension limit cycle (9.2 mm); 1e-4 tracked to 6.4 mm at 1000 episodes, still improving,
-      # and to 4.4 mm at episode 1256, then drifted (5.5-9 mm up to 2000). The shipped run of
-      # these settings: 2.9 mm at episode 1177 (seed 0); seed 1: 2.9 mm.
+      # the discount of 0.99 tracked better than 0.9 on x and y alone (seed 0: 4.1 against 7.7 mm).
+      # With the pose term that setting stalls at 15-25 mm and 3.5-8 deg; the tau agent's settings
+      # reach 3.45 mm at 0.67 deg (seed 0; x-y-only: td3: {}).
+      td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}
+      # On the Ipopt priors (pi3), over the above. On x and y alone, Table I's 1e-5 ended its 1000
+      # episodes in a tension limit cycle (9.2 mm); 1e-4 tracked to 6.4 mm at 1000 episodes, still
+      # improving, and to 4.4 mm at episode 1256, then drifted (5.5-9 mm up to 2000); the x-y-only
+      # actor: 2.9 mm at episode 1177 (seed 0). With the pose term: 3.52 mm at 1.17 deg (seed 0).
       on_priors:
         td3: {actor_learning_rate: 0.0001, episodes: 1500}

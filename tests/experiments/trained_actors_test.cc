@@ -28,6 +28,24 @@ TEST(TrainedActors, LoadsWhatTheControllersDeclareOnce) {
               ThrowsMessage<std::logic_error>(HasSubstr("no actor 'end-to-end.policy' was loaded")));
 }
 
+TEST(TrainedActors, AFolderOfTrainingSeedsGivesItsLowestSeed) {
+  const ControllerRegistry registry = BuiltInControllers();
+  const std::string shipped = test::ShippedPolicies();  // seed-0, seed-1, ...
+  const TrainedActors actors = TrainedActors::Load(shipped, {&registry.Get("pi1")}, test::ShippedExperimentConfig());
+  EXPECT_EQ(actors.directory(), shipped + "/seed-0");
+  const TrainedActors direct = TrainedActors::Load(shipped + "/xy-only", {&registry.Get("pi1")},
+                                                   test::ShippedExperimentConfig());
+  EXPECT_EQ(direct.directory(), shipped + "/xy-only");
+  // Two trainings: the actors differ.
+  learning::ActorPolicy seed_0 = actors.Get("tau.policy");
+  learning::ActorPolicy xy_only = direct.Get("tau.policy");
+  const Eigen::VectorXd observation = Eigen::VectorXd::Zero(learning::kObservationSize);
+  Eigen::VectorXd action_0(4), action_xy(4);
+  seed_0.CalcAction(observation, action_0);
+  xy_only.CalcAction(observation, action_xy);
+  EXPECT_GT((action_0 - action_xy).norm(), 1e-6);
+}
+
 TEST(TrainedActors, NamesAMissingFileAndWhatIsNeeded) {
   const ControllerRegistry registry = BuiltInControllers();
   EXPECT_THAT(

@@ -13,7 +13,7 @@ using learning::Agent;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-std::string ShippedPolicy(const std::string& name) { return test::ShippedPolicies() + "/" + name; }
+std::string ShippedPolicy(const std::string& name) { return test::ShippedPolicies() + "/seed-0/" + name; }
 
 TEST(TrainingSetting, NamesEveryFieldThatDiffers) {
   ExperimentConfig heavier = test::ShippedExperimentConfig();

@@ -2,7 +2,7 @@
 //   make_fuzz_seeds CORPUS_DIR [POLICY_FILE...]
 // CORPUS_DIR/checkpoint/tiny_run.{file,payload}: the checkpoint of TinyTrainerConfig after its two
 // episodes; CORPUS_DIR/policy/tiny.{file,payload}: that run's actor as a policy file; and
-// CORPUS_DIR/policy/<name>.{file,payload} for each POLICY_FILE (e.g. examples/policies/tau.policy).
+// CORPUS_DIR/policy/<name>.{file,payload} for each POLICY_FILE (e.g. examples/policies/seed-0/tau.policy).
 // tests/fuzz/corpus holds its output; .ci/fuzz runs it again so that the seeds follow the format.
 #include <unistd.h>
 

@@ -46,9 +46,16 @@ TEST(LearningConfig, ResolvesTableIThenTheCommonThenTheAgentOverrides) {
 
 TEST(LearningConfig, ThePoseErrorSectionAddsTheOrientation) {
   std::string text = ShippedText();
-  EXPECT_EQ(ReadLearningConfig(systems::ConfigFile::Parse(text, "shipped.yaml")).pose_error.orientation_error_rad, 0.0);
-  const std::string anchor = "  max_position_error_m:";
-  text.insert(text.find(anchor), "  pose_error: {orientation_scale_rad: 0.02, angular_velocity_scale_rad_per_s: 0.1}\n");
+  const LearningConfig shipped = ReadLearningConfig(systems::ConfigFile::Parse(text, "shipped.yaml"));
+  EXPECT_DOUBLE_EQ(shipped.pose_error.orientation_error_rad, 0.05);
+  EXPECT_DOUBLE_EQ(shipped.pose_error.angular_velocity_error_rad_per_s, 0.25);
+  const std::string line = "  pose_error: {orientation_scale_rad: 0.05, angular_velocity_scale_rad_per_s: 0.25}\n";
+  ASSERT_NE(text.find(line), std::string::npos) << "the shipped configuration changed: update this test";
+  std::string xy_only = text;
+  xy_only.erase(xy_only.find(line), line.size());
+  EXPECT_EQ(ReadLearningConfig(systems::ConfigFile::Parse(xy_only, "xy.yaml")).pose_error.orientation_error_rad, 0.0);
+  text.replace(text.find(line), line.size(),
+               "  pose_error: {orientation_scale_rad: 0.02, angular_velocity_scale_rad_per_s: 0.1}\n");
   const LearningConfig with = ReadLearningConfig(systems::ConfigFile::Parse(text, "pose.yaml"));
   EXPECT_DOUBLE_EQ(with.pose_error.orientation_error_rad, 0.02);
   EXPECT_DOUBLE_EQ(with.pose_error.angular_velocity_error_rad_per_s, 0.1);
@@ -66,10 +73,12 @@ TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
   const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
   const AgentTrainingConfig& on_slider_policy = config.For(Agent::kTension, false);
   const AgentTrainingConfig& on_priors = config.For(Agent::kTension, true);
-  EXPECT_DOUBLE_EQ(on_slider_policy.td3.actor_learning_rate, 1e-5);  // Table I
-  EXPECT_EQ(on_slider_policy.td3.episodes, 1000);
+  EXPECT_DOUBLE_EQ(on_slider_policy.td3.actor_learning_rate, 1e-4);  // learning.agents.tension.td3
+  EXPECT_EQ(on_slider_policy.td3.updates_per_step, 2);
+  EXPECT_EQ(on_slider_policy.td3.episodes, 1000);  // Table I
   EXPECT_DOUBLE_EQ(on_priors.td3.actor_learning_rate, 1e-4);
   EXPECT_EQ(on_priors.td3.episodes, 1500);
+  EXPECT_EQ(on_priors.td3.updates_per_step, 2);  // from learning.agents.tension.td3, beneath
   EXPECT_EQ(on_priors.td3.batch_size, 2048);  // Table I, shared
   EXPECT_EQ(on_priors.td3.warmup_steps, 500);  // learning.td3, shared
   EXPECT_DOUBLE_EQ(on_priors.weights.w2, on_slider_policy.weights.w2);

@@ -69,7 +69,7 @@ def test_a_failed_episode_terminates_and_pays_for_the_steps_it_left(tau_env, exp
 
 
 def test_shipped_actor_from_python_follows_the_cpp_closed_loop_of_pi1(experiment_config):
-    actor = learning.ActorPolicy.Load(experiments.ShippedPath("policies/tau.policy"))
+    actor = learning.ActorPolicy.Load(experiments.ShippedPath("policies/seed-0/tau.policy"))
     assert actor.metadata()["agent"] == "tau" and actor.observation_size() == 22 and actor.action_size() == 4
     environment = experiments.MakeAgentEnvironment(experiment_config, "tau")
     env = environment.env
@@ -97,7 +97,7 @@ def test_shipped_actor_from_python_follows_the_cpp_closed_loop_of_pi1(experiment
 
 
 def test_actor_rejects_a_wrong_observation():
-    actor = learning.ActorPolicy.Load(experiments.ShippedPath("policies/tau.policy"))
+    actor = learning.ActorPolicy.Load(experiments.ShippedPath("policies/seed-0/tau.policy"))
     with pytest.raises(ValueError, match="expected an observation of size 22, got 3"):
         actor.CalcAction(np.zeros(3))
     with pytest.raises(RuntimeError, match="no-such.policy"):

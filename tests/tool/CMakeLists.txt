@@ -145,7 +145,7 @@ rcdpr_add_command_test(NAME tool_train_resume_checks_the_configuration EXIT_CODE
 set_tests_properties(tool_train_resume_checks_the_configuration PROPERTIES FIXTURES_REQUIRED trained_tau)
 # An actor in the wrong slot, and a policy file of the format before this one.
 file(MAKE_DIRECTORY ${out}/wrong_agent ${out}/old_format ${out}/converted)
-configure_file(${PROJECT_SOURCE_DIR}/examples/policies/slider.policy ${out}/wrong_agent/tau.policy COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/examples/policies/seed-0/slider.policy ${out}/wrong_agent/tau.policy COPYONLY)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/old_format_tau.policy ${out}/old_format/tau.policy COPYONLY)
 rcdpr_add_command_test(NAME tool_compare_rejects_an_actor_of_another_agent EXIT_CODE 1
   MATCH "wrong_agent/tau.policy: holds an actor of agent slider, where an actor of agent tau is needed"
@@ -201,7 +201,7 @@ rcdpr_add_command_test(NAME tool_rejects_a_directory_as_configuration EXIT_CODE 
   COMMAND rcdpr simulate --config ${out} --out ${out}/x)
 # tau.policy with a byte of its header's payload size overwritten (offset 20: the size's 5th byte).
 add_test(NAME tool_corrupt_a_policy_header
-  COMMAND sh -c "mkdir -p '${out}/corrupt_policy' && cp '${PROJECT_SOURCE_DIR}/examples/policies/tau.policy' '${out}/corrupt_policy/tau.policy' && printf '\\100' | dd of='${out}/corrupt_policy/tau.policy' bs=1 seek=20 conv=notrunc status=none")
+  COMMAND sh -c "mkdir -p '${out}/corrupt_policy' && cp '${PROJECT_SOURCE_DIR}/examples/policies/seed-0/tau.policy' '${out}/corrupt_policy/tau.policy' && printf '\\100' | dd of='${out}/corrupt_policy/tau.policy' bs=1 seek=20 conv=notrunc status=none")
 set_tests_properties(tool_corrupt_a_policy_header PROPERTIES FIXTURES_SETUP corrupt_policy)
 rcdpr_add_command_test(NAME tool_names_a_corrupt_policy_header EXIT_CODE 1
   MATCH "corrupt_policy/tau.policy' is truncated or corrupt: its header gives a payload of [0-9]+ bytes, but the file has"
@@ -248,8 +248,10 @@ rcdpr_add_command_test(NAME tool_sweep MATCH "rcdpr sweep: 6/6 tension-slider se
   COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
           --out ${out}/sweep)
 set_tests_properties(tool_sweep PROPERTIES FIXTURES_REQUIRED clean_sweep FIXTURES_SETUP swept)
-add_test(NAME tool_sweep_gathers_the_policies
-  COMMAND ${CMAKE_COMMAND} -E cat ${out}/sweep/policies/seed-0/tau.policy ${out}/sweep/policies/seed-1/tension-slider.txt)
+# Each record names the rcdpr train command that trains the same actor.
+rcdpr_add_command_test(NAME tool_sweep_gathers_the_policies
+  MATCH "command: rcdpr train --agent tension --slider-policy [^ ]*/sweep/seed-1/slider/best.policy --config [^ ]*quick[^ ]*yaml --seed 1 --episodes 3 --out [^ ]*/sweep/seed-1/tension-slider \\(rcdpr sweep: tension-slider\\)"
+  COMMAND ${CMAKE_COMMAND} -E cat ${out}/sweep/policies/seed-1/tension-slider.txt)
 set_tests_properties(tool_sweep_gathers_the_policies PROPERTIES FIXTURES_REQUIRED swept)
 rcdpr_add_command_test(NAME tool_sweep_resumes_job_by_job MATCH "6/6 .* done in 0 s" NO_MATCH "ETA"
   COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
