@@ -40,8 +40,10 @@ rcdpr_add_library(experiments
     simulate_command.cc
     slider_swap.cc
     sweep.cc
+    sweep_command.cc
     statistics.cc
     text_format.cc
+    train_command.cc
     trained_actors.cc
     training_folder.cc
     training_record.cc

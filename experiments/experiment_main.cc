@@ -8,6 +8,8 @@
 #include "experiments/compare_command.h"
 #include "experiments/graph_command.h"
 #include "experiments/simulate_command.h"
+#include "experiments/sweep_command.h"
+#include "experiments/train_command.h"
 
 namespace rcdpr::experiments {
 namespace {
@@ -33,6 +35,8 @@ std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry
        [controllers](const std::string& program, const std::vector<std::string>& arguments) {
          return RunGraphCommand(program, *controllers, arguments);
        }},
+      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", RunTrainCommand},
+      {"sweep", "train several agents and seeds into one folder tree, resumably", RunSweepCommand},
       {"compare", "controllers on the same random references: table, CSV, Fig. 8",
        [controllers](const std::string& program, const std::vector<std::string>& arguments) {
          return RunCompareCommand(program, *controllers, arguments);

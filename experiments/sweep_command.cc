@@ -1,4 +1,4 @@
-#include "examples/rcdpr/sweep_command.h"
+#include "experiments/sweep_command.h"
 
 #include <cstdio>
 #include <iostream>
@@ -10,14 +10,14 @@
 #include "experiments/sweep.h"
 #include "experiments/text_format.h"
 
-namespace rcdpr::tool {
+namespace rcdpr::experiments {
 namespace {
 
 // "0-4" (a range) or "0,3,7" (a list) of training seeds.
-std::vector<std::uint64_t> ParseSeeds(const experiments::CommandLine& line) {
+std::vector<std::uint64_t> ParseSeeds(const CommandLine& line) {
   const std::string text = line.Get("seeds");
   const auto fail = [&]() -> std::vector<std::uint64_t> {
-    throw experiments::UsageError(line.command() + ": '--seeds' expects a range a-b or a list a,b,c of seeds, got '" +
+    throw UsageError(line.command() + ": '--seeds' expects a range a-b or a list a,b,c of seeds, got '" +
                                   text + "'");
   };
   const auto number = [&](const std::string& item) {
@@ -38,11 +38,11 @@ std::vector<std::uint64_t> ParseSeeds(const experiments::CommandLine& line) {
 
 }  // namespace
 
-int RunSweep(const std::string& program, const std::vector<std::string>& arguments) {
+int RunSweepCommand(const std::string& program, const std::vector<std::string>& arguments) {
   std::vector<std::string> names;
-  for (const experiments::SweepTraining& training : experiments::SweepTrainings()) names.push_back(training.name);
-  const std::string all = experiments::Join(names, ",");
-  experiments::CommandLine line(
+  for (const SweepTraining& training : SweepTrainings()) names.push_back(training.name);
+  const std::string all = Join(names, ",");
+  CommandLine line(
       program + " sweep",
       "Trains agents of Table I for several seeds into one folder tree: DIR/seed-<n>/<training>/ holds each\n"
       "run as rcdpr train writes it (and its progress in train.log), DIR/policies/seed-<n>/ the best\n"
@@ -56,34 +56,34 @@ int RunSweep(const std::string& program, const std::vector<std::string>& argumen
       {{"out", "DIR", "output folder (created if needed)", "", true},
        {"seeds", "LIST", "training seeds: a range 0-4 or a list 0,3,7", "0-2"},
        {"trainings", "LIST", "comma-separated, of " + all, all},
-       {"config", "FILE", "configuration (YAML)", experiments::ShippedPath("config/default.yaml")},
+       {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"parallel", "N", "trainings at a time (0: one per core)", "0"},
        {"episodes", "N", "episodes of every training (default: Table I, or the configuration)", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
   }
-  experiments::SweepSpec spec;
+  SweepSpec spec;
   spec.trainings = line.GetList("trainings");
   spec.seeds = ParseSeeds(line);
   spec.out_dir = line.Get("out");
   spec.config_path = line.Get("config");
   spec.parallel = static_cast<int>(line.GetInt("parallel", 0, 64));
   if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 1000000));
-  spec.ranks = experiments::LaunchedProcessGroup();
+  spec.ranks = LaunchedProcessGroup();
   if (spec.ranks != nullptr && line.Given("parallel")) {
-    throw experiments::UsageError(line.command() + ": '--parallel' does not apply under MPI: each of the " +
+    throw UsageError(line.command() + ": '--parallel' does not apply under MPI: each of the " +
                                   std::to_string(spec.ranks->Size()) + " ranks trains one job at a time");
   }
   if (spec.parallel == 0) spec.parallel = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
-    experiments::PlanSweep(spec);
+    PlanSweep(spec);
   } catch (const std::invalid_argument& e) {
-    throw experiments::UsageError(line.command() + ": " + e.what());
+    throw UsageError(line.command() + ": " + e.what());
   }
-  const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(spec.config_path);
+  const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
   const int failed =
-      experiments::RunSweep(config, spec, [](const std::string& text) { std::printf("%s\n", text.c_str()); });
+      RunSweep(config, spec, [](const std::string& text) { std::printf("%s\n", text.c_str()); });
   if (failed > 0 && spec.ranks != nullptr && !spec.ranks->IsRoot()) return 1;  // rank 0 says so
   if (failed > 0) {
     std::fprintf(stderr, "%s: %d training(s) failed; their train.log says why\n", line.command().c_str(), failed);
@@ -92,4 +92,4 @@ int RunSweep(const std::string& program, const std::vector<std::string>& argumen
   return 0;
 }
 
-}  // namespace rcdpr::tool
+}  // namespace rcdpr::experiments

@@ -1,4 +1,4 @@
-#include "examples/rcdpr/train_command.h"
+#include "experiments/train_command.h"
 
 #include <cstdio>
 #include <iostream>
@@ -7,12 +7,9 @@
 #include "experiments/command_line.h"
 #include "experiments/shipped_files.h"
 
-namespace rcdpr::tool {
+namespace rcdpr::experiments {
 
-using experiments::CommandLine;
-using experiments::UsageError;
-
-int RunTrain(const std::string& program, const std::vector<std::string>& arguments) {
+int RunTrainCommand(const std::string& program, const std::vector<std::string>& arguments) {
   CommandLine line(
       program + " train",
       "Trains one TD3 agent of Table I on random references (a new seeded trajectory every episode):\n"
@@ -28,7 +25,7 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
       "training.txt; checkpoints every learning.checkpoint_every_episodes episodes and at the end,\n"
       "atomically. Progress on stderr.",
       {{"agent", "NAME", "tau, end-to-end, slider or tension", "", true},
-       {"config", "FILE", "configuration (YAML)", experiments::ShippedPath("config/default.yaml")},
+       {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"out", "DIR", "output directory (created if needed)", "", true},
        {"seed", "N", "training seed (networks, noise, replay, episode references)", "0"},
        {"episodes", "N", "episodes to train (default: Table I, or the configuration)", ""},
@@ -39,7 +36,7 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
     std::cout << line.Usage();
     return 0;
   }
-  experiments::AgentTrainingSpec spec;
+  AgentTrainingSpec spec;
   try {
     spec.agent = learning::ParseAgent(line.Get("agent"));
   } catch (const std::invalid_argument& e) {
@@ -57,11 +54,11 @@ int RunTrain(const std::string& program, const std::vector<std::string>& argumen
   spec.config_path = line.Get("config");
   spec.command = line.command();
   for (const std::string& argument : arguments) spec.command += " " + argument;
-  const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(spec.config_path);
-  const std::string summary = experiments::TrainAgent(
+  const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
+  const std::string summary = TrainAgent(
       config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
   std::cout << summary;
   return 0;
 }
 
-}  // namespace rcdpr::tool
+}  // namespace rcdpr::experiments
