@@ -17,9 +17,10 @@ learning::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, A
   const double period = cdpr.simulation.control_period_s;
   learning::CdprEnvironmentSpec spec;
   spec.agent = agent;
-  spec.weights = config.learning.For(agent, slider_policy.empty()).weights;
+  const learning::AgentTrainingConfig& training = config.learning.For(agent, slider_policy.empty());
+  spec.weights = training.weights;
   spec.scales = config.learning.scales;
-  spec.pose_error = config.learning.pose_error;
+  spec.pose_error = training.pose_error;
   spec.max_position_error_m = config.learning.max_position_error_m;
   spec.termination_reward_per_step = config.learning.termination_reward_per_step;
   if (agent != Agent::kTau) {

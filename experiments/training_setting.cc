@@ -52,6 +52,7 @@ SettingFields TrainingFields(const ExperimentConfig& config, learning::Agent age
   const systems::TrajectoryConfig& trajectory = config.cdpr.trajectory;
   const learning::LearningConfig& learning = config.learning;
   const learning::RewardWeights& weights = learning.For(agent, slider_policy.empty()).weights;
+  const learning::PoseErrorScales& pose_error = learning.For(agent, slider_policy.empty()).pose_error;
   fields.emplace_back("agent", learning::AgentName(agent));
   fields.emplace_back("slider_block", agent != learning::Agent::kTension ? "-"
                                       : slider_policy.empty()            ? "priors"
@@ -75,8 +76,8 @@ SettingFields TrainingFields(const ExperimentConfig& config, learning::Agent age
       {"learning.scales.angular_velocity_scale_rad_per_s", learning.scales.angular_velocity_scale_rad_per_s},
       {"learning.scales.position_error_scale_m", learning.scales.position_error_scale_m},
       {"learning.scales.velocity_error_scale_m_per_s", learning.scales.velocity_error_scale_m_per_s},
-      {"learning.pose_error.orientation_scale_rad", learning.pose_error.orientation_error_rad},
-      {"learning.pose_error.angular_velocity_scale_rad_per_s", learning.pose_error.angular_velocity_error_rad_per_s},
+      {"learning.pose_error.orientation_scale_rad", pose_error.orientation_error_rad},
+      {"learning.pose_error.angular_velocity_scale_rad_per_s", pose_error.angular_velocity_error_rad_per_s},
       {"learning.max_position_error_m", learning.max_position_error_m},
       {"learning.termination_reward_per_step", learning.termination_reward_per_step},
       {"learning.evaluation_trajectories", static_cast<double>(learning.evaluation_trajectories)},

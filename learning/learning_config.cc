@@ -67,6 +67,18 @@ RewardWeights ReadWeights(const ConfigNode& node, Agent agent) {
   return w;
 }
 
+// The optional map "pose_error" of `node` (orientation_scale_rad, angular_velocity_scale_rad_per_s,
+// both > 0), or `otherwise` when it has none.
+PoseErrorScales ReadPoseError(const ConfigNode& node, const PoseErrorScales& otherwise) {
+  if (!node.Has("pose_error")) return otherwise;
+  const ConfigNode map = node.GetMap("pose_error");
+  PoseErrorScales scales;
+  scales.orientation_error_rad = ReadPositive(map, "orientation_scale_rad");
+  scales.angular_velocity_error_rad_per_s = ReadPositive(map, "angular_velocity_scale_rad_per_s");
+  map.RejectUnreadFields();
+  return scales;
+}
+
 }  // namespace
 
 LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
@@ -78,12 +90,7 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.scales.position_error_scale_m = ReadPositive(observation, "position_error_scale_m");
   config.scales.velocity_error_scale_m_per_s = ReadPositive(observation, "velocity_error_scale_m_per_s");
   observation.RejectUnreadFields();
-  if (node.Has("pose_error")) {
-    const ConfigNode pose_error = node.GetMap("pose_error");
-    config.pose_error.orientation_error_rad = ReadPositive(pose_error, "orientation_scale_rad");
-    config.pose_error.angular_velocity_error_rad_per_s = ReadPositive(pose_error, "angular_velocity_scale_rad_per_s");
-    pose_error.RejectUnreadFields();
-  }
+  config.pose_error = ReadPoseError(node, PoseErrorScales{});
   config.max_position_error_m = ReadPositive(node, "max_position_error_m");
   config.termination_reward_per_step = node.GetDouble("termination_reward_per_step");
   if (!(config.termination_reward_per_step <= 0.0)) node.Fail("termination_reward_per_step", "a reward <= 0 (a cost)");
@@ -109,13 +116,15 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
     const ConfigNode section = agents.GetMap(AgentName(agent));
     AgentTrainingConfig training;
     training.weights = ReadWeights(section.GetMap("reward"), agent);
+    training.pose_error = ReadPoseError(section, config.pose_error);
     const ConfigNode own = section.GetMap("td3");
     training.td3 = resolve(agent, {common, own});
     if (agent == Agent::kTension) {
       config.tension_on_priors = training;
       if (section.Has("on_priors")) {
         const ConfigNode on_priors = section.GetMap("on_priors");
-        config.tension_on_priors.td3 = resolve(agent, {common, own, on_priors.GetMap("td3")});
+        config.tension_on_priors.pose_error = ReadPoseError(on_priors, training.pose_error);
+        if (on_priors.Has("td3")) config.tension_on_priors.td3 = resolve(agent, {common, own, on_priors.GetMap("td3")});
         on_priors.RejectUnreadFields();
       }
     }

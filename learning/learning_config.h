@@ -10,17 +10,19 @@
 
 namespace rcdpr::learning {
 
-// How one agent of Table I is trained: its reward weights and its TD3 hyperparameters (Table I's
-// values, then the configuration's overrides for all agents, then its own).
+// How one agent of Table I is trained: its reward weights, the pose term of its e_x (the
+// configuration's for all agents, or its own) and its TD3 hyperparameters (Table I's values, then
+// the configuration's overrides for all agents, then its own).
 struct AgentTrainingConfig {
   RewardWeights weights;
+  PoseErrorScales pose_error;
   Td3Config td3;
 };
 
 // The configuration's "learning" section.
 struct LearningConfig {
   ObservationScales scales;
-  PoseErrorScales pose_error;  // the optional section "pose_error"; absent: x and y only
+  PoseErrorScales pose_error;  // the optional section "pose_error" (absent: x and y only), for every agent
   double max_position_error_m = 0.1;
   double termination_reward_per_step = -10.0;
   // Held-out evaluation trajectories: seeds first_evaluation_seed, +1, ... (training episodes use
@@ -30,7 +32,7 @@ struct LearningConfig {
   int checkpoint_every_episodes = 50;
   std::map<Agent, AgentTrainingConfig> agents;
   // The tension agent trains in two settings: agents[kTension] is the one on a slider policy (pi4),
-  // this the one on the Ipopt priors (pi3): agents[kTension] with the "td3" overrides of the
+  // this the one on the Ipopt priors (pi3): agents[kTension] with the "pose_error" and "td3" of the
   // optional subsection "on_priors" on top.
   AgentTrainingConfig tension_on_priors;
 
@@ -43,8 +45,9 @@ struct LearningConfig {
 // Reads section "learning": observation scales, the optional "pose_error" (orientation_scale_rad,
 // angular_velocity_scale_rad_per_s: PoseErrorScales, both > 0), termination, evaluation and checkpoint cadence,
 // "td3" overrides for every agent (Td3Config field names, e.g. warmup_steps: 2000), and per agent
-// ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5 and its own "td3" overrides,
-// for "tension" also "on_priors: {td3: {...}}" (pi3's settings over pi4's).
+// ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5, optionally its own
+// "pose_error" (replacing the section's) and its own "td3" overrides, for "tension" also
+// "on_priors: {pose_error: {...}, td3: {...}}" (pi3's settings over pi4's, both optional).
 // Errors name file, line and field.
 LearningConfig ReadLearningConfig(const systems::ConfigFile& file);
 

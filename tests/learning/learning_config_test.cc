@@ -92,6 +92,33 @@ TEST(LearningConfig, WithoutOnPriorsBothTensionSettingsAreTheSame) {
   EXPECT_EQ(config.For(Agent::kTension, true).td3.ToFields(), config.For(Agent::kTension, false).td3.ToFields());
 }
 
+TEST(LearningConfig, AnAgentOrPi3sSettingMayHaveAPoseTermOfItsOwn) {
+  const LearningConfig shipped = ReadLearningConfig(systems::ConfigFile::Parse(ShippedText(), "shipped.yaml"));
+  for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
+    EXPECT_DOUBLE_EQ(shipped.For(agent, true).pose_error.orientation_error_rad, 0.05) << AgentName(agent);
+  }
+  const LearningConfig tighter = ReadLearningConfig(systems::ConfigFile::Parse(
+      WithOnPriors("      on_priors:\n        pose_error: {orientation_scale_rad: 0.03, "
+                   "angular_velocity_scale_rad_per_s: 0.15}\n"),
+      "pi3.yaml"));
+  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.03);
+  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.angular_velocity_error_rad_per_s, 0.15);
+  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, false).pose_error.orientation_error_rad, 0.05);  // pi4's
+  // Without its own td3, pi3's setting keeps the tension agent's.
+  EXPECT_EQ(tighter.For(Agent::kTension, true).td3.ToFields(), tighter.For(Agent::kTension, false).td3.ToFields());
+  std::string own = ShippedText();
+  const std::string tau_reward = "      reward: {w1: 1.0, w2: 0.2, w3: 0.5}\n";
+  own.insert(own.find(tau_reward) + tau_reward.size(),
+             "      pose_error: {orientation_scale_rad: 0.1, angular_velocity_scale_rad_per_s: 0.5}\n");
+  const LearningConfig tau_own = ReadLearningConfig(systems::ConfigFile::Parse(own, "tau.yaml"));
+  EXPECT_DOUBLE_EQ(tau_own.For(Agent::kTau, false).pose_error.orientation_error_rad, 0.1);
+  EXPECT_DOUBLE_EQ(tau_own.For(Agent::kEndToEnd, false).pose_error.orientation_error_rad, 0.05);
+  own.replace(own.find("orientation_scale_rad: 0.1"), 26, "orientation_scale_rad: -1");
+  EXPECT_THAT([&] { ReadLearningConfig(systems::ConfigFile::Parse(own, "bad.yaml")); },
+              ::testing::ThrowsMessage<systems::ConfigError>(
+                  ::testing::HasSubstr("field 'learning.agents.tau.pose_error.orientation_scale_rad'")));
+}
+
 TEST(LearningConfig, ErrorsInOnPriorsNameTheField) {
   const auto error_of = [](const std::string& on_priors) -> std::string {
     try {
