@@ -318,4 +318,9 @@ if(RCDPR_WITH_MPI)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/same_files.cmake)
   set_tests_properties(tool_sweep_on_mpi_ranks_matches_the_local_run PROPERTIES
     FIXTURES_REQUIRED "swept_beside_ranks;swept_on_ranks")
+  # Slow under the sanitizers (two sweeps of six trainings, 150 s of the suite's 255), so left to the
+  # Release suite there: tool_sweep runs the sweep's code under them, tool_compare_on_mpi_ranks the
+  # ranks' (leak checks off there, as above).
+  set_tests_properties(tool_sweep_on_mpi_ranks_starts_clean tool_sweep_locally_beside_the_ranks tool_sweep_on_mpi_ranks
+    tool_sweep_on_mpi_ranks_matches_the_local_run PROPERTIES LABELS slow)
 endif()
