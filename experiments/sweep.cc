@@ -121,18 +121,25 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
     return sum / static_cast<double>(v.size());
   };
   // The jobs not ended yet (the running ones counted whole), at the mean duration of finished jobs
-  // of their training, else of all; -1 before any job ran.
-  const auto eta_s = [&]() {
-    std::vector<double> all;
-    for (const auto& [training, seconds] : durations) all.insert(all.end(), seconds.begin(), seconds.end());
-    if (all.empty()) return -1.0;
+  // of their training, and the trainings left out of it because none of theirs has ended (their
+  // durations differ by a factor of 50: another training's mean would be no estimate).
+  const auto eta = [&]() {
     double remaining = 0.0;
+    std::vector<std::string> unknown;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       if (!mine(j) || ended[j] || Finished(jobs[j])) continue;
-      const auto found = durations.find(jobs[j].training.name);
-      remaining += found != durations.end() ? mean(found->second) : mean(all);
+      const std::string& training = jobs[j].training.name;
+      const auto found = durations.find(training);
+      if (found != durations.end()) {
+        remaining += mean(found->second);
+      } else if (std::find(unknown.begin(), unknown.end(), training) == unknown.end()) {
+        unknown.push_back(training);
+      }
     }
-    return remaining / parallel;
+    if (durations.empty()) return std::string();
+    std::string text = StringPrintf(", ETA of %s %.0f s", eta_of.c_str(), remaining / parallel);
+    if (!unknown.empty()) text += " + the " + Join(unknown, ", ") + " jobs (none ended yet)";
+    return text;
   };
   const auto run = [&](int j) {
     const SweepJob& job = jobs[j];
@@ -153,11 +160,10 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
     const SweepJob& job = jobs[j];
     // A job skipped as already done ends at once: not a duration.
     if (succeeded && seconds > 1.0) durations[job.training.name].push_back(seconds);
-    const double eta = eta_s();
     report(StringPrintf("%s%d/%zu %s seed %llu %s in %.0f s (%s)%s", reporter.c_str(), ended_count, my_jobs,
                         job.training.name.c_str(), static_cast<unsigned long long>(job.seed),
                         succeeded ? "done" : "FAILED", seconds, job.directory.c_str(),
-                        eta >= 0.0 ? StringPrintf(", ETA of %s %.0f s", eta_of.c_str(), eta).c_str() : ""));
+                        eta().c_str()));
   };
   const int failed = spec.ranks != nullptr
                          ? RunJobsOnRanks(*spec.ranks, after, run, done)
