@@ -41,6 +41,7 @@ rcdpr_add_library(experiments
     slider_swap.cc
     sweep.cc
     sweep_command.cc
+    sweep_figure.cc
     statistics.cc
     text_format.cc
     train_command.cc

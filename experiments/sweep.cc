@@ -11,7 +11,9 @@
 
 #include "experiments/agent_training.h"
 #include "experiments/job_processes.h"
+#include "experiments/gnuplot.h"
 #include "experiments/rank_jobs.h"
+#include "experiments/sweep_figure.h"
 #include "experiments/text_format.h"
 #include "systems/io/atomic_file.h"
 
@@ -178,6 +180,23 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
                                  ReadBytes(fs::path(job.directory) / "best.policy"), "RunSweep");
     systems::WriteFileAtomically((into / (job.training.name + ".txt")).string(),
                                  ReadBytes(fs::path(job.directory) / "training.txt"), "RunSweep");
+  }
+  // Each training's held-out evaluations over its seeds.
+  if (!GnuplotAvailable()) {
+    report(reporter + "gnuplot not found: no evaluations_<training>.png (install gnuplot-nox)");
+    return failed;
+  }
+  for (const std::string& training : spec.trainings) {
+    std::vector<std::string> runs, labels;
+    for (const SweepJob& job : jobs) {
+      if (job.training.name != training || !Finished(job)) continue;
+      runs.push_back(job.directory);
+      labels.push_back(SeedFolder(job.seed));
+    }
+    if (runs.empty()) continue;
+    const std::string png = (fs::path(spec.out_dir) / ("evaluations_" + training + ".png")).string();
+    PlotSweepEvaluations(png, "rcdpr sweep: " + training + ", held-out evaluations", runs, labels);
+    report(reporter + "wrote " + png);
   }
   return failed;
 }

@@ -52,10 +52,13 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec);
 // processes. Resumable job by job: a job whose folder holds training.txt is done and skipped, one
 // whose folder holds a checkpoint continues from it, the others start fresh; a job's progress
 // lines go to its folder's train.log. `report` gets a line per job as it ends, with the sweep's
-// ETA (the remaining jobs at the mean duration of finished jobs of the same training, else of
-// all; on MPI ranks, each rank's line and ETA are of its own jobs). At the end the best actors are gathered into <out>/policies/seed-<n>/<training>.policy
+// ETA (the remaining jobs at the mean duration of finished jobs of the same training, naming the
+// trainings none of whose jobs has ended; on MPI ranks, each rank's line and ETA are of its own
+// jobs). At the end the best actors are gathered into <out>/policies/seed-<n>/<training>.policy
 // (with <training>.txt), the layout `rcdpr compare --policies <out>/policies` compares across the
-// seeds. Returns the number of jobs that failed.
+// seeds, and each training's held-out evaluations over its seeds are plotted in
+// <out>/evaluations_<training>.png (PlotSweepEvaluations; with gnuplot). Returns the number of jobs
+// that failed.
 int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::function<void(const std::string&)>& report);
 
 }  // namespace rcdpr::experiments

@@ -248,10 +248,10 @@ rcdpr_add_command_test(NAME tool_sweep MATCH "rcdpr sweep: 6/6 tension-slider se
   COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
           --out ${out}/sweep)
 set_tests_properties(tool_sweep PROPERTIES FIXTURES_REQUIRED clean_sweep FIXTURES_SETUP swept)
-# Each record names the rcdpr train command that trains the same actor.
+# Each record names the rcdpr train command that trains the same actor; each training has its figure.
 rcdpr_add_command_test(NAME tool_sweep_gathers_the_policies
   MATCH "command: rcdpr train --agent tension --slider-policy [^ ]*/sweep/seed-1/slider/best.policy --config [^ ]*quick[^ ]*yaml --seed 1 --episodes 3 --out [^ ]*/sweep/seed-1/tension-slider \\(rcdpr sweep: tension-slider\\)"
-  COMMAND ${CMAKE_COMMAND} -E cat ${out}/sweep/policies/seed-1/tension-slider.txt)
+  COMMAND sh -c "test -s '${out}/sweep/evaluations_tension-slider.png' && cat '${out}/sweep/policies/seed-1/tension-slider.txt'")
 set_tests_properties(tool_sweep_gathers_the_policies PROPERTIES FIXTURES_REQUIRED swept)
 rcdpr_add_command_test(NAME tool_sweep_resumes_job_by_job MATCH "6/6 .* done in 0 s" NO_MATCH "ETA"
   COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
