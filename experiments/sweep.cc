@@ -139,6 +139,9 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
       }
     }
     if (durations.empty()) return std::string();
+    if (remaining == 0.0 && !unknown.empty()) {
+      return ", ETA of " + eta_of + " unknown (no " + Join(unknown, ", ") + " job has ended yet)";
+    }
     std::string text = StringPrintf(", ETA of %s %.0f s", eta_of.c_str(), remaining / parallel);
     if (!unknown.empty()) text += " + the " + Join(unknown, ", ") + " jobs (none ended yet)";
     return text;
