@@ -68,7 +68,11 @@ const std::vector<Claim>& PaperClaims() {
       {"pi1 tracks below 5 mm", "rmse_mm", "pi1", Kind::kBelow, "", 5.0},
       {"pi2 tracks below 5 mm", "rmse_mm", "pi2", Kind::kBelow, "", 5.0},
       {"pi3 tracks below 5 mm", "rmse_mm", "pi3", Kind::kBelow, "", 5.0},
-      {"pi4 tracks below 5 mm", "rmse_mm", "pi4", Kind::kBelow, "", 5.0}};
+      {"pi4 tracks below 5 mm", "rmse_mm", "pi4", Kind::kBelow, "", 5.0},
+      {"pi1 holds phi below 1 deg RMS", "phi_rms_deg", "pi1", Kind::kBelow, "", 1.0},
+      {"pi2 holds phi below 1 deg RMS", "phi_rms_deg", "pi2", Kind::kBelow, "", 1.0},
+      {"pi3 holds phi below 1 deg RMS", "phi_rms_deg", "pi3", Kind::kBelow, "", 1.0},
+      {"pi4 holds phi below 1 deg RMS", "phi_rms_deg", "pi4", Kind::kBelow, "", 1.0}};
   return claims;
 }
 

@@ -25,7 +25,8 @@ struct Claim {
 // The paper's findings that a comparison of pi0-pi4 can test (Section VI; examples/RESULTS.md):
 // pi3 tracks best of the learned policies; pi2's tensions fluctuate more than the decoupled
 // policies'; pi4's kappa is higher than pi3's; pi3's and pi4's kappa and lambda are higher than
-// pi1's; every learned policy tracks below 5 mm.
+// pi1's; every learned policy tracks below 5 mm; and issue 13's bar for the orientation, which
+// the paper's eq. (2) makes part of the pose: every learned policy holds phi below 1 deg RMS.
 const std::vector<Claim>& PaperClaims();
 
 // A claim tested on a comparison. With several training seeds the statistic is, per seed, the

@@ -1,5 +1,6 @@
 #include "experiments/paper_claims.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "diagrams/episode_metrics.h"
 #include "experiments/comparison_report.h"
 #include "experiments/policy_sets.h"
 
@@ -80,6 +82,17 @@ TEST(PaperClaims, SeededStatisticsAreAcrossTheSeedMeans) {
   EXPECT_EQ(statistics[1][RunColumnIndex("rmse_mm")].half_width, 0.0);  // the same every seed
   EXPECT_THAT(FormatSeededComparisonTable(per_seed, statistics, "pi0"),
               HasSubstr("3 references (seeds 1..3) x 2 training seeds (seed-0, seed-1)"));
+}
+
+TEST(PaperClaims, EveryClaimIsOfAnEpisodeMetric) {
+  std::vector<std::string> metrics;
+  for (const diagrams::EpisodeMetricInfo& metric : diagrams::EpisodeMetricList()) metrics.push_back(metric.name);
+  int orientation_bars = 0;
+  for (const Claim& claim : PaperClaims()) {
+    EXPECT_NE(std::find(metrics.begin(), metrics.end(), claim.column), metrics.end()) << claim.finding;
+    if (claim.column == "phi_rms_deg" && claim.kind == Claim::Kind::kBelow && claim.bound == 1.0) ++orientation_bars;
+  }
+  EXPECT_EQ(orientation_bars, 4);  // pi1-pi4 hold phi below 1 deg RMS (issue 13)
 }
 
 TEST(PolicySets, SeedFoldersInNumericOrderElseTheFolder) {
