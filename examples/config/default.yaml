@@ -104,6 +104,9 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # On the Ipopt priors (pi3), over the above. On x and y alone, Table I's 1e-5 ended its 1000
       # episodes in a tension limit cycle (9.2 mm); 1e-4 tracked to 6.4 mm at 1000 episodes, still
       # improving, and to 4.4 mm at episode 1256, then drifted (5.5-9 mm up to 2000); the x-y-only
-      # actor: 2.9 mm at episode 1177 (seed 0). With the pose term: 3.52 mm at 1.17 deg (seed 0).
+      # actor: 2.9 mm at episode 1177 (seed 0). With the pose term at 0.05 rad: 3.52 mm at 1.17 deg;
+      # at 0.03 rad (0.15 rad/s): 4.00 mm at 0.60 deg (seed 0, held-out best actors), the one of the
+      # two within both 5 mm and 1 deg.
       on_priors:
+        pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}
         td3: {actor_learning_rate: 0.0001, episodes: 1500}

@@ -33,8 +33,11 @@ TEST(TrainingSetting, TrainingFieldsAddWhatChangesWhatIsLearned) {
   const ExperimentConfig& config = test::ShippedExperimentConfig();
   const SettingFields on_priors = TrainingFields(config, Agent::kTension, "");
   const SettingFields on_slider = TrainingFields(config, Agent::kTension, "out/slider/best.policy");
+  // pi3's setting has a pose term of its own (learning.agents.tension.on_priors.pose_error).
   EXPECT_EQ(DescribeSettingDifferences(on_priors, on_slider),
-            "slider_block: trained with priors, this configuration has slider policy out/slider/best.policy");
+            "slider_block: trained with priors, this configuration has slider policy out/slider/best.policy; "
+            "learning.pose_error.orientation_scale_rad: trained with 0.03, this configuration has 0.05; "
+            "learning.pose_error.angular_velocity_scale_rad_per_s: trained with 0.15, this configuration has 0.25");
   ExperimentConfig other = config;
   other.cdpr.noise.sigmas[0] = 2e-3;
   other.learning.agents[Agent::kTau].weights.w2 = 0.5;

@@ -23,7 +23,9 @@ std::string ShippedText() {
 // The shipped configuration with its pi3 overrides replaced by `on_priors` (empty: removed).
 std::string WithOnPriors(const std::string& on_priors) {
   std::string text = ShippedText();
-  const std::string shipped = "      on_priors:\n        td3: {actor_learning_rate: 0.0001, episodes: 1500}\n";
+  const std::string shipped =
+      "      on_priors:\n        pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}\n"
+      "        td3: {actor_learning_rate: 0.0001, episodes: 1500}\n";
   const auto at = text.find(shipped);
   EXPECT_NE(at, std::string::npos) << "the shipped configuration changed: update this test";
   if (at != std::string::npos) text.replace(at, shipped.size(), on_priors);
@@ -95,14 +97,17 @@ TEST(LearningConfig, WithoutOnPriorsBothTensionSettingsAreTheSame) {
 TEST(LearningConfig, AnAgentOrPi3sSettingMayHaveAPoseTermOfItsOwn) {
   const LearningConfig shipped = ReadLearningConfig(systems::ConfigFile::Parse(ShippedText(), "shipped.yaml"));
   for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
-    EXPECT_DOUBLE_EQ(shipped.For(agent, true).pose_error.orientation_error_rad, 0.05) << AgentName(agent);
+    EXPECT_DOUBLE_EQ(shipped.For(agent, false).pose_error.orientation_error_rad, 0.05) << AgentName(agent);
   }
+  // pi3's tension agent has its own, tighter one.
+  EXPECT_DOUBLE_EQ(shipped.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.03);
+  EXPECT_DOUBLE_EQ(shipped.For(Agent::kTension, true).pose_error.angular_velocity_error_rad_per_s, 0.15);
   const LearningConfig tighter = ReadLearningConfig(systems::ConfigFile::Parse(
-      WithOnPriors("      on_priors:\n        pose_error: {orientation_scale_rad: 0.03, "
-                   "angular_velocity_scale_rad_per_s: 0.15}\n"),
+      WithOnPriors("      on_priors:\n        pose_error: {orientation_scale_rad: 0.02, "
+                   "angular_velocity_scale_rad_per_s: 0.1}\n"),
       "pi3.yaml"));
-  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.03);
-  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.angular_velocity_error_rad_per_s, 0.15);
+  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.02);
+  EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.angular_velocity_error_rad_per_s, 0.1);
   EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, false).pose_error.orientation_error_rad, 0.05);  // pi4's
   // Without its own td3, pi3's setting keeps the tension agent's.
   EXPECT_EQ(tighter.For(Agent::kTension, true).td3.ToFields(), tighter.For(Agent::kTension, false).td3.ToFields());
