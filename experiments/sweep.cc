@@ -193,6 +193,11 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
     std::vector<std::string> runs, labels;
     for (const SweepJob& job : jobs) {
       if (job.training.name != training || !Finished(job)) continue;
+      if (!fs::exists(fs::path(job.directory) / "evaluations.csv")) {
+        // A run brought in from elsewhere with its policy and record only.
+        report(reporter + job.directory + " has no evaluations.csv: left out of evaluations_" + training + ".png");
+        continue;
+      }
       runs.push_back(job.directory);
       labels.push_back(SeedFolder(job.seed));
     }

@@ -257,6 +257,16 @@ rcdpr_add_command_test(NAME tool_sweep_resumes_job_by_job MATCH "6/6 .* done in 
   COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
           --out ${out}/sweep)
 set_tests_properties(tool_sweep_resumes_job_by_job PROPERTIES FIXTURES_REQUIRED swept)
+# A finished run brought in with its policy and record only (no evaluations.csv) is left out of the
+# figure, not an error: a copy of the sweep with one such run.
+add_test(NAME tool_sweep_copy_without_an_evaluation
+  COMMAND sh -c "rm -rf '${out}/sweep_copy' && cp -r '${out}/sweep' '${out}/sweep_copy' && rm '${out}/sweep_copy/seed-0/tau/evaluations.csv'")
+set_tests_properties(tool_sweep_copy_without_an_evaluation PROPERTIES FIXTURES_REQUIRED swept FIXTURES_SETUP swept_copy)
+rcdpr_add_command_test(NAME tool_sweep_leaves_a_run_without_evaluations_out_of_its_figure
+  MATCH "seed-0/tau has no evaluations.csv: left out of evaluations_tau.png"
+  COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
+          --out ${out}/sweep_copy)
+set_tests_properties(tool_sweep_leaves_a_run_without_evaluations_out_of_its_figure PROPERTIES FIXTURES_REQUIRED swept_copy)
 rcdpr_add_command_test(NAME tool_compare_a_sweep MATCH "x 2 training seeds \\(seed-0, seed-1\\)"
   COMMAND rcdpr compare --config ${quick_config} --only pi1,pi4 --policies ${out}/sweep/policies --trajectories 1
           --out ${out}/compare_sweep --no-plot)
