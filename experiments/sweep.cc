@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "experiments/agent_training.h"
-#include "experiments/job_processes.h"
 #include "experiments/gnuplot.h"
+#include "experiments/job_processes.h"
 #include "experiments/rank_jobs.h"
 #include "experiments/sweep_figure.h"
 #include "experiments/text_format.h"
