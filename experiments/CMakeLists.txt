@@ -31,6 +31,7 @@ rcdpr_add_library(experiments
     job_processes.cc
     paper_claims.cc
     policy_sets.cc
+    prior_command.cc
     process_group.cc
     progress.cc
     rank_jobs.cc

@@ -7,6 +7,7 @@
 #include "experiments/command_line.h"
 #include "experiments/compare_command.h"
 #include "experiments/graph_command.h"
+#include "experiments/prior_command.h"
 #include "experiments/simulate_command.h"
 #include "experiments/sweep_command.h"
 #include "experiments/train_command.h"
@@ -35,6 +36,7 @@ std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry
        [controllers](const std::string& program, const std::vector<std::string>& arguments) {
          return RunGraphCommand(program, *controllers, arguments);
        }},
+      {"prior", "the optimal slider positions (Ipopt) of one desired pose", RunPriorCommand},
       {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", RunTrainCommand},
       {"sweep", "train several agents and seeds into one folder tree, resumably", RunSweepCommand},
       {"compare", "controllers on the same random references: table, CSV, Fig. 8",

@@ -1,11 +1,11 @@
-// rcdpr: the command-line tool. simulate, graph, train, sweep, compare and animate come from the
-// experiments library (the same commands a program of one's own offers with
-// experiments::ExperimentMain); prior and convert-policy are the tool's own, listed before train.
+// rcdpr: the command-line tool. simulate, graph, prior, train, sweep, compare and animate come from
+// the experiments library (the same commands a program of one's own offers with
+// experiments::ExperimentMain); convert-policy, for policy files of the first stage, is the tool's
+// own, listed before compare.
 #include <algorithm>
 #include <vector>
 
 #include "examples/rcdpr/convert_policy_command.h"
-#include "examples/rcdpr/prior_command.h"
 #include "experiments/built_in_controllers.h"
 #include "experiments/experiment_main.h"
 
@@ -14,8 +14,7 @@ int main(int argc, char** argv) {
   const rcdpr::experiments::ControllerRegistry registry = rcdpr::experiments::BuiltInControllers();
   std::vector<Subcommand> subcommands = rcdpr::experiments::ExperimentSubcommands(registry);
   subcommands.insert(
-      std::find_if(subcommands.begin(), subcommands.end(), [](const Subcommand& s) { return s.name == "train"; }),
-      {{"prior", "the optimal slider positions (Ipopt) of one desired pose", rcdpr::tool::RunPrior},
-       {"convert-policy", "record the robot an older policy file was trained with", rcdpr::tool::RunConvertPolicy}});
+      std::find_if(subcommands.begin(), subcommands.end(), [](const Subcommand& s) { return s.name == "compare"; }),
+      {"convert-policy", "record the robot an older policy file was trained with", rcdpr::tool::RunConvertPolicy});
   return rcdpr::experiments::RunSubcommands(argc, argv, subcommands);
 }

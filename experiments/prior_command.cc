@@ -1,4 +1,4 @@
-#include "examples/rcdpr/prior_command.h"
+#include "experiments/prior_command.h"
 
 #include <chrono>
 #include <cstdio>
@@ -11,27 +11,27 @@
 #include "optim/slider_prior_solver.h"
 #include "systems/io/csv_file.h"
 
-namespace rcdpr::tool {
+namespace rcdpr::experiments {
 
-int RunPrior(const std::string& program, const std::vector<std::string>& arguments) {
-  experiments::CommandLine line(program + " prior",
+int RunPriorCommand(const std::string& program, const std::vector<std::string>& arguments) {
+  CommandLine line(program + " prior",
                    "Computes the slider prior l_s*(x_d) of one desired pose: the slider positions that maximise\n"
                    "kappa_weight * kappa + lambda_weight * lambda (Section IV) within the rail travel, by the\n"
                    "global stage and Ipopt (cold), or by Ipopt from --warm-start. Prints the sliders, kappa,\n"
                    "lambda, the solver status and the time, next to the fixed robot's (sliders at 0).",
-                   {{"config", "FILE", "robot configuration (YAML)", experiments::ShippedPath("config/default.yaml")},
+                   {{"config", "FILE", "robot configuration (YAML)", ShippedPath("config/default.yaml")},
                     {"pose", "x,y,phi", "desired pose, m and rad", "", true},
                     {"warm-start", "l1,l2,l3,l4", "start Ipopt from these sliders (m) instead of a cold solve", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
   }
-  const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(line.Get("config"));
+  const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
   const std::vector<double> p = line.GetDoubles("pose", 3);
   const Eigen::Vector3d pose(p[0], p[1], p[2]);
   const systems::CdprModel model(config.cdpr.robot);
   if (!model.PlatformInsideFrame(pose)) {
-    throw experiments::UsageError(line.command() + ": '--pose' " + line.Get("pose") +
+    throw UsageError(line.command() + ": '--pose' " + line.Get("pose") +
                                   " puts the platform outside the frame [0, " +
                                   systems::FormatShortest(model.parameters().frame_side_m) + "] m x [0, " +
                                   systems::FormatShortest(model.parameters().frame_side_m) + "] m");
@@ -42,7 +42,7 @@ int RunPrior(const std::string& program, const std::vector<std::string>& argumen
     const std::vector<double> w = line.GetDoubles("warm-start", 4);
     warm = Eigen::Vector4d(w[0], w[1], w[2], w[3]);
     if (!model.SlidersWithinTravel(*warm)) {
-      throw experiments::UsageError(line.command() + ": '--warm-start' " + line.Get("warm-start") +
+      throw UsageError(line.command() + ": '--warm-start' " + line.Get("warm-start") +
                                     " leaves the slider travel [" + systems::FormatShortest(model.parameters().slider_min_m) +
                                     ", " + systems::FormatShortest(model.parameters().slider_max_m) + "] m");
     }
@@ -63,4 +63,4 @@ int RunPrior(const std::string& program, const std::vector<std::string>& argumen
   return prior.sliders_m.allFinite() ? 0 : 1;
 }
 
-}  // namespace rcdpr::tool
+}  // namespace rcdpr::experiments
