@@ -28,12 +28,16 @@ MeanInterval CalcMeanInterval(const std::vector<double>& samples) {
   MeanInterval result;
   result.n = static_cast<int>(samples.size());
   if (samples.empty()) return result;
+  // Shifted by the first sample: equal samples give an SD of exactly 0 (the mean of three equal
+  // doubles can differ from them in the last bit), and large offsets lose no precision.
+  const double shift = samples.front();
   double sum = 0.0;
-  for (double v : samples) sum += v;
-  result.mean = sum / result.n;
+  for (double v : samples) sum += v - shift;
+  const double shifted_mean = sum / result.n;
+  result.mean = shift + shifted_mean;
   if (result.n < 2) return result;
   double squares = 0.0;
-  for (double v : samples) squares += (v - result.mean) * (v - result.mean);
+  for (double v : samples) squares += (v - shift - shifted_mean) * (v - shift - shifted_mean);
   result.sd = std::sqrt(squares / (result.n - 1));
   result.half_width = StudentT975(result.n - 1) * result.sd / std::sqrt(static_cast<double>(result.n));
   return result;

@@ -38,5 +38,17 @@ TEST(Statistics, MeanIntervalOfKnownSamples) {
   EXPECT_EQ(CalcMeanInterval({}).n, 0);
 }
 
+TEST(Statistics, EqualSamplesHaveNoSpread) {
+  // pi0's value on three training seeds: (3 x) / 3 != x in the last bit for this x, which gave an
+  // SD of about 1e-16 before the samples were shifted.
+  const double x = 0.49543508709194095;
+  const MeanInterval three = CalcMeanInterval({x, x, x});
+  EXPECT_EQ(three.mean, x);
+  EXPECT_EQ(three.sd, 0.0);
+  EXPECT_EQ(three.half_width, 0.0);
+  // A large offset costs no precision: 1e9 + (1, 2, 3).
+  EXPECT_DOUBLE_EQ(CalcMeanInterval({1e9 + 1, 1e9 + 2, 1e9 + 3}).sd, 1.0);
+}
+
 }  // namespace
 }  // namespace rcdpr::experiments
