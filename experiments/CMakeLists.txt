@@ -42,6 +42,7 @@ rcdpr_add_library(experiments
     slider_swap.cc
     sweep.cc
     sweep_command.cc
+    sweep_eta.cc
     sweep_figure.cc
     statistics.cc
     text_format.cc
@@ -83,6 +84,7 @@ rcdpr_add_library(experiments
     simulate_command.h
     slider_swap.h
     sweep.h
+    sweep_eta.h
     statistics.h
     text_format.h
     trained_actors.h

@@ -13,6 +13,7 @@
 #include "experiments/gnuplot.h"
 #include "experiments/job_processes.h"
 #include "experiments/rank_jobs.h"
+#include "experiments/sweep_eta.h"
 #include "experiments/sweep_figure.h"
 #include "experiments/text_format.h"
 #include "systems/io/atomic_file.h"
@@ -117,34 +118,12 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
   const std::size_t my_jobs = static_cast<std::size_t>(std::count(rank_of.begin(), rank_of.end(), rank));
   std::vector<bool> ended(jobs.size(), false);
   int ended_count = 0;
-  const auto mean = [](const std::vector<double>& v) {
-    double sum = 0.0;
-    for (double x : v) sum += x;
-    return sum / static_cast<double>(v.size());
-  };
-  // The jobs not ended yet (the running ones counted whole), at the mean duration of finished jobs
-  // of their training, and the trainings left out of it because none of theirs has ended (their
-  // durations differ by a factor of 50: another training's mean would be no estimate).
   const auto eta = [&]() {
-    double remaining = 0.0;
-    std::vector<std::string> unknown;
+    std::vector<std::string> remaining;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
-      if (!mine(j) || ended[j] || Finished(jobs[j])) continue;
-      const std::string& training = jobs[j].training.name;
-      const auto found = durations.find(training);
-      if (found != durations.end()) {
-        remaining += mean(found->second);
-      } else if (std::find(unknown.begin(), unknown.end(), training) == unknown.end()) {
-        unknown.push_back(training);
-      }
+      if (mine(j) && !ended[j] && !Finished(jobs[j])) remaining.push_back(jobs[j].training.name);
     }
-    if (durations.empty()) return std::string();
-    if (remaining == 0.0 && !unknown.empty()) {
-      return ", ETA of " + eta_of + " unknown (no " + Join(unknown, ", ") + " job has ended yet)";
-    }
-    std::string text = StringPrintf(", ETA of %s %.0f s", eta_of.c_str(), remaining / parallel);
-    if (!unknown.empty()) text += " + the " + Join(unknown, ", ") + " jobs (none ended yet)";
-    return text;
+    return DescribeSweepEta(remaining, durations, parallel, eta_of);
   };
   const auto run = [&](int j) {
     const SweepJob& job = jobs[j];

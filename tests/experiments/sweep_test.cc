@@ -2,11 +2,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "experiments/job_processes.h"
+#include "experiments/sweep_eta.h"
 
 namespace rcdpr::experiments {
 namespace {
@@ -48,6 +52,25 @@ TEST(Sweep, RejectsWhatItCannotTrain) {
   EXPECT_EQ(PlanSweep(spec).size(), 1u);
   spec.seeds.clear();
   EXPECT_THROW(PlanSweep(spec), std::invalid_argument);
+}
+
+TEST(SweepEta, IsTheRemainingJobsAtTheirTrainingsMeanDurationOverTheWorkers) {
+  const std::map<std::string, std::vector<double>> durations = {{"tau", {50.0, 70.0}}, {"slider", {300.0}}};
+  // (60 + 60 + 300) s over two workers.
+  EXPECT_EQ(DescribeSweepEta({"tau", "slider", "tau"}, durations, 2, "the sweep"), ", ETA of the sweep 210 s");
+  EXPECT_EQ(DescribeSweepEta({"slider"}, durations, 1, "the rank's jobs"), ", ETA of the rank's jobs 300 s");
+  EXPECT_EQ(DescribeSweepEta({}, durations, 2, "the sweep"), ", ETA of the sweep 0 s");
+}
+
+TEST(SweepEta, NamesTheTrainingsNoneOfWhoseJobsHasEnded) {
+  const std::map<std::string, std::vector<double>> durations = {{"tau", {40.0}}};
+  // The case: a fast training's mean is no estimate of the slow ones.
+  EXPECT_EQ(DescribeSweepEta({"end-to-end", "tau", "tension-slider", "end-to-end"}, durations, 2, "the sweep"),
+            ", ETA of the sweep 20 s + the end-to-end, tension-slider jobs (none ended yet)");
+  EXPECT_EQ(DescribeSweepEta({"end-to-end", "slider"}, durations, 2, "the sweep"),
+            ", ETA of the sweep unknown (no end-to-end, slider job has ended yet)");
+  // Before the first job ends, no ETA at all.
+  EXPECT_EQ(DescribeSweepEta({"tau", "end-to-end"}, {}, 2, "the sweep"), "");
 }
 
 TEST(JobProcesses, RunsJobsAfterWhatTheyNeedAndSkipsThoseWhoseNeedsFailed) {
