@@ -99,8 +99,10 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # On the slider agent's sliders (pi4): Table I as is; with the actor learning rate of 1e-5
       # the discount of 0.99 tracked better than 0.9 on x and y alone (seed 0: 4.1 against 7.7 mm).
       # With the pose term that setting stalls at 15-25 mm and 3.5-8 deg; the tau agent's settings
-      # reach 3.45 mm at 0.67 deg (seed 0; x-y-only: td3: {}).
-      td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}
+      # reach 3.45 mm at 0.67 deg (seed 0; x-y-only: td3: {}). 1,500 episodes, not Table I's 1,000:
+      # the held-out phi of seeds 1, 3 and 4 was still falling at 1,000; over seeds 0-4 the best
+      # actors went from 4.61 mm at 1.20 deg (mean) to 3.51 mm at 0.94 deg (examples/RESULTS.md).
+      td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2, episodes: 1500}
       # On the Ipopt priors (pi3), over the above. On x and y alone, Table I's 1e-5 ended its 1000
       # episodes in a tension limit cycle (9.2 mm); 1e-4 tracked to 6.4 mm at 1000 episodes, still
       # improving, and to 4.4 mm at episode 1256, then drifted (5.5-9 mm up to 2000); the x-y-only
@@ -109,4 +111,3 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # two within both 5 mm and 1 deg.
       on_priors:
         pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}
-        td3: {actor_learning_rate: 0.0001, episodes: 1500}

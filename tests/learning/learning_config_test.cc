@@ -24,8 +24,7 @@ std::string ShippedText() {
 std::string WithOnPriors(const std::string& on_priors) {
   std::string text = ShippedText();
   const std::string shipped =
-      "      on_priors:\n        pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}\n"
-      "        td3: {actor_learning_rate: 0.0001, episodes: 1500}\n";
+      "      on_priors:\n        pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}\n";
   const auto at = text.find(shipped);
   EXPECT_NE(at, std::string::npos) << "the shipped configuration changed: update this test";
   if (at != std::string::npos) text.replace(at, shipped.size(), on_priors);
@@ -72,14 +71,15 @@ TEST(LearningConfig, ThePoseErrorSectionAddsTheOrientation) {
 }
 
 TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
-  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
+  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Parse(
+      WithOnPriors("      on_priors:\n        td3: {actor_learning_rate: 0.0002, episodes: 2000}\n"), "pi3.yaml"));
   const AgentTrainingConfig& on_slider_policy = config.For(Agent::kTension, false);
   const AgentTrainingConfig& on_priors = config.For(Agent::kTension, true);
   EXPECT_DOUBLE_EQ(on_slider_policy.td3.actor_learning_rate, 1e-4);  // learning.agents.tension.td3
   EXPECT_EQ(on_slider_policy.td3.updates_per_step, 2);
-  EXPECT_EQ(on_slider_policy.td3.episodes, 1000);  // Table I
-  EXPECT_DOUBLE_EQ(on_priors.td3.actor_learning_rate, 1e-4);
-  EXPECT_EQ(on_priors.td3.episodes, 1500);
+  EXPECT_EQ(on_slider_policy.td3.episodes, 1500);  // learning.agents.tension.td3 (Table I: 1000)
+  EXPECT_DOUBLE_EQ(on_priors.td3.actor_learning_rate, 2e-4);  // on_priors.td3
+  EXPECT_EQ(on_priors.td3.episodes, 2000);
   EXPECT_EQ(on_priors.td3.updates_per_step, 2);  // from learning.agents.tension.td3, beneath
   EXPECT_EQ(on_priors.td3.batch_size, 2048);  // Table I, shared
   EXPECT_EQ(on_priors.td3.warmup_steps, 500);  // learning.td3, shared
@@ -87,6 +87,14 @@ TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
   EXPECT_EQ(on_priors.td3.evaluation_seeds, on_slider_policy.td3.evaluation_seeds);
   // Other agents ignore the flag.
   EXPECT_EQ(&config.For(Agent::kSlider, true), &config.agents.at(Agent::kSlider));
+}
+
+TEST(LearningConfig, TheShippedTensionAgentsTrainAlikeButForPi3sPoseTerm) {
+  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
+  EXPECT_EQ(config.For(Agent::kTension, true).td3.ToFields(), config.For(Agent::kTension, false).td3.ToFields());
+  EXPECT_EQ(config.For(Agent::kTension, true).td3.episodes, 1500);
+  EXPECT_DOUBLE_EQ(config.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.03);
+  EXPECT_DOUBLE_EQ(config.For(Agent::kTension, false).pose_error.orientation_error_rad, 0.05);
 }
 
 TEST(LearningConfig, WithoutOnPriorsBothTensionSettingsAreTheSame) {
