@@ -23,6 +23,7 @@ rcdpr_add_library(experiments
     controller_registry.cc
     controller_resources.cc
     controller_run.cc
+    convert_policy_command.cc
     expectations.cc
     experiment_config.cc
     experiment_main.cc
@@ -67,6 +68,7 @@ rcdpr_add_library(experiments
     controller_registry.h
     controller_resources.h
     controller_run.h
+    convert_policy_command.h
     expectations.h
     experiment_config.h
     experiment_main.h

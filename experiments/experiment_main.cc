@@ -6,6 +6,7 @@
 #include "experiments/animate_command.h"
 #include "experiments/command_line.h"
 #include "experiments/compare_command.h"
+#include "experiments/convert_policy_command.h"
 #include "experiments/graph_command.h"
 #include "experiments/prior_command.h"
 #include "experiments/simulate_command.h"
@@ -39,6 +40,7 @@ std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry
       {"prior", "the optimal slider positions (Ipopt) of one desired pose", RunPriorCommand},
       {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", RunTrainCommand},
       {"sweep", "train several agents and seeds into one folder tree, resumably", RunSweepCommand},
+      {"convert-policy", "record the robot an older policy file was trained with", RunConvertPolicyCommand},
       {"compare", "controllers on the same random references: table, CSV, Fig. 8",
        [controllers](const std::string& program, const std::vector<std::string>& arguments) {
          return RunCompareCommand(program, *controllers, arguments);

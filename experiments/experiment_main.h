@@ -16,10 +16,10 @@ struct Subcommand {
   std::function<int(const std::string& program, const std::vector<std::string>& arguments)> run;
 };
 
-// simulate, graph, prior, train, sweep, compare and animate over `registry` (which must outlive the
-// commands): the commands that an experiment program of one's own offers with the same flags,
-// output and files as rcdpr's (prior, train and sweep serve the robot and the agents of Table I,
-// whatever the registry).
+// simulate, graph, prior, train, sweep, convert-policy, compare and animate over `registry` (which
+// must outlive the commands): the commands that an experiment program of one's own offers with the
+// same flags, output and files as rcdpr's (prior, train, sweep and convert-policy serve the robot
+// and the agents of Table I, whatever the registry).
 std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry);
 
 // The main function of a program made of `subcommands`: `program <command> [flags]`. The program's

@@ -1,8 +1,8 @@
 #include "experiments/sweep_eta.h"
 
 #include <algorithm>
-#include <numeric>
 
+#include "experiments/statistics.h"
 #include "experiments/text_format.h"
 
 namespace rcdpr::experiments {
@@ -16,8 +16,7 @@ std::string DescribeSweepEta(const std::vector<std::string>& remaining,
   for (const std::string& training : remaining) {
     const auto found = durations.find(training);
     if (found != durations.end() && !found->second.empty()) {
-      const std::vector<double>& finished = found->second;
-      seconds += std::accumulate(finished.begin(), finished.end(), 0.0) / static_cast<double>(finished.size());
+      seconds += CalcMeanInterval(found->second).mean;
     } else if (std::find(unknown.begin(), unknown.end(), training) == unknown.end()) {
       unknown.push_back(training);
     }

@@ -1,4 +1,4 @@
-#include "examples/rcdpr/convert_policy_command.h"
+#include "experiments/convert_policy_command.h"
 
 #include <cstdio>
 #include <iostream>
@@ -9,10 +9,10 @@
 #include "learning/cdpr_environment.h"
 #include "learning/policy_block.h"
 
-namespace rcdpr::tool {
+namespace rcdpr::experiments {
 
-int RunConvertPolicy(const std::string& program, const std::vector<std::string>& arguments) {
-  experiments::CommandLine line(
+int RunConvertPolicyCommand(const std::string& program, const std::vector<std::string>& arguments) {
+  CommandLine line(
       program + " convert-policy",
       "Converts a policy file written before policy files recorded the robot they were trained with:\n"
       "adds the robot and control period of --config (the configuration it was trained with) to it.\n"
@@ -20,14 +20,14 @@ int RunConvertPolicy(const std::string& program, const std::vector<std::string>&
       "the observation scaling it carries must be the one --config gives, which a configuration with\n"
       "another frame, other limits or another peak speed would not.",
       {{"policy", "FILE", "the policy file", "", true},
-       {"config", "FILE", "the configuration it was trained with", experiments::ShippedPath("config/default.yaml")},
+       {"config", "FILE", "the configuration it was trained with", ShippedPath("config/default.yaml")},
        {"out", "FILE", "where to write the converted file (default: in place, atomically)", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
   }
   const std::string path = line.Get("policy");
-  const experiments::ExperimentConfig config = experiments::LoadExperimentConfig(line.Get("config"));
+  const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
   const learning::ActorPolicy policy = learning::ActorPolicy::Load(path);
   const auto agent_entry = policy.metadata().strings.find("agent");
   if (agent_entry == policy.metadata().strings.end()) {
@@ -47,8 +47,8 @@ int RunConvertPolicy(const std::string& program, const std::vector<std::string>&
                              " gives: it was trained with another configuration");
   }
   learning::CheckpointMetadata metadata = policy.metadata();
-  const bool had_record = metadata.strings.count(experiments::kTrainedWithKey) != 0;
-  experiments::RecordDeploymentFields(config, &metadata);
+  const bool had_record = metadata.strings.count(kTrainedWithKey) != 0;
+  RecordDeploymentFields(config, &metadata);
   const learning::ActorPolicy converted(policy.actor(), policy.action_bounds(), metadata);
   const std::string out = line.Has("out") ? line.Get("out") : path;
   converted.Save(out);
@@ -57,4 +57,4 @@ int RunConvertPolicy(const std::string& program, const std::vector<std::string>&
   return 0;
 }
 
-}  // namespace rcdpr::tool
+}  // namespace rcdpr::experiments
