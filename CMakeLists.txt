@@ -48,6 +48,7 @@ include(cmake/RcdprSimulationTest.cmake)
 add_subdirectory(systems)
 add_subdirectory(diagrams)
 add_subdirectory(learning)
+add_subdirectory(cdpr)
 add_subdirectory(optim)
 add_subdirectory(experiments)
 

@@ -1,4 +1,5 @@
+# The diagrams: Diagram (a System of systems) and DiagramBuilder, with GraphViz export.
 rcdpr_add_library(diagrams
-  SOURCES closed_loop.cc diagram.cc diagram_builder.cc episode_metrics.cc
-  HEADERS closed_loop.h diagram.h diagram_builder.h episode_metrics.h
+  SOURCES diagram.cc diagram_builder.cc
+  HEADERS diagram.h diagram_builder.h
   DEPENDS rcdpr::systems)

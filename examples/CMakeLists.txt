@@ -2,7 +2,7 @@ add_executable(mass_spring_damper mass_spring_damper.cc)
 target_link_libraries(mass_spring_damper PRIVATE rcdpr::diagrams rcdpr_compile_options)
 
 add_executable(cdpr_by_hand cdpr_by_hand.cc)
-target_link_libraries(cdpr_by_hand PRIVATE rcdpr::diagrams rcdpr_compile_options)
+target_link_libraries(cdpr_by_hand PRIVATE rcdpr::cdpr rcdpr_compile_options)
 target_compile_definitions(cdpr_by_hand PRIVATE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(rcdpr)

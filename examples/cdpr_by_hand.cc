@@ -9,12 +9,12 @@
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "systems/cdpr/bezier_trajectory_source.h"
-#include "systems/cdpr/cdpr_config.h"
-#include "systems/cdpr/cdpr_plant.h"
-#include "systems/cdpr/measurement_noise.h"
-#include "systems/cdpr/slider_clamp.h"
-#include "systems/controllers/computed_torque_controller.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
+#include "cdpr/config/cdpr_config.h"
+#include "cdpr/blocks/cdpr_plant.h"
+#include "cdpr/blocks/measurement_noise.h"
+#include "cdpr/blocks/slider_clamp.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/multiplexer.h"
 #include "systems/primitives/saturation.h"
@@ -24,24 +24,24 @@ using namespace rcdpr;
 
 int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml";
-  const systems::CdprConfig config = systems::LoadCdprConfig(path);
-  const systems::CdprModel model(config.robot);
+  const cdpr::CdprConfig config = cdpr::LoadCdprConfig(path);
+  const cdpr::CdprModel model(config.robot);
   const auto& robot = config.robot;
   const double control_period_s = config.simulation.control_period_s;
 
   diagrams::DiagramBuilder builder;
-  auto* reference = builder.AddSystem<systems::BezierTrajectorySource>(model, config.trajectory);
-  auto* plant = builder.AddSystem<systems::CdprPlant>(model);
+  auto* reference = builder.AddSystem<cdpr::BezierTrajectorySource>(model, config.trajectory);
+  auto* plant = builder.AddSystem<cdpr::CdprPlant>(model);
   auto* clamp =
-      builder.AddSystem<systems::SliderClamp>(config.simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
+      builder.AddSystem<cdpr::SliderClamp>(config.simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
                                               robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
   auto* limits = builder.AddNamedSystem(
       "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(4, robot.tension_min_n),
                                                               Eigen::VectorXd::Constant(4, robot.tension_max_n)));
-  auto* noise = builder.AddSystem<systems::MeasurementNoise>(config.noise.sigmas, control_period_s);
+  auto* noise = builder.AddSystem<cdpr::MeasurementNoise>(config.noise.sigmas, control_period_s);
   auto* sliders =
       builder.AddNamedSystem("fixed_sliders", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero()));
-  auto* controller = builder.AddSystem<systems::ComputedTorqueController>(model, config.controller, control_period_s);
+  auto* controller = builder.AddSystem<cdpr::ComputedTorqueController>(model, config.controller, control_period_s);
   auto* log = builder.AddSystem<systems::VectorLogSink>(6, config.simulation.log_period_s);
 
   // Commands through the slider clamp and the tension limits to the plant; its state measured.

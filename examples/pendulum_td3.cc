@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "learning/pendulum_env.h"
-#include "learning/td3_config.h"
-#include "learning/td3_trainer.h"
+#include "learning/environments/pendulum_env.h"
+#include "learning/td3/td3_config.h"
+#include "learning/td3/td3_trainer.h"
 
 namespace {
 

@@ -11,12 +11,12 @@
 #include <thread>
 #include <vector>
 
-#include "diagrams/closed_loop.h"
-#include "diagrams/episode_metrics.h"
+#include "cdpr/closed_loop/closed_loop.h"
+#include "cdpr/closed_loop/episode_metrics.h"
 #include "optim/prior_episode.h"
 #include "optim/slider_prior_block.h"
 #include "systems/analysis/simulator.h"
-#include "systems/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 
 using namespace rcdpr;
@@ -24,23 +24,23 @@ using namespace rcdpr;
 namespace {
 
 struct Result {
-  diagrams::EpisodeMetrics metrics;
+  cdpr::EpisodeMetrics metrics;
   double reference_kappa = 0.0;   // kappa(x_d, commanded sliders), mean over the log
   double reference_lambda = 0.0;
   double clamped_kappa = 0.0;     // kappa(x_d, realised sliders): the reference with the clamp's lag
 };
 
-Result Run(const systems::CdprConfig& config, const optim::PriorConfig& prior_config, bool priors, std::uint64_t seed) {
-  const systems::CdprModel model(config.robot);
+Result Run(const cdpr::CdprConfig& config, const optim::PriorConfig& prior_config, bool priors, std::uint64_t seed) {
+  const cdpr::CdprModel model(config.robot);
   const double period = config.simulation.control_period_s;
-  diagrams::ControllerBlocks blocks;
+  cdpr::ControllerBlocks blocks;
   if (priors) {
     blocks.slider = std::make_unique<optim::SliderPriorBlock>(model, prior_config, period);
   } else {
     blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
   }
-  blocks.tension = std::make_unique<systems::ComputedTorqueController>(model, config.controller, period);
-  const diagrams::ClosedLoop loop(config, std::move(blocks));
+  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(model, config.controller, period);
+  const cdpr::ClosedLoop loop(config, std::move(blocks));
   systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
   systems::Context& context = simulator.get_mutable_context();
   Eigen::Vector4d initial = Eigen::Vector4d::Zero();
@@ -51,16 +51,16 @@ Result Run(const systems::CdprConfig& config, const optim::PriorConfig& prior_co
   optim::PrepareEpisode(loop, &context, seed, initial);
   simulator.AdvanceTo(loop.GetDuration(context));
   const systems::VectorLog& log = loop.GetLog(context);
-  Result result{diagrams::CalcEpisodeMetrics(log)};
+  Result result{cdpr::CalcEpisodeMetrics(log)};
   const auto data = log.data();
   for (Eigen::Index k = 0; k < data.cols(); ++k) {
-    const Eigen::Vector3d desired = data.col(k).segment<3>(diagrams::ClosedLoop::LogRow("x_d"));
-    const systems::PoseQuality q =
-        model.CalcPoseQuality(desired, data.col(k).segment<4>(diagrams::ClosedLoop::LogRow("ls_cmd1")));
+    const Eigen::Vector3d desired = data.col(k).segment<3>(cdpr::ClosedLoop::LogRow("x_d"));
+    const cdpr::PoseQuality q =
+        model.CalcPoseQuality(desired, data.col(k).segment<4>(cdpr::ClosedLoop::LogRow("ls_cmd1")));
     result.reference_kappa += q.kappa / data.cols();
     result.reference_lambda += q.lambda / data.cols();
     result.clamped_kappa +=
-        model.CalcPoseQuality(desired, data.col(k).segment<4>(diagrams::ClosedLoop::LogRow("ls1"))).kappa / data.cols();
+        model.CalcPoseQuality(desired, data.col(k).segment<4>(cdpr::ClosedLoop::LogRow("ls1"))).kappa / data.cols();
   }
   return result;
 }
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 100;
   const std::string path = argc > 2 ? argv[2] : std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml";
   const systems::ConfigFile file = systems::ConfigFile::Load(path);
-  const systems::CdprConfig config = systems::ReadCdprConfig(file);
+  const cdpr::CdprConfig config = cdpr::ReadCdprConfig(file);
   const optim::PriorConfig prior_config = optim::ReadPriorConfig(file);
   std::vector<Result> fixed(count), priors(count);
   const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     });
   }
   for (auto& thread : threads) thread.join();
-  auto mean = [count](const std::vector<Result>& runs, double diagrams::EpisodeMetrics::*field) {
+  auto mean = [count](const std::vector<Result>& runs, double cdpr::EpisodeMetrics::*field) {
     double sum = 0.0;
     for (const auto& run : runs) sum += run.metrics.*field;
     return sum / count;
@@ -103,17 +103,17 @@ int main(int argc, char** argv) {
               mean_reference(priors, &Result::reference_lambda));
   std::printf("%-22s %12.4f %12.4f\n", "kappa, clamped sliders", mean_reference(fixed, &Result::clamped_kappa),
               mean_reference(priors, &Result::clamped_kappa));
-  std::printf("%-22s %12.4f %12.4f\n", "mean kappa", mean(fixed, &diagrams::EpisodeMetrics::mean_kappa),
-              mean(priors, &diagrams::EpisodeMetrics::mean_kappa));
-  std::printf("%-22s %12.4f %12.4f\n", "min kappa", mean(fixed, &diagrams::EpisodeMetrics::min_kappa),
-              mean(priors, &diagrams::EpisodeMetrics::min_kappa));
-  std::printf("%-22s %12.4f %12.4f\n", "mean lambda", mean(fixed, &diagrams::EpisodeMetrics::mean_lambda),
-              mean(priors, &diagrams::EpisodeMetrics::mean_lambda));
-  std::printf("%-22s %12.4f %12.4f\n", "feasible share", mean(fixed, &diagrams::EpisodeMetrics::feasible_share),
-              mean(priors, &diagrams::EpisodeMetrics::feasible_share));
-  std::printf("%-22s %12.4f %12.4f\n", "position RMSE [mm]", mean(fixed, &diagrams::EpisodeMetrics::position_rmse_mm),
-              mean(priors, &diagrams::EpisodeMetrics::position_rmse_mm));
-  std::printf("%-22s %12.4f %12.4f\n", "mean tension [N]", mean(fixed, &diagrams::EpisodeMetrics::mean_tension_n),
-              mean(priors, &diagrams::EpisodeMetrics::mean_tension_n));
+  std::printf("%-22s %12.4f %12.4f\n", "mean kappa", mean(fixed, &cdpr::EpisodeMetrics::mean_kappa),
+              mean(priors, &cdpr::EpisodeMetrics::mean_kappa));
+  std::printf("%-22s %12.4f %12.4f\n", "min kappa", mean(fixed, &cdpr::EpisodeMetrics::min_kappa),
+              mean(priors, &cdpr::EpisodeMetrics::min_kappa));
+  std::printf("%-22s %12.4f %12.4f\n", "mean lambda", mean(fixed, &cdpr::EpisodeMetrics::mean_lambda),
+              mean(priors, &cdpr::EpisodeMetrics::mean_lambda));
+  std::printf("%-22s %12.4f %12.4f\n", "feasible share", mean(fixed, &cdpr::EpisodeMetrics::feasible_share),
+              mean(priors, &cdpr::EpisodeMetrics::feasible_share));
+  std::printf("%-22s %12.4f %12.4f\n", "position RMSE [mm]", mean(fixed, &cdpr::EpisodeMetrics::position_rmse_mm),
+              mean(priors, &cdpr::EpisodeMetrics::position_rmse_mm));
+  std::printf("%-22s %12.4f %12.4f\n", "mean tension [N]", mean(fixed, &cdpr::EpisodeMetrics::mean_tension_n),
+              mean(priors, &cdpr::EpisodeMetrics::mean_tension_n));
   return 0;
 }

@@ -10,107 +10,114 @@ endif()
 # program, agent training.
 rcdpr_add_library(experiments
   SOURCES
-    agent_environment.cc
-    agent_training.cc
-    animate_command.cc
-    animation_page.cc
-    built_in_controllers.cc
-    closed_loop_log.cc
-    command_line.cc
-    compare_command.cc
-    comparison.cc
-    comparison_report.cc
-    controller_registry.cc
-    controller_resources.cc
-    controller_run.cc
-    convert_policy_command.cc
-    expectations.cc
-    experiment_config.cc
-    experiment_main.cc
-    gnuplot.cc
-    graph_command.cc
-    job_processes.cc
-    paper_claims.cc
-    policy_sets.cc
-    prior_command.cc
-    process_group.cc
-    progress.cc
-    rank_jobs.cc
-    rank_work.cc
-    shared_reference.cc
-    shipped_files.cc
-    simulate_command.cc
-    slider_swap.cc
-    sweep.cc
-    sweep_command.cc
-    sweep_eta.cc
-    sweep_figure.cc
-    statistics.cc
-    text_format.cc
-    train_command.cc
-    trained_actors.cc
-    training_folder.cc
-    training_record.cc
-    training_setting.cc
-    trajectory_figure.cc
-    worker_processes.cc
+    animation/animation_page.cc
+    commands/animate_command.cc
+    commands/command_line.cc
+    commands/compare_command.cc
+    commands/convert_policy_command.cc
+    commands/expectations.cc
+    commands/experiment_main.cc
+    commands/graph_command.cc
+    commands/prior_command.cc
+    commands/simulate_command.cc
+    commands/sweep_command.cc
+    commands/train_command.cc
+    comparison/comparison.cc
+    comparison/comparison_report.cc
+    comparison/paper_claims.cc
+    config/experiment_config.cc
+    config/learning_config.cc
+    config/shipped_files.cc
+    controllers/built_in_controllers.cc
+    controllers/controller_registry.cc
+    controllers/controller_resources.cc
+    controllers/controller_run.cc
+    controllers/policy_sets.cc
+    controllers/shared_reference.cc
+    controllers/slider_swap.cc
+    controllers/trained_actors.cc
+    parallel/job_processes.cc
+    parallel/process_group.cc
+    parallel/rank_jobs.cc
+    parallel/rank_work.cc
+    parallel/worker_processes.cc
+    reporting/closed_loop_log.cc
+    reporting/gnuplot.cc
+    reporting/progress.cc
+    reporting/statistics.cc
+    reporting/text_format.cc
+    reporting/trajectory_figure.cc
+    training/agent_environment.cc
+    training/agent_training.cc
+    training/sweep.cc
+    training/sweep_eta.cc
+    training/sweep_figure.cc
+    training/training_folder.cc
+    training/training_record.cc
+    training/training_setting.cc
   HEADERS
-    agent_environment.h
-    agent_training.h
-    animate_command.h
-    animation_page.h
-    built_in_controllers.h
-    closed_loop_log.h
-    command_line.h
-    compare_command.h
-    comparison.h
-    comparison_report.h
-    controller_registry.h
-    controller_resources.h
-    controller_run.h
-    convert_policy_command.h
-    expectations.h
-    experiment_config.h
-    experiment_main.h
-    gnuplot.h
-    graph_command.h
-    job_processes.h
-    paper_claims.h
-    policy_sets.h
-    process_group.h
-    progress.h
-    rank_jobs.h
-    rank_work.h
-    shared_reference.h
-    shipped_files.h
-    simulate_command.h
-    slider_swap.h
-    sweep.h
-    sweep_eta.h
-    statistics.h
-    text_format.h
-    trained_actors.h
-    training_folder.h
-    training_record.h
-    training_setting.h
-    trajectory_figure.h
-    worker_processes.h
-  DEPENDS ${experiments_mpi} rcdpr::optim rcdpr::learning)
+    animation/animation_page.h
+    commands/animate_command.h
+    commands/command_line.h
+    commands/compare_command.h
+    commands/convert_policy_command.h
+    commands/expectations.h
+    commands/experiment_main.h
+    commands/graph_command.h
+    commands/prior_command.h
+    commands/simulate_command.h
+    commands/sweep_command.h
+    commands/train_command.h
+    comparison/comparison.h
+    comparison/comparison_report.h
+    comparison/paper_claims.h
+    config/experiment_config.h
+    config/learning_config.h
+    config/shipped_files.h
+    controllers/built_in_controllers.h
+    controllers/controller_registry.h
+    controllers/controller_resources.h
+    controllers/controller_run.h
+    controllers/policy_sets.h
+    controllers/shared_reference.h
+    controllers/slider_swap.h
+    controllers/trained_actors.h
+    parallel/job_processes.h
+    parallel/process_group.h
+    parallel/rank_jobs.h
+    parallel/rank_work.h
+    parallel/worker_processes.h
+    reporting/closed_loop_log.h
+    reporting/gnuplot.h
+    reporting/progress.h
+    reporting/statistics.h
+    reporting/text_format.h
+    reporting/trajectory_figure.h
+    training/agent_environment.h
+    training/agent_training.h
+    training/sweep.h
+    training/sweep_eta.h
+    training/sweep_figure.h
+    training/training_folder.h
+    training/training_record.h
+    training/training_setting.h
+  DEPENDS ${experiments_mpi} rcdpr::optim rcdpr::cdpr rcdpr::learning)
 # The MPI job a process was launched in (process_group.h): OpenMPI's, or an error when launched by
 # mpirun without MPI in the build.
 if(RCDPR_WITH_MPI)
-  target_sources(rcdpr_experiments PRIVATE mpi_job.cc mpi_job.h)
+  target_sources(rcdpr_experiments PRIVATE parallel/mpi_job.cc parallel/mpi_job.h)
 else()
-  target_sources(rcdpr_experiments PRIVATE mpi_job_unavailable.cc mpi_job.h)
+  target_sources(rcdpr_experiments PRIVATE parallel/mpi_job_unavailable.cc parallel/mpi_job.h)
 endif()
 # Where the shipped configurations and policies are found by default (experiments::ShippedPath).
-set_source_files_properties(shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(config/shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
   "RCDPR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";RCDPR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rcdpr\"")
 # The animation page's template, styles and scripts, embedded as string_views in a header of the
-# build tree (generated/experiments/animation_page_assets.h), re-made when one of them changes.
+# build tree (generated/experiments/animation/animation_page_assets.h), re-made when one of them changes.
 set(page_assets animation_page.html animation_page.css animation_frame_view.js animation_timelines.js animation_page.js)
+list(TRANSFORM page_assets PREPEND animation/)
 list(TRANSFORM page_assets PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/experiments/animation_page_assets.h)
+set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/experiments/animation/animation_page_assets.h)
 add_custom_command(OUTPUT ${page_header}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${page_header} -DNAMESPACE=rcdpr::experiments::internal
           "-DINPUTS=${page_assets}" -P ${PROJECT_SOURCE_DIR}/cmake/RcdprEmbedText.cmake

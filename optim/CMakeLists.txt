@@ -6,4 +6,4 @@ rcdpr_add_library(optim
     slider_prior_solver.cc slider_quality.cc warm_interior_point.cc
   HEADERS global_slider_search.h prior_config.h prior_episode.h slider_prior_block.h slider_prior_problem.h slider_prior_schedule.h
     slider_prior_solver.h slider_quality.h warm_interior_point.h
-  DEPENDS rcdpr::diagrams PkgConfig::IPOPT NLopt::nlopt)
+  DEPENDS rcdpr::cdpr PkgConfig::IPOPT NLopt::nlopt)

@@ -2,7 +2,7 @@
 
 namespace rcdpr::optim {
 
-void PrepareEpisode(const diagrams::ClosedLoop& loop, systems::Context* context, std::uint64_t seed,
+void PrepareEpisode(const cdpr::ClosedLoop& loop, systems::Context* context, std::uint64_t seed,
                     const Eigen::Vector4d& initial_sliders_m) {
   loop.PrepareEpisode(context, seed, initial_sliders_m);
   if (const auto* prior = dynamic_cast<const SliderPriorBlock*>(loop.slider_block())) {
@@ -10,7 +10,7 @@ void PrepareEpisode(const diagrams::ClosedLoop& loop, systems::Context* context,
   }
 }
 
-Eigen::Vector4d SolveInitialPoint(const diagrams::ClosedLoop& loop, std::uint64_t seed,
+Eigen::Vector4d SolveInitialPoint(const cdpr::ClosedLoop& loop, std::uint64_t seed,
                                   InitialPointOptimizer* optimizer) {
   auto context = loop.diagram().CreateDefaultContext();
   loop.PrepareEpisode(context.get(), seed, Eigen::Vector4d::Zero());

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 #include "optim/slider_prior_block.h"
 
 namespace rcdpr::optim {
@@ -12,12 +12,12 @@ namespace rcdpr::optim {
 // Starts an episode of `loop` (ClosedLoop::PrepareEpisode) with the sliders at `initial_sliders_m`,
 // and hands them to the slider slot's SliderPriorBlock, if it holds one, so that its first solve is
 // warm.
-void PrepareEpisode(const diagrams::ClosedLoop& loop, systems::Context* context, std::uint64_t seed,
+void PrepareEpisode(const cdpr::ClosedLoop& loop, systems::Context* context, std::uint64_t seed,
                     const Eigen::Vector4d& initial_sliders_m);
 
 // The paper's initial-point optimisation for the reference `loop` draws for `seed`: the cold prior
 // at its first desired pose.
-Eigen::Vector4d SolveInitialPoint(const diagrams::ClosedLoop& loop, std::uint64_t seed,
+Eigen::Vector4d SolveInitialPoint(const cdpr::ClosedLoop& loop, std::uint64_t seed,
                                   InitialPointOptimizer* optimizer);
 
 }  // namespace rcdpr::optim

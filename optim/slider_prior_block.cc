@@ -4,13 +4,13 @@
 
 namespace rcdpr::optim {
 
-SliderPriorBlock::Workspace::Workspace(const systems::CdprModel& model, const PriorConfig& config)
+SliderPriorBlock::Workspace::Workspace(const cdpr::CdprModel& model, const PriorConfig& config)
     : solver(std::make_shared<SliderPriorSolver>(model, config)) {}
 
 SliderPriorBlock::Workspace::Workspace(const Workspace& other)
     : solver(std::make_shared<SliderPriorSolver>(*other.solver)), statistics(other.statistics) {}
 
-SliderPriorBlock::SliderPriorBlock(const systems::CdprModel& model, const PriorConfig& config, double control_period_s)
+SliderPriorBlock::SliderPriorBlock(const cdpr::CdprModel& model, const PriorConfig& config, double control_period_s)
     : LeafSystem("slider_prior") {
   DeclareVectorInputPort("desired_pose", 3);
   const int hold = DeclareAbstractState(SliderHold());
@@ -63,7 +63,7 @@ void SliderPriorBlock::Step(SliderPriorSolver* solver, const Eigen::Vector3d& de
   }
 }
 
-InitialPointOptimizer::InitialPointOptimizer(const systems::CdprModel& model, const PriorConfig& config)
+InitialPointOptimizer::InitialPointOptimizer(const cdpr::CdprModel& model, const PriorConfig& config)
     : solver_(model, config) {}
 
 SliderPrior InitialPointOptimizer::Solve(const Eigen::Vector3d& pose) { return solver_.SolveCold(pose); }

@@ -34,7 +34,7 @@ class SliderPriorBlock final : public systems::LeafSystem {
     }
   };
 
-  SliderPriorBlock(const systems::CdprModel& model, const PriorConfig& config, double control_period_s);
+  SliderPriorBlock(const cdpr::CdprModel& model, const PriorConfig& config, double control_period_s);
 
   // Starts the context from known optimal sliders (an initial-point optimisation), so that the first
   // update is a warm solve.
@@ -52,7 +52,7 @@ class SliderPriorBlock final : public systems::LeafSystem {
   struct Workspace {
     std::shared_ptr<SliderPriorSolver> solver;  // the copy constructor below gives each copy its own
     Statistics statistics;
-    Workspace(const systems::CdprModel& model, const PriorConfig& config);
+    Workspace(const cdpr::CdprModel& model, const PriorConfig& config);
     Workspace(const Workspace& other);
     Workspace& operator=(const Workspace&) = delete;
   };
@@ -64,7 +64,7 @@ class SliderPriorBlock final : public systems::LeafSystem {
 // episode from a cold solve (global stage and Ipopt), to start the sliders there.
 class InitialPointOptimizer {
  public:
-  InitialPointOptimizer(const systems::CdprModel& model, const PriorConfig& config);
+  InitialPointOptimizer(const cdpr::CdprModel& model, const PriorConfig& config);
   SliderPrior Solve(const Eigen::Vector3d& pose);
 
  private:

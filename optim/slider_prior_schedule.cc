@@ -5,8 +5,8 @@
 
 namespace rcdpr::optim {
 
-SliderPriorSchedule ComputeSliderPriorSchedule(const systems::CdprModel& model, const PriorConfig& config,
-                                               const systems::BezierTrajectory& reference, double control_period_s,
+SliderPriorSchedule ComputeSliderPriorSchedule(const cdpr::CdprModel& model, const PriorConfig& config,
+                                               const cdpr::BezierTrajectory& reference, double control_period_s,
                                                double duration_s, const Eigen::Vector4d& initial_sliders_m) {
   SliderPriorSchedule schedule;
   schedule.initial_sliders_m = initial_sliders_m;

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 
 #include "optim/slider_prior_block.h"
-#include "systems/cdpr/bezier_trajectory.h"
+#include "cdpr/model/bezier_trajectory.h"
 
 namespace rcdpr::optim {
 
@@ -23,8 +23,8 @@ struct SliderPriorSchedule {
 // The block's updates at the Simulator's event times k * control_period_s before `duration_s`
 // (the events one Simulator::AdvanceTo(duration_s) fires), by a new solver as a new block has, from
 // `initial_sliders_m` as SliderPriorBlock::SetInitialSolution sets them.
-SliderPriorSchedule ComputeSliderPriorSchedule(const systems::CdprModel& model, const PriorConfig& config,
-                                               const systems::BezierTrajectory& reference, double control_period_s,
+SliderPriorSchedule ComputeSliderPriorSchedule(const cdpr::CdprModel& model, const PriorConfig& config,
+                                               const cdpr::BezierTrajectory& reference, double control_period_s,
                                                double duration_s, const Eigen::Vector4d& initial_sliders_m);
 
 }  // namespace rcdpr::optim

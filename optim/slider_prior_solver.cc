@@ -64,7 +64,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const PriorConfig& conf
 
 }  // namespace
 
-SliderPriorSolver::SliderPriorSolver(const systems::CdprModel& model, const PriorConfig& config)
+SliderPriorSolver::SliderPriorSolver(const cdpr::CdprModel& model, const PriorConfig& config)
     : model_(model), config_(config), application_(MakeApplication(config)) {}
 
 SliderPriorSolver::SliderPriorSolver(const SliderPriorSolver& other)
@@ -73,7 +73,7 @@ SliderPriorSolver::SliderPriorSolver(const SliderPriorSolver& other)
 SliderPrior SliderPriorSolver::Describe(const SliderQuality& quality, const Eigen::Vector4d& sliders) const {
   SliderPrior prior;
   prior.sliders_m = sliders;
-  const systems::PoseQuality q = quality.Quality(sliders);
+  const cdpr::PoseQuality q = quality.Quality(sliders);
   prior.kappa = q.kappa;
   prior.lambda = q.lambda;
   prior.objective = quality.weights().kappa * q.kappa + quality.weights().lambda * q.lambda;

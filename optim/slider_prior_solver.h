@@ -10,7 +10,7 @@
 #include "optim/prior_config.h"
 #include "optim/slider_prior_problem.h"
 #include "optim/warm_interior_point.h"
-#include "systems/cdpr/cdpr_model.h"
+#include "cdpr/model/cdpr_model.h"
 
 namespace rcdpr::optim {
 
@@ -41,7 +41,7 @@ struct SliderPrior {
 // serialised by a lock; the global stage and the rest run in parallel.
 class SliderPriorSolver {
  public:
-  SliderPriorSolver(const systems::CdprModel& model, const PriorConfig& config);
+  SliderPriorSolver(const cdpr::CdprModel& model, const PriorConfig& config);
   SliderPriorSolver(const SliderPriorSolver& other);
   SliderPriorSolver& operator=(const SliderPriorSolver&) = delete;
 
@@ -50,7 +50,7 @@ class SliderPriorSolver {
   // Ipopt alone from `start` (no fallback), for tests and benchmarks.
   SliderPrior Polish(const Eigen::Vector3d& pose, const Eigen::Vector4d& start);
 
-  const systems::CdprModel& model() const { return model_; }
+  const cdpr::CdprModel& model() const { return model_; }
   const PriorConfig& config() const { return config_; }
 
  private:
@@ -70,7 +70,7 @@ class SliderPriorSolver {
   SliderPrior Return(Polished solved);
   SliderPrior Describe(const SliderQuality& quality, const Eigen::Vector4d& sliders) const;
 
-  systems::CdprModel model_;
+  cdpr::CdprModel model_;
   PriorConfig config_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> application_;
   Ipopt::SmartPtr<SliderPriorProblem> problem_;  // created by the first solve, then re-posed

@@ -14,28 +14,28 @@ double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 
 }  // namespace
 
-SliderQuality::SliderQuality(const systems::CdprModel& model, const Eigen::Vector3d& pose, const QualityWeights& weights)
+SliderQuality::SliderQuality(const cdpr::CdprModel& model, const Eigen::Vector3d& pose, const QualityWeights& weights)
     : model_(model), pose_(pose), weights_(weights) {}
 
-systems::PoseQuality SliderQuality::Quality(const Eigen::Vector4d& sliders_m) const {
+cdpr::PoseQuality SliderQuality::Quality(const Eigen::Vector4d& sliders_m) const {
   return model_.CalcPoseQuality(pose_, sliders_m);
 }
 
 double SliderQuality::Objective(const Eigen::Vector4d& sliders_m) const {
-  const systems::PoseQuality quality = Quality(sliders_m);
+  const cdpr::PoseQuality quality = Quality(sliders_m);
   return weights_.kappa * quality.kappa + weights_.lambda * quality.lambda;
 }
 
 SliderQuality::Evaluation SliderQuality::Evaluate(const Eigen::Vector4d& sliders_m, bool with_hessians) const {
   Evaluation result;
-  const systems::CableState cables = model_.CalcCables(pose_, sliders_m);
+  const cdpr::CableState cables = model_.CalcCables(pose_, sliders_m);
   if (cables.degenerate) return result;
-  const systems::PullingMap p = model_.CalcPullingMap(pose_, sliders_m);
+  const cdpr::PullingMap p = model_.CalcPullingMap(pose_, sliders_m);
 
   // Column derivatives. The anchor moves along the rail direction d, so the cable vector c moves by
   // d, its length by L' = u.d, and the unit vector u = c / L by u' = (d - u (u.d)) / L and
   // u'' = -(2 u' (u.d) + u (u'.d)) / L; the moment row is cross(R b, u).
-  systems::PullingMap dp, ddp;
+  cdpr::PullingMap dp, ddp;
   Eigen::Matrix<double, 2, 4> du, ddu;
   for (int i = 0; i < 4; ++i) {
     const double angle = model_.parameters().cables[i].rail_angle_rad;
@@ -58,7 +58,7 @@ SliderQuality::Evaluation SliderQuality::Evaluate(const Eigen::Vector4d& sliders
   for (int j = 0; j < 4; ++j) {
     ddn[j].setZero();
     const double sign = j % 2 == 0 ? 1.0 : -1.0;
-    auto minor = [&](int a, const systems::PullingMap& a_columns, int b, const systems::PullingMap& b_columns) {
+    auto minor = [&](int a, const cdpr::PullingMap& a_columns, int b, const cdpr::PullingMap& b_columns) {
       Eigen::Matrix3d m;
       for (int k = 0, c = 0; k < 4; ++k) {
         if (k == j) continue;

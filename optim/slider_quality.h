@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "systems/cdpr/cdpr_model.h"
+#include "cdpr/model/cdpr_model.h"
 
 namespace rcdpr::optim {
 
@@ -36,20 +36,20 @@ class SliderQuality {
     bool degenerate = true;  // rank(P) < 3 or a cable of zero length: no derivatives
   };
 
-  SliderQuality(const systems::CdprModel& model, const Eigen::Vector3d& pose, const QualityWeights& weights);
+  SliderQuality(const cdpr::CdprModel& model, const Eigen::Vector3d& pose, const QualityWeights& weights);
 
   // With second derivatives only when `with_hessians`.
   Evaluation Evaluate(const Eigen::Vector4d& sliders_m, bool with_hessians = false) const;
   // J(l) with kappa and lambda exactly as eqs. (4) and (5) define them (non-smooth).
   double Objective(const Eigen::Vector4d& sliders_m) const;
-  systems::PoseQuality Quality(const Eigen::Vector4d& sliders_m) const;
+  cdpr::PoseQuality Quality(const Eigen::Vector4d& sliders_m) const;
 
-  const systems::CdprModel& model() const { return model_; }
+  const cdpr::CdprModel& model() const { return model_; }
   const Eigen::Vector3d& pose() const { return pose_; }
   const QualityWeights& weights() const { return weights_; }
 
  private:
-  const systems::CdprModel& model_;
+  const cdpr::CdprModel& model_;
   Eigen::Vector3d pose_;
   QualityWeights weights_;
 };

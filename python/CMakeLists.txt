@@ -11,7 +11,9 @@ pybind11_add_module(rcdpr_python MODULE NO_EXTRAS
   src/framework_py.cc
   src/analysis_py.cc
   src/primitives_py.cc
+  src/cdpr_learning_py.cc
   src/cdpr_py.cc
+  src/closed_loop_py.cc
   src/diagrams_py.cc
   src/optim_py.cc
   src/learning_py.cc

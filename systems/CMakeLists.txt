@@ -1,10 +1,19 @@
 rcdpr_add_library(systems
   SOURCES
+    analysis/cvode_integrator.cc
+    analysis/integrator.cc
+    analysis/linear_quadratic_regulator.cc
+    analysis/linearize.cc
+    analysis/runge_kutta4_integrator.cc
+    analysis/simulator.cc
+    analysis/thread_cpu_time.cc
+    analysis/witness_search.cc
+    config/config_file.cc
     framework/context.cc
     framework/context_tree_builder.cc
     framework/graphviz_text.cc
-    framework/instruction_set.cc
     framework/input_port.cc
+    framework/instruction_set.cc
     framework/leaf_system.cc
     framework/output_port.cc
     framework/periodic_event.cc
@@ -14,14 +23,9 @@ rcdpr_add_library(systems
     framework/system.cc
     framework/type_name.cc
     framework/witness_function.cc
-    analysis/cvode_integrator.cc
-    analysis/integrator.cc
-    analysis/linear_quadratic_regulator.cc
-    analysis/linearize.cc
-    analysis/runge_kutta4_integrator.cc
-    analysis/simulator.cc
-    analysis/thread_cpu_time.cc
-    analysis/witness_search.cc
+    io/atomic_file.cc
+    io/csv_file.cc
+    plants/mass_spring_damper.cc
     primitives/adder.cc
     primitives/constant_vector_source.cc
     primitives/demultiplexer.cc
@@ -34,32 +38,22 @@ rcdpr_add_library(systems
     primitives/vector_log.cc
     primitives/vector_log_sink.cc
     primitives/zero_order_hold.cc
-    plants/mass_spring_damper.cc
-    config/config_file.cc
-    io/atomic_file.cc
-    io/csv_file.cc
-    cdpr/bezier_trajectory.cc
-    cdpr/bezier_trajectory_source.cc
-    cdpr/cdpr_config.cc
-    cdpr/cdpr_model.cc
-    cdpr/cdpr_parameters.cc
-    cdpr/cdpr_plant.cc
-    cdpr/input_replay.cc
-    cdpr/measurement_noise.cc
-    cdpr/pose_quality.cc
-    cdpr/slider_clamp.cc
-    controllers/computed_torque_controller.cc
-    controllers/lqr_tracking_controller.cc
-    controllers/tension_distribution.cc
-    controllers/wrench_tension_controller.cc
   HEADERS
-    math/constants.h
+    analysis/cvode_integrator.h
+    analysis/integrator.h
+    analysis/linear_quadratic_regulator.h
+    analysis/linearize.h
+    analysis/runge_kutta4_integrator.h
+    analysis/simulator.h
+    analysis/thread_cpu_time.h
+    analysis/witness_search.h
+    config/config_file.h
     framework/abstract_value.h
     framework/context.h
     framework/context_tree_builder.h
     framework/graphviz_text.h
-    framework/instruction_set.h
     framework/input_port.h
+    framework/instruction_set.h
     framework/leaf_system.h
     framework/output_port.h
     framework/periodic_event.h
@@ -70,14 +64,10 @@ rcdpr_add_library(systems
     framework/system.h
     framework/type_name.h
     framework/witness_function.h
-    analysis/cvode_integrator.h
-    analysis/integrator.h
-    analysis/linear_quadratic_regulator.h
-    analysis/linearize.h
-    analysis/runge_kutta4_integrator.h
-    analysis/simulator.h
-    analysis/thread_cpu_time.h
-    analysis/witness_search.h
+    io/atomic_file.h
+    io/csv_file.h
+    math/constants.h
+    plants/mass_spring_damper.h
     primitives/adder.h
     primitives/constant_vector_source.h
     primitives/demultiplexer.h
@@ -90,24 +80,6 @@ rcdpr_add_library(systems
     primitives/vector_log.h
     primitives/vector_log_sink.h
     primitives/zero_order_hold.h
-    plants/mass_spring_damper.h
-    config/config_file.h
-    io/atomic_file.h
-    io/csv_file.h
-    cdpr/bezier_trajectory.h
-    cdpr/bezier_trajectory_source.h
-    cdpr/cdpr_config.h
-    cdpr/cdpr_model.h
-    cdpr/cdpr_parameters.h
-    cdpr/cdpr_plant.h
-    cdpr/input_replay.h
-    cdpr/measurement_noise.h
-    cdpr/pose_quality.h
-    cdpr/slider_clamp.h
-    controllers/computed_torque_controller.h
-    controllers/lqr_tracking_controller.h
-    controllers/tension_distribution.h
-    controllers/wrench_tension_controller.h
   DEPENDS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial yaml-cpp)
 # The instruction set the build uses, for the check before main (systems/framework/instruction_set.h).
 # The file is compiled on its own (per-source definitions keep it out of the unity batches) and

@@ -6,9 +6,9 @@
 #include <random>
 #include <string>
 
-#include "experiments/agent_environment.h"
-#include "experiments/experiment_config.h"
-#include "experiments/shipped_files.h"
+#include "experiments/training/agent_environment.h"
+#include "experiments/config/experiment_config.h"
+#include "experiments/config/shipped_files.h"
 
 using namespace rcdpr;
 
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   const int episodes = argc > 1 ? std::stoi(argv[1]) : 2000;
   const experiments::ExperimentConfig config =
       experiments::LoadExperimentConfig(experiments::ShippedPath("config/default.yaml"));
-  learning::CdprEnvironment environment = experiments::MakeAgentEnvironment(config, learning::Agent::kTau, "");
+  cdpr::CdprEnvironment environment = experiments::MakeAgentEnvironment(config, cdpr::Agent::kTau, "");
   learning::Environment& env = *environment.env;
   std::mt19937_64 engine(0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);

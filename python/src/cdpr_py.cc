@@ -1,30 +1,29 @@
-// rcdpr.systems, the rCDPR: configuration (CdprConfig from YAML, ConfigError), the model (pulling
-// map, kappa, lambda) and the blocks (plant, slider clamp, noise, reference, replay, controllers).
+// rcdpr.cdpr, the robot: configuration (CdprConfig from YAML), the model (pulling map, kappa,
+// lambda) and the blocks (plant, slider clamp, noise, reference, replay, controllers).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "python/src/bindings.h"
-#include "systems/cdpr/bezier_trajectory_source.h"
-#include "systems/cdpr/cdpr_config.h"
-#include "systems/cdpr/cdpr_model.h"
-#include "systems/cdpr/cdpr_plant.h"
-#include "systems/cdpr/input_replay.h"
-#include "systems/cdpr/measurement_noise.h"
-#include "systems/cdpr/slider_clamp.h"
-#include "systems/config/config_file.h"
-#include "systems/controllers/computed_torque_controller.h"
-#include "systems/controllers/tension_distribution.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
+#include "cdpr/config/cdpr_config.h"
+#include "cdpr/model/cdpr_model.h"
+#include "cdpr/blocks/cdpr_plant.h"
+#include "cdpr/blocks/input_replay.h"
+#include "cdpr/blocks/measurement_noise.h"
+#include "cdpr/blocks/slider_clamp.h"
+#include "cdpr/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/tension_distribution.h"
 
 namespace py = pybind11;
 
 namespace rcdpr::python {
 namespace {
 
-using namespace systems;
+using namespace cdpr;
+using systems::Context;
+using systems::LeafSystem;
 
 void BindConfig(py::module_& m) {
-  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
-
   py::class_<CableMount>(m, "CableMount")
       .def_readwrite("rail_origin_m", &CableMount::rail_origin_m)
       .def_readwrite("rail_angle_rad", &CableMount::rail_angle_rad)

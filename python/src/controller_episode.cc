@@ -18,7 +18,7 @@ ControllerEpisode::ControllerEpisode(const experiments::ControllerRegistry& regi
     : config_(config),
       definition_(experiments::WithSliders(registry.Get(controller), sliders)),
       actors_(experiments::TrainedActors::Load(policies, {&definition_}, config_)),
-      initial_point_(systems::CdprModel(config_.cdpr.robot), config_.prior),
+      initial_point_(cdpr::CdprModel(config_.cdpr.robot), config_.prior),
       probe_(experiments::MakeReferenceProbe(config_)),
       reference_(config_, probe_, seed, &initial_point_),
       simulation_(definition_, config_, actors_, &reference_, SimulateOptions(measurement_noise)) {}

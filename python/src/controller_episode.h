@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <string>
 
-#include "experiments/controller_registry.h"
-#include "experiments/controller_run.h"
-#include "experiments/experiment_config.h"
-#include "experiments/shared_reference.h"
-#include "experiments/slider_swap.h"
-#include "experiments/trained_actors.h"
+#include "experiments/controllers/controller_registry.h"
+#include "experiments/controllers/controller_run.h"
+#include "experiments/config/experiment_config.h"
+#include "experiments/controllers/shared_reference.h"
+#include "experiments/controllers/slider_swap.h"
+#include "experiments/controllers/trained_actors.h"
 #include "optim/slider_prior_block.h"
 
 namespace rcdpr::python {
@@ -35,7 +35,7 @@ class ControllerEpisode {
   experiments::ControllerDefinition definition_;
   experiments::TrainedActors actors_;
   optim::InitialPointOptimizer initial_point_;
-  diagrams::ClosedLoop probe_;
+  cdpr::ClosedLoop probe_;
   experiments::SharedReference reference_;
   experiments::ControllerSimulation simulation_;
 };

@@ -4,12 +4,12 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "experiments/agent_environment.h"
-#include "experiments/built_in_controllers.h"
-#include "experiments/controller_registry.h"
-#include "experiments/experiment_config.h"
-#include "experiments/shipped_files.h"
-#include "experiments/slider_swap.h"
+#include "experiments/training/agent_environment.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/controllers/controller_registry.h"
+#include "experiments/config/experiment_config.h"
+#include "experiments/config/shipped_files.h"
+#include "experiments/controllers/slider_swap.h"
 #include "python/src/bindings.h"
 #include "python/src/controller_episode.h"
 #include "python/src/log_columns.h"
@@ -63,7 +63,7 @@ void BindExperiments(py::module_& m) {
       .def("log", [](ControllerEpisode& episode) { return LogColumns(episode.simulation().log()); },
            "The closed-loop log as {column: NumPy array} ('time' first).")
       .def(
-          "loop", [](ControllerEpisode& episode) -> const diagrams::ClosedLoop& { return episode.simulation().loop(); },
+          "loop", [](ControllerEpisode& episode) -> const cdpr::ClosedLoop& { return episode.simulation().loop(); },
            py::return_value_policy::reference_internal)
       .def("simulator",
            [](ControllerEpisode& episode) -> systems::Simulator& { return episode.simulation().simulator(); },
@@ -72,7 +72,7 @@ void BindExperiments(py::module_& m) {
   m.def(
       "MakeAgentEnvironment",
       [](const ExperimentConfig& config, const std::string& agent, const std::string& slider_policy) {
-        return experiments::MakeAgentEnvironment(config, learning::ParseAgent(agent), slider_policy);
+        return experiments::MakeAgentEnvironment(config, cdpr::ParseAgent(agent), slider_policy);
       },
       py::arg("config"), py::arg("agent"), py::arg("slider_policy") = "",
       "The learning environment of agent 'tau', 'end-to-end', 'slider' or 'tension' as `rcdpr train` "

@@ -10,6 +10,7 @@
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
 #include "python/src/py_leaf_system.h"
+#include "systems/config/config_file.h"
 #include "systems/framework/context.h"
 #include "systems/framework/leaf_system.h"
 #include "systems/framework/system.h"
@@ -293,6 +294,7 @@ void BindLeafSystem(py::module_& m) {
 }  // namespace
 
 void BindFramework(py::module_& m) {
+  py::register_exception<systems::ConfigError>(m, "ConfigError", PyExc_ValueError);
   BindPrerequisites(m);
   BindWitnessDirection(m);
   BindPorts(m);

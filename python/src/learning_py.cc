@@ -1,16 +1,15 @@
 // rcdpr.learning: environments (the Environment interface, DiagramEnv with Python hooks, the
-// rCDPR agents' environments) and trained actors (ActorPolicy). The Gymnasium-style wrapper is
+// pendulum) and trained actors (ActorPolicy). The Gymnasium-style wrapper is
 // pure Python (rcdpr/gym.py).
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
-#include "learning/actor_policy.h"
-#include "learning/cdpr_environment.h"
-#include "learning/diagram_env.h"
-#include "learning/environment.h"
-#include "learning/learning_config.h"
-#include "learning/pendulum_env.h"
+#include "learning/networks/actor_policy.h"
+#include "learning/environments/diagram_env.h"
+#include "learning/environments/environment.h"
+#include "experiments/config/learning_config.h"
+#include "learning/environments/pendulum_env.h"
 #include "python/src/bindings.h"
 #include "python/src/ownership.h"
 #include "python/src/port_mimic.h"
@@ -55,7 +54,7 @@ DiagramEnv::Hooks MakeHooks(py::function reset, py::function terminated, py::fun
 
 void BindEnvironments(py::module_& m) {
   py::class_<Environment>(m, "Environment",
-                          "A Markov decision process with a box action space (learning/environment.h). "
+                          "A Markov decision process with a box action space (learning/environments/environment.h). "
                           "Reset and Step return copies; rcdpr.gym.Env gives it the Gymnasium API.")
       .def("observation_size", &Environment::observation_size)
       .def("action_size", &Environment::action_size)
@@ -74,7 +73,7 @@ void BindEnvironments(py::module_& m) {
 
   py::class_<DiagramEnv, Environment>(m, "DiagramEnv", py::dynamic_attr(),
                                       "A diagram with input 'action' and outputs 'observation' and 'reward' as an "
-                                      "MDP (learning/diagram_env.h); it takes the diagram over. Hooks: "
+                                      "MDP (learning/environments/diagram_env.h); it takes the diagram over. Hooks: "
                                       "reset(diagram, context, seed), terminated(diagram, context) -> bool, "
                                       "truncated(diagram, context, steps) -> bool, optional "
                                       "termination_reward(diagram, context, steps) -> float and "
@@ -106,33 +105,12 @@ void BindEnvironments(py::module_& m) {
   py::class_<learning::PendulumEnv, Environment>(m, "PendulumEnv", "Gym's Pendulum-v1, hand-written.")
       .def(py::init<>());
 
-  py::enum_<learning::Agent>(m, "Agent", "The four agents of Table I.")
-      .value("kTau", learning::Agent::kTau)
-      .value("kEndToEnd", learning::Agent::kEndToEnd)
-      .value("kSlider", learning::Agent::kSlider)
-      .value("kTension", learning::Agent::kTension);
-  m.def("ParseAgent", &learning::ParseAgent, py::arg("name"));
-  m.def("AgentName", &learning::AgentName, py::arg("agent"));
+  py::class_<experiments::LearningConfig>(m, "LearningConfig", "The section 'learning' (in part).")
+      .def_readwrite("max_position_error_m", &experiments::LearningConfig::max_position_error_m)
+      .def_readwrite("termination_reward_per_step", &experiments::LearningConfig::termination_reward_per_step)
+      .def_readwrite("evaluation_trajectories", &experiments::LearningConfig::evaluation_trajectories)
+      .def_readwrite("first_evaluation_seed", &experiments::LearningConfig::first_evaluation_seed);
 
-  py::class_<learning::LearningConfig>(m, "LearningConfig", "The section 'learning' (in part).")
-      .def_readwrite("max_position_error_m", &learning::LearningConfig::max_position_error_m)
-      .def_readwrite("termination_reward_per_step", &learning::LearningConfig::termination_reward_per_step)
-      .def_readwrite("evaluation_trajectories", &learning::LearningConfig::evaluation_trajectories)
-      .def_readwrite("first_evaluation_seed", &learning::LearningConfig::first_evaluation_seed);
-
-  py::class_<learning::EpisodeTracking>(m, "EpisodeTracking")
-      .def_readonly("squared_error_sum_m2", &learning::EpisodeTracking::squared_error_sum_m2)
-      .def_readonly("steps", &learning::EpisodeTracking::steps)
-      .def_readonly("reference_steps", &learning::EpisodeTracking::reference_steps)
-      .def_readonly("lifetime_steps", &learning::EpisodeTracking::lifetime_steps)
-      .def("RmseMm", &learning::EpisodeTracking::RmseMm);
-
-  py::class_<learning::CdprEnvironment>(m, "CdprEnvironment", "An rCDPR agent's environment and its tracking.")
-      .def_property_readonly(
-          "env", [](const learning::CdprEnvironment& environment) -> DiagramEnv& { return *environment.env; },
-          py::return_value_policy::reference_internal)
-      .def("tracking", [](const learning::CdprEnvironment& environment) { return *environment.tracking; },
-           "A copy of the current episode's tracking statistics.");
 }
 
 void BindActors(py::module_& m) {

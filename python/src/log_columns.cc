@@ -2,7 +2,7 @@
 
 #include <pybind11/eigen.h>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 
 namespace py = pybind11;
 
@@ -12,8 +12,8 @@ py::dict LogColumns(const systems::VectorLog& log) {
   py::dict columns;
   columns["time"] = Eigen::VectorXd(log.sample_times());
   const auto data = log.data();
-  for (const std::string& name : diagrams::ClosedLoop::LogColumnNames()) {
-    columns[py::str(name)] = Eigen::VectorXd(data.row(diagrams::ClosedLoop::LogRow(name)).transpose());
+  for (const std::string& name : cdpr::ClosedLoop::LogColumnNames()) {
+    columns[py::str(name)] = Eigen::VectorXd(data.row(cdpr::ClosedLoop::LogRow(name)).transpose());
   }
   return columns;
 }

@@ -36,7 +36,7 @@ void BindOptim(py::module_& m) {
   py::class_<SliderPriorSolver>(m, "SliderPriorSolver",
                                 "The slider priors: cold solves by the global stage and Ipopt, warm solves from "
                                 "the previous sliders (optim/slider_prior_solver.h).")
-      .def(py::init<const systems::CdprModel&, const optim::PriorConfig&>(), py::arg("model"), py::arg("config"))
+      .def(py::init<const cdpr::CdprModel&, const optim::PriorConfig&>(), py::arg("model"), py::arg("config"))
       .def("SolveCold", &SliderPriorSolver::SolveCold, py::arg("pose"))
       .def("SolveWarm", &SliderPriorSolver::SolveWarm, py::arg("pose"), py::arg("previous_sliders_m"));
 }

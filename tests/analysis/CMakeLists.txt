@@ -1,2 +1,2 @@
-rcdpr_add_test(analysis_test "linear_quadratic_regulator_test.cc;linearize_test.cc;simulator_test.cc;simulator_branch_test.cc;witness_test.cc" rcdpr::diagrams rcdpr_test_systems)
-rcdpr_add_test(simulator_allocation_test simulator_allocation_test.cc rcdpr::diagrams rcdpr_allocation_counter)
+rcdpr_add_test(analysis_test "linear_quadratic_regulator_test.cc;linearize_test.cc;simulator_test.cc;simulator_branch_test.cc;witness_test.cc" rcdpr::cdpr rcdpr_test_systems)
+rcdpr_add_test(simulator_allocation_test simulator_allocation_test.cc rcdpr::cdpr rcdpr_allocation_counter)

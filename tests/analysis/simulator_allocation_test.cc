@@ -3,7 +3,7 @@
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "systems/cdpr/input_replay.h"
+#include "cdpr/blocks/input_replay.h"
 #include "systems/plants/mass_spring_damper.h"
 #include "systems/primitives/adder.h"
 #include "systems/primitives/demultiplexer.h"
@@ -15,6 +15,8 @@
 
 namespace rcdpr::systems {
 namespace {
+
+using cdpr::InputReplay;
 
 // A plant under noisy sampled state feedback: u = first element of hold(gain .* x + noise), the
 // hold at 1 ms, the noise redrawn every 10 ms, the plant state logged at every step.

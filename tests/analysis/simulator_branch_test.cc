@@ -1,13 +1,17 @@
 #include <gtest/gtest.h>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 #include "systems/analysis/simulator.h"
-#include "systems/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::systems {
 namespace {
+
+using cdpr::CdprConfig;
+using cdpr::CdprModel;
+using cdpr::ComputedTorqueController;
 
 // Branching a simulation: the rCDPR closed loop (computed torque, measurement noise drawn from
 // random engines in scratch) run to t1, its context cloned, and both the original and a
@@ -17,8 +21,8 @@ class SimulatorBranch : public ::testing::Test {
  protected:
   SimulatorBranch() : config_(test::DefaultConfig()), loop_(config_, Blocks(config_)) {}
 
-  static diagrams::ControllerBlocks Blocks(const CdprConfig& config) {
-    diagrams::ControllerBlocks blocks;
+  static cdpr::ControllerBlocks Blocks(const CdprConfig& config) {
+    cdpr::ControllerBlocks blocks;
     blocks.slider = std::make_unique<ConstantVectorSource>(Eigen::Vector4d::Zero());
     blocks.tension = std::make_unique<ComputedTorqueController>(CdprModel(config.robot), config.controller,
                                                                 config.simulation.control_period_s);
@@ -28,7 +32,7 @@ class SimulatorBranch : public ::testing::Test {
   void ExpectBranchReproducesOriginal(const IntegratorConfig& integrator);
 
   CdprConfig config_;
-  diagrams::ClosedLoop loop_;
+  cdpr::ClosedLoop loop_;
 };
 
 // With the fixed-step RK4 of the configuration and with CVODE's variable-step BDF (whose
@@ -64,8 +68,8 @@ void SimulatorBranch::ExpectBranchReproducesOriginal(const IntegratorConfig& int
   EXPECT_EQ(branch_log, original_log);
   EXPECT_EQ(loop_.GetLog(branch.get_context()).sample_times(), loop_.GetLog(original.get_context()).sample_times());
   // The measured pose carries noise, so equal logs mean the branch drew the same numbers.
-  const int measured_x = diagrams::ClosedLoop::LogRow("x_m");
-  EXPECT_NE(original_log.row(measured_x), original_log.row(diagrams::ClosedLoop::LogRow("x")));
+  const int measured_x = cdpr::ClosedLoop::LogRow("x_m");
+  EXPECT_NE(original_log.row(measured_x), original_log.row(cdpr::ClosedLoop::LogRow("x")));
 }
 
 TEST_F(SimulatorBranch, ContinuingTheCloneLeavesTheOriginalUntouched) {

@@ -10,13 +10,15 @@
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "systems/cdpr/input_replay.h"
+#include "cdpr/blocks/input_replay.h"
 #include "systems/framework/leaf_system.h"
 #include "systems/primitives/zero_order_hold.h"
 #include "tests/test_utilities/counting_system.h"
 
 namespace rcdpr::systems {
 namespace {
+
+using cdpr::InputReplay;
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;

@@ -7,7 +7,7 @@ function(rcdpr_add_benchmark name source)
 endfunction()
 
 rcdpr_add_benchmark(framework_bench framework_bench.cc rcdpr::diagrams)
-rcdpr_add_benchmark(closed_loop_bench closed_loop_bench.cc rcdpr::diagrams)
+rcdpr_add_benchmark(closed_loop_bench closed_loop_bench.cc rcdpr::cdpr)
 target_compile_definitions(closed_loop_bench PRIVATE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rcdpr_add_benchmark(prior_bench prior_bench.cc rcdpr::optim)
 target_compile_definitions(prior_bench PRIVATE RCDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

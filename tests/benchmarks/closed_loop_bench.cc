@@ -8,9 +8,9 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 #include "systems/analysis/simulator.h"
-#include "systems/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 
 namespace rcdpr {
@@ -19,22 +19,22 @@ namespace {
 constexpr double kDurationS = 10.0;
 constexpr std::uint64_t kSeed = 1;
 
-const systems::CdprConfig& Config() {
-  static const systems::CdprConfig config =
-      systems::LoadCdprConfig(std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml");
+const cdpr::CdprConfig& Config() {
+  static const cdpr::CdprConfig config =
+      cdpr::LoadCdprConfig(std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml");
   return config;
 }
 
 void SimulateDiagram(benchmark::State& state, systems::IntegratorType type) {
-  const systems::CdprConfig& config = Config();
-  diagrams::ControllerBlocks blocks;
+  const cdpr::CdprConfig& config = Config();
+  cdpr::ControllerBlocks blocks;
   blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-  blocks.tension = std::make_unique<systems::ComputedTorqueController>(systems::CdprModel(config.robot),
+  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(cdpr::CdprModel(config.robot),
                                                                        config.controller, config.simulation.control_period_s);
-  diagrams::ClosedLoopOptions options;
+  cdpr::ClosedLoopOptions options;
   options.measurement_noise = false;
   options.log = false;
-  const diagrams::ClosedLoop loop(config, std::move(blocks), options);
+  const cdpr::ClosedLoop loop(config, std::move(blocks), options);
   systems::IntegratorConfig integrator = config.simulation.integrator;
   integrator.type = type;
   for (auto _ : state) {
@@ -54,7 +54,7 @@ class HandLoop {
       : config_(Config()),
         model_(config_.robot),
         distribution_(model_),
-        trajectory_(systems::BezierTrajectorySource(model_, config_.trajectory).DrawTrajectory(kSeed)) {}
+        trajectory_(cdpr::BezierTrajectorySource(model_, config_.trajectory).DrawTrajectory(kSeed)) {}
 
   Eigen::Matrix<double, 6, 1> Start() const {
     Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
@@ -63,7 +63,7 @@ class HandLoop {
   }
 
   Eigen::Vector4d Control(double t, const Eigen::Matrix<double, 6, 1>& x) const {
-    const systems::TrajectorySample reference = trajectory_.Evaluate(t);
+    const cdpr::TrajectorySample reference = trajectory_.Evaluate(t);
     const auto& gains = config_.controller;
     const Eigen::Vector3d acceleration = reference.acceleration +
                                          gains.position_gain_per_s2.cwiseProduct(reference.pose - x.head<3>()) +
@@ -83,13 +83,13 @@ class HandLoop {
 
   double control_period_s() const { return config_.simulation.control_period_s; }
   double step_s() const { return config_.simulation.dynamics_period_s; }
-  const systems::CdprConfig& config() const { return config_; }
+  const cdpr::CdprConfig& config() const { return config_; }
 
  private:
-  systems::CdprConfig config_;
-  systems::CdprModel model_;
-  systems::TensionDistribution distribution_;
-  systems::BezierTrajectory trajectory_;
+  cdpr::CdprConfig config_;
+  cdpr::CdprModel model_;
+  cdpr::TensionDistribution distribution_;
+  cdpr::BezierTrajectory trajectory_;
 };
 
 void BM_ClosedLoopDiagramRk4(benchmark::State& state) { SimulateDiagram(state, systems::IntegratorType::kRungeKutta4); }

@@ -10,15 +10,15 @@
 #include <benchmark/benchmark.h>
 
 #include "optim/slider_prior_solver.h"
-#include "systems/cdpr/bezier_trajectory_source.h"
-#include "systems/cdpr/cdpr_config.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
+#include "cdpr/config/cdpr_config.h"
 
 namespace rcdpr {
 namespace {
 
-const systems::CdprConfig& Config() {
-  static const systems::CdprConfig config =
-      systems::LoadCdprConfig(std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml");
+const cdpr::CdprConfig& Config() {
+  static const cdpr::CdprConfig config =
+      cdpr::LoadCdprConfig(std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml");
   return config;
 }
 
@@ -39,8 +39,8 @@ double TimeMs(F&& f) {
 // Warm solves by the configured solver: WarmInteriorPoint (the default), or Ipopt alone (the
 // first stage's, BM_WarmSolveAlongTrajectoriesIpopt), on the same 20 references.
 void WarmSolvesAlongTrajectories(benchmark::State& state, optim::PriorConfig::WarmSolver warm_solver) {
-  const systems::CdprModel model(Config().robot);
-  const systems::BezierTrajectorySource source(model, Config().trajectory);
+  const cdpr::CdprModel model(Config().robot);
+  const cdpr::BezierTrajectorySource source(model, Config().trajectory);
   optim::PriorConfig config;
   config.warm_solver = warm_solver;
   optim::SliderPriorSolver solver(model, config);
@@ -48,7 +48,7 @@ void WarmSolvesAlongTrajectories(benchmark::State& state, optim::PriorConfig::Wa
   int global_searches = 0, by_ipopt = 0;
   for (auto _ : state) {
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
-      const systems::BezierTrajectory trajectory = source.DrawTrajectory(seed);
+      const cdpr::BezierTrajectory trajectory = source.DrawTrajectory(seed);
       optim::SliderPrior prior = solver.SolveCold(trajectory.Evaluate(0.0).pose);
       for (double t = 0.05; t <= trajectory.duration_s(); t += Config().simulation.control_period_s) {
         const Eigen::Vector3d pose = trajectory.Evaluate(t).pose;
@@ -83,7 +83,7 @@ std::vector<Eigen::Vector3d> RandomPoses(int count) {
 }
 
 void BM_ColdSolve(benchmark::State& state) {
-  const systems::CdprModel model(Config().robot);
+  const cdpr::CdprModel model(Config().robot);
   optim::SliderPriorSolver solver(model, optim::PriorConfig{});
   std::vector<double> times;
   for (auto _ : state) {
@@ -94,7 +94,7 @@ void BM_ColdSolve(benchmark::State& state) {
 BENCHMARK(BM_ColdSolve)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_BruteForceGrid(benchmark::State& state) {
-  const systems::CdprModel model(Config().robot);
+  const cdpr::CdprModel model(Config().robot);
   std::vector<double> times;
   for (auto _ : state) {
     for (const Eigen::Vector3d& pose : RandomPoses(20)) {

@@ -19,11 +19,11 @@
 #include <benchmark/benchmark.h>
 #include <Eigen/Core>
 
-#include "learning/actor_policy.h"
-#include "learning/pendulum_env.h"
-#include "learning/replay_buffer.h"
-#include "learning/td3_agent.h"
-#include "learning/td3_config.h"
+#include "learning/networks/actor_policy.h"
+#include "learning/environments/pendulum_env.h"
+#include "learning/replay/replay_buffer.h"
+#include "learning/td3/td3_agent.h"
+#include "learning/td3/td3_config.h"
 
 namespace rcdpr::learning {
 namespace {

@@ -16,11 +16,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "diagrams/closed_loop.h"
-#include "experiments/animation_page.h"
-#include "experiments/closed_loop_log.h"
-#include "experiments/experiment_config.h"
-#include "systems/cdpr/cdpr_model.h"
+#include "cdpr/closed_loop/closed_loop.h"
+#include "experiments/animation/animation_page.h"
+#include "experiments/reporting/closed_loop_log.h"
+#include "experiments/config/experiment_config.h"
+#include "cdpr/model/cdpr_model.h"
 #include "tests/test_utilities/synthetic_closed_loop_log.h"
 
 namespace rcdpr {
@@ -170,11 +170,11 @@ TEST_F(AnimationInBrowser, DrawsThePlatformAndCarriagesWhereTheLogPutsThem) {
 
   const experiments::ExperimentConfig config =
       experiments::LoadExperimentConfig(std::string(RCDPR_SOURCE_DIR) + "/examples/config/default.yaml");
-  const systems::CdprModel model(config.cdpr.robot);
-  const systems::CdprParameters& robot = model.parameters();
+  const cdpr::CdprModel model(config.cdpr.robot);
+  const cdpr::CdprParameters& robot = model.parameters();
   const double side = robot.frame_side_m;
   const double scale = (AnimationPage::kViewPixels - 2.0 * AnimationPage::kViewMarginPixels) / side;
-  const auto row = [](const std::string& name) { return diagrams::ClosedLoop::LogRow(name); };
+  const auto row = [](const std::string& name) { return cdpr::ClosedLoop::LogRow(name); };
   for (std::size_t r = 0; r < runs.size(); ++r) {
     SCOPED_TRACE("run " + runs[r].first);
     const ProbeLine& line = probe[r + 1];
@@ -191,7 +191,7 @@ TEST_F(AnimationInBrowser, DrawsThePlatformAndCarriagesWhereTheLogPutsThem) {
     Eigen::Matrix2d rotation;
     rotation << std::cos(pose[2]), -std::sin(pose[2]), std::sin(pose[2]), std::cos(pose[2]);
     const double signs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    const systems::CableState cables = model.CalcCables(pose, sliders);
+    const cdpr::CableState cables = model.CalcCables(pose, sliders);
     const auto anchors = model.Anchors(sliders), ghosts = model.Anchors(commands);
     const auto expect_point = [&](const std::string& key, const Eigen::Vector2d& point, double tolerance_px) {
       const Eigen::Vector2d expected = Pixel(point, side);

@@ -1,12 +1,12 @@
-#include "systems/cdpr/bezier_trajectory.h"
+#include "cdpr/model/bezier_trajectory.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "systems/cdpr/bezier_trajectory_source.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
 #include "tests/test_utilities/default_config.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 const std::vector<Eigen::Vector2d> kWaypoints = {{0.4, 0.4}, {0.5, 0.45}, {0.48, 0.55}, {0.38, 0.5}};
@@ -106,4 +106,4 @@ TEST(BezierTrajectorySource, OutputsFollowTheContextsTrajectory) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

@@ -1,4 +1,4 @@
-#include "systems/cdpr/cdpr_config.h"
+#include "cdpr/config/cdpr_config.h"
 
 #include <fstream>
 #include <sstream>
@@ -8,7 +8,7 @@
 
 #include "tests/test_utilities/default_config.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 using ::testing::HasSubstr;
@@ -36,13 +36,13 @@ int LineOf(const std::string& text, const std::string& needle) {
 
 std::string ErrorOf(const std::string& text) {
   try {
-    const ConfigFile file = ConfigFile::Parse(text, "robot.yaml");
+    const systems::ConfigFile file = systems::ConfigFile::Parse(text, "robot.yaml");
     ReadCdprConfig(file);
     for (const char* other : {"prior", "learning"}) {
       if (file.HasSection(other)) file.Section(other);  // other modules' sections
     }
     file.RejectUnreadSections();
-  } catch (const ConfigError& e) {
+  } catch (const systems::ConfigError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no ConfigError";
@@ -54,7 +54,7 @@ TEST(CdprConfig, ReadsTheShippedFiles) {
   EXPECT_EQ(config.robot.mass_kg, 0.1);
   EXPECT_NEAR(config.robot.cables[1].rail_angle_rad, 1.5707963267948966, 1e-15);
   EXPECT_EQ(config.robot.cables[0].attachment_m, Eigen::Vector2d(-0.08, 0.02));
-  EXPECT_EQ(config.simulation.integrator.type, IntegratorType::kRungeKutta4);
+  EXPECT_EQ(config.simulation.integrator.type, systems::IntegratorType::kRungeKutta4);
   EXPECT_EQ(config.simulation.integrator.fixed_step_s, 1e-3);
   EXPECT_EQ(config.noise.sigmas[4], 5e-3);
   EXPECT_EQ(config.trajectory.num_waypoints, 4);
@@ -185,10 +185,10 @@ TEST(CdprConfig, RejectsUnknownSectionsAndUnreadableFiles) {
   try {
     LoadCdprConfig("/nonexistent/robot.yaml");
     ADD_FAILURE() << "no error";
-  } catch (const ConfigError& e) {
+  } catch (const systems::ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.yaml: cannot open the configuration file"));
   }
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

@@ -1,4 +1,4 @@
-#include "systems/cdpr/cdpr_model.h"
+#include "cdpr/model/cdpr_model.h"
 
 #include <cmath>
 #include <random>
@@ -10,7 +10,7 @@
 
 #include "tests/test_utilities/default_config.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 using ::testing::AllOf;
@@ -181,4 +181,4 @@ TEST(CdprModel, RejectsInvalidParametersListingEveryProblem) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

@@ -1,4 +1,4 @@
-#include "systems/cdpr/cdpr_plant.h"
+#include "cdpr/blocks/cdpr_plant.h"
 
 #include <random>
 
@@ -6,14 +6,14 @@
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "systems/controllers/tension_distribution.h"
+#include "cdpr/controllers/tension_distribution.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/random_source.h"
 #include "systems/primitives/gain.h"
 #include "systems/primitives/adder.h"
 #include "tests/test_utilities/default_config.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 TEST(CdprPlant, HasTheDeclaredPortsAndFeedthrough) {
@@ -33,16 +33,16 @@ TEST(CdprPlant, StaysPutUnderConstantBalancedTensions) {
   const TensionSolution balance = TensionDistribution(model).Solve(model.CalcPullingMap(pose, sliders), Eigen::Vector3d::Zero());
   ASSERT_TRUE(balance.feasible);
   diagrams::DiagramBuilder builder;
-  auto* tensions = builder.AddNamedSystem("tensions", std::make_unique<ConstantVectorSource>(balance.tensions_n));
-  auto* positions = builder.AddNamedSystem("sliders", std::make_unique<ConstantVectorSource>(sliders));
+  auto* tensions = builder.AddNamedSystem("tensions", std::make_unique<systems::ConstantVectorSource>(balance.tensions_n));
+  auto* positions = builder.AddNamedSystem("sliders", std::make_unique<systems::ConstantVectorSource>(sliders));
   auto* plant = builder.AddSystem<CdprPlant>(model);
   builder.Connect(tensions->get_output_port(0), plant->GetInputPort("tensions"));
   builder.Connect(positions->get_output_port(0), plant->GetInputPort("sliders"));
   auto diagram = builder.Build("equilibrium");
-  IntegratorConfig config;
+  systems::IntegratorConfig config;
   config.relative_tolerance = 1e-10;
   config.absolute_tolerance = 1e-12;
-  Simulator simulator(*diagram, nullptr, config);
+  systems::Simulator simulator(*diagram, nullptr, config);
   plant->SetPose(&diagram->GetMutableSubsystemContext(*plant, &simulator.get_mutable_context()), pose,
                  Eigen::Vector3d::Zero());
   simulator.AdvanceTo(5.0);
@@ -52,16 +52,16 @@ TEST(CdprPlant, StaysPutUnderConstantBalancedTensions) {
 }
 
 // Integrates the power of the cable forces, v . P tau, and of the damping, v . D v.
-class PowerMeter final : public LeafSystem {
+class PowerMeter final : public systems::LeafSystem {
  public:
-  explicit PowerMeter(const CdprModel& model) : LeafSystem("power"), model_(model) {
+  explicit PowerMeter(const CdprModel& model) : systems::LeafSystem("power"), model_(model) {
     DeclareVectorInputPort("pose", 3);
     DeclareVectorInputPort("velocity", 3);
     DeclareVectorInputPort("tensions", 4);
     DeclareVectorInputPort("sliders", 4);
     DeclareContinuousState(2);
   }
-  void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override {
+  void DoCalcTimeDerivatives(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override {
     const Eigen::Vector3d v = get_input_port(1).Eval(context);
     const Eigen::Vector3d wrench =
         model_.CalcPullingMap(get_input_port(0).Eval(context), get_input_port(3).Eval(context)) *
@@ -78,11 +78,11 @@ TEST(CdprPlant, KineticEnergyChangeEqualsCableWorkMinusDampingLosses) {
   const CdprModel model(test::DefaultConfig().robot);
   diagrams::DiagramBuilder builder;
   // Random tensions around a balanced set, redrawn every 50 ms; sliders fixed.
-  auto* noise = builder.AddSystem<RandomSource>(RandomSource::Distribution::kUniform, 4, 0.05);
-  auto* scale = builder.AddSystem<Gain>(0.3, 4);
-  auto* base = builder.AddNamedSystem("base", std::make_unique<ConstantVectorSource>(Eigen::Vector4d::Constant(0.6)));
-  auto* sum = builder.AddSystem<Adder>(2, 4);
-  auto* sliders = builder.AddNamedSystem("sliders", std::make_unique<ConstantVectorSource>(Eigen::Vector4d(0.1, 0.3, 0.2, 0.0)));
+  auto* noise = builder.AddSystem<systems::RandomSource>(systems::RandomSource::Distribution::kUniform, 4, 0.05);
+  auto* scale = builder.AddSystem<systems::Gain>(0.3, 4);
+  auto* base = builder.AddNamedSystem("base", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Constant(0.6)));
+  auto* sum = builder.AddSystem<systems::Adder>(2, 4);
+  auto* sliders = builder.AddNamedSystem("sliders", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d(0.1, 0.3, 0.2, 0.0)));
   auto* plant = builder.AddSystem<CdprPlant>(model);
   auto* meter = builder.AddSystem<PowerMeter>(model);
   builder.Connect(*noise, *scale);
@@ -95,15 +95,15 @@ TEST(CdprPlant, KineticEnergyChangeEqualsCableWorkMinusDampingLosses) {
   builder.Connect(sum->get_output_port(0), meter->GetInputPort("tensions"));
   builder.Connect(sliders->get_output_port(0), meter->GetInputPort("sliders"));
   auto diagram = builder.Build("energy");
-  IntegratorConfig config;
+  systems::IntegratorConfig config;
   config.relative_tolerance = 1e-11;
   config.absolute_tolerance = 1e-13;
-  Simulator simulator(*diagram, nullptr, config);
+  systems::Simulator simulator(*diagram, nullptr, config);
   simulator.get_mutable_context().SetRandomSeed(3);
   plant->SetPose(&diagram->GetMutableSubsystemContext(*plant, &simulator.get_mutable_context()),
                  Eigen::Vector3d(0.43, 0.43, 0.0), Eigen::Vector3d(0.05, -0.02, 0.1));
   const Eigen::Matrix3d mass = model.mass_matrix();
-  auto kinetic = [&](const Context& root) {
+  auto kinetic = [&](const systems::Context& root) {
     const Eigen::Vector3d v = diagram->GetSubsystemContext(*plant, root).get_continuous_state().tail<3>();
     return 0.5 * v.dot(mass * v);
   };
@@ -116,4 +116,4 @@ TEST(CdprPlant, KineticEnergyChangeEqualsCableWorkMinusDampingLosses) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

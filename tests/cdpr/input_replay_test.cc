@@ -1,4 +1,4 @@
-#include "systems/cdpr/input_replay.h"
+#include "cdpr/blocks/input_replay.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include "systems/primitives/vector_log_sink.h"
 #include "tests/test_utilities/mass_spring_damper_solution.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 TEST(InputReplay, HoldsEachRowUntilTheNext) {
@@ -20,12 +20,12 @@ TEST(InputReplay, HoldsEachRowUntilTheNext) {
   for (int r = 0; r < 3; ++r) commands.row(r).setConstant(r + 1.0);
   commands(2, 7) = 9.0;
   const InputReplay replay(times, commands);
-  Simulator simulator(replay);
+  systems::Simulator simulator(replay);
   // At a switch time itself the row switches with the updates due then, as a zero-order hold's sample.
   for (const auto& [time, row] : std::vector<std::pair<double, int>>{
            {0.0, 0}, {0.099, 0}, {0.1, 0}, {0.1000001, 1}, {0.2999, 1}, {0.3, 1}, {0.3000001, 2}, {7.0, 2}}) {
     simulator.AdvanceTo(time);
-    const Context& context = simulator.get_context();
+    const systems::Context& context = simulator.get_context();
     EXPECT_EQ(replay.GetOutputPort("tension_command").Eval(context), commands.row(row).head<4>().transpose()) << time;
     EXPECT_EQ(replay.GetOutputPort("slider_command").Eval(context), commands.row(row).tail<4>().transpose()) << time;
   }
@@ -40,7 +40,7 @@ TEST(InputReplay, StartsFromTheRowOfTheStartTime) {
   for (const auto& [start, row] : std::vector<std::pair<double, int>>{{-1.0, 0}, {0.1, 1}, {0.2, 1}, {0.5, 2}}) {
     auto context = replay.CreateDefaultContext();
     context->SetTime(start);
-    Simulator simulator(replay, std::move(context));
+    systems::Simulator simulator(replay, std::move(context));
     simulator.Initialize();
     EXPECT_EQ(replay.GetOutputPort("tension_command").Eval(simulator.get_context())[0], row + 1.0) << start;
   }
@@ -59,21 +59,21 @@ TEST(InputReplay, SwitchesOffTheStepGridAtTheFileTimes) {
   commands.col(0) = forces;
   diagrams::DiagramBuilder builder;
   auto* replay = builder.AddSystem<InputReplay>(times, commands);
-  auto* split = builder.AddSystem<Demultiplexer>(std::vector<int>{1, 3});
-  auto* plant = builder.AddSystem<MassSpringDamper>(kMass, kStiffness, kDamping);
-  auto* grid = builder.AddNamedSystem("grid", std::make_unique<VectorLogSink>(2, 0.001, 200));
-  auto* steps = builder.AddNamedSystem("steps", std::make_unique<VectorLogSink>(4, 0.0, 400));
+  auto* split = builder.AddSystem<systems::Demultiplexer>(std::vector<int>{1, 3});
+  auto* plant = builder.AddSystem<systems::MassSpringDamper>(kMass, kStiffness, kDamping);
+  auto* grid = builder.AddNamedSystem("grid", std::make_unique<systems::VectorLogSink>(2, 0.001, 200));
+  auto* steps = builder.AddNamedSystem("steps", std::make_unique<systems::VectorLogSink>(4, 0.0, 400));
   builder.Connect(replay->GetOutputPort("tension_command"), split->get_input_port(0));
   builder.Connect(split->get_output_port(0), plant->get_input_port(0));
   builder.Connect(*plant, *grid);
   builder.Connect(replay->GetOutputPort("tension_command"), steps->get_input_port(0));
   auto diagram = builder.Build("replayed_plant");
-  for (IntegratorType type : {IntegratorType::kCvodeBdf, IntegratorType::kRungeKutta4}) {
-    IntegratorConfig config;
+  for (systems::IntegratorType type : {systems::IntegratorType::kCvodeBdf, systems::IntegratorType::kRungeKutta4}) {
+    systems::IntegratorConfig config;
     config.type = type;
     config.relative_tolerance = 1e-11;
     config.absolute_tolerance = 1e-13;
-    Simulator simulator(*diagram, nullptr, config);
+    systems::Simulator simulator(*diagram, nullptr, config);
     constexpr double kEnd = 0.08;
     simulator.AdvanceTo(kEnd);
     Eigen::Vector2d exact = Eigen::Vector2d::Zero();
@@ -85,7 +85,7 @@ TEST(InputReplay, SwitchesOffTheStepGridAtTheFileTimes) {
     // RK4's error at 1 ms steps is of order h^4; a switch off by the 1e-10 s tolerance moves the
     // state by about 1e-10 times the force change.
     EXPECT_LT((simulated - exact).cwiseAbs().maxCoeff(), 1e-9) << static_cast<int>(type);
-    const VectorLog& log = steps->GetLog(diagram->GetSubsystemContext(*steps, simulator.get_context()));
+    const systems::VectorLog& log = steps->GetLog(diagram->GetSubsystemContext(*steps, simulator.get_context()));
     for (int k = 1; k < 4; ++k) {
       int at = 0;
       while (log.sample_times()[at] < times[k]) ++at;
@@ -135,4 +135,4 @@ TEST(RecordedInputs, NamesTheFileLineOfEachProblem) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

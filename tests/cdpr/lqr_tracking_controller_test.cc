@@ -1,4 +1,4 @@
-#include "systems/controllers/lqr_tracking_controller.h"
+#include "cdpr/controllers/lqr_tracking_controller.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,10 +8,10 @@
 #include "systems/analysis/linear_quadratic_regulator.h"
 #include "systems/analysis/linearize.h"
 #include "systems/analysis/simulator.h"
-#include "systems/cdpr/cdpr_plant.h"
+#include "cdpr/blocks/cdpr_plant.h"
 #include "tests/test_utilities/default_config.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 using ::testing::HasSubstr;
@@ -46,10 +46,10 @@ TEST_F(LqrTracking, PlatformWrenchDynamicsIsTheLinearisedPlant) {
   plant.SetPose(context.get(), pose, Eigen::Vector3d(0.05, -0.02, 0.3));
   plant.get_input_port(0).FixValue(context.get(), Eigen::Vector4d::Zero());
   plant.get_input_port(1).FixValue(context.get(), sliders);
-  LinearizeOptions options;
+  systems::LinearizeOptions options;
   options.input_port = 0;
-  const LinearSystemMatrices plant_linear = Linearize(plant, *context, options);
-  const LinearSystemMatrices wrench_linear = PlatformWrenchDynamics(model_);
+  const systems::LinearSystemMatrices plant_linear = systems::Linearize(plant, *context, options);
+  const systems::LinearSystemMatrices wrench_linear = PlatformWrenchDynamics(model_);
   EXPECT_LT((plant_linear.A - wrench_linear.A).norm(), 1e-7 * wrench_linear.A.norm());
   const Eigen::MatrixXd expected_b = wrench_linear.B * model_.CalcPullingMap(pose, sliders);
   EXPECT_LT((plant_linear.B - expected_b).norm(), 1e-7 * expected_b.norm());
@@ -60,7 +60,7 @@ TEST_F(LqrTracking, PlatformWrenchDynamicsIsTheLinearisedPlant) {
 TEST_F(LqrTracking, GainIsTheDiscreteLqrOfThePlatformUnderAHold) {
   const double period_s = config_.simulation.control_period_s;
   const LqrTrackingController controller(model_, {}, period_s);
-  const LinearSystemMatrices linear = PlatformWrenchDynamics(model_);
+  const systems::LinearSystemMatrices linear = PlatformWrenchDynamics(model_);
   const Eigen::MatrixXd A_d = (linear.A * period_s).exp();
   const int intervals = 400;
   const double h = period_s / intervals;
@@ -70,15 +70,15 @@ TEST_F(LqrTracking, GainIsTheDiscreteLqrOfThePlatformUnderAHold) {
     integral += weight * (linear.A * (i * h)).exp();
   }
   const Eigen::MatrixXd B_d = integral * (h / 3.0) * linear.B;
-  const LqrSolution lqr = DiscreteLqr(A_d, B_d, BrysonQ(), BrysonR());
+  const systems::LqrSolution lqr = systems::DiscreteLqr(A_d, B_d, BrysonQ(), BrysonR());
   EXPECT_LT((controller.gain() - lqr.K).norm(), 1e-8 * lqr.K.norm()) << controller.gain();
 }
 
 // As the period shrinks, the sampled design approaches ContinuousLqr's gain on the same Q, R
 // (scaling Q and R together by T does not change K): an independent check of the two solvers.
 TEST_F(LqrTracking, FastSamplingApproachesTheContinuousLqr) {
-  const LinearSystemMatrices linear = PlatformWrenchDynamics(model_);
-  const LqrSolution continuous = ContinuousLqr(linear.A, linear.B, BrysonQ(), BrysonR());
+  const systems::LinearSystemMatrices linear = PlatformWrenchDynamics(model_);
+  const systems::LqrSolution continuous = systems::ContinuousLqr(linear.A, linear.B, BrysonQ(), BrysonR());
   const LqrTrackingController controller(model_, {}, 1e-5);
   EXPECT_LT((controller.gain() - continuous.K).norm(), 1e-2 * continuous.K.norm()) << controller.gain() << "\n"
                                                                                       << continuous.K;
@@ -87,8 +87,8 @@ TEST_F(LqrTracking, FastSamplingApproachesTheContinuousLqr) {
 // One control step with fixed inputs: the tensions produce w = M x_d'' + D x_d' - K e.
 TEST_F(LqrTracking, CommandsFeedForwardMinusGainTimesError) {
   const LqrTrackingController controller(model_, {}, config_.simulation.control_period_s);
-  Simulator simulator(controller);
-  Context& context = simulator.get_mutable_context();
+  systems::Simulator simulator(controller);
+  systems::Context& context = simulator.get_mutable_context();
   const Eigen::Vector3d desired_pose(0.43, 0.43, 0.0), pose(0.432, 0.429, 0.004);
   const Eigen::Vector3d desired_velocity(0.05, -0.03, 0.0), velocity(0.04, -0.02, 0.01);
   const Eigen::Vector3d desired_acceleration(0.2, 0.1, 0.0);
@@ -114,4 +114,4 @@ TEST_F(LqrTracking, RejectsNonPositiveScales) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

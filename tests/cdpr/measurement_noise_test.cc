@@ -1,18 +1,18 @@
-#include "systems/cdpr/measurement_noise.h"
+#include "cdpr/blocks/measurement_noise.h"
 
 #include <gtest/gtest.h>
 
 #include "systems/analysis/simulator.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 TEST(MeasurementNoise, SampleMomentsMatchTheSigmasOnAHundredThousandSamples) {
   Eigen::Matrix<double, 6, 1> sigmas;
   sigmas << 1e-3, 2e-3, 1e-3, 5e-3, 5e-3, 1e-2;
   MeasurementNoise noise(sigmas, 0.05);
-  Simulator simulator(noise);
-  Context& context = simulator.get_mutable_context();
+  systems::Simulator simulator(noise);
+  systems::Context& context = simulator.get_mutable_context();
   context.SetRandomSeed(5);
   const Eigen::Vector3d pose(0.4, 0.5, 0.1), velocity(0.01, -0.02, 0.3);
   noise.get_input_port(0).FixValue(&context, pose);
@@ -38,8 +38,8 @@ TEST(MeasurementNoise, SampleMomentsMatchTheSigmasOnAHundredThousandSamples) {
 
 TEST(MeasurementNoise, ZeroSigmaIsAnExactPassThrough) {
   MeasurementNoise noise(Eigen::Matrix<double, 6, 1>::Zero(), 0.05);
-  Simulator simulator(noise);
-  Context& context = simulator.get_mutable_context();
+  systems::Simulator simulator(noise);
+  systems::Context& context = simulator.get_mutable_context();
   const Eigen::Vector3d pose(0.1234567890123, 0.5, -0.25), velocity(1e-17, -3.0, 0.5);
   noise.get_input_port(0).FixValue(&context, pose);
   noise.get_input_port(1).FixValue(&context, velocity);
@@ -64,4 +64,4 @@ TEST(MeasurementNoise, IsSeededPerContext) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

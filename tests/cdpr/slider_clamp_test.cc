@@ -1,4 +1,4 @@
-#include "systems/cdpr/slider_clamp.h"
+#include "cdpr/blocks/slider_clamp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,14 @@
 
 #include "systems/analysis/simulator.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 constexpr double kPeriod = 1e-3, kSpeed = 0.05;
 
 struct Clamp {
   SliderClamp clamp{kPeriod, -kSpeed, kSpeed, 0.0, 0.57};
-  Simulator simulator{clamp};
+  systems::Simulator simulator{clamp};
   Eigen::Vector4d realized() { return clamp.get_output_port(0).Eval(simulator.get_context()); }
   void Command(const Eigen::Vector4d& command) {
     clamp.get_input_port(0).FixValue(&simulator.get_mutable_context(), command);
@@ -62,4 +62,4 @@ TEST(SliderClamp, RejectsAPositiveMinimumSpeed) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

@@ -1,4 +1,4 @@
-#include "systems/controllers/tension_distribution.h"
+#include "cdpr/controllers/tension_distribution.h"
 
 #include <random>
 
@@ -6,7 +6,7 @@
 
 #include "tests/test_utilities/default_config.h"
 
-namespace rcdpr::systems {
+namespace rcdpr::cdpr {
 namespace {
 
 // The brute-force answer: scan the null-space coordinate, coarsely over [-20, 20] and then finely
@@ -79,4 +79,4 @@ TEST(TensionDistribution, HoldsThePlatformAtTheCentreWithMinimumTensions) {
 }
 
 }  // namespace
-}  // namespace rcdpr::systems
+}  // namespace rcdpr::cdpr

@@ -1,1 +1,1 @@
-rcdpr_add_test(diagrams_test "closed_loop_test.cc;diagram_builder_test.cc;diagram_test.cc" rcdpr::diagrams rcdpr_test_systems)
+rcdpr_add_test(diagrams_test "diagram_builder_test.cc;diagram_test.cc" rcdpr::diagrams rcdpr_test_systems)

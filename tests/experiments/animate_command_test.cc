@@ -1,4 +1,4 @@
-#include "experiments/animate_command.h"
+#include "experiments/commands/animate_command.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,9 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/built_in_controllers.h"
-#include "experiments/closed_loop_log.h"
-#include "experiments/experiment_main.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/reporting/closed_loop_log.h"
+#include "experiments/commands/experiment_main.h"
 #include "tests/test_utilities/synthetic_closed_loop_log.h"
 
 namespace rcdpr::experiments {

@@ -1,4 +1,4 @@
-#include "experiments/animation_page.h"
+#include "experiments/animation/animation_page.h"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 #include "tests/experiments/experiment_fixtures.h"
 #include "tests/test_utilities/synthetic_closed_loop_log.h"
 
@@ -17,7 +17,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::ThrowsMessage;
 
-systems::CdprModel DefaultModel() { return systems::CdprModel(test::ShippedExperimentConfig().cdpr.robot); }
+cdpr::CdprModel DefaultModel() { return cdpr::CdprModel(test::ShippedExperimentConfig().cdpr.robot); }
 
 // The page's data: the JSON text of its <script type="application/json">.
 std::string PageData(const std::string& html) {
@@ -63,7 +63,7 @@ TEST(AnimationPage, EmbedsTheLogsExactly) {
       ASSERT_EQ(static_cast<int>(values.size()), log->num_samples()) << column;
       for (int k = 0; k < log->num_samples(); ++k) {
         const double expected = column == "time" ? log->sample_times()[k]
-                                                 : log->data()(diagrams::ClosedLoop::LogRow(column), k);
+                                                 : log->data()(cdpr::ClosedLoop::LogRow(column), k);
         ASSERT_EQ(values[k], expected) << column << " at sample " << k;
       }
     }
@@ -96,13 +96,13 @@ TEST(AnimationPage, DrawsTheRobotOfTheConfiguration) {
   EXPECT_THAT(data, HasSubstr("\"frame_side_m\":0.86,\"platform_width_m\":0.16,\"platform_height_m\":0.04,"
                               "\"slider_min_m\":0,\"slider_max_m\":0.57,\"tension_min_n\":0.5,\"tension_max_n\":2,"));
 
-  systems::CdprParameters other = test::ShippedExperimentConfig().cdpr.robot;
+  cdpr::CdprParameters other = test::ShippedExperimentConfig().cdpr.robot;
   other.frame_side_m = 1.2;
   other.slider_max_m = 0.4;
   other.platform_width_m = 0.2;
   other.tension_max_n = 3.5;
   other.cables[1].rail_origin_m = Eigen::Vector2d(1.2, 0.2);
-  AnimationPage other_page(systems::CdprModel(other), "other");
+  AnimationPage other_page(cdpr::CdprModel(other), "other");
   other_page.AddRun("pi0", test::SyntheticClosedLoopLog(3));
   const std::string other_data = PageData(other_page.Html());
   EXPECT_THAT(other_data, HasSubstr("\"frame_side_m\":1.2,\"platform_width_m\":0.2,"));
@@ -147,7 +147,7 @@ TEST(AnimationPage, RejectsWhatIsNotAClosedLoopLog) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("run 'empty': the log has no sample")));
   systems::VectorLog diverged = test::SyntheticClosedLoopLog(2);
   Eigen::VectorXd value = diverged.data().col(1);
-  value[diagrams::ClosedLoop::LogRow("phi")] = std::nan("");
+  value[cdpr::ClosedLoop::LogRow("phi")] = std::nan("");
   diverged.AddSample(0.02, value);
   EXPECT_THAT([&] { page.AddRun("diverged", diverged); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("run 'diverged': phi is nan at sample 2")));

@@ -1,4 +1,4 @@
-#include "experiments/closed_loop_log.h"
+#include "experiments/reporting/closed_loop_log.h"
 
 #include <fstream>
 
@@ -82,10 +82,10 @@ TEST(ClosedLoopLog, RejectsALogOfAnotherRobot) {
   systems::VectorLog strong_tension(log.size());
   for (int k = 0; k < log.num_samples(); ++k) {
     Eigen::VectorXd value = log.data().col(k);
-    if (k == 2) value[diagrams::ClosedLoop::LogRow("ls3")] = 0.6;
+    if (k == 2) value[cdpr::ClosedLoop::LogRow("ls3")] = 0.6;
     far_slider.AddSample(log.sample_times()[k], value);
     value = log.data().col(k);
-    if (k == 1) value[diagrams::ClosedLoop::LogRow("tau2")] = 2.5;
+    if (k == 1) value[cdpr::ClosedLoop::LogRow("tau2")] = 2.5;
     strong_tension.AddSample(log.sample_times()[k], value);
   }
   const std::string slider_path = ::testing::TempDir() + "closed_loop_log_far_slider.csv";

@@ -1,4 +1,4 @@
-#include "experiments/command_line.h"
+#include "experiments/commands/command_line.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

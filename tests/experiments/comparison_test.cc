@@ -1,4 +1,4 @@
-#include "experiments/comparison.h"
+#include "experiments/comparison/comparison.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "experiments/built_in_controllers.h"
-#include "experiments/comparison_report.h"
-#include "experiments/controller_resources.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/comparison/comparison_report.h"
+#include "experiments/controllers/controller_resources.h"
 #include "tests/experiments/experiment_fixtures.h"
 
 namespace rcdpr::experiments {
@@ -24,7 +24,7 @@ using ::testing::ThrowsMessage;
 ControllerRegistry Registry() {
   ControllerRegistry registry = BuiltInControllers();
   registry.Register({"parked", "computed torque, sliders at 0.1 m", {}, [](const ControllerResources& r) {
-                       diagrams::ControllerBlocks blocks;
+                       cdpr::ControllerBlocks blocks;
                        blocks.slider = r.MakeFixedSliders(Eigen::Vector4d::Constant(0.1));
                        blocks.tension = r.MakeComputedTorque();
                        return blocks;
@@ -144,7 +144,7 @@ TEST(Comparison, TheCsvHoldsOneRowPerRunWithEveryDigit) {
 
 TEST(Comparison, NamesTheControllerAndReferenceOfAFailedRun) {
   ControllerRegistry registry = Registry();
-  registry.Register({"broken", "throws when built", {}, [](const ControllerResources&) -> diagrams::ControllerBlocks {
+  registry.Register({"broken", "throws when built", {}, [](const ControllerResources&) -> cdpr::ControllerBlocks {
                        throw std::runtime_error("no blocks today");
                      }});
   ComparisonSpec spec = Spec(1);

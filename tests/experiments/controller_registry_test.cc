@@ -1,20 +1,20 @@
-#include "experiments/controller_registry.h"
+#include "experiments/controllers/controller_registry.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/built_in_controllers.h"
-#include "experiments/controller_resources.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/controllers/controller_resources.h"
 
 namespace rcdpr::experiments {
 namespace {
 
-using learning::Agent;
+using cdpr::Agent;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-diagrams::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resources) {
-  diagrams::ControllerBlocks blocks;
+cdpr::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resources) {
+  cdpr::ControllerBlocks blocks;
   blocks.slider = resources.MakeFixedSliders();
   blocks.tension = resources.MakeComputedTorque();
   return blocks;

@@ -1,13 +1,13 @@
-#include "experiments/controller_run.h"
+#include "experiments/controllers/controller_run.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "experiments/built_in_controllers.h"
-#include "experiments/controller_resources.h"
-#include "experiments/slider_swap.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/controllers/controller_resources.h"
+#include "experiments/controllers/slider_swap.h"
 #include "tests/experiments/experiment_fixtures.h"
 
 namespace rcdpr::experiments {
@@ -21,21 +21,21 @@ class ControllerRunTest : public ::testing::Test {
  protected:
   ControllerRunTest()
       : config_(test::ShippedExperimentConfig()),
-        initial_point_(systems::CdprModel(config_.cdpr.robot), config_.prior),
+        initial_point_(cdpr::CdprModel(config_.cdpr.robot), config_.prior),
         probe_(MakeReferenceProbe(config_)),
         reference_(config_, probe_, 7, &initial_point_) {}
 
   const ExperimentConfig& config_;
   const ControllerRegistry registry_ = BuiltInControllers();
   optim::InitialPointOptimizer initial_point_;
-  diagrams::ClosedLoop probe_;
+  cdpr::ClosedLoop probe_;
   SharedReference reference_;
   TrainedActors no_actors_;
 };
 
 TEST(RunColumns, AreTheComparedMetricsThenTheComputeTime) {
   std::vector<std::string> expected;
-  for (const auto& metric : diagrams::EpisodeMetricList()) {
+  for (const auto& metric : cdpr::EpisodeMetricList()) {
     if (*metric.heading != '\0') expected.push_back(metric.name);
   }
   expected.push_back("compute_us_per_step");
@@ -59,7 +59,7 @@ TEST_F(ControllerRunTest, StartsTheSlidersWhereTheControllerSays) {
   EXPECT_GT(prior.initial_sliders().norm(), 0.01);  // the initial point moved them
   prior.Run();
   const auto& log = prior.log();
-  const int ls1 = diagrams::ClosedLoop::LogRow("ls1");
+  const int ls1 = cdpr::ClosedLoop::LogRow("ls1");
   EXPECT_EQ(Eigen::Vector4d(log.data().col(0).segment<4>(ls1)), reference_.InitialSliders());
 }
 
@@ -97,7 +97,7 @@ TEST_F(ControllerRunTest, SwappingTheSlidersForThePriorsMakesPiZero) {
 
 TEST_F(ControllerRunTest, RejectsControllersThatLeaveASlotEmpty) {
   const ControllerDefinition half{"half", "a tension block only", {}, [](const ControllerResources& r) {
-                                    diagrams::ControllerBlocks blocks;
+                                    cdpr::ControllerBlocks blocks;
                                     blocks.tension = r.MakeComputedTorque();
                                     return blocks;
                                   }};
@@ -117,7 +117,7 @@ TEST_F(ControllerRunTest, RejectsControllersThatLeaveASlotEmpty) {
 TEST_F(ControllerRunTest, RunsAUsersControllerAndMeasuresIt) {
   const ControllerDefinition parked{
       "parked", "computed torque, sliders at 0.1 m", {}, [](const ControllerResources& r) {
-        diagrams::ControllerBlocks blocks;
+        cdpr::ControllerBlocks blocks;
         blocks.slider = r.MakeFixedSliders(Eigen::Vector4d::Constant(0.1));
         blocks.tension = r.MakeComputedTorque();
         return blocks;
@@ -129,7 +129,7 @@ TEST_F(ControllerRunTest, RunsAUsersControllerAndMeasuresIt) {
   EXPECT_EQ(result.metrics.feasible_share, 1.0);
   EXPECT_NEAR(result.metrics.duration_s, reference_.duration_s(), config_.cdpr.simulation.log_period_s);
   EXPECT_GT(result.compute_us_per_step, 0.0);
-  const int ls3 = diagrams::ClosedLoop::LogRow("ls3");
+  const int ls3 = cdpr::ClosedLoop::LogRow("ls3");
   EXPECT_EQ(run.log().data()(ls3, run.log().num_samples() - 1), 0.1);
 }
 

@@ -1,9 +1,9 @@
-#include "experiments/expectations.h"
+#include "experiments/commands/expectations.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/command_line.h"
+#include "experiments/commands/command_line.h"
 
 namespace rcdpr::experiments {
 namespace {

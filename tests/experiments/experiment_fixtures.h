@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "experiments/experiment_config.h"
+#include "experiments/config/experiment_config.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::test {

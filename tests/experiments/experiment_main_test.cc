@@ -1,10 +1,10 @@
-#include "experiments/experiment_main.h"
+#include "experiments/commands/experiment_main.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/built_in_controllers.h"
-#include "experiments/command_line.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/commands/command_line.h"
 
 namespace rcdpr::experiments {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/paper_claims.h"
+#include "experiments/comparison/paper_claims.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "diagrams/episode_metrics.h"
-#include "experiments/comparison_report.h"
-#include "experiments/policy_sets.h"
+#include "cdpr/closed_loop/episode_metrics.h"
+#include "experiments/comparison/comparison_report.h"
+#include "experiments/controllers/policy_sets.h"
 
 namespace rcdpr::experiments {
 namespace {
@@ -86,7 +86,7 @@ TEST(PaperClaims, SeededStatisticsAreAcrossTheSeedMeans) {
 
 TEST(PaperClaims, EveryClaimIsOfAnEpisodeMetric) {
   std::vector<std::string> metrics;
-  for (const diagrams::EpisodeMetricInfo& metric : diagrams::EpisodeMetricList()) metrics.push_back(metric.name);
+  for (const cdpr::EpisodeMetricInfo& metric : cdpr::EpisodeMetricList()) metrics.push_back(metric.name);
   int orientation_bars = 0;
   for (const Claim& claim : PaperClaims()) {
     EXPECT_NE(std::find(metrics.begin(), metrics.end(), claim.column), metrics.end()) << claim.finding;

@@ -5,8 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/rank_jobs.h"
-#include "experiments/rank_work.h"
+#include "experiments/parallel/rank_jobs.h"
+#include "experiments/parallel/rank_work.h"
 
 namespace rcdpr::experiments {
 namespace {

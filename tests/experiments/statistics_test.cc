@@ -1,4 +1,4 @@
-#include "experiments/statistics.h"
+#include "experiments/reporting/statistics.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep.h"
+#include "experiments/training/sweep.h"
 
 #include <filesystem>
 #include <fstream>
@@ -9,8 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/job_processes.h"
-#include "experiments/sweep_eta.h"
+#include "experiments/parallel/job_processes.h"
+#include "experiments/training/sweep_eta.h"
 
 namespace rcdpr::experiments {
 namespace {

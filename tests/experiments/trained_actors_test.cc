@@ -1,20 +1,20 @@
-#include "experiments/trained_actors.h"
+#include "experiments/controllers/trained_actors.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/built_in_controllers.h"
-#include "experiments/controller_resources.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/controllers/controller_resources.h"
 #include "tests/experiments/experiment_fixtures.h"
 
 namespace rcdpr::experiments {
 namespace {
 
-using learning::Agent;
+using cdpr::Agent;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-diagrams::ControllerBlocks NoBlocks(const ControllerResources&) { return {}; }
+cdpr::ControllerBlocks NoBlocks(const ControllerResources&) { return {}; }
 
 TEST(TrainedActors, LoadsWhatTheControllersDeclareOnce) {
   const ControllerRegistry registry = BuiltInControllers();
@@ -23,7 +23,7 @@ TEST(TrainedActors, LoadsWhatTheControllersDeclareOnce) {
                           test::ShippedExperimentConfig());
   EXPECT_EQ(actors.Get("slider.policy").action_size(), 4);
   EXPECT_EQ(actors.AgentOf("tension-slider.policy"), Agent::kTension);
-  EXPECT_EQ(actors.Get("tau.policy").observation_size(), learning::kObservationSize);
+  EXPECT_EQ(actors.Get("tau.policy").observation_size(), cdpr::kObservationSize);
   EXPECT_THAT([&] { actors.Get("end-to-end.policy"); },
               ThrowsMessage<std::logic_error>(HasSubstr("no actor 'end-to-end.policy' was loaded")));
 }
@@ -39,7 +39,7 @@ TEST(TrainedActors, AFolderOfTrainingSeedsGivesItsLowestSeed) {
   // Two trainings: the actors differ.
   learning::ActorPolicy seed_0 = actors.Get("tau.policy");
   learning::ActorPolicy xy_only = direct.Get("tau.policy");
-  const Eigen::VectorXd observation = Eigen::VectorXd::Zero(learning::kObservationSize);
+  const Eigen::VectorXd observation = Eigen::VectorXd::Zero(cdpr::kObservationSize);
   Eigen::VectorXd action_0(4), action_xy(4);
   seed_0.CalcAction(observation, action_0);
   xy_only.CalcAction(observation, action_xy);

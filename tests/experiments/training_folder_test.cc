@@ -1,4 +1,4 @@
-#include "experiments/training_folder.h"
+#include "experiments/training/training_folder.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

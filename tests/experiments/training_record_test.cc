@@ -1,4 +1,4 @@
-#include "experiments/training_record.h"
+#include "experiments/training/training_record.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "experiments/training_setting.h"
+#include "experiments/training/training_setting.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 namespace rcdpr::experiments {
 namespace {
 
-using learning::Agent;
+using cdpr::Agent;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 

@@ -1,4 +1,4 @@
-#include "experiments/worker_processes.h"
+#include "experiments/parallel/worker_processes.h"
 
 #include <gtest/gtest.h>
 

@@ -8,10 +8,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "learning/binary_reader.h"
-#include "learning/checkpoint.h"
-#include "learning/pendulum_env.h"
-#include "learning/td3_trainer.h"
+#include "learning/common/binary_reader.h"
+#include "learning/common/checkpoint.h"
+#include "learning/environments/pendulum_env.h"
+#include "learning/td3/td3_trainer.h"
 #include "tests/fuzz/fuzz_input.h"
 #include "tests/fuzz/memory_file.h"
 #include "tests/fuzz/tiny_trainer.h"

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "learning/learning_config.h"
-#include "systems/cdpr/cdpr_config.h"
+#include "experiments/config/learning_config.h"
+#include "cdpr/config/cdpr_config.h"
 #include "systems/config/config_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -17,11 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const rcdpr::systems::ConfigFile file = rcdpr::systems::ConfigFile::Parse(text, "fuzz.yaml");
     // Each reader on its own, so that an error in one section does not hide the others.
     try {
-      rcdpr::systems::ReadCdprConfig(file);
+      rcdpr::cdpr::ReadCdprConfig(file);
     } catch (const ConfigError&) {
     }
     try {
-      rcdpr::learning::ReadLearningConfig(file);
+      rcdpr::experiments::ReadLearningConfig(file);
     } catch (const ConfigError&) {
     }
     file.RejectUnreadSections();

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "learning/checkpoint.h"
+#include "learning/common/checkpoint.h"
 
 namespace rcdpr::fuzz {
 

@@ -9,14 +9,14 @@
 #include <string>
 
 #include "systems/analysis/simulator.h"
-#include "systems/cdpr/input_replay.h"
+#include "cdpr/blocks/input_replay.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const rcdpr::systems::RecordedInputs inputs = rcdpr::systems::ParseRecordedInputs(text, "fuzz.csv");
+    const rcdpr::cdpr::RecordedInputs inputs = rcdpr::cdpr::ParseRecordedInputs(text, "fuzz.csv");
     // What the reader accepts, the block accepts (its own checks are a subset).
-    const rcdpr::systems::InputReplay replay(inputs.times_s, inputs.commands);
+    const rcdpr::cdpr::InputReplay replay(inputs.times_s, inputs.commands);
     rcdpr::systems::Simulator simulator(replay);
     const Eigen::Index last = inputs.times_s.size() - 1;
     simulator.AdvanceTo(inputs.times_s[last] + 1.0);

@@ -12,9 +12,9 @@
 #include <iterator>
 #include <string>
 
-#include "learning/checkpoint.h"
-#include "learning/pendulum_env.h"
-#include "learning/td3_trainer.h"
+#include "learning/common/checkpoint.h"
+#include "learning/environments/pendulum_env.h"
+#include "learning/td3/td3_trainer.h"
 #include "tests/fuzz/tiny_trainer.h"
 
 namespace {

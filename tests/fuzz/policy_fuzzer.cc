@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "learning/actor_policy.h"
+#include "learning/networks/actor_policy.h"
 #include "tests/fuzz/fuzz_input.h"
 #include "tests/fuzz/memory_file.h"
 

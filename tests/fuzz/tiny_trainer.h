@@ -1,6 +1,6 @@
 #pragma once
 
-#include "learning/td3_config.h"
+#include "learning/td3/td3_config.h"
 
 namespace rcdpr::fuzz {
 

@@ -3,12 +3,11 @@ rcdpr_add_test(learning_test
   rcdpr::learning)
 
 # These replace operator new/delete and observe malloc, to count allocations.
-rcdpr_add_test(learning_allocation_test "actor_policy_test.cc;policy_block_test.cc;td3_agent_test.cc;td3_trainer_test.cc"
+rcdpr_add_test(learning_allocation_test "actor_policy_test.cc;td3_agent_test.cc;td3_trainer_test.cc"
   rcdpr::learning rcdpr_allocation_counter rcdpr_test_systems)
 
-# The learning environments over the closed-loop rCDPR diagram.
-rcdpr_add_test(learning_environment_test "cdpr_environment_test.cc;diagram_env_test.cc;learning_config_test.cc;observation_reward_test.cc"
-  rcdpr::learning rcdpr_test_systems)
+# Any diagram as an environment.
+rcdpr_add_test(learning_environment_test diagram_env_test.cc rcdpr::learning rcdpr_test_systems)
 
 # The end-to-end TD3 run on the pendulum: about a second in Release, a minute under the sanitizers.
 rcdpr_add_test(td3_pendulum_test td3_pendulum_test.cc rcdpr::learning LABELS slow)

@@ -1,4 +1,4 @@
-#include "learning/action_bounds.h"
+#include "learning/common/action_bounds.h"
 
 #include <limits>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "learning/actor_policy.h"
+#include "learning/networks/actor_policy.h"
 
 #include <memory>
 #include <stdexcept>

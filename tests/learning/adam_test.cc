@@ -1,4 +1,4 @@
-#include "learning/adam.h"
+#include "learning/networks/adam.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "learning/checkpoint.h"
+#include "learning/common/checkpoint.h"
 
 #include <unistd.h>
 
@@ -13,10 +13,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "learning/actor_policy.h"
-#include "learning/binary_writer.h"
-#include "learning/pendulum_env.h"
-#include "learning/td3_trainer.h"
+#include "learning/networks/actor_policy.h"
+#include "learning/common/binary_writer.h"
+#include "learning/environments/pendulum_env.h"
+#include "learning/td3/td3_trainer.h"
 #include "systems/io/atomic_file.h"
 
 namespace rcdpr::learning {

@@ -1,4 +1,4 @@
-#include "learning/dense_kernel.h"
+#include "learning/networks/dense_kernel.h"
 
 #include <gtest/gtest.h>
 

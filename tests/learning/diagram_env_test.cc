@@ -1,4 +1,4 @@
-#include "learning/diagram_env.h"
+#include "learning/environments/diagram_env.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

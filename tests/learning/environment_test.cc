@@ -1,4 +1,4 @@
-#include "learning/environment.h"
+#include "learning/environments/environment.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "learning/mlp.h"
+#include "learning/networks/mlp.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,8 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "learning/adam.h"
-#include "learning/random_generator.h"
+#include "learning/networks/adam.h"
+#include "learning/common/random_generator.h"
 #include "systems/math/constants.h"
 #include "tests/test_utilities/reference_mlp.h"
 

@@ -1,4 +1,4 @@
-#include "learning/pendulum_env.h"
+#include "learning/environments/pendulum_env.h"
 
 #include <cmath>
 

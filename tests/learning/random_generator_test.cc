@@ -1,4 +1,4 @@
-#include "learning/random_generator.h"
+#include "learning/common/random_generator.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "learning/replay_buffer.h"
+#include "learning/replay/replay_buffer.h"
 
 #include <set>
 #include <stdexcept>

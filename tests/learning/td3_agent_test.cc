@@ -1,4 +1,4 @@
-#include "learning/td3_agent.h"
+#include "learning/td3/td3_agent.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "learning/random_generator.h"
+#include "learning/common/random_generator.h"
 #include "tests/test_utilities/allocation_counter.h"
 #include "tests/test_utilities/reference_mlp.h"
 

@@ -1,4 +1,4 @@
-#include "learning/td3_config.h"
+#include "learning/td3/td3_config.h"
 
 #include <functional>
 #include <stdexcept>

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "learning/pendulum_env.h"
-#include "learning/td3_config.h"
-#include "learning/td3_trainer.h"
+#include "learning/environments/pendulum_env.h"
+#include "learning/td3/td3_config.h"
+#include "learning/td3/td3_trainer.h"
 
 namespace rcdpr::learning {
 namespace {

@@ -1,4 +1,4 @@
-#include "learning/td3_trainer.h"
+#include "learning/td3/td3_trainer.h"
 
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "learning/pendulum_env.h"
+#include "learning/environments/pendulum_env.h"
 #include "tests/test_utilities/allocation_counter.h"
 
 namespace rcdpr::learning {

@@ -11,7 +11,7 @@ namespace rcdpr::optim {
 namespace {
 
 TEST(SliderPriorBlock, HoldsThePriorOfTheDesiredPoseAndNeverThrows) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   SliderPriorBlock block(model, PriorConfig{}, 0.05);
   systems::Simulator simulator(block);
   systems::Context& context = simulator.get_mutable_context();
@@ -33,7 +33,7 @@ TEST(SliderPriorBlock, HoldsThePriorOfTheDesiredPoseAndNeverThrows) {
 }
 
 TEST(SliderPriorBlock, AnInitialSolutionMakesTheFirstSolveWarmAndIsOutputAtOnce) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   SliderPriorBlock block(model, PriorConfig{}, 0.05);
   auto context = block.CreateDefaultContext();
   const Eigen::Vector4d initial(0.01, -0.02, 0.03, 0.0);

@@ -29,7 +29,7 @@ Variables RandomVariables(std::mt19937_64& engine) {
 }
 
 TEST(SliderPriorProblem, ConstraintJacobianMatchesFiniteDifferences) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   std::mt19937_64 engine(3);
   for (int trial = 0; trial < 20; ++trial) {
     const SliderQuality quality(model, Eigen::Vector3d(0.4 + 0.01 * trial, 0.45, 0.0), {});
@@ -47,7 +47,7 @@ TEST(SliderPriorProblem, ConstraintJacobianMatchesFiniteDifferences) {
 }
 
 TEST(SliderPriorProblem, LagrangianHessianMatchesFiniteDifferencesOfTheJacobian) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   std::mt19937_64 engine(4);
   std::normal_distribution<double> multiplier;
   for (int trial = 0; trial < 20; ++trial) {
@@ -78,7 +78,7 @@ TEST(SliderPriorProblem, LagrangianHessianMatchesFiniteDifferencesOfTheJacobian)
 }
 
 TEST(SliderPriorProblem, ReformulationIsExactAtTheOptimum) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> application = IpoptApplicationFactory();
   application->Options()->SetStringValue("sb", "yes");
   application->Options()->SetIntegerValue("print_level", 0);
@@ -89,7 +89,7 @@ TEST(SliderPriorProblem, ReformulationIsExactAtTheOptimum) {
     Ipopt::SmartPtr<SliderPriorProblem> problem = new SliderPriorProblem(quality, Eigen::Vector4d::Constant(0.2), 0.0);
     ASSERT_EQ(application->OptimizeTNLP(GetRawPtr(problem)), Ipopt::Solve_Succeeded);
     const Variables x = problem->solution();
-    const systems::PoseQuality q = quality.Quality(x.head<4>());
+    const cdpr::PoseQuality q = quality.Quality(x.head<4>());
     // The epigraph variables end at kappa and lambda themselves: the smooth problem is exact. Near
     // isotropy (lambda -> 1) the lambda constraint's slope in v vanishes, so there v matches lambda
     // only to the square root of the constraint tolerance.

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 #include "optim/prior_episode.h"
 #include "systems/analysis/simulator.h"
-#include "systems/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/sequence_source.h"
 #include "tests/test_utilities/default_config.h"
 
@@ -17,8 +17,8 @@ namespace {
 // pi0 on one reference, its sliders from the online SliderPriorBlock or from a schedule computed
 // ahead and played back: the two simulations must agree to the last bit.
 TEST(SliderPriorSchedule, PlayedBackItGivesTheBlocksSimulationExactly) {
-  const systems::CdprConfig config = test::DefaultConfig();
-  const systems::CdprModel model(config.robot);
+  const cdpr::CdprConfig config = test::DefaultConfig();
+  const cdpr::CdprModel model(config.robot);
   const double period = config.simulation.control_period_s;
   const Eigen::Vector4d initial(0.1, 0.2, 0.3, 0.25);
   constexpr std::uint64_t kSeed = 7;
@@ -28,14 +28,14 @@ TEST(SliderPriorSchedule, PlayedBackItGivesTheBlocksSimulationExactly) {
     Eigen::MatrixXd log;
     double duration_s = 0.0;
     SliderPriorBlock::Statistics statistics;
-    std::optional<systems::BezierTrajectory> reference;
+    std::optional<cdpr::BezierTrajectory> reference;
   };
   auto run = [&](std::unique_ptr<systems::System> slider_block) {
     Run result;
-    diagrams::ControllerBlocks blocks;
+    cdpr::ControllerBlocks blocks;
     blocks.slider = std::move(slider_block);
-    blocks.tension = std::make_unique<systems::ComputedTorqueController>(model, config.controller, period);
-    const diagrams::ClosedLoop loop(config, std::move(blocks));
+    blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(model, config.controller, period);
+    const cdpr::ClosedLoop loop(config, std::move(blocks));
     systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
     systems::Context& context = simulator.get_mutable_context();
     PrepareEpisode(loop, &context, kSeed, initial);

@@ -6,17 +6,17 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/cdpr/bezier_trajectory_source.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::optim {
 namespace {
 
 TEST(SliderPriorSolver, WarmSolvesAreContinuousAlongATrajectoryWhereTheOptimumIsUnique) {
-  const systems::CdprConfig config = test::DefaultConfig();
-  const systems::CdprModel model(config.robot);
-  const systems::BezierTrajectory trajectory =
-      systems::BezierTrajectorySource(model, config.trajectory).DrawTrajectory(5);
+  const cdpr::CdprConfig config = test::DefaultConfig();
+  const cdpr::CdprModel model(config.robot);
+  const cdpr::BezierTrajectory trajectory =
+      cdpr::BezierTrajectorySource(model, config.trajectory).DrawTrajectory(5);
   SliderPriorSolver solver(model, PriorConfig{});
   Eigen::Vector3d previous_pose = trajectory.Evaluate(0.0).pose;
   SliderPrior previous = solver.SolveCold(previous_pose);
@@ -42,7 +42,7 @@ TEST(SliderPriorSolver, WarmSolvesAreContinuousAlongATrajectoryWhereTheOptimumIs
 }
 
 TEST(SliderPriorSolver, WarmStartFallsBackToTheGlobalStageWhenQualityDrops) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   const PriorConfig config;
   // From the middle of the workspace to a pose near its corner, where the best objective is lower
   // by more than config.quality_drop: the warm solve must run the global stage.
@@ -63,7 +63,7 @@ TEST(SliderPriorSolver, WarmStartFallsBackToTheGlobalStageWhenQualityDrops) {
 // multipliers of the candidate it returned, not of the one polished last. Re-solving the same pose
 // from the returned sliders then stays there in a few iterations, with either warm solver.
 TEST(SliderPriorSolver, WarmSolveStartsFromTheMultipliersOfTheReturnedSolution) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   for (const auto warm_solver : {PriorConfig::WarmSolver::kIpopt, PriorConfig::WarmSolver::kInteriorPoint}) {
     PriorConfig config;
     config.warm_solver = warm_solver;
@@ -91,7 +91,7 @@ TEST(SliderPriorSolver, WarmSolveStartsFromTheMultipliersOfTheReturnedSolution) 
 }
 
 TEST(SliderPriorSolver, RequiresWrenchFeasibilityWhereTheFixedRobotLacksIt) {
-  const systems::CdprModel model(test::DefaultConfig().robot);
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
   SliderPriorSolver solver(model, PriorConfig{});
   const Eigen::Vector3d pose(0.15, 0.15, 0.0);
   ASSERT_LT(model.CalcPoseQuality(pose, Eigen::Vector4d::Zero()).kappa, 0.0);

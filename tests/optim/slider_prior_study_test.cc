@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "diagrams/closed_loop.h"
-#include "diagrams/episode_metrics.h"
+#include "cdpr/closed_loop/closed_loop.h"
+#include "cdpr/closed_loop/episode_metrics.h"
 #include "optim/prior_episode.h"
 #include "optim/slider_prior_block.h"
 #include "optim/slider_prior_solver.h"
 #include "systems/analysis/simulator.h"
-#include "systems/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/default_config.h"
 
@@ -60,8 +60,8 @@ double BruteForceBest(const SliderQuality& quality, double travel_m) {
 }
 
 TEST(SliderPriorSolver, MatchesARefinedBruteForceGridOn200RandomPoses) {
-  const systems::CdprConfig config = test::DefaultConfig();
-  const systems::CdprModel model(config.robot);
+  const cdpr::CdprConfig config = test::DefaultConfig();
+  const cdpr::CdprModel model(config.robot);
   SliderPriorSolver solver(model, PriorConfig{});
   std::mt19937_64 engine(2026);
   std::uniform_real_distribution<double> position(0.15, 0.71);
@@ -80,17 +80,17 @@ TEST(SliderPriorSolver, MatchesARefinedBruteForceGridOn200RandomPoses) {
 }
 
 // The metrics of one closed-loop run.
-diagrams::EpisodeMetrics RunClosedLoop(const systems::CdprConfig& config, bool priors, std::uint64_t seed) {
-  const systems::CdprModel model(config.robot);
-  diagrams::ControllerBlocks blocks;
+cdpr::EpisodeMetrics RunClosedLoop(const cdpr::CdprConfig& config, bool priors, std::uint64_t seed) {
+  const cdpr::CdprModel model(config.robot);
+  cdpr::ControllerBlocks blocks;
   const double period = config.simulation.control_period_s;
   if (priors) {
     blocks.slider = std::make_unique<SliderPriorBlock>(model, PriorConfig{}, period);
   } else {
     blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
   }
-  blocks.tension = std::make_unique<systems::ComputedTorqueController>(model, config.controller, period);
-  const diagrams::ClosedLoop loop(config, std::move(blocks));
+  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(model, config.controller, period);
+  const cdpr::ClosedLoop loop(config, std::move(blocks));
   systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
   systems::Context& context = simulator.get_mutable_context();
   Eigen::Vector4d initial = Eigen::Vector4d::Zero();
@@ -100,13 +100,13 @@ diagrams::EpisodeMetrics RunClosedLoop(const systems::CdprConfig& config, bool p
   }
   PrepareEpisode(loop, &context, seed, initial);
   simulator.AdvanceTo(loop.GetDuration(context));
-  return diagrams::CalcEpisodeMetrics(loop.GetLog(context));
+  return cdpr::CalcEpisodeMetrics(loop.GetLog(context));
 }
 
 TEST(SliderPriorBlock, PriorsRaiseManipulabilityAndTheWorstKappaInClosedLoop) {
-  const systems::CdprConfig config = test::DefaultConfig();
+  const cdpr::CdprConfig config = test::DefaultConfig();
   constexpr int kTrajectories = 12;  // the 100-trajectory figure is in the README (prior_bench)
-  diagrams::EpisodeMetrics fixed, priors;
+  cdpr::EpisodeMetrics fixed, priors;
   for (int seed = 0; seed < kTrajectories; ++seed) {
     const auto f = RunClosedLoop(config, false, 1000 + seed);
     const auto p = RunClosedLoop(config, true, 1000 + seed);

@@ -11,7 +11,7 @@ namespace {
 
 class SliderQualityTest : public ::testing::Test {
  protected:
-  systems::CdprModel model_{test::DefaultConfig().robot};
+  cdpr::CdprModel model_{test::DefaultConfig().robot};
   std::mt19937_64 engine_{11};
   Eigen::Vector3d RandomPose() {
     std::uniform_real_distribution<double> position(0.2, 0.66), angle(-0.2, 0.2);
@@ -67,7 +67,7 @@ TEST_F(SliderQualityTest, ObjectiveIsTheWeightedSumOfEquationsFourAndFive) {
   const Eigen::Vector3d pose = RandomPose();
   const Eigen::Vector4d l = RandomSliders();
   const SliderQuality quality(model_, pose, {2.0, 0.5});
-  const systems::PoseQuality q = model_.CalcPoseQuality(pose, l);
+  const cdpr::PoseQuality q = model_.CalcPoseQuality(pose, l);
   EXPECT_DOUBLE_EQ(quality.Objective(l), 2.0 * q.kappa + 0.5 * q.lambda);
   EXPECT_LT((quality.Evaluate(l).null_vector.cwiseAbs() - q.null_vector.cwiseAbs()).norm(), 1e-12);
 }

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "optim/slider_prior_solver.h"
-#include "systems/cdpr/bezier_trajectory_source.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::optim {
@@ -27,16 +27,16 @@ PriorConfig WithWarmSolver(PriorConfig::WarmSolver warm_solver) {
 // some kinks); and where they differ, the interior-point method found the better optimum (Ipopt
 // there took 26 and 88 iterations to a worse point).
 TEST(WarmInteriorPoint, FindsIpoptsOptimaOrBetterAlongReferences) {
-  const systems::CdprConfig config = test::DefaultConfig();
-  const systems::CdprModel model(config.robot);
-  const systems::BezierTrajectorySource source(model, config.trajectory);
+  const cdpr::CdprConfig config = test::DefaultConfig();
+  const cdpr::CdprModel model(config.robot);
+  const cdpr::BezierTrajectorySource source(model, config.trajectory);
   SliderPriorSolver interior(model, WithWarmSolver(PriorConfig::WarmSolver::kInteriorPoint));
   SliderPriorSolver ipopt(model, WithWarmSolver(PriorConfig::WarmSolver::kIpopt));
   int solves = 0, by_interior_point = 0, better = 0;
   double largest_same_objective_difference_m = 0.0;
   std::vector<int> iterations;
   for (std::uint64_t seed = 0; seed < 4; ++seed) {
-    const systems::BezierTrajectory trajectory = source.DrawTrajectory(seed);
+    const cdpr::BezierTrajectory trajectory = source.DrawTrajectory(seed);
     SliderPrior a = interior.SolveCold(trajectory.Evaluate(0.0).pose);
     SliderPrior b = ipopt.SolveCold(trajectory.Evaluate(0.0).pose);
     for (double t = 0.05; t <= trajectory.duration_s(); t += config.simulation.control_period_s) {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "systems/cdpr/cdpr_config.h"
+#include "cdpr/config/cdpr_config.h"
 
 namespace rcdpr::test {
 
@@ -10,6 +10,6 @@ namespace rcdpr::test {
 inline std::string ConfigPath(const std::string& name) {
   return std::string(RCDPR_SOURCE_DIR) + "/examples/config/" + name;
 }
-inline systems::CdprConfig DefaultConfig() { return systems::LoadCdprConfig(ConfigPath("default.yaml")); }
+inline cdpr::CdprConfig DefaultConfig() { return cdpr::LoadCdprConfig(ConfigPath("default.yaml")); }
 
 }  // namespace rcdpr::test

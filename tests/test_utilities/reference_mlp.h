@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "learning/mlp.h"
+#include "learning/networks/mlp.h"
 
 namespace rcdpr::test {
 

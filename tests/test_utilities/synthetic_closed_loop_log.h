@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "diagrams/closed_loop.h"
+#include "cdpr/closed_loop/closed_loop.h"
 #include "systems/primitives/vector_log.h"
 
 namespace rcdpr::test {
@@ -13,10 +13,10 @@ namespace rcdpr::test {
 // 0.3 rad, tensions within [0.55, 1.95] N and sliders within [0.035, 0.535] m (inside the default
 // limits and travel), commands 2 cm off. `phase` makes runs differ.
 inline systems::VectorLog SyntheticClosedLoopLog(int samples, double period_s = 0.01, double phase = 0.0) {
-  const int size = static_cast<int>(diagrams::ClosedLoop::LogColumnNames().size());
+  const int size = static_cast<int>(cdpr::ClosedLoop::LogColumnNames().size());
   systems::VectorLog log(size, samples);
   Eigen::VectorXd value(size);
-  const auto set = [&](const std::string& name, double v) { value[diagrams::ClosedLoop::LogRow(name)] = v; };
+  const auto set = [&](const std::string& name, double v) { value[cdpr::ClosedLoop::LogRow(name)] = v; };
   for (int k = 0; k < samples; ++k) {
     const double t = k * period_s;
     set("x_d", 0.43 + 0.12 * std::cos(0.8 * t));

@@ -2,7 +2,7 @@
 // is -(theta^2 + 0.1 theta'^2 + 0.001 u^2) <= 0 and at most 16.27 per step in magnitude.
 #include <cstdio>
 
-#include "learning/pendulum_env.h"
+#include "learning/environments/pendulum_env.h"
 
 int main() {
   rcdpr::learning::PendulumEnv env;

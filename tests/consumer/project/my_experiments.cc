@@ -1,8 +1,8 @@
 // An experiment program of one's own: the paper's controllers and a PD controller of this project,
 // with rcdpr's commands (compare, simulate, graph) and their flags, table, CSV and figures.
-#include "experiments/built_in_controllers.h"
-#include "experiments/controller_resources.h"
-#include "experiments/experiment_main.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/controllers/controller_resources.h"
+#include "experiments/commands/experiment_main.h"
 #include "pd_tension_controller.h"
 
 using namespace rcdpr;
@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   experiments::ControllerRegistry registry = experiments::BuiltInControllers();
   registry.Register({"my_pd", "PD on the pose error + minimum-norm tensions, sliders at 0", {},
                      [](const experiments::ControllerResources& resources) {
-                       diagrams::ControllerBlocks blocks;
+                       cdpr::ControllerBlocks blocks;
                        blocks.slider = resources.MakeFixedSliders();
                        blocks.tension = std::make_unique<PdTensionController>(resources.model(),
                                                                               resources.control_period_s());

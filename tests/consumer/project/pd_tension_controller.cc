@@ -2,7 +2,7 @@
 
 using rcdpr::systems::Context;
 
-PdTensionController::PdTensionController(const rcdpr::systems::CdprModel& model, double control_period_s)
+PdTensionController::PdTensionController(const rcdpr::cdpr::CdprModel& model, double control_period_s)
     : LeafSystem("pd_tensions"),
       model_(model),
       distribution_(model),

@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 
-#include "systems/cdpr/cdpr_model.h"
-#include "systems/controllers/tension_distribution.h"
+#include "cdpr/model/cdpr_model.h"
+#include "cdpr/controllers/tension_distribution.h"
 #include "systems/framework/leaf_system.h"
 
 // A controller of one's own, as a user of the installed rcdpr package writes it: a PD law on the
@@ -16,13 +16,13 @@
 // "realized_sliders" (4); output "tension_command" (4, N). State: the held tensions.
 class PdTensionController final : public rcdpr::systems::LeafSystem {
  public:
-  PdTensionController(const rcdpr::systems::CdprModel& model, double control_period_s);
+  PdTensionController(const rcdpr::cdpr::CdprModel& model, double control_period_s);
 
  private:
   void Update(const rcdpr::systems::Context& context, Eigen::Ref<Eigen::VectorXd> tensions) const;
 
-  rcdpr::systems::CdprModel model_;
-  rcdpr::systems::TensionDistribution distribution_;
+  rcdpr::cdpr::CdprModel model_;
+  rcdpr::cdpr::TensionDistribution distribution_;
   Eigen::Vector3d position_gain_;  // N/m, N/m, N m/rad
   Eigen::Vector3d velocity_gain_;  // N s/m, N s/m, N m s/rad
 };

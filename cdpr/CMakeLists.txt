@@ -1,0 +1,53 @@
+# The robot: the rCDPR model (geometry, pulling map, kappa, lambda), its blocks (plant, slider
+# clamp, noise, reference), its controllers, its configuration, the closed loop and its metrics, and
+# its learning environment (observation, rewards, the trained actor as a controller block).
+rcdpr_add_library(cdpr
+  SOURCES
+    blocks/bezier_trajectory_source.cc
+    blocks/cdpr_plant.cc
+    blocks/input_replay.cc
+    blocks/measurement_noise.cc
+    blocks/slider_clamp.cc
+    closed_loop/closed_loop.cc
+    closed_loop/episode_metrics.cc
+    config/cdpr_config.cc
+    controllers/computed_torque_controller.cc
+    controllers/lqr_tracking_controller.cc
+    controllers/tension_distribution.cc
+    controllers/wrench_tension_controller.cc
+    learning/cdpr_environment.cc
+    learning/observation.cc
+    learning/observation_block.cc
+    learning/observation_input_block.cc
+    learning/policy_block.cc
+    learning/reward.cc
+    learning/reward_block.cc
+    model/bezier_trajectory.cc
+    model/cdpr_model.cc
+    model/cdpr_parameters.cc
+    model/pose_quality.cc
+  HEADERS
+    blocks/bezier_trajectory_source.h
+    blocks/cdpr_plant.h
+    blocks/input_replay.h
+    blocks/measurement_noise.h
+    blocks/slider_clamp.h
+    closed_loop/closed_loop.h
+    closed_loop/episode_metrics.h
+    config/cdpr_config.h
+    controllers/computed_torque_controller.h
+    controllers/lqr_tracking_controller.h
+    controllers/tension_distribution.h
+    controllers/wrench_tension_controller.h
+    learning/cdpr_environment.h
+    learning/observation.h
+    learning/observation_block.h
+    learning/observation_input_block.h
+    learning/policy_block.h
+    learning/reward.h
+    learning/reward_block.h
+    model/bezier_trajectory.h
+    model/cdpr_model.h
+    model/cdpr_parameters.h
+    model/pose_quality.h
+  DEPENDS rcdpr::learning rcdpr::diagrams rcdpr::systems)

@@ -1,0 +1,228 @@
+#include "cdpr/config/cdpr_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "systems/math/constants.h"
+
+namespace rcdpr::cdpr {
+namespace {
+
+Eigen::Vector2d ReadPoint(const systems::ConfigNode& node, const std::string& key) {
+  const auto values = node.GetDoubles(key, 2);
+  return {values[0], values[1]};
+}
+
+double ReadPositive(const systems::ConfigNode& node, const std::string& key, const std::string& unit) {
+  const double value = node.GetDouble(key);
+  if (!(value > 0.0)) node.Fail(key, "a value > 0 " + unit);
+  return value;
+}
+
+double ReadNonNegative(const systems::ConfigNode& node, const std::string& key, const std::string& unit) {
+  const double value = node.GetDouble(key);
+  if (!(value >= 0.0)) node.Fail(key, "a value >= 0 " + unit);
+  return value;
+}
+
+CdprParameters ReadRobot(const systems::ConfigNode& node) {
+  CdprParameters p;
+  p.frame_side_m = node.GetDouble("frame_side_m");
+  const auto travel = node.GetDoubles("slider_travel_m", 2);
+  p.slider_min_m = travel[0];
+  p.slider_max_m = travel[1];
+  const auto cables = node.GetMaps("cables");
+  if (cables.size() != kNumCables) node.Fail("cables", "a list of 4 cables");
+  for (int i = 0; i < kNumCables; ++i) {
+    p.cables[i].rail_origin_m = ReadPoint(cables[i], "rail_origin_m");
+    p.cables[i].rail_angle_rad = cables[i].GetDouble("rail_angle_deg") * systems::kPi / 180.0;
+    p.cables[i].attachment_m = ReadPoint(cables[i], "attachment_m");
+    cables[i].RejectUnreadFields();
+  }
+  p.platform_width_m = node.GetDouble("platform_width_m");
+  p.platform_height_m = node.GetDouble("platform_height_m");
+  p.mass_kg = node.GetDouble("mass_kg");
+  p.inertia_kg_m2 = node.GetDouble("inertia_kg_m2");
+  p.linear_damping_n_s_per_m = node.GetDouble("linear_damping_n_s_per_m");
+  p.angular_damping_n_m_s_per_rad = node.GetDouble("angular_damping_n_m_s_per_rad");
+  p.tension_min_n = node.GetDouble("tension_min_n");
+  p.tension_max_n = node.GetDouble("tension_max_n");
+  p.slider_speed_limit_m_per_s = node.GetDouble("slider_speed_limit_m_per_s");
+  node.RejectUnreadFields();
+  const auto problems = FindParameterProblems(p);
+  if (!problems.empty()) node.Fail(problems.front().field, problems.front().expectation);
+  return p;
+}
+
+// True when `period` is a whole multiple (at least 1) of `step`, up to rounding.
+bool IsMultiple(double period, double step) {
+  const double ratio = period / step;
+  return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-9 * ratio;
+}
+
+// Periods of the simulation: dt_d of eq. (1) (1 ms by default) in [10 us, 10 ms], so that a
+// reference of kMaxReferenceS takes at most 60 million steps and the slider clamp still updates at
+// 100 Hz; the control and log periods (50 and 10 ms by default) at most 1 s.
+constexpr double kMinDynamicsPeriodS = 1e-5;
+constexpr double kMaxDynamicsPeriodS = 1e-2;
+constexpr double kMaxSamplingPeriodS = 1.0;
+
+double ReadPeriod(const systems::ConfigNode& node, const std::string& key, double min_s, double max_s) {
+  const double value = node.GetDouble(key);
+  if (!(value >= min_s && value <= max_s)) {
+    std::ostringstream range;
+    range << "a period in [" << min_s << ", " << max_s << "] s";
+    node.Fail(key, range.str());
+  }
+  return value;
+}
+
+SimulationConfig ReadSimulation(const systems::ConfigNode& node) {
+  SimulationConfig s;
+  s.dynamics_period_s = ReadPeriod(node, "dynamics_period_s", kMinDynamicsPeriodS, kMaxDynamicsPeriodS);
+  s.control_period_s = ReadPeriod(node, "control_period_s", s.dynamics_period_s, kMaxSamplingPeriodS);
+  if (!IsMultiple(s.control_period_s, s.dynamics_period_s)) {
+    node.Fail("control_period_s", "a whole multiple of dynamics_period_s");
+  }
+  s.log_period_s = ReadPeriod(node, "log_period_s", s.dynamics_period_s, kMaxSamplingPeriodS);
+  if (!IsMultiple(s.log_period_s, s.dynamics_period_s)) node.Fail("log_period_s", "a whole multiple of dynamics_period_s");
+  const std::string integrator = node.GetString("integrator");
+  if (integrator == "rk4") {
+    s.integrator.type = systems::IntegratorType::kRungeKutta4;
+  } else if (integrator == "cvode-bdf") {
+    s.integrator.type = systems::IntegratorType::kCvodeBdf;
+  } else if (integrator == "cvode-adams") {
+    s.integrator.type = systems::IntegratorType::kCvodeAdams;
+  } else {
+    node.Fail("integrator", "one of rk4, cvode-bdf, cvode-adams");
+  }
+  s.integrator.fixed_step_s = s.dynamics_period_s;
+  s.integrator.relative_tolerance = ReadPositive(node, "relative_tolerance", "");
+  s.integrator.absolute_tolerance = ReadPositive(node, "absolute_tolerance", "");
+  node.RejectUnreadFields();
+  return s;
+}
+
+NoiseConfig ReadNoise(const systems::ConfigNode& node) {
+  NoiseConfig n;
+  const double position = ReadNonNegative(node, "position_sigma_m", "m");
+  const double angle = ReadNonNegative(node, "angle_sigma_rad", "rad");
+  const double velocity = ReadNonNegative(node, "velocity_sigma_m_per_s", "m/s");
+  const double rate = ReadNonNegative(node, "angular_velocity_sigma_rad_per_s", "rad/s");
+  n.sigmas << position, position, angle, velocity, velocity, rate;
+  node.RejectUnreadFields();
+  return n;
+}
+
+// Limits of the reference trajectories, checked before anything is drawn or allocated. The default
+// robot's references run through 4 waypoints 0.08-0.15 m apart at 0.1 m/s peak speed: about 5 s,
+// 100 control steps, inside a 0.86 m frame.
+// - At most 100 waypoints: 25 times the default. Each evaluation of the reference (every dynamics
+//   step) finds its segment by a linear search, and one draw tries each waypoint up to 100 times
+//   and tests the path every 2 mm; at 100 waypoints a draw takes milliseconds (measured: 1-40 ms,
+//   0.2 s for 10,000 failed attempts), at 100,000 the reference alone lasts a day.
+// - Spacing at least 1 mm (the measurement noise's sigma: closer waypoints shape nothing a
+//   controller can follow, and the curve rejects coincident ones) and at most the frame side (a
+//   longer step always leaves the frame).
+// - Peak speed in [1 mm/s, 1 m/s]: 1 m/s is 10 times the default and crosses the frame in under a
+//   second; the platform cannot follow much faster (with 1 N s/m damping its top speed under the
+//   tension limits is a few m/s), and below 1 mm/s a reference is a set point lasting minutes.
+// - Every reference must last at least one control and one log period, so that an episode has a
+//   step and its log two samples: the path is at least the chords, (waypoints - 1) times the
+//   smallest spacing, traversed no faster than the peak speed.
+// - And at most kMaxReferenceS: the chord-length timing gives the untimed curve a speed of at most
+//   5 (Catmull-Rom tangents are at most 1, the middle Bezier leg at most 5/3 of the chord), so a
+//   reference lasts at most 5 (waypoints - 1) spacing_max / peak speed.
+// - At most 10,000 attempts (10 times the default) per seed before the draw gives up.
+constexpr int kMaxWaypoints = 100;
+constexpr double kMinSpacingM = 1e-3;
+constexpr double kMinPeakSpeedMPerS = 1e-3;
+constexpr double kMaxPeakSpeedMPerS = 1.0;
+constexpr double kMaxReferenceS = 600.0;  // 120 times the default's 5 s
+constexpr int kMaxAttempts = 10000;
+
+std::string Number(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+TrajectoryConfig ReadTrajectory(const systems::ConfigNode& node, const CdprParameters& robot, const SimulationConfig& simulation) {
+  TrajectoryConfig t;
+  t.num_waypoints = node.GetInt("waypoints", 2, kMaxWaypoints);
+  const auto spacing = node.GetDoubles("waypoint_spacing_m", 2);
+  if (!(spacing[0] >= kMinSpacingM && spacing[0] <= spacing[1] && spacing[1] <= robot.frame_side_m)) {
+    node.Fail("waypoint_spacing_m", "[min, max] with " + Number(kMinSpacingM) +
+                                        " <= min <= max <= robot.frame_side_m (m)");
+  }
+  t.spacing_min_m = spacing[0];
+  t.spacing_max_m = spacing[1];
+  t.peak_speed_m_per_s = node.GetDouble("peak_speed_m_per_s");
+  if (!(t.peak_speed_m_per_s >= kMinPeakSpeedMPerS && t.peak_speed_m_per_s <= kMaxPeakSpeedMPerS)) {
+    node.Fail("peak_speed_m_per_s", "a speed in [" + Number(kMinPeakSpeedMPerS) + ", " + Number(kMaxPeakSpeedMPerS) +
+                                        "] m/s");
+  }
+  const double segments = t.num_waypoints - 1.0;
+  const double shortest_s = segments * t.spacing_min_m / t.peak_speed_m_per_s;
+  const double needed_s = std::max(simulation.control_period_s, simulation.log_period_s);
+  if (!(shortest_s >= needed_s)) {
+    node.Fail("peak_speed_m_per_s",
+              "a speed at which every reference lasts one control and one log period (" + Number(needed_s) +
+                  " s), but (waypoints - 1) * waypoint_spacing_m[0] / peak_speed_m_per_s = " + Number(shortest_s) +
+                  " s");
+  }
+  const double longest_s = 5.0 * segments * t.spacing_max_m / t.peak_speed_m_per_s;
+  if (!(longest_s <= kMaxReferenceS)) {
+    node.Fail("peak_speed_m_per_s", "a speed at which no reference lasts more than " + Number(kMaxReferenceS) +
+                                        " s, but 5 * (waypoints - 1) * waypoint_spacing_m[1] / peak_speed_m_per_s = " +
+                                        Number(longest_s) + " s");
+  }
+  t.kappa_margin = node.GetDouble("kappa_margin");
+  // Holding the platform at rest needs tensions tau = alpha z within [tension_min, tension_max],
+  // which exist exactly when kappa >= tension_min / tension_max: below it a reference could
+  // pass where no admissible tensions hold the platform.
+  const double static_limit = robot.tension_min_n / robot.tension_max_n;
+  if (!(t.kappa_margin >= static_limit && t.kappa_margin < 1.0)) {
+    node.Fail("kappa_margin", "a margin in [tension_min_n / tension_max_n, 1) = [" + std::to_string(static_limit) +
+                                  ", 1), where the fixed robot can hold the platform at rest");
+  }
+  t.workspace_margin_m = ReadNonNegative(node, "workspace_margin_m", "m");
+  if (!(2.0 * t.workspace_margin_m < robot.frame_side_m)) {
+    node.Fail("workspace_margin_m", "a margin below half of robot.frame_side_m");
+  }
+  t.max_attempts = node.GetInt("max_attempts", 1, kMaxAttempts);
+  node.RejectUnreadFields();
+  return t;
+}
+
+ComputedTorqueGains ReadController(const systems::ConfigNode& node) {
+  ComputedTorqueGains g;
+  const auto kp = node.GetDoubles("position_gain_per_s2", 3);
+  const auto kd = node.GetDoubles("velocity_gain_per_s", 3);
+  for (int i = 0; i < 3; ++i) {
+    if (!(kp[i] >= 0.0)) node.Fail("position_gain_per_s2", "gains >= 0 (1/s^2)");
+    if (!(kd[i] >= 0.0)) node.Fail("velocity_gain_per_s", "gains >= 0 (1/s)");
+    g.position_gain_per_s2[i] = kp[i];
+    g.velocity_gain_per_s[i] = kd[i];
+  }
+  node.RejectUnreadFields();
+  return g;
+}
+
+}  // namespace
+
+CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
+  CdprConfig config;
+  config.source = file.path();
+  config.robot = ReadRobot(file.Section("robot"));
+  config.simulation = ReadSimulation(file.Section("simulation"));
+  config.noise = ReadNoise(file.Section("noise"));
+  config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot, config.simulation);
+  config.controller = ReadController(file.Section("controller"));
+  return config;
+}
+
+CdprConfig LoadCdprConfig(const std::string& path) { return ReadCdprConfig(systems::ConfigFile::Load(path)); }
+
+}  // namespace rcdpr::cdpr

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "systems/analysis/simulator.h"
+#include "cdpr/blocks/bezier_trajectory_source.h"
+#include "cdpr/model/cdpr_parameters.h"
+#include "systems/config/config_file.h"
+#include "cdpr/controllers/computed_torque_controller.h"
+
+namespace rcdpr::cdpr {
+
+// How a closed-loop run is simulated: the dynamics period dt_d of eq. (1) (also the RK4 step), the
+// control period, the integrator and how often the state is logged.
+struct SimulationConfig {
+  double dynamics_period_s = 1e-3;
+  double control_period_s = 0.05;
+  systems::IntegratorConfig integrator;
+  double log_period_s = 0.01;
+};
+
+// Standard deviations of the measurement noise: [x m, y m, phi rad, x' m/s, y' m/s, phi' rad/s].
+struct NoiseConfig {
+  Eigen::Matrix<double, 6, 1> sigmas = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+// Everything a configuration file says about the robot and its closed loop.
+struct CdprConfig {
+  std::string source;  // the file it was read from
+  CdprParameters robot;
+  SimulationConfig simulation;
+  NoiseConfig noise;
+  TrajectoryConfig trajectory;
+  ComputedTorqueGains controller;
+};
+
+// Reads the sections "robot", "simulation", "noise", "trajectory" and "controller". Every field is
+// required; unknown fields, wrong types and invalid values (see FindParameterProblems; also a
+// control or log period that is not a whole multiple of the dynamics period) throw ConfigError
+// naming file, line and field.
+CdprConfig ReadCdprConfig(const systems::ConfigFile& file);
+// Loads `path` and reads it as above. Other sections belong to other modules (the slider priors,
+// learning) and are not checked here; a tool that reads the whole file calls RejectUnreadSections
+// on the ConfigFile after every module read its part.
+CdprConfig LoadCdprConfig(const std::string& path);
+
+}  // namespace rcdpr::cdpr

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "cdpr/model/cdpr_model.h"
+#include "cdpr/controllers/tension_distribution.h"
+#include "systems/framework/leaf_system.h"
+
+namespace rcdpr::cdpr {
+
+// What a model-based tension law sees at a control step: the reference and the measured platform.
+struct TrackingSample {
+  Eigen::Vector3d desired_pose;
+  Eigen::Vector3d desired_velocity;
+  Eigen::Vector3d desired_acceleration;
+  Eigen::Vector3d pose;
+  Eigen::Vector3d velocity;
+};
+
+// The frame of the model-based tension blocks (computed torque, the tracking LQR): every control
+// period it samples the reference and the measured platform, asks the derived law for the wrench
+// w (CalcWrench), and turns it into tensions by TensionDistribution on P(x, l_s'), held until the
+// next period. Ports: inputs "desired_pose", "desired_velocity", "desired_acceleration",
+// "measured_pose", "measured_velocity" (3 each), "realized_sliders" (4); output "tension_command"
+// (4, N, no feedthrough). State: discrete group 0 = [tensions (4), count of control steps whose
+// wrench had no feasible tensions].
+class WrenchTensionController : public systems::LeafSystem {
+ public:
+  // Control steps so far whose wrench could not be met within the tension limits.
+  long num_infeasible_steps(const systems::Context& context) const;
+
+ protected:
+  WrenchTensionController(const std::string& name, const CdprModel& model, double control_period_s);
+
+  const CdprModel& model() const { return model_; }
+
+ private:
+  // The wrench [f_x, f_y, m_phi] the law commands for this sample.
+  virtual Eigen::Vector3d CalcWrench(const TrackingSample& sample) const = 0;
+
+  void Update(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> state) const;
+
+  CdprModel model_;
+  TensionDistribution distribution_;
+};
+
+}  // namespace rcdpr::cdpr

@@ -1,0 +1,15 @@
+#include "cdpr/learning/observation_block.h"
+
+namespace rcdpr::cdpr {
+
+ObservationBlock::ObservationBlock(const CdprModel& model, const ObservationScaling& scaling)
+    : ObservationInputBlock("observation"), model_(model), scaling_(scaling) {
+  DeclareVectorOutputPort("observation", kObservationSize, &ObservationBlock::CalcOutput,
+                          systems::Prerequisites::AllInputs());
+}
+
+void ObservationBlock::CalcOutput(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> observation) const {
+  CalcObservation(model_, scaling_, ReadObservationInputs(context), observation);
+}
+
+}  // namespace rcdpr::cdpr

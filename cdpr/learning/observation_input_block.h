@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+
+#include "cdpr/learning/observation.h"
+#include "systems/framework/leaf_system.h"
+
+namespace rcdpr::cdpr {
+
+// The base of blocks that read the raw signals of the eq. (7) state from the closed loop. Ports:
+// inputs "measured_pose", "measured_velocity", "desired_pose", "desired_velocity" (3 each),
+// "realized_tensions", "realized_sliders" (4 each), as input ports 0-5.
+class ObservationInputBlock : public systems::LeafSystem {
+ protected:
+  explicit ObservationInputBlock(std::string name);
+
+  ObservationInputs ReadObservationInputs(const systems::Context& context) const;
+};
+
+}  // namespace rcdpr::cdpr

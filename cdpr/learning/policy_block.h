@@ -1,0 +1,54 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "learning/networks/actor_policy.h"
+#include "cdpr/learning/observation.h"
+#include "cdpr/learning/observation_input_block.h"
+#include "cdpr/model/cdpr_model.h"
+
+namespace rcdpr::cdpr {
+
+// A trained actor as a controller block (DESIGN.md section 5): every control period it forms the
+// eq. (7) observation from its inputs, normalised with the scaling stored in the policy, evaluates
+// the actor (no allocation) and holds the action. The action is split over named outputs, e.g. an
+// end-to-end policy's first four entries to "slider_command" and the last four to "tension_command".
+// Ports: inputs "measured_pose", "measured_velocity", "desired_pose", "desired_velocity" (3 each),
+// "realized_tensions", "realized_sliders" (4 each), the closed-loop signals of those names
+// (ObservationInputBlock); one output per ActionOutput, named by it (no feedthrough): for the agents
+// of Table I, learning::ActionOutputsOf gives "slider_command" and/or "tension_command".
+// State: discrete group 0, the held action (initially the middle of the action box); scratch
+// 0, the policy with its inference workspace.
+class PolicyBlock final : public ObservationInputBlock {
+ public:
+  struct ActionOutput {
+    std::string name;
+    int first;  // index of the first action entry
+    int size;
+  };
+
+  // Throws std::invalid_argument when the outputs do not tile the action or the policy's
+  // observation size or scaling metadata do not fit eq. (7).
+  PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model, std::vector<ActionOutput> outputs,
+              double control_period_s, std::string name = "policy");
+
+  // The observation scaling a policy file carries (metadata vectors "observation_offset" and
+  // "observation_scale"), and how to store it.
+  static ObservationScaling ScalingOf(const learning::ActorPolicy& policy);
+  static void StoreScaling(const ObservationScaling& scaling, learning::CheckpointMetadata* metadata);
+
+ private:
+  struct Workspace {
+    learning::ActorPolicy policy;
+    Eigen::VectorXd observation;
+    Eigen::VectorXd action;
+  };
+
+  void Act(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> held_action) const;
+
+  CdprModel model_;
+  ObservationScaling scaling_;
+};
+
+}  // namespace rcdpr::cdpr

@@ -1,0 +1,64 @@
+#include "experiments/commands/train_command.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "experiments/training/agent_training.h"
+#include "experiments/commands/command_line.h"
+#include "experiments/config/shipped_files.h"
+
+namespace rcdpr::experiments {
+
+int RunTrainCommand(const std::string& program, const std::vector<std::string>& arguments) {
+  CommandLine line(
+      program + " train",
+      "Trains one TD3 agent of Table I on random references (a new seeded trajectory every episode):\n"
+      "  tau         A_tau: tensions only, sliders fixed at 0, reward eq. (9)\n"
+      "  end-to-end  A_{ls,tau}: sliders and tensions, reward eq. (8), episodes from initial-point sliders\n"
+      "  slider      dA_ls: sliders imitating the Ipopt priors, reward eq. (10), tensions by computed torque\n"
+      "  tension     dA_tau: tensions, reward eq. (11), sliders from the priors or from --slider-policy\n"
+      "Table I's episodes, learning rates, buffer and batch are the defaults; the configuration's learning\n"
+      "section overrides any TD3 field (learning.td3 for all agents, then learning.agents.NAME.td3, and for\n"
+      "the tension agent on the priors learning.agents.tension.on_priors.td3 on top). Writes to DIR:\n"
+      "checkpoint.ckpt (resumable), policy.policy (latest actor), best.policy (best on the held-out\n"
+      "evaluation references), learning_curve.csv, evaluations.csv, learning_curve.png and\n"
+      "training.txt; checkpoints every learning.checkpoint_every_episodes episodes and at the end,\n"
+      "atomically. Progress on stderr.",
+      {{"agent", "NAME", "tau, end-to-end, slider or tension", "", true},
+       {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
+       {"out", "DIR", "output directory (created if needed)", "", true},
+       {"seed", "N", "training seed (networks, noise, replay, episode references)", "0"},
+       {"episodes", "N", "episodes to train (default: Table I, or the configuration)", ""},
+       {"resume", "CKPT", "continue from this checkpoint (same configuration)", ""},
+       {"force", "", "replace the run DIR holds (else refused unless --resume continues it)", ""},
+       {"slider-policy", "FILE", "tension agent: sliders from this slider policy (pi4) instead of the priors", ""}});
+  if (!line.Parse(arguments)) {
+    std::cout << line.Usage();
+    return 0;
+  }
+  AgentTrainingSpec spec;
+  try {
+    spec.agent = cdpr::ParseAgent(line.Get("agent"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(line.command() + ": --agent: " + e.what());
+  }
+  if (line.Has("slider-policy")) spec.slider_policy = line.Get("slider-policy");
+  if (!spec.slider_policy.empty() && spec.agent != cdpr::Agent::kTension) {
+    throw UsageError(line.command() + ": --slider-policy goes with --agent tension");
+  }
+  spec.seed = line.GetUnsigned("seed");
+  if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 1000000));
+  if (line.Has("resume")) spec.resume = line.Get("resume");
+  spec.out_dir = line.Get("out");
+  spec.overwrite = line.GetSwitch("force");
+  spec.config_path = line.Get("config");
+  spec.command = line.command();
+  for (const std::string& argument : arguments) spec.command += " " + argument;
+  const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
+  const std::string summary = TrainAgent(
+      config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
+  std::cout << summary;
+  return 0;
+}
+
+}  // namespace rcdpr::experiments

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/comparison/comparison.h"
+#include "experiments/reporting/statistics.h"
+
+namespace rcdpr::experiments {
+
+// One finding of the paper as a testable statement about a comparison column:
+//  - a paired claim: controller `a`'s column is lower (or higher) than controller `b`'s, tested on
+//    the difference a - b over the same references;
+//  - a bound: controller `a`'s column is below (or above) `bound`.
+struct Claim {
+  enum class Kind { kLowerThan, kHigherThan, kBelow, kAbove };
+  std::string finding;  // in words, e.g. "pi3 tracks better than pi2"
+  std::string column;   // of RunColumns()
+  std::string a;
+  Kind kind;
+  std::string b;        // paired claims
+  double bound = 0.0;   // bounds
+};
+
+// The paper's findings that a comparison of pi0-pi4 can test (Section VI; examples/RESULTS.md):
+// pi3 tracks best of the learned policies; pi2's tensions fluctuate more than the decoupled
+// policies'; pi4's kappa is higher than pi3's; pi3's and pi4's kappa and lambda are higher than
+// pi1's; every learned policy tracks below 5 mm; and issue 13's bar for the orientation, which
+// the paper's eq. (2) makes part of the pose: every learned policy holds phi below 1 deg RMS.
+const std::vector<Claim>& PaperClaims();
+
+// A claim tested on a comparison. With several training seeds the statistic is, per seed, the
+// mean over the references (of a - b for a paired claim), and the interval is a 95% t interval
+// across the seeds; with one seed it is a 95% t interval across the references (paired), which
+// says nothing about another training seed (`basis` says which).
+struct ClaimVerdict {
+  Claim claim;
+  MeanInterval statistic;  // of the difference a - b, or of a's column
+  std::string basis;       // "3 training seeds" or "1 training seed: 100 references"
+  std::string verdict;     // "holds", "reversed", "not distinguishable"
+};
+
+// The claims whose controllers are all in `per_seed` (one ComparisonResult per training seed, the
+// same controllers and references in each).
+std::vector<ClaimVerdict> EvaluateClaims(const std::vector<ComparisonResult>& per_seed,
+                                         const std::vector<Claim>& claims);
+
+// The verdicts as printed by compare, and as claims.csv (finding, column, a, relation, b or
+// bound, mean, ci_low, ci_high, n, basis, verdict).
+std::string FormatClaimVerdicts(const std::vector<ClaimVerdict>& verdicts);
+void WriteClaimVerdictsCsv(const std::vector<ClaimVerdict>& verdicts, const std::string& path);
+
+}  // namespace rcdpr::experiments

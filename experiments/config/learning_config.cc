@@ -1,0 +1,145 @@
+#include "experiments/config/learning_config.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace rcdpr::experiments {
+namespace {
+
+using cdpr::Agent;
+using cdpr::ObservationScales;
+using cdpr::PoseErrorScales;
+using cdpr::RewardWeights;
+using learning::Td3Config;
+using learning::Td3FieldError;
+using systems::ConfigNode;
+
+double ReadPositive(const ConfigNode& node, const std::string& key) {
+  const double value = node.GetDouble(key);
+  if (!(value > 0.0)) node.Fail(key, "a value > 0");
+  return value;
+}
+
+// Replaces the fields of `fields` named in `overrides` by their text; unknown names are errors.
+void ApplyOverrides(const ConfigNode& overrides, std::vector<std::pair<std::string, std::string>>* fields) {
+  for (const std::string& key : overrides.Keys()) {
+    bool known = false;
+    for (auto& [name, value] : *fields) {
+      if (name != key) continue;
+      value = overrides.GetText(key);
+      known = true;
+    }
+    if (!known) {
+      std::string names;
+      for (const auto& [name, value] : *fields) names += (names.empty() ? "" : ", ") + name;
+      overrides.Fail(key, "a TD3 hyperparameter (" + names + ")");
+    }
+  }
+}
+
+// Table I's values for `agent`, then each of `overrides` in turn. The settings are validated after
+// each layer, so that an error names the field of the layer that made them invalid.
+Td3Config ResolveTd3(const std::string& agent, const std::vector<ConfigNode>& overrides) {
+  auto fields = Td3Config::FromTableI(agent).ToFields();
+  Td3Config config;
+  for (const ConfigNode& node : overrides) {
+    ApplyOverrides(node, &fields);
+    try {
+      config = Td3Config::FromFields(fields);
+      config.Validate();
+    } catch (const Td3FieldError& e) {
+      const std::vector<std::string> keys = node.Keys();
+      const bool named_here = std::find(keys.begin(), keys.end(), e.field()) != keys.end();
+      node.Fail(named_here ? e.field() : (keys.empty() ? "" : keys.front()),
+                "valid TD3 settings for agent '" + agent + "' (" + e.what() + ")");
+    }
+  }
+  return config;
+}
+
+RewardWeights ReadWeights(const ConfigNode& node, Agent agent) {
+  RewardWeights w;
+  const int count = agent == Agent::kEndToEnd ? 5 : 3;
+  double* values[5] = {&w.w1, &w.w2, &w.w3, &w.w4, &w.w5};
+  for (int i = 0; i < 5; ++i) *values[i] = 0.0;
+  for (int i = 0; i < count; ++i) {
+    const std::string key = "w" + std::to_string(i + 1);
+    *values[i] = node.GetDouble(key);
+    if (!(*values[i] >= 0.0)) node.Fail(key, "a weight >= 0");
+  }
+  node.RejectUnreadFields();
+  return w;
+}
+
+// The optional map "pose_error" of `node` (orientation_scale_rad, angular_velocity_scale_rad_per_s,
+// both > 0), or `otherwise` when it has none.
+PoseErrorScales ReadPoseError(const ConfigNode& node, const PoseErrorScales& otherwise) {
+  if (!node.Has("pose_error")) return otherwise;
+  const ConfigNode map = node.GetMap("pose_error");
+  PoseErrorScales scales;
+  scales.orientation_error_rad = ReadPositive(map, "orientation_scale_rad");
+  scales.angular_velocity_error_rad_per_s = ReadPositive(map, "angular_velocity_scale_rad_per_s");
+  map.RejectUnreadFields();
+  return scales;
+}
+
+}  // namespace
+
+LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
+  const ConfigNode node = file.Section("learning");
+  LearningConfig config;
+  const ConfigNode observation = node.GetMap("observation");
+  config.scales.angle_scale_rad = ReadPositive(observation, "angle_scale_rad");
+  config.scales.angular_velocity_scale_rad_per_s = ReadPositive(observation, "angular_velocity_scale_rad_per_s");
+  config.scales.position_error_scale_m = ReadPositive(observation, "position_error_scale_m");
+  config.scales.velocity_error_scale_m_per_s = ReadPositive(observation, "velocity_error_scale_m_per_s");
+  observation.RejectUnreadFields();
+  config.pose_error = ReadPoseError(node, PoseErrorScales{});
+  config.max_position_error_m = ReadPositive(node, "max_position_error_m");
+  config.termination_reward_per_step = node.GetDouble("termination_reward_per_step");
+  if (!(config.termination_reward_per_step <= 0.0)) node.Fail("termination_reward_per_step", "a reward <= 0 (a cost)");
+  // Each evaluation trajectory is one episode at every evaluation: 1000 is 100 times the default
+  // (and 10 times compare's 100 references). Checkpoints at most every 10^6 episodes (Td3Config's
+  // largest run).
+  config.evaluation_trajectories = node.GetInt("evaluation_trajectories", 1, 1000);
+  config.first_evaluation_seed =
+      static_cast<std::uint64_t>(node.GetInt("first_evaluation_seed", 0, std::numeric_limits<int>::max()));
+  config.checkpoint_every_episodes = node.GetInt("checkpoint_every_episodes", 1, 1000000);
+  const ConfigNode common = node.GetMap("td3");
+  const ConfigNode agents = node.GetMap("agents");
+  std::vector<std::uint64_t> evaluation_seeds;
+  for (int i = 0; i < config.evaluation_trajectories; ++i) {
+    evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
+  }
+  const auto resolve = [&](Agent agent, const std::vector<ConfigNode>& layers) {
+    Td3Config td3 = ResolveTd3(AgentName(agent), layers);
+    td3.evaluation_seeds = evaluation_seeds;
+    return td3;
+  };
+  for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
+    const ConfigNode section = agents.GetMap(AgentName(agent));
+    AgentTrainingConfig training;
+    training.weights = ReadWeights(section.GetMap("reward"), agent);
+    training.pose_error = ReadPoseError(section, config.pose_error);
+    const ConfigNode own = section.GetMap("td3");
+    training.td3 = resolve(agent, {common, own});
+    if (agent == Agent::kTension) {
+      config.tension_on_priors = training;
+      if (section.Has("on_priors")) {
+        const ConfigNode on_priors = section.GetMap("on_priors");
+        config.tension_on_priors.pose_error = ReadPoseError(on_priors, training.pose_error);
+        if (on_priors.Has("td3")) config.tension_on_priors.td3 = resolve(agent, {common, own, on_priors.GetMap("td3")});
+        on_priors.RejectUnreadFields();
+      }
+    }
+    section.RejectUnreadFields();
+    config.agents[agent] = training;
+  }
+  agents.RejectUnreadFields();
+  node.RejectUnreadFields();
+  return config;
+}
+
+}  // namespace rcdpr::experiments

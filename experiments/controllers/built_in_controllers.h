@@ -1,0 +1,21 @@
+#pragma once
+
+#include "experiments/controllers/controller_registry.h"
+
+namespace rcdpr::experiments {
+
+// The controllers rcdpr knows: those of DESIGN.md section 6, as registrations (the files are those
+// of examples/policies/, written by rcdpr train),
+//   pi0  Ipopt priors + computed torque (the model-based reference)      sliders from the initial point
+//   pi1  pi_tau: A_tau (tau.policy) with the sliders fixed at 0          sliders at 0
+//   pi2  pi_{ls,tau}: A_{ls,tau} (end-to-end.policy) as one block          initial point
+//   pi3  dpi_tau o dpi*_ls: dA_tau (tension-priors.policy) on the priors   initial point
+//   pi4  dpi_tau o dpi_ls: dA_tau (tension-slider.policy) on dA_ls (slider.policy)   initial point
+// and two more model-based controllers, not in the default comparison: "computed-torque", pi0's
+// tension law with the sliders fixed at 0 (simulate's default), and "lqr", the discrete LQR
+// tracking controller on the wrench model with the tension distribution after it, on pi0's priors
+// (cdpr/controllers/lqr_tracking_controller.h). Add your own with Register; the registry's
+// order is the comparison's.
+ControllerRegistry BuiltInControllers();
+
+}  // namespace rcdpr::experiments

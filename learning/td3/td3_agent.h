@@ -1,0 +1,133 @@
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "learning/common/action_bounds.h"
+#include "learning/networks/adam.h"
+#include "learning/common/binary_reader.h"
+#include "learning/common/binary_writer.h"
+#include "learning/networks/mlp.h"
+#include "learning/common/random_generator.h"
+#include "learning/replay/replay_buffer.h"
+#include "learning/td3/td3_config.h"
+
+namespace rcdpr::learning {
+
+// Twin Delayed DDPG (Fujimoto, van Hoof and Meger 2018), following the authors' reference TD3.py:
+// an actor pi, two critics Q1 and Q2 and their three target copies (the six networks of the paper's
+// Section V-A), each network with its own Adam optimiser (Adam is element-wise, so two optimisers on
+// the critics equal the reference's single optimiser on both).
+//
+// One Update on a minibatch (s, a, r, s', not_done) of size B:
+//   eps ~ N(0, 1),  a' = clip(pi'(s') + clip(policy_noise h eps, -noise_clip h, noise_clip h), low, high)
+//   y = r + discount * not_done * min(Q1'(s', a'), Q2'(s', a'))                  (clipped double-Q)
+//   critic loss = mean((Q1(s, a) - y)^2) + mean((Q2(s, a) - y)^2), one Adam step on each critic;
+//   every policy_delay-th call (the 2nd, 4th, ... for delay 2) also: actor loss = -mean(Q1(s, pi(s)))
+//   with the just-updated critic, one Adam step on the actor, then the Polyak update
+//   target <- tau * online + (1 - tau) * target of all three targets.
+// h is the action half-range; the actor output is center + h * tanh(.), so with bounds
+// [-max_action, max_action] this is the reference's max_action * tanh and max_action-scaled noise.
+//
+// All buffers are sized at construction for config.batch_size and single-sample inference;
+// Update, CalcAction, CalcExplorationAction and CalcRandomAction allocate nothing. Update runs with
+// denormal floats flushed to zero (internal::ScopedFlushDenormals: no effect on the result beyond
+// values below 1e-38, ~10% faster); acting does not.
+class Td3Agent {
+ public:
+  // What one Update did.
+  struct UpdateResult {
+    float critic_loss = 0.0f;
+    bool actor_updated = false;
+    // -mean(Q1(s, pi(s))), meaningful when actor_updated.
+    float actor_loss = 0.0f;
+  };
+
+  // Validates `config`. The networks are initialised from seeds derived from config.seed.
+  Td3Agent(int observation_size, const ActionBounds& action_bounds, const Td3Config& config);
+
+  const Td3Config& config() const { return config_; }
+  int observation_size() const { return actor_.input_size(); }
+  int action_size() const { return actor_.output_size(); }
+  const ActionBounds& action_bounds() const { return action_bounds_; }
+
+  // The deterministic policy pi(s) for one observation.
+  void CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action);
+  // Gaussian exploration: clip(pi(s) + N(0, (exploration_noise h)^2), low, high), noise from the
+  // agent's generator.
+  void CalcExplorationAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action);
+  // Uniform on [low, high] (warm-up steps), from the agent's generator.
+  void CalcRandomAction(Eigen::Ref<Eigen::VectorXf> action);
+
+  // One TD3 training step on `batch` (config.batch_size transitions), drawing the target smoothing
+  // noise from the agent's generator.
+  UpdateResult Update(const ReplayBatch& batch);
+
+  // The clipped double-Q target y (1 x B) for `batch`, with the target smoothing noise given as
+  // standard normal draws `standard_normal` (action_size x B) instead of drawn; Update uses this.
+  void CalcCriticTarget(const ReplayBatch& batch, const Eigen::Ref<const Eigen::MatrixXf>& standard_normal,
+                        Eigen::Ref<Eigen::MatrixXf> target);
+
+  const Mlp& actor() const { return actor_; }
+  const Mlp& critic1() const { return critic1_; }
+  const Mlp& critic2() const { return critic2_; }
+  const Mlp& target_actor() const { return target_actor_; }
+  const Mlp& target_critic1() const { return target_critic1_; }
+  const Mlp& target_critic2() const { return target_critic2_; }
+  // For tests and tools that set weights by hand; shapes must not change.
+  Mlp& mutable_actor() { return actor_; }
+  Mlp& mutable_critic1() { return critic1_; }
+  Mlp& mutable_critic2() { return critic2_; }
+  Mlp& mutable_target_actor() { return target_actor_; }
+  Mlp& mutable_target_critic1() { return target_critic1_; }
+  Mlp& mutable_target_critic2() { return target_critic2_; }
+  const Adam& actor_optimizer() const { return actor_optimizer_; }
+  const Adam& critic1_optimizer() const { return critic1_optimizer_; }
+  const Adam& critic2_optimizer() const { return critic2_optimizer_; }
+  const RandomGenerator& generator() const { return generator_; }
+  int64_t num_critic_updates() const { return num_critic_updates_; }
+  int64_t num_actor_updates() const { return num_actor_updates_; }
+
+  // Writes sizes, bounds, the six networks, the three optimisers, the generator and the counters.
+  void WriteTo(BinaryWriter* writer) const;
+  // Restores an agent written by WriteTo; fails with "wrong shape" unless the observation size,
+  // action bounds and network shapes equal this agent's.
+  void ReadFrom(BinaryReader* reader);
+
+ private:
+  void SoftUpdate(const Mlp& online, Mlp* target) const;
+
+  Td3Config config_;
+  ActionBounds action_bounds_;
+  Mlp actor_;
+  Mlp critic1_;
+  Mlp critic2_;
+  Mlp target_actor_;
+  Mlp target_critic1_;
+  Mlp target_critic2_;
+  Adam actor_optimizer_;
+  Adam critic1_optimizer_;
+  Adam critic2_optimizer_;
+  RandomGenerator generator_;
+  int64_t num_critic_updates_ = 0;
+  int64_t num_actor_updates_ = 0;
+
+  // Batch workspaces (config.batch_size) and the single-sample inference workspace.
+  Mlp::Workspace actor_workspace_;
+  Mlp::Workspace critic1_workspace_;
+  Mlp::Workspace critic2_workspace_;
+  Mlp::Workspace target_actor_workspace_;
+  Mlp::Workspace target_critic1_workspace_;
+  Mlp::Workspace target_critic2_workspace_;
+  Mlp::Workspace inference_workspace_;
+  Eigen::MatrixXf critic_input_;         // [s; a] or [s; pi(s)]
+  Eigen::MatrixXf target_critic_input_;  // [s'; a']
+  Eigen::MatrixXf noise_;                // standard normal draws, action_size x B
+  Eigen::MatrixXf critic_target_;        // y, 1 x B
+  Eigen::MatrixXf q_gradient_;           // d loss / d Q, 1 x B
+  Eigen::MatrixXf actor_output_gradient_;  // d loss / d tanh output, action_size x B
+  Eigen::VectorXf noise_sample_;         // one exploration noise draw
+};
+
+}  // namespace rcdpr::learning

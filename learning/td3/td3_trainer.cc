@@ -1,0 +1,337 @@
+#include "learning/td3/td3_trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <utility>
+
+#include "learning/common/binary_reader.h"
+#include "learning/common/binary_writer.h"
+#include "learning/common/random_generator.h"
+
+namespace rcdpr::learning {
+namespace {
+
+// Streams of RandomGenerator::DeriveSeed(config.seed, stream) used by the trainer (the agent uses 1-4).
+constexpr uint64_t kReplayStream = 5;
+constexpr uint64_t kEpisodeStream = 6;
+
+// Configuration fields a resumed run may change.
+bool IsRunLengthField(const std::string& name) { return name == "episodes" || name == "max_env_steps"; }
+
+ActionBounds BoundsOf(const Environment& environment) {
+  return ActionBounds(environment.action_low().cast<float>(), environment.action_high().cast<float>());
+}
+
+Environment* CheckedEnvironment(Environment* environment) {
+  if (environment == nullptr) throw std::invalid_argument("Td3Trainer::Td3Trainer: environment is null");
+  return environment;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string Describe(double value) { return std::to_string(value); }
+
+// What the trainer writes before the configuration, so that a mismatched file is reported as such
+// before anything else is compared.
+void WriteShapes(const Td3Agent& agent, BinaryWriter* writer) {
+  writer->WriteU64(static_cast<uint64_t>(agent.observation_size()));
+  writer->WriteFloats(agent.action_bounds().low().data(), agent.action_size());
+  writer->WriteFloats(agent.action_bounds().high().data(), agent.action_size());
+  writer->WriteString(agent.actor().DescribeShape());
+  writer->WriteString(agent.critic1().DescribeShape());
+}
+
+std::vector<std::pair<std::string, std::string>> ReadConfigFields(BinaryReader* reader) {
+  const uint64_t count = reader->ReadU64("configuration field count");
+  std::vector<std::pair<std::string, std::string>> fields;
+  for (uint64_t i = 0; i < count; ++i) {
+    std::string name = reader->ReadString("configuration field name");
+    std::string value = reader->ReadString("configuration field value");
+    fields.emplace_back(std::move(name), std::move(value));
+  }
+  return fields;
+}
+
+Td3Config ParseConfig(BinaryReader* reader) {
+  try {
+    return Td3Config::FromFields(ReadConfigFields(reader));
+  } catch (const std::invalid_argument& error) {
+    reader->Fail(std::string("corrupt configuration: ") + error.what());
+  }
+}
+
+void SkipShapes(BinaryReader* reader) {
+  reader->ReadU64("observation size");
+  reader->ReadFloatVector("action low");
+  reader->ReadFloatVector("action high");
+  reader->ReadString("actor shape");
+  reader->ReadString("critic shape");
+}
+
+}  // namespace
+
+Td3Trainer::Td3Trainer(Environment* environment, const Td3Config& config, Environment* evaluation_environment)
+    : environment_(CheckedEnvironment(environment)),
+      evaluation_environment_(evaluation_environment == nullptr ? environment : evaluation_environment),
+      config_(config),
+      agent_(environment->observation_size(), BoundsOf(*environment), config),
+      replay_buffer_(environment->observation_size(), environment->action_size(), config.buffer_capacity,
+                     RandomGenerator::DeriveSeed(config.seed, kReplayStream)),
+      batch_(environment->observation_size(), environment->action_size(), config.batch_size),
+      next_evaluation_step_(config.evaluation_period_steps),
+      best_actor_parameters_(agent_.actor().parameters()),
+      observation_(Eigen::VectorXf::Zero(environment->observation_size())),
+      next_observation_(Eigen::VectorXf::Zero(environment->observation_size())),
+      action_(Eigen::VectorXf::Zero(environment->action_size())),
+      action_double_(Eigen::VectorXd::Zero(environment->action_size())) {
+  const Environment& evaluation = *evaluation_environment_;
+  if (evaluation.observation_size() != environment->observation_size() ||
+      evaluation.action_low() != environment->action_low() || evaluation.action_high() != environment->action_high()) {
+    throw std::invalid_argument("Td3Trainer::Td3Trainer: the evaluation environment differs from the training "
+                                "environment (expected the same observation size and action bounds)");
+  }
+}
+
+uint64_t Td3Trainer::EpisodeSeed(uint64_t seed, int episode) {
+  return RandomGenerator::DeriveSeed(RandomGenerator::DeriveSeed(seed, kEpisodeStream), static_cast<uint64_t>(episode));
+}
+
+bool Td3Trainer::Finished() const {
+  return episodes_completed_ >= config_.episodes || (config_.max_env_steps > 0 && env_steps_ >= config_.max_env_steps);
+}
+
+TrainingSummary Td3Trainer::Train(const Td3TrainerCallbacks& callbacks) {
+  const auto start = std::chrono::steady_clock::now();
+  TrainingSummary summary;
+  while (!summary.stopped_by_callback) {
+    // A due evaluation runs before the next episode, also right after LoadCheckpoint of a state
+    // saved in on_episode just before it, so a resumed run evaluates exactly where the original did.
+    if (config_.evaluation_period_steps > 0 && env_steps_ >= next_evaluation_step_) {
+      next_evaluation_step_ = (env_steps_ / config_.evaluation_period_steps + 1) * config_.evaluation_period_steps;
+      const EvaluationReport evaluation = EvaluateAndKeepBest();
+      if (callbacks.on_evaluation && !callbacks.on_evaluation(evaluation)) summary.stopped_by_callback = true;
+      continue;
+    }
+    if (Finished()) break;
+    EpisodeReport episode = RunEpisode();
+    episode.wall_time_s = SecondsSince(start);
+    if (callbacks.on_episode && !callbacks.on_episode(episode)) summary.stopped_by_callback = true;
+  }
+  summary.episodes_completed = episodes_completed_;
+  summary.env_steps = env_steps_;
+  summary.wall_time_s = SecondsSince(start);
+  return summary;
+}
+
+EpisodeReport Td3Trainer::RunEpisode() {
+  const auto start = std::chrono::steady_clock::now();
+  EpisodeReport report;
+  report.episode = episodes_completed_;
+  report.warmup = true;
+  const Eigen::VectorXd& first = environment_->Reset(EpisodeSeed(config_.seed, episodes_completed_));
+  CheckFinite(first, 0.0, "after Reset, before");
+  observation_ = first.cast<float>();
+  while (true) {
+    const bool warmup = env_steps_ < config_.warmup_steps;
+    if (warmup) {
+      agent_.CalcRandomAction(action_);
+    } else {
+      agent_.CalcExplorationAction(observation_, action_);
+      report.warmup = false;
+    }
+    action_double_ = action_.cast<double>();
+    const StepResult& step = environment_->Step(action_double_);
+    ++env_steps_;
+    ++report.episode_steps;
+    CheckFinite(step.observation, step.reward, "at");
+    next_observation_ = step.observation.cast<float>();
+    replay_buffer_.Add(observation_, action_, static_cast<float>(step.reward), next_observation_, step.terminated);
+    report.episode_return += step.reward;
+    if (!warmup) {
+      for (int u = 0; u < config_.updates_per_step; ++u) {
+        replay_buffer_.Sample(&batch_);
+        const Td3Agent::UpdateResult result = agent_.Update(batch_);
+        const bool finite = std::isfinite(result.critic_loss) && (!result.actor_updated || std::isfinite(result.actor_loss));
+        if (!finite) {
+          throw std::runtime_error("Td3Trainer::Train: non-finite loss at environment step " + std::to_string(env_steps_) +
+                                   " (episode " + std::to_string(episodes_completed_) + ", critic update " +
+                                   std::to_string(agent_.num_critic_updates()) + ": critic loss " +
+                                   Describe(result.critic_loss) + ", actor loss " +
+                                   (result.actor_updated ? Describe(result.actor_loss) : std::string("not computed")) +
+                                   ")");
+        }
+      }
+    }
+    observation_.swap(next_observation_);
+    if (step.terminated || step.truncated || (config_.max_env_steps > 0 && env_steps_ >= config_.max_env_steps)) break;
+  }
+  ++episodes_completed_;
+  report.env_steps = env_steps_;
+  const double seconds = SecondsSince(start);
+  report.steps_per_second = seconds > 0.0 ? report.episode_steps / seconds : 0.0;
+  return report;
+}
+
+void Td3Trainer::CheckFinite(const Eigen::VectorXd& observation, double reward, const char* when) const {
+  for (Eigen::Index i = 0; i < observation.size(); ++i) {
+    if (!std::isfinite(observation[i])) {
+      throw std::runtime_error("Td3Trainer::Train: non-finite observation " + std::string(when) + " environment step " +
+                               std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) +
+                               ", entry " + std::to_string(i) + " is " + Describe(observation[i]) + ")");
+    }
+  }
+  if (!std::isfinite(reward)) {
+    throw std::runtime_error("Td3Trainer::Train: non-finite reward at environment step " + std::to_string(env_steps_) +
+                             " (episode " + std::to_string(episodes_completed_) + ", got " + Describe(reward) + ")");
+  }
+}
+
+EvaluationReport Td3Trainer::EvaluateAndKeepBest() {
+  EvaluationReport evaluation = Evaluate();
+  if (!has_best_ || evaluation.mean_return > best_evaluation_return_) {
+    has_best_ = true;
+    best_evaluation_return_ = evaluation.mean_return;
+    best_actor_parameters_ = agent_.actor().parameters();
+    evaluation.is_best = true;
+  }
+  return evaluation;
+}
+
+EvaluationReport Td3Trainer::Evaluate() {
+  EvaluationReport report;
+  report.env_steps = env_steps_;
+  report.episodes_completed = episodes_completed_;
+  for (uint64_t seed : config_.evaluation_seeds) {
+    const Eigen::VectorXd& first = evaluation_environment_->Reset(seed);
+    observation_ = first.cast<float>();
+    double episode_return = 0.0, discounted_return = 0.0, weight = 1.0;
+    while (true) {
+      agent_.CalcAction(observation_, action_);
+      action_double_ = action_.cast<double>();
+      const StepResult& step = evaluation_environment_->Step(action_double_);
+      if (!step.observation.allFinite() || !std::isfinite(step.reward)) {
+        throw std::runtime_error("Td3Trainer::Evaluate: non-finite observation or reward in the evaluation episode "
+                                 "with seed " + std::to_string(seed) + " (after " + std::to_string(env_steps_) +
+                                 " training steps)");
+      }
+      episode_return += step.reward;
+      discounted_return += weight * step.reward;
+      weight *= config_.discount;
+      observation_ = step.observation.cast<float>();
+      if (step.terminated || step.truncated) break;
+    }
+    report.returns.push_back(episode_return);
+    report.discounted_returns.push_back(discounted_return);
+    report.mean_return += episode_return;
+    report.mean_discounted_return += discounted_return;
+  }
+  if (!report.returns.empty()) {
+    report.mean_return /= static_cast<double>(report.returns.size());
+    report.mean_discounted_return /= static_cast<double>(report.returns.size());
+  }
+  return report;
+}
+
+void Td3Trainer::SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata) const {
+  BinaryWriter writer;
+  WriteShapes(agent_, &writer);
+  const auto fields = config_.ToFields();
+  writer.WriteU64(fields.size());
+  for (const auto& [name, value] : fields) {
+    writer.WriteString(name);
+    writer.WriteString(value);
+  }
+  agent_.WriteTo(&writer);
+  replay_buffer_.WriteTo(&writer);
+  writer.WriteI64(env_steps_);
+  writer.WriteI64(episodes_completed_);
+  writer.WriteI64(next_evaluation_step_);
+  writer.WriteBool(has_best_);
+  writer.WriteF64(best_evaluation_return_);
+  writer.WriteFloats(best_actor_parameters_.data(), best_actor_parameters_.size());
+  metadata.WriteTo(&writer);
+  WriteCheckpointFile(path, CheckpointKind::kTraining, writer.bytes(), "Td3Trainer::SaveCheckpoint");
+}
+
+CheckpointMetadata Td3Trainer::LoadCheckpoint(const std::string& path) {
+  const std::string caller = "Td3Trainer::LoadCheckpoint";
+  BinaryReader reader(ReadCheckpointFile(path, CheckpointKind::kTraining, caller), caller + ": file '" + path + "'");
+
+  const uint64_t observation_size = reader.ReadU64("observation size");
+  const Eigen::VectorXf low = reader.ReadFloatVector("action low");
+  const Eigen::VectorXf high = reader.ReadFloatVector("action high");
+  const std::string actor_shape = reader.ReadString("actor shape");
+  const std::string critic_shape = reader.ReadString("critic shape");
+  if (observation_size != static_cast<uint64_t>(agent_.observation_size()) || low.size() != agent_.action_size() ||
+      actor_shape != agent_.actor().DescribeShape() || critic_shape != agent_.critic1().DescribeShape()) {
+    reader.Fail("wrong shape: the checkpoint has observation size " + std::to_string(observation_size) + ", actor " +
+                actor_shape + ", critics " + critic_shape + " (expected " + std::to_string(agent_.observation_size()) +
+                ", actor " + agent_.actor().DescribeShape() + ", critics " + agent_.critic1().DescribeShape() + ")");
+  }
+  if (low != agent_.action_bounds().low() || high != agent_.action_bounds().high()) {
+    reader.Fail("the checkpoint's action bounds differ from the environment's");
+  }
+
+  const Td3Config stored = ParseConfig(&reader);
+  const auto stored_fields = stored.ToFields();
+  const auto own_fields = config_.ToFields();
+  std::string differences;
+  for (size_t i = 0; i < own_fields.size(); ++i) {
+    if (IsRunLengthField(own_fields[i].first) || own_fields[i].second == stored_fields[i].second) continue;
+    differences += (differences.empty() ? "" : ", ") + own_fields[i].first + " (expected " + own_fields[i].second +
+                   ", got " + stored_fields[i].second + ")";
+  }
+  if (!differences.empty()) reader.Fail("configuration differs from the trainer's: " + differences);
+
+  Td3Agent agent(agent_.observation_size(), agent_.action_bounds(), config_);
+  agent.ReadFrom(&reader);
+  ReplayBuffer replay_buffer(replay_buffer_.observation_size(), replay_buffer_.action_size(),
+                             replay_buffer_.capacity(), 0);
+  replay_buffer.ReadFrom(&reader);
+  const int64_t env_steps = reader.ReadI64("environment step count");
+  const int64_t episodes_completed = reader.ReadI64("episode count");
+  const int64_t next_evaluation_step = reader.ReadI64("next evaluation step");
+  const bool has_best = reader.ReadBool("best actor flag");
+  const double best_evaluation_return = reader.ReadF64("best evaluation return");
+  Eigen::VectorXf best_actor_parameters(agent_.actor().num_parameters());
+  reader.ReadFloats("best actor parameters", best_actor_parameters.data(), best_actor_parameters.size());
+  CheckpointMetadata metadata = CheckpointMetadata::ReadFrom(&reader);
+  reader.ExpectEnd();
+  if (env_steps < 0 || episodes_completed < 0 || episodes_completed > INT32_MAX || next_evaluation_step < 0) {
+    reader.Fail("corrupt payload: negative or oversized counters");
+  }
+
+  agent_ = std::move(agent);
+  replay_buffer_ = std::move(replay_buffer);
+  env_steps_ = env_steps;
+  episodes_completed_ = static_cast<int>(episodes_completed);
+  next_evaluation_step_ = next_evaluation_step;
+  has_best_ = has_best;
+  best_evaluation_return_ = best_evaluation_return;
+  best_actor_parameters_ = best_actor_parameters;
+  return metadata;
+}
+
+Td3Config Td3Trainer::ReadCheckpointConfig(const std::string& path) {
+  const std::string caller = "Td3Trainer::ReadCheckpointConfig";
+  BinaryReader reader(ReadCheckpointFile(path, CheckpointKind::kTraining, caller), caller + ": file '" + path + "'");
+  SkipShapes(&reader);
+  return ParseConfig(&reader);
+}
+
+ActorPolicy Td3Trainer::MakePolicy(const CheckpointMetadata& metadata) const {
+  return ActorPolicy(agent_.actor(), agent_.action_bounds(), metadata);
+}
+
+ActorPolicy Td3Trainer::MakeBestPolicy(const CheckpointMetadata& metadata) const {
+  if (!has_best_) return MakePolicy(metadata);
+  Mlp actor = agent_.actor();
+  actor.mutable_parameters() = best_actor_parameters_;
+  return ActorPolicy(std::move(actor), agent_.action_bounds(), metadata);
+}
+
+}  // namespace rcdpr::learning

@@ -1,0 +1,144 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "learning/networks/actor_policy.h"
+#include "learning/common/checkpoint.h"
+#include "learning/environments/environment.h"
+#include "learning/replay/replay_buffer.h"
+#include "learning/td3/td3_agent.h"
+#include "learning/td3/td3_config.h"
+
+namespace rcdpr::learning {
+
+// One finished training episode.
+struct EpisodeReport {
+  int episode = 0;            // 0-based index of the episode that just ended
+  int64_t env_steps = 0;      // environment steps since the start of training, this episode included
+  int episode_steps = 0;
+  double episode_return = 0.0;
+  bool warmup = false;        // every step of the episode was a warm-up step
+  double steps_per_second = 0.0;  // this episode, gradient updates included
+  double wall_time_s = 0.0;   // since the current Train call started
+};
+
+// One evaluation of the noise-free actor, one episode per evaluation seed: the undiscounted return
+// (the sum of the episode's rewards, what the best actor is chosen by) and the discounted return
+// sum_k discount^k r_k from the episode's first step (what TD3's critics estimate).
+struct EvaluationReport {
+  int64_t env_steps = 0;
+  int episodes_completed = 0;
+  std::vector<double> returns;
+  std::vector<double> discounted_returns;
+  double mean_return = 0.0;
+  double mean_discounted_return = 0.0;
+  bool is_best = false;  // the best mean return so far (the best actor was just updated)
+};
+
+// Hooks called by Td3Trainer::Train; each returns false to stop training after it. Both run at an
+// episode boundary, where SaveCheckpoint captures a state that resumes exactly.
+struct Td3TrainerCallbacks {
+  std::function<bool(const EpisodeReport&)> on_episode;
+  std::function<bool(const EvaluationReport&)> on_evaluation;
+};
+
+struct TrainingSummary {
+  int episodes_completed = 0;
+  int64_t env_steps = 0;
+  double wall_time_s = 0.0;
+  bool stopped_by_callback = false;
+};
+
+// The TD3 training loop of the reference main.py over any Environment, reusable for the pendulum
+// known-answer check and the four rCDPR agents of Table I:
+//   - episode k is reset with seed EpisodeSeed(config.seed, k);
+//   - the first config.warmup_steps environment steps take uniformly random actions and do no
+//     updates; afterwards actions are the agent's Gaussian exploration and each step is followed by
+//     config.updates_per_step Td3Agent::Update calls on minibatches from the replay buffer;
+//   - transitions store not_done = 0 only for a true termination (a truncation bootstraps);
+//   - after the episode that reaches each multiple of config.evaluation_period_steps, the noise-free
+//     actor is evaluated on config.evaluation_seeds; the best actor so far is kept;
+//   - a non-finite observation, reward or loss stops training with std::runtime_error naming the
+//     environment step and the quantity.
+// Training ends after config.episodes episodes or config.max_env_steps steps (the episode in which
+// the step limit is reached ends there). Calling Train again continues where it stopped (after a
+// callback stopped it, or after LoadCheckpoint into a trainer configured with larger limits).
+//
+// Checkpoints hold everything that determines the continuation (networks, optimisers, replay
+// buffer, generators, counters, best actor, configuration), so train(N) + save + load + train(M)
+// gives bit-identical networks to train(N + M). Environments must be fully determined by
+// Reset(seed). Training episodes allocate nothing once running (an evaluation allocates its report).
+class Td3Trainer {
+ public:
+  // `environment` (and `evaluation_environment`, which defaults to `environment`) must outlive the
+  // trainer; both must have the same sizes and bounds.
+  Td3Trainer(Environment* environment, const Td3Config& config, Environment* evaluation_environment = nullptr);
+
+  // Seed of training episode `episode` of a run seeded with `seed`.
+  static uint64_t EpisodeSeed(uint64_t seed, int episode);
+
+  TrainingSummary Train(const Td3TrainerCallbacks& callbacks = {});
+
+  // Evaluates the current noise-free actor on config.evaluation_seeds (is_best is left false). Does
+  // not change the training state.
+  EvaluationReport Evaluate();
+  // Evaluate, and keep the current actor as the best one when its mean return is the best so far
+  // (then is_best is set), as the periodic evaluations of Train do: e.g. for a last evaluation at
+  // the end of training.
+  EvaluationReport EvaluateAndKeepBest();
+
+  // Writes a training checkpoint atomically; valid between episodes (in particular in a callback).
+  void SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata = {}) const;
+  // Restores a checkpoint written by SaveCheckpoint and returns its metadata. The file must match
+  // this trainer: observation size, action bounds and network shapes ("wrong shape" otherwise) and
+  // every configuration field except the run length (episodes, max_env_steps), which keeps this
+  // trainer's values so that a run can be extended. Throws std::runtime_error naming the file and
+  // the problem; on failure the trainer is unchanged.
+  CheckpointMetadata LoadCheckpoint(const std::string& path);
+  // The configuration stored in a training checkpoint, to build a matching trainer.
+  static Td3Config ReadCheckpointConfig(const std::string& path);
+
+  // The current actor, and the actor of the best evaluation so far (the current one if none yet).
+  ActorPolicy MakePolicy(const CheckpointMetadata& metadata = {}) const;
+  ActorPolicy MakeBestPolicy(const CheckpointMetadata& metadata = {}) const;
+
+  const Td3Config& config() const { return config_; }
+  const Td3Agent& agent() const { return agent_; }
+  const ReplayBuffer& replay_buffer() const { return replay_buffer_; }
+  int64_t env_steps() const { return env_steps_; }
+  int episodes_completed() const { return episodes_completed_; }
+  bool has_best() const { return has_best_; }
+  double best_evaluation_return() const { return best_evaluation_return_; }
+
+ private:
+  // Runs one training episode; returns its report.
+  EpisodeReport RunEpisode();
+  bool Finished() const;
+  void CheckFinite(const Eigen::VectorXd& observation, double reward, const char* when) const;
+
+  Environment* environment_;
+  Environment* evaluation_environment_;
+  Td3Config config_;
+  Td3Agent agent_;
+  ReplayBuffer replay_buffer_;
+  ReplayBatch batch_;
+
+  int64_t env_steps_ = 0;
+  int episodes_completed_ = 0;
+  int64_t next_evaluation_step_ = 0;
+  bool has_best_ = false;
+  double best_evaluation_return_ = 0.0;
+  Eigen::VectorXf best_actor_parameters_;
+
+  Eigen::VectorXf observation_;
+  Eigen::VectorXf next_observation_;
+  Eigen::VectorXf action_;
+  Eigen::VectorXd action_double_;
+};
+
+}  // namespace rcdpr::learning
