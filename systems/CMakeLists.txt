@@ -41,6 +41,7 @@ rcdpr_add_library(systems
   HEADERS
     analysis/cvode_integrator.h
     analysis/integrator.h
+    analysis/integrator_config.h
     analysis/linear_quadratic_regulator.h
     analysis/linearize.h
     analysis/runge_kutta4_integrator.h

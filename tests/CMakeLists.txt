@@ -12,6 +12,7 @@ function(rcdpr_add_test name source)
 endfunction()
 
 add_subdirectory(test_utilities)
+add_subdirectory(layering)
 add_subdirectory(framework)
 add_subdirectory(config)
 add_subdirectory(analysis)

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "systems/analysis/simulator.h"
+#include "systems/analysis/integrator_config.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
 #include "cdpr/model/cdpr_parameters.h"
 #include "systems/config/config_file.h"
