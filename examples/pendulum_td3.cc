@@ -18,7 +18,8 @@
 
 #include "learning/environments/pendulum_env.h"
 #include "learning/td3/td3_config.h"
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
+#include "learning/td3/td3_agent.h"
 
 namespace {
 
@@ -78,8 +79,10 @@ Options ParseOptions(int argc, char** argv) {
 int main(int argc, char** argv) {
   using rcdpr::learning::EvaluationReport;
   using rcdpr::learning::PendulumEnv;
+  using rcdpr::learning::OffPolicyConfig;
+  using rcdpr::learning::OffPolicyTrainer;
+  using rcdpr::learning::Td3Agent;
   using rcdpr::learning::Td3Config;
-  using rcdpr::learning::Td3Trainer;
 
   const Options options = ParseOptions(argc, argv);
   std::printf("TD3 on Pendulum-v1: 64-64 networks, batch %d, %lld steps, warm-up %lld, evaluation every 5000 "
@@ -88,21 +91,22 @@ int main(int argc, char** argv) {
               kPassReturn);
   bool all_passed = true;
   for (uint64_t seed : options.seeds) {
-    Td3Config config;
-    config.actor_hidden_sizes = {64, 64};
-    config.critic_hidden_sizes = {64, 64};
-    config.batch_size = options.batch;
-    config.warmup_steps = options.warmup;
-    config.max_env_steps = options.steps;
-    config.episodes = static_cast<int>(options.steps);
-    config.evaluation_period_steps = 5000;
-    config.evaluation_seeds = {1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009};
-    config.seed = seed;
+    Td3Config td3;
+    td3.actor_hidden_sizes = {64, 64};
+    td3.critic_hidden_sizes = {64, 64};
+    OffPolicyConfig loop;
+    loop.batch_size = options.batch;
+    loop.warmup_steps = options.warmup;
+    loop.max_env_steps = options.steps;
+    loop.episodes = static_cast<int>(options.steps);
+    loop.evaluation_period_steps = 5000;
+    loop.evaluation_seeds = {1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009};
+    loop.seed = seed;
     PendulumEnv environment;
     PendulumEnv evaluation_environment;
-    Td3Trainer trainer(&environment, config, &evaluation_environment);
+    OffPolicyTrainer trainer(&environment, Td3Agent::Factory(td3), loop, &evaluation_environment);
     std::vector<EvaluationReport> curve;
-    rcdpr::learning::Td3TrainerCallbacks callbacks;
+    rcdpr::learning::OffPolicyCallbacks callbacks;
     callbacks.on_evaluation = [&](const EvaluationReport& report) {
       curve.push_back(report);
       std::printf("  seed %llu  step %6lld  mean return %8.1f%s\n", static_cast<unsigned long long>(seed),

@@ -28,6 +28,7 @@ rcdpr_add_library(experiments
     config/experiment_config.cc
     config/learning_config.cc
     config/shipped_files.cc
+    config/table_i.cc
     controllers/built_in_controllers.cc
     controllers/controller_registry.cc
     controllers/controller_resources.cc
@@ -74,6 +75,7 @@ rcdpr_add_library(experiments
     config/experiment_config.h
     config/learning_config.h
     config/shipped_files.h
+    config/table_i.h
     controllers/built_in_controllers.h
     controllers/controller_registry.h
     controllers/controller_resources.h

@@ -7,6 +7,7 @@ rcdpr_add_library(learning
     common/binary_writer.cc
     common/checkpoint.cc
     common/random_generator.cc
+    config/config_fields.cc
     environments/diagram_env.cc
     environments/environment.cc
     environments/pendulum_env.cc
@@ -14,10 +15,11 @@ rcdpr_add_library(learning
     networks/adam.cc
     networks/dense_kernel.cc
     networks/mlp.cc
+    off_policy/off_policy_config.cc
+    off_policy/off_policy_trainer.cc
     replay/replay_buffer.cc
     td3/td3_agent.cc
     td3/td3_config.cc
-    td3/td3_trainer.cc
   HEADERS
     common/action_bounds.h
     common/binary_reader.h
@@ -25,6 +27,7 @@ rcdpr_add_library(learning
     common/checkpoint.h
     common/random_generator.h
     common/scoped_flush_denormals.h
+    config/config_fields.h
     environments/diagram_env.h
     environments/environment.h
     environments/pendulum_env.h
@@ -32,8 +35,10 @@ rcdpr_add_library(learning
     networks/adam.h
     networks/dense_kernel.h
     networks/mlp.h
+    off_policy/off_policy_algorithm.h
+    off_policy/off_policy_config.h
+    off_policy/off_policy_trainer.h
     replay/replay_buffer.h
     td3/td3_agent.h
     td3/td3_config.h
-    td3/td3_trainer.h
   DEPENDS rcdpr::diagrams)

@@ -1,5 +1,7 @@
 #include "experiments/config/learning_config.h"
 
+#include "experiments/config/table_i.h"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -12,8 +14,10 @@ using cdpr::Agent;
 using cdpr::ObservationScales;
 using cdpr::PoseErrorScales;
 using cdpr::RewardWeights;
+using learning::ConfigFields;
+using learning::FieldError;
+using learning::OffPolicyConfig;
 using learning::Td3Config;
-using learning::Td3FieldError;
 using systems::ConfigNode;
 
 double ReadPositive(const ConfigNode& node, const std::string& key) {
@@ -23,7 +27,7 @@ double ReadPositive(const ConfigNode& node, const std::string& key) {
 }
 
 // Replaces the fields of `fields` named in `overrides` by their text; unknown names are errors.
-void ApplyOverrides(const ConfigNode& overrides, std::vector<std::pair<std::string, std::string>>* fields) {
+void ApplyOverrides(const ConfigNode& overrides, ConfigFields* fields) {
   for (const std::string& key : overrides.Keys()) {
     bool known = false;
     for (auto& [name, value] : *fields) {
@@ -39,24 +43,42 @@ void ApplyOverrides(const ConfigNode& overrides, std::vector<std::pair<std::stri
   }
 }
 
-// Table I's values for `agent`, then each of `overrides` in turn. The settings are validated after
-// each layer, so that an error names the field of the layer that made them invalid.
-Td3Config ResolveTd3(const std::string& agent, const std::vector<ConfigNode>& overrides) {
-  auto fields = Td3Config::FromTableI(agent).ToFields();
-  Td3Config config;
+// The fields of `fields` that `has_field` names, in their order.
+template <typename HasField>
+ConfigFields Select(const ConfigFields& fields, HasField has_field) {
+  ConfigFields selected;
+  for (const auto& field : fields) {
+    if (has_field(field.first)) selected.push_back(field);
+  }
+  return selected;
+}
+
+// Table I's values for `agent`, then each of `overrides` in turn, on TD3's hyperparameters and
+// the loop's settings (one "td3" section holds both). The settings are validated after each
+// layer, so that an error names the field of the layer that made them invalid.
+void ResolveTd3(Agent agent, const std::vector<ConfigNode>& overrides, AgentTrainingConfig* training) {
+  Td3Config td3;
+  OffPolicyConfig loop;
+  ApplyTableI(agent, &td3, &loop);
+  ConfigFields fields = td3.ToFields();
+  const ConfigFields loop_fields = loop.ToFields();
+  fields.insert(fields.end(), loop_fields.begin(), loop_fields.end());
   for (const ConfigNode& node : overrides) {
     ApplyOverrides(node, &fields);
     try {
-      config = Td3Config::FromFields(fields);
-      config.Validate();
-    } catch (const Td3FieldError& e) {
+      td3 = Td3Config::FromFields(Select(fields, Td3Config::HasField));
+      td3.Validate();
+      loop = OffPolicyConfig::FromFields(Select(fields, OffPolicyConfig::HasField));
+      loop.Validate();
+    } catch (const FieldError& e) {
       const std::vector<std::string> keys = node.Keys();
       const bool named_here = std::find(keys.begin(), keys.end(), e.field()) != keys.end();
       node.Fail(named_here ? e.field() : (keys.empty() ? "" : keys.front()),
-                "valid TD3 settings for agent '" + agent + "' (" + e.what() + ")");
+                "valid TD3 settings for agent '" + AgentName(agent) + "' (" + e.what() + ")");
     }
   }
-  return config;
+  training->td3 = td3;
+  training->loop = loop;
 }
 
 RewardWeights ReadWeights(const ConfigNode& node, Agent agent) {
@@ -101,8 +123,8 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.termination_reward_per_step = node.GetDouble("termination_reward_per_step");
   if (!(config.termination_reward_per_step <= 0.0)) node.Fail("termination_reward_per_step", "a reward <= 0 (a cost)");
   // Each evaluation trajectory is one episode at every evaluation: 1000 is 100 times the default
-  // (and 10 times compare's 100 references). Checkpoints at most every 10^6 episodes (Td3Config's
-  // largest run).
+  // (and 10 times compare's 100 references). Checkpoints at most every 10^6 episodes
+  // (OffPolicyConfig's largest run).
   config.evaluation_trajectories = node.GetInt("evaluation_trajectories", 1, 1000);
   config.first_evaluation_seed =
       static_cast<std::uint64_t>(node.GetInt("first_evaluation_seed", 0, std::numeric_limits<int>::max()));
@@ -113,10 +135,9 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   for (int i = 0; i < config.evaluation_trajectories; ++i) {
     evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
   }
-  const auto resolve = [&](Agent agent, const std::vector<ConfigNode>& layers) {
-    Td3Config td3 = ResolveTd3(AgentName(agent), layers);
-    td3.evaluation_seeds = evaluation_seeds;
-    return td3;
+  const auto resolve = [&](Agent agent, const std::vector<ConfigNode>& layers, AgentTrainingConfig* training) {
+    ResolveTd3(agent, layers, training);
+    training->loop.evaluation_seeds = evaluation_seeds;
   };
   for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
     const ConfigNode section = agents.GetMap(AgentName(agent));
@@ -124,13 +145,13 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
     training.weights = ReadWeights(section.GetMap("reward"), agent);
     training.pose_error = ReadPoseError(section, config.pose_error);
     const ConfigNode own = section.GetMap("td3");
-    training.td3 = resolve(agent, {common, own});
+    resolve(agent, {common, own}, &training);
     if (agent == Agent::kTension) {
       config.tension_on_priors = training;
       if (section.Has("on_priors")) {
         const ConfigNode on_priors = section.GetMap("on_priors");
         config.tension_on_priors.pose_error = ReadPoseError(on_priors, training.pose_error);
-        if (on_priors.Has("td3")) config.tension_on_priors.td3 = resolve(agent, {common, own, on_priors.GetMap("td3")});
+        if (on_priors.Has("td3")) resolve(agent, {common, own, on_priors.GetMap("td3")}, &config.tension_on_priors);
         on_priors.RejectUnreadFields();
       }
     }

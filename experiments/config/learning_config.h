@@ -5,18 +5,21 @@
 #include "cdpr/learning/cdpr_environment.h"
 #include "cdpr/learning/observation.h"
 #include "cdpr/learning/reward.h"
+#include "learning/off_policy/off_policy_config.h"
 #include "learning/td3/td3_config.h"
 #include "systems/config/config_file.h"
 
 namespace rcdpr::experiments {
 
 // How one agent of Table I is trained: its reward weights, the pose term of its e_x (the
-// configuration's for all agents, or its own) and its TD3 hyperparameters (Table I's values, then
-// the configuration's overrides for all agents, then its own).
+// configuration's for all agents, or its own), its TD3 hyperparameters and the training loop's
+// settings (for both: Table I's values, then the configuration's overrides for all agents, then its
+// own).
 struct AgentTrainingConfig {
   cdpr::RewardWeights weights;
   cdpr::PoseErrorScales pose_error;
   learning::Td3Config td3;
+  learning::OffPolicyConfig loop;
 };
 
 // The configuration's "learning" section.
@@ -44,7 +47,8 @@ struct LearningConfig {
 
 // Reads section "learning": observation scales, the optional "pose_error" (orientation_scale_rad,
 // angular_velocity_scale_rad_per_s: cdpr::PoseErrorScales, both > 0), termination, evaluation and checkpoint cadence,
-// "td3" overrides for every agent (Td3Config field names, e.g. warmup_steps: 2000), and per agent
+// "td3" overrides for every agent (Td3Config and OffPolicyConfig field names, e.g. warmup_steps:
+// 2000), and per agent
 // ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5, optionally its own
 // "pose_error" (replacing the section's) and its own "td3" overrides, for "tension" also
 // "on_priors: {pose_error: {...}, td3: {...}}" (pi3's settings over pi4's, both optional).

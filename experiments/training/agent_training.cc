@@ -13,7 +13,8 @@
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
 #include "experiments/training/training_setting.h"
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
+#include "learning/td3/td3_agent.h"
 #include "systems/io/atomic_file.h"
 #include "systems/math/constants.h"
 
@@ -25,12 +26,14 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
     throw std::invalid_argument("TrainAgent: a slider policy goes with the tension agent");
   }
   const std::string agent_name = cdpr::AgentName(spec.agent);
-  learning::Td3Config td3 = config.learning.For(spec.agent, spec.slider_policy.empty()).td3;
-  td3.seed = spec.seed;
-  if (spec.episodes) td3.episodes = *spec.episodes;
+  const AgentTrainingConfig& settings = config.learning.For(spec.agent, spec.slider_policy.empty());
+  learning::OffPolicyConfig loop = settings.loop;
+  loop.seed = spec.seed;
+  if (spec.episodes) loop.episodes = *spec.episodes;
   cdpr::CdprEnvironment training = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
   cdpr::CdprEnvironment evaluation = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
-  learning::Td3Trainer trainer(training.env.get(), td3, evaluation.env.get());
+  learning::OffPolicyTrainer trainer(training.env.get(), learning::Td3Agent::Factory(settings.td3), loop,
+                                     evaluation.env.get());
   const std::filesystem::path directory = spec.out_dir;
   const std::string setting = FormatSettingFields(TrainingFields(config, spec.agent, spec.slider_policy));
   TrainingRecord record;
@@ -85,7 +88,7 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
   // episodes x the mean reference length / recent steps per second.
   double reference_steps_sum = 0.0, recent_steps = 0.0, recent_seconds = 0.0, shown_steps = 0.0, shown_seconds = 0.0;
   int references = 0;
-  learning::Td3TrainerCallbacks callbacks;
+  learning::OffPolicyCallbacks callbacks;
   callbacks.on_episode = [&](const learning::EpisodeReport& episode) {
     const double rmse_mm = training.tracking->RmseMm();
     record.AddEpisode(episode, rmse_mm);
@@ -103,16 +106,16 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
       }
     }
     const int done = episode.episode + 1;
-    if (done % 10 == 0 || done == td3.episodes) {
+    if (done % 10 == 0 || done == loop.episodes) {
       const double rate = recent_seconds > 0.0 ? recent_steps / recent_seconds : 0.0;
       const std::string eta =
-          rate > 0.0 ? StringPrintf("%.0f s", (td3.episodes - done) * (reference_steps_sum / references) / rate)
+          rate > 0.0 ? StringPrintf("%.0f s", (loop.episodes - done) * (reference_steps_sum / references) / rate)
                      : std::string("unknown (warm-up)");
       const double shown_rate = shown_seconds > 0.0 ? shown_steps / shown_seconds : 0.0;
       recent_steps = recent_seconds = shown_steps = shown_seconds = 0.0;
       report(StringPrintf(
           "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
-          agent_name.c_str(), done, td3.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
+          agent_name.c_str(), done, loop.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
           shown_rate, eta.c_str()));
       rmse_sum = 0.0;
       rmse_count = 0;
@@ -142,7 +145,7 @@ std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& 
   save();
   if (!std::filesystem::exists(path("best.policy"))) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
   std::ostringstream text;
-  text << "command: " << spec.command << "\nagent: " << agent_name << "\nseed: " << td3.seed
+  text << "command: " << spec.command << "\nagent: " << agent_name << "\nseed: " << loop.seed
        << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps
        << "\nwall_time_s: " << record.total_wall_time_s(summary.wall_time_s)
        << "\nbest_evaluation_return: " << record.best_return() << "\nbest_evaluation_rmse_mm: " << record.best_rmse_mm()

@@ -25,7 +25,7 @@ struct AgentTrainingSpec {
   std::string command;             // the command line, recorded in training.txt
 };
 
-// Trains `spec.agent` with TD3 (learning::Td3Trainer) on its environment (MakeAgentEnvironment)
+// Trains `spec.agent` with TD3 (learning::OffPolicyTrainer over a Td3Agent) on its environment (MakeAgentEnvironment)
 // and the agent's settings of config.learning, evaluating on the held-out references. The folder
 // spec.out_dir is locked for the run (TrainingFolder: one run at a time, an earlier run kept
 // unless resumed or overwritten); a resumed checkpoint must have been trained with this

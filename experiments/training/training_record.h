@@ -3,7 +3,7 @@
 #include <string>
 
 #include "learning/common/checkpoint.h"
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
 #include "systems/io/csv_file.h"
 
 namespace rcdpr::experiments {

@@ -1,5 +1,6 @@
 #include "learning/td3/td3_agent.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,7 +10,7 @@
 namespace rcdpr::learning {
 namespace {
 
-// Streams of RandomGenerator::DeriveSeed(config.seed, stream) used by the agent.
+// Streams of RandomGenerator::DeriveSeed(seed, stream) used by the agent.
 constexpr uint64_t kActorInitStream = 1;
 constexpr uint64_t kCritic1InitStream = 2;
 constexpr uint64_t kCritic2InitStream = 3;
@@ -18,6 +19,14 @@ constexpr uint64_t kNoiseStream = 4;
 const Td3Config& Validated(const Td3Config& config) {
   config.Validate();
   return config;
+}
+
+int CheckedBatchSize(int batch_size) {
+  if (batch_size < 1) {
+    throw std::invalid_argument("Td3Agent::Td3Agent: batch size must be positive (got " + std::to_string(batch_size) +
+                                ")");
+  }
+  return batch_size;
 }
 
 std::vector<int> LayerSizes(int input_size, const std::vector<int>& hidden_sizes, int output_size) {
@@ -33,20 +42,20 @@ std::vector<Activation> Activations(size_t num_hidden, Activation hidden, Activa
   return activations;
 }
 
-Mlp MakeActor(int observation_size, int action_size, const Td3Config& config) {
+Mlp MakeActor(int observation_size, int action_size, const Td3Config& config, uint64_t seed) {
   if (observation_size <= 0) {
     throw std::invalid_argument("Td3Agent::Td3Agent: observation size must be positive (got " +
                                 std::to_string(observation_size) + ")");
   }
   return Mlp(LayerSizes(observation_size, config.actor_hidden_sizes, action_size),
              Activations(config.actor_hidden_sizes.size(), config.actor_hidden_activation, Activation::kTanh),
-             RandomGenerator::DeriveSeed(config.seed, kActorInitStream));
+             RandomGenerator::DeriveSeed(seed, kActorInitStream));
 }
 
-Mlp MakeCritic(int observation_size, int action_size, const Td3Config& config, uint64_t stream) {
+Mlp MakeCritic(int observation_size, int action_size, const Td3Config& config, uint64_t seed, uint64_t stream) {
   return Mlp(LayerSizes(observation_size + action_size, config.critic_hidden_sizes, 1),
              Activations(config.critic_hidden_sizes.size(), config.critic_hidden_activation, Activation::kIdentity),
-             RandomGenerator::DeriveSeed(config.seed, stream));
+             RandomGenerator::DeriveSeed(seed, stream));
 }
 
 Adam::Options AdamOptions(const Td3Config& config, double learning_rate) {
@@ -55,33 +64,42 @@ Adam::Options AdamOptions(const Td3Config& config, double learning_rate) {
 
 }  // namespace
 
-Td3Agent::Td3Agent(int observation_size, const ActionBounds& action_bounds, const Td3Config& config)
+Td3Agent::Td3Agent(int observation_size, const ActionBounds& action_bounds, const Td3Config& config, uint64_t seed,
+                   int batch_size)
     : config_(Validated(config)),
+      batch_size_(CheckedBatchSize(batch_size)),
       action_bounds_(action_bounds),
-      actor_(MakeActor(observation_size, action_bounds.size(), config)),
-      critic1_(MakeCritic(observation_size, action_bounds.size(), config, kCritic1InitStream)),
-      critic2_(MakeCritic(observation_size, action_bounds.size(), config, kCritic2InitStream)),
+      actor_(MakeActor(observation_size, action_bounds.size(), config, seed)),
+      critic1_(MakeCritic(observation_size, action_bounds.size(), config, seed, kCritic1InitStream)),
+      critic2_(MakeCritic(observation_size, action_bounds.size(), config, seed, kCritic2InitStream)),
       target_actor_(actor_),
       target_critic1_(critic1_),
       target_critic2_(critic2_),
       actor_optimizer_(actor_.num_parameters(), AdamOptions(config, config.actor_learning_rate)),
       critic1_optimizer_(critic1_.num_parameters(), AdamOptions(config, config.critic_learning_rate)),
       critic2_optimizer_(critic2_.num_parameters(), AdamOptions(config, config.critic_learning_rate)),
-      generator_(RandomGenerator::DeriveSeed(config.seed, kNoiseStream)),
-      actor_workspace_(actor_, config.batch_size),
-      critic1_workspace_(critic1_, config.batch_size),
-      critic2_workspace_(critic2_, config.batch_size),
-      target_actor_workspace_(actor_, config.batch_size),
-      target_critic1_workspace_(critic1_, config.batch_size),
-      target_critic2_workspace_(critic2_, config.batch_size),
+      generator_(RandomGenerator::DeriveSeed(seed, kNoiseStream)),
+      actor_workspace_(actor_, batch_size),
+      critic1_workspace_(critic1_, batch_size),
+      critic2_workspace_(critic2_, batch_size),
+      target_actor_workspace_(actor_, batch_size),
+      target_critic1_workspace_(critic1_, batch_size),
+      target_critic2_workspace_(critic2_, batch_size),
       inference_workspace_(actor_, 1),
-      critic_input_(Eigen::MatrixXf::Zero(critic1_.input_size(), config.batch_size)),
-      target_critic_input_(Eigen::MatrixXf::Zero(critic1_.input_size(), config.batch_size)),
-      noise_(Eigen::MatrixXf::Zero(action_bounds.size(), config.batch_size)),
-      critic_target_(Eigen::MatrixXf::Zero(1, config.batch_size)),
-      q_gradient_(Eigen::MatrixXf::Zero(1, config.batch_size)),
-      actor_output_gradient_(Eigen::MatrixXf::Zero(action_bounds.size(), config.batch_size)),
+      critic_input_(Eigen::MatrixXf::Zero(critic1_.input_size(), batch_size)),
+      target_critic_input_(Eigen::MatrixXf::Zero(critic1_.input_size(), batch_size)),
+      noise_(Eigen::MatrixXf::Zero(action_bounds.size(), batch_size)),
+      critic_target_(Eigen::MatrixXf::Zero(1, batch_size)),
+      q_gradient_(Eigen::MatrixXf::Zero(1, batch_size)),
+      actor_output_gradient_(Eigen::MatrixXf::Zero(action_bounds.size(), batch_size)),
       noise_sample_(Eigen::VectorXf::Zero(action_bounds.size())) {}
+
+OffPolicyAlgorithmFactory Td3Agent::Factory(const Td3Config& config) {
+  config.Validate();
+  return [config](int observation_size, const ActionBounds& action_bounds, const OffPolicyConfig& loop) {
+    return std::make_unique<Td3Agent>(observation_size, action_bounds, config, loop.seed, loop.batch_size);
+  };
+}
 
 void Td3Agent::CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action) {
   if (observation.size() != observation_size() || action.size() != action_size()) {
@@ -113,7 +131,7 @@ void Td3Agent::CalcRandomAction(Eigen::Ref<Eigen::VectorXf> action) {
 
 void Td3Agent::CalcCriticTarget(const ReplayBatch& batch, const Eigen::Ref<const Eigen::MatrixXf>& standard_normal,
                                 Eigen::Ref<Eigen::MatrixXf> target) {
-  const int b = config_.batch_size;
+  const int b = batch_size_;
   if (batch.batch_size() != b || batch.observation.rows() != observation_size() ||
       batch.action.rows() != action_size()) {
     throw std::invalid_argument("Td3Agent::CalcCriticTarget: batch has " + std::to_string(batch.batch_size()) +
@@ -148,14 +166,14 @@ void Td3Agent::CalcCriticTarget(const ReplayBatch& batch, const Eigen::Ref<const
   target.array() = batch.reward.array() + discount * batch.not_done.array() * q1.array().min(q2.array());
 }
 
-Td3Agent::UpdateResult Td3Agent::Update(const ReplayBatch& batch) {
+OffPolicyUpdateResult Td3Agent::Update(const ReplayBatch& batch) {
   const internal::ScopedFlushDenormals flush_denormals;
-  const int b = config_.batch_size;
+  const int b = batch_size_;
   generator_.FillNormal(noise_.data(), b * action_size());
   CalcCriticTarget(batch, noise_, critic_target_);
   ++num_critic_updates_;
 
-  UpdateResult result;
+  OffPolicyUpdateResult result;
   const int n = observation_size();
   const int m = action_size();
   critic_input_.topRows(n) = batch.observation;

@@ -5,11 +5,12 @@
 #include <Eigen/Core>
 
 #include "learning/common/action_bounds.h"
-#include "learning/networks/adam.h"
 #include "learning/common/binary_reader.h"
 #include "learning/common/binary_writer.h"
-#include "learning/networks/mlp.h"
 #include "learning/common/random_generator.h"
+#include "learning/networks/adam.h"
+#include "learning/networks/mlp.h"
+#include "learning/off_policy/off_policy_algorithm.h"
 #include "learning/replay/replay_buffer.h"
 #include "learning/td3/td3_config.h"
 
@@ -30,46 +31,51 @@ namespace rcdpr::learning {
 // h is the action half-range; the actor output is center + h * tanh(.), so with bounds
 // [-max_action, max_action] this is the reference's max_action * tanh and max_action-scaled noise.
 //
-// All buffers are sized at construction for config.batch_size and single-sample inference;
+// All buffers are sized at construction for the batch size and single-sample inference;
 // Update, CalcAction, CalcExplorationAction and CalcRandomAction allocate nothing. Update runs with
 // denormal floats flushed to zero (internal::ScopedFlushDenormals: no effect on the result beyond
 // values below 1e-38, ~10% faster); acting does not.
-class Td3Agent {
+//
+// As an OffPolicyAlgorithm its update result's actor_loss is -mean(Q1(s, pi(s))); its critic shape
+// is the critics'.
+class Td3Agent final : public OffPolicyAlgorithm {
  public:
-  // What one Update did.
-  struct UpdateResult {
-    float critic_loss = 0.0f;
-    bool actor_updated = false;
-    // -mean(Q1(s, pi(s))), meaningful when actor_updated.
-    float actor_loss = 0.0f;
-  };
+  // Validates `config`. The networks and the noise are seeded from seeds derived from `seed`; the
+  // workspaces are sized for minibatches of `batch_size`.
+  Td3Agent(int observation_size, const ActionBounds& action_bounds, const Td3Config& config, uint64_t seed,
+           int batch_size);
 
-  // Validates `config`. The networks are initialised from seeds derived from config.seed.
-  Td3Agent(int observation_size, const ActionBounds& action_bounds, const Td3Config& config);
+  // The factory OffPolicyTrainer makes a Td3Agent with: the loop's seed and batch size.
+  static OffPolicyAlgorithmFactory Factory(const Td3Config& config);
 
   const Td3Config& config() const { return config_; }
-  int observation_size() const { return actor_.input_size(); }
-  int action_size() const { return actor_.output_size(); }
-  const ActionBounds& action_bounds() const { return action_bounds_; }
+  int batch_size() const { return batch_size_; }
+  int observation_size() const override { return actor_.input_size(); }
+  const ActionBounds& action_bounds() const override { return action_bounds_; }
+  double discount() const override { return config_.discount; }
+  ConfigFields HyperparameterFields() const override { return config_.ToFields(); }
 
   // The deterministic policy pi(s) for one observation.
-  void CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action);
+  void CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action) override;
   // Gaussian exploration: clip(pi(s) + N(0, (exploration_noise h)^2), low, high), noise from the
   // agent's generator.
-  void CalcExplorationAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action);
+  void CalcExplorationAction(const Eigen::Ref<const Eigen::VectorXf>& observation,
+                             Eigen::Ref<Eigen::VectorXf> action) override;
   // Uniform on [low, high] (warm-up steps), from the agent's generator.
-  void CalcRandomAction(Eigen::Ref<Eigen::VectorXf> action);
+  void CalcRandomAction(Eigen::Ref<Eigen::VectorXf> action) override;
 
-  // One TD3 training step on `batch` (config.batch_size transitions), drawing the target smoothing
-  // noise from the agent's generator.
-  UpdateResult Update(const ReplayBatch& batch);
+  // One TD3 training step on `batch` (batch_size transitions), drawing the target smoothing noise
+  // from the agent's generator.
+  OffPolicyUpdateResult Update(const ReplayBatch& batch) override;
+  int64_t num_updates() const override { return num_critic_updates_; }
 
   // The clipped double-Q target y (1 x B) for `batch`, with the target smoothing noise given as
   // standard normal draws `standard_normal` (action_size x B) instead of drawn; Update uses this.
   void CalcCriticTarget(const ReplayBatch& batch, const Eigen::Ref<const Eigen::MatrixXf>& standard_normal,
                         Eigen::Ref<Eigen::MatrixXf> target);
 
-  const Mlp& actor() const { return actor_; }
+  const Mlp& actor() const override { return actor_; }
+  std::string DescribeCriticShape() const override { return critic1_.DescribeShape(); }
   const Mlp& critic1() const { return critic1_; }
   const Mlp& critic2() const { return critic2_; }
   const Mlp& target_actor() const { return target_actor_; }
@@ -90,15 +96,16 @@ class Td3Agent {
   int64_t num_actor_updates() const { return num_actor_updates_; }
 
   // Writes sizes, bounds, the six networks, the three optimisers, the generator and the counters.
-  void WriteTo(BinaryWriter* writer) const;
+  void WriteTo(BinaryWriter* writer) const override;
   // Restores an agent written by WriteTo; fails with "wrong shape" unless the observation size,
   // action bounds and network shapes equal this agent's.
-  void ReadFrom(BinaryReader* reader);
+  void ReadFrom(BinaryReader* reader) override;
 
  private:
   void SoftUpdate(const Mlp& online, Mlp* target) const;
 
   Td3Config config_;
+  int batch_size_;
   ActionBounds action_bounds_;
   Mlp actor_;
   Mlp critic1_;
@@ -113,7 +120,7 @@ class Td3Agent {
   int64_t num_critic_updates_ = 0;
   int64_t num_actor_updates_ = 0;
 
-  // Batch workspaces (config.batch_size) and the single-sample inference workspace.
+  // Batch workspaces (batch_size_) and the single-sample inference workspace.
   Mlp::Workspace actor_workspace_;
   Mlp::Workspace critic1_workspace_;
   Mlp::Workspace critic2_workspace_;

@@ -113,12 +113,12 @@ void BM_Td3PendulumStep(benchmark::State& state) {
   Td3Config config;
   config.actor_hidden_sizes = {64, 64};
   config.critic_hidden_sizes = {64, 64};
-  config.batch_size = static_cast<int>(state.range(0));
+  const int batch_size = static_cast<int>(state.range(0));
   PendulumEnv environment;
   const ActionBounds bounds(environment.action_low().cast<float>(), environment.action_high().cast<float>());
-  Td3Agent agent(environment.observation_size(), bounds, config);
+  Td3Agent agent(environment.observation_size(), bounds, config, 0, batch_size);
   ReplayBuffer buffer(3, 1, 100000, 1);
-  ReplayBatch batch(3, 1, config.batch_size);
+  ReplayBatch batch(3, 1, batch_size);
   Eigen::VectorXf observation = environment.Reset(0).cast<float>();
   Eigen::VectorXf next_observation(3);
   Eigen::VectorXf action(1);
@@ -145,7 +145,7 @@ void BM_Td3PendulumStep(benchmark::State& state) {
     benchmark::DoNotOptimize(agent.Update(batch));
   }
   state.SetItemsProcessed(state.iterations());
-  const double flops = FlopsPerStep(agent, config.batch_size);
+  const double flops = FlopsPerStep(agent, batch_size);
   state.counters["MFLOP/step"] = flops * 1e-6;
   SetFlopCounters(state, timer, flops);
 }
@@ -156,12 +156,11 @@ BENCHMARK(BM_Td3PendulumStep)->Arg(100)->Arg(256)->Unit(benchmark::kMicrosecond)
 // Args: actions, batch.
 void BM_Td3UpdateRcdpr(benchmark::State& state) {
   const int actions = static_cast<int>(state.range(0));
-  Td3Config config;
-  config.batch_size = static_cast<int>(state.range(1));
+  const int batch_size = static_cast<int>(state.range(1));
   const ActionBounds bounds(Eigen::VectorXf::Constant(actions, -1.0f), Eigen::VectorXf::Constant(actions, 1.0f));
-  Td3Agent agent(22, bounds, config);
+  Td3Agent agent(22, bounds, Td3Config{}, 0, batch_size);
   ReplayBuffer buffer(22, actions, 100000, 1);
-  ReplayBatch batch(22, actions, config.batch_size);
+  ReplayBatch batch(22, actions, batch_size);
   Eigen::VectorXf observation = Eigen::VectorXf::Random(22), next = Eigen::VectorXf::Random(22);
   Eigen::VectorXf action = Eigen::VectorXf::Random(actions);
   for (int i = 0; i < 20000; ++i) {
@@ -173,7 +172,7 @@ void BM_Td3UpdateRcdpr(benchmark::State& state) {
     buffer.Sample(&batch);
     benchmark::DoNotOptimize(agent.Update(batch));
   }
-  const double flops = FlopsPerStep(agent, config.batch_size);
+  const double flops = FlopsPerStep(agent, batch_size);
   state.counters["MFLOP/step"] = flops * 1e-6;
   SetFlopCounters(state, timer, flops);
 }

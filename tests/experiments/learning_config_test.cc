@@ -37,13 +37,14 @@ std::string WithOnPriors(const std::string& on_priors) {
 TEST(LearningConfig, ResolvesTableIThenTheCommonThenTheAgentOverrides) {
   const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
   const Td3Config& tau = config.agents.at(Agent::kTau).td3;
-  EXPECT_EQ(tau.episodes, 500);                 // Table I
-  EXPECT_EQ(tau.batch_size, 512);               // Table I
-  EXPECT_EQ(tau.warmup_steps, 500);             // learning.td3
+  const learning::OffPolicyConfig& tau_loop = config.agents.at(Agent::kTau).loop;
+  EXPECT_EQ(tau_loop.episodes, 500);                 // Table I
+  EXPECT_EQ(tau_loop.batch_size, 512);               // Table I
+  EXPECT_EQ(tau_loop.warmup_steps, 500);             // learning.td3
   EXPECT_DOUBLE_EQ(tau.actor_learning_rate, 1e-4);  // learning.agents.tau.td3
   EXPECT_DOUBLE_EQ(tau.discount, 0.9);
-  EXPECT_EQ(tau.evaluation_seeds.size(), 10u);
-  EXPECT_EQ(tau.evaluation_seeds.front(), 1000000u);
+  EXPECT_EQ(tau_loop.evaluation_seeds.size(), 10u);
+  EXPECT_EQ(tau_loop.evaluation_seeds.front(), 1000000u);
   EXPECT_DOUBLE_EQ(config.agents.at(Agent::kEndToEnd).weights.w5, 0.5);
   EXPECT_DOUBLE_EQ(config.agents.at(Agent::kTau).weights.w4, 0.0);  // eq. (9) has three terms
 }
@@ -79,15 +80,15 @@ TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
   const AgentTrainingConfig& on_slider_policy = config.For(Agent::kTension, false);
   const AgentTrainingConfig& on_priors = config.For(Agent::kTension, true);
   EXPECT_DOUBLE_EQ(on_slider_policy.td3.actor_learning_rate, 1e-4);  // learning.agents.tension.td3
-  EXPECT_EQ(on_slider_policy.td3.updates_per_step, 2);
-  EXPECT_EQ(on_slider_policy.td3.episodes, 1500);  // learning.agents.tension.td3 (Table I: 1000)
+  EXPECT_EQ(on_slider_policy.loop.updates_per_step, 2);
+  EXPECT_EQ(on_slider_policy.loop.episodes, 1500);  // learning.agents.tension.td3 (Table I: 1000)
   EXPECT_DOUBLE_EQ(on_priors.td3.actor_learning_rate, 2e-4);  // on_priors.td3
-  EXPECT_EQ(on_priors.td3.episodes, 2000);
-  EXPECT_EQ(on_priors.td3.updates_per_step, 2);  // from learning.agents.tension.td3, beneath
-  EXPECT_EQ(on_priors.td3.batch_size, 2048);  // Table I, shared
-  EXPECT_EQ(on_priors.td3.warmup_steps, 500);  // learning.td3, shared
+  EXPECT_EQ(on_priors.loop.episodes, 2000);
+  EXPECT_EQ(on_priors.loop.updates_per_step, 2);  // from learning.agents.tension.td3, beneath
+  EXPECT_EQ(on_priors.loop.batch_size, 2048);  // Table I, shared
+  EXPECT_EQ(on_priors.loop.warmup_steps, 500);  // learning.td3, shared
   EXPECT_DOUBLE_EQ(on_priors.weights.w2, on_slider_policy.weights.w2);
-  EXPECT_EQ(on_priors.td3.evaluation_seeds, on_slider_policy.td3.evaluation_seeds);
+  EXPECT_EQ(on_priors.loop.evaluation_seeds, on_slider_policy.loop.evaluation_seeds);
   // Other agents ignore the flag.
   EXPECT_EQ(&config.For(Agent::kSlider, true), &config.agents.at(Agent::kSlider));
 }
@@ -95,7 +96,8 @@ TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
 TEST(LearningConfig, TheShippedTensionAgentsTrainAlikeButForPi3sPoseTerm) {
   const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
   EXPECT_EQ(config.For(Agent::kTension, true).td3.ToFields(), config.For(Agent::kTension, false).td3.ToFields());
-  EXPECT_EQ(config.For(Agent::kTension, true).td3.episodes, 1500);
+  EXPECT_EQ(config.For(Agent::kTension, true).loop.ToFields(), config.For(Agent::kTension, false).loop.ToFields());
+  EXPECT_EQ(config.For(Agent::kTension, true).loop.episodes, 1500);
   EXPECT_DOUBLE_EQ(config.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.03);
   EXPECT_DOUBLE_EQ(config.For(Agent::kTension, false).pose_error.orientation_error_rad, 0.05);
 }
@@ -103,6 +105,7 @@ TEST(LearningConfig, TheShippedTensionAgentsTrainAlikeButForPi3sPoseTerm) {
 TEST(LearningConfig, WithoutOnPriorsBothTensionSettingsAreTheSame) {
   const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Parse(WithOnPriors(""), "no_on_priors.yaml"));
   EXPECT_EQ(config.For(Agent::kTension, true).td3.ToFields(), config.For(Agent::kTension, false).td3.ToFields());
+  EXPECT_EQ(config.For(Agent::kTension, true).loop.ToFields(), config.For(Agent::kTension, false).loop.ToFields());
 }
 
 TEST(LearningConfig, AnAgentOrPi3sSettingMayHaveAPoseTermOfItsOwn) {

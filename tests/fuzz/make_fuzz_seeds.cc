@@ -1,6 +1,6 @@
 // Writes the binary seeds of the policy and checkpoint fuzzers in both input forms (fuzz_input.h):
 //   make_fuzz_seeds CORPUS_DIR [POLICY_FILE...]
-// CORPUS_DIR/checkpoint/tiny_run.{file,payload}: the checkpoint of TinyTrainerConfig after its two
+// CORPUS_DIR/checkpoint/tiny_run.{file,payload}: the checkpoint of TinyTd3Training after its two
 // episodes; CORPUS_DIR/policy/tiny.{file,payload}: that run's actor as a policy file; and
 // CORPUS_DIR/policy/<name>.{file,payload} for each POLICY_FILE (e.g. examples/policies/seed-0/tau.policy).
 // tests/fuzz/corpus holds its output; .ci/fuzz runs it again so that the seeds follow the format.
@@ -14,8 +14,8 @@
 
 #include "learning/common/checkpoint.h"
 #include "learning/environments/pendulum_env.h"
-#include "learning/td3/td3_trainer.h"
-#include "tests/fuzz/tiny_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
+#include "tests/test_utilities/td3_training.h"
 
 namespace {
 
@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
     const fs::path scratch = fs::temp_directory_path() / ("rcdpr_fuzz_seeds_" + std::to_string(::getpid()));
     fs::create_directories(scratch);
     rcdpr::learning::PendulumEnv environment;
-    rcdpr::learning::Td3Trainer trainer(&environment, rcdpr::fuzz::TinyTrainerConfig());
+    rcdpr::learning::OffPolicyTrainer trainer =
+        rcdpr::test::MakeTd3Trainer(&environment, rcdpr::test::TinyTd3Training());
     trainer.Train();
     trainer.SaveCheckpoint((scratch / "tiny.ckpt").string());
     trainer.MakePolicy({}).Save((scratch / "tiny.policy").string());

@@ -1,9 +1,9 @@
 rcdpr_add_test(learning_test
-  "action_bounds_test.cc;adam_test.cc;checkpoint_test.cc;dense_kernel_test.cc;environment_test.cc;mlp_test.cc;pendulum_env_test.cc;random_generator_test.cc;replay_buffer_test.cc;td3_config_test.cc"
+  "action_bounds_test.cc;adam_test.cc;checkpoint_test.cc;dense_kernel_test.cc;environment_test.cc;mlp_test.cc;off_policy_config_test.cc;pendulum_env_test.cc;random_generator_test.cc;replay_buffer_test.cc;td3_config_test.cc"
   rcdpr::learning)
 
 # These replace operator new/delete and observe malloc, to count allocations.
-rcdpr_add_test(learning_allocation_test "actor_policy_test.cc;td3_agent_test.cc;td3_trainer_test.cc"
+rcdpr_add_test(learning_allocation_test "actor_policy_test.cc;off_policy_algorithm_test.cc;off_policy_trainer_test.cc;td3_agent_test.cc"
   rcdpr::learning rcdpr_allocation_counter rcdpr_test_systems)
 
 # Any diagram as an environment.

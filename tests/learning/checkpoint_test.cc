@@ -13,10 +13,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/test_utilities/td3_training.h"
+
 #include "learning/networks/actor_policy.h"
 #include "learning/common/binary_writer.h"
 #include "learning/environments/pendulum_env.h"
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
 #include "systems/io/atomic_file.h"
 
 namespace rcdpr::learning {
@@ -51,17 +53,7 @@ class CheckpointTest : public ::testing::Test {
   }
 
   // A small trainer on the pendulum, trained for two short episodes.
-  static Td3Config SmallConfig() {
-    Td3Config config;
-    config.actor_hidden_sizes = {8};
-    config.critic_hidden_sizes = {8};
-    config.batch_size = 16;
-    config.buffer_capacity = 300;
-    config.warmup_steps = 100;
-    config.episodes = 2;
-    config.evaluation_period_steps = 0;
-    return config;
-  }
+  static test::Td3Training SmallConfig() { return test::TinyTd3Training(); }
 
   static ActorPolicy SmallPolicy() {
     Mlp actor({3, 8, 1}, {Activation::kRelu, Activation::kTanh}, 5);
@@ -98,19 +90,19 @@ TEST_F(CheckpointTest, PolicyRoundTrip) {
 
 TEST_F(CheckpointTest, TrainingCheckpointRoundTrip) {
   PendulumEnv env;
-  Td3Trainer trainer(&env, SmallConfig());
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
   trainer.Train();
   CheckpointMetadata metadata;
   metadata.strings["agent"] = "pendulum";
   trainer.SaveCheckpoint(Path("run.ckpt"), metadata);
 
   PendulumEnv other_env;
-  Td3Trainer restored(&other_env, SmallConfig());
+  OffPolicyTrainer restored = test::MakeTd3Trainer(&other_env, SmallConfig());
   EXPECT_TRUE(restored.LoadCheckpoint(Path("run.ckpt")) == metadata);
   EXPECT_EQ(restored.env_steps(), 400);
   EXPECT_EQ(restored.episodes_completed(), 2);
-  const Td3Agent& a = trainer.agent();
-  const Td3Agent& b = restored.agent();
+  const Td3Agent& a = test::Td3Of(trainer);
+  const Td3Agent& b = test::Td3Of(restored);
   EXPECT_EQ(a.actor().parameters(), b.actor().parameters());
   EXPECT_EQ(a.target_critic2().parameters(), b.target_critic2().parameters());
   EXPECT_EQ(a.critic1_optimizer().second_moment(), b.critic1_optimizer().second_moment());
@@ -122,7 +114,10 @@ TEST_F(CheckpointTest, TrainingCheckpointRoundTrip) {
   EXPECT_EQ(trainer.replay_buffer().next_index(), restored.replay_buffer().next_index());
   EXPECT_EQ(trainer.replay_buffer().observations(), restored.replay_buffer().observations());
   EXPECT_EQ(trainer.replay_buffer().generator().state(), restored.replay_buffer().generator().state());
-  EXPECT_EQ(Td3Trainer::ReadCheckpointConfig(Path("run.ckpt")).ToFields(), SmallConfig().ToFields());
+  ConfigFields settings = SmallConfig().td3().ToFields();
+  const ConfigFields loop = SmallConfig().loop().ToFields();
+  settings.insert(settings.end(), loop.begin(), loop.end());
+  EXPECT_EQ(OffPolicyTrainer::ReadCheckpointFields(Path("run.ckpt")), settings);
 }
 
 TEST_F(CheckpointTest, TruncatedFilesAreRejected) {
@@ -246,7 +241,7 @@ TEST_F(CheckpointTest, WrongMagicVersionAndKindAreNamed) {
   EXPECT_THAT([&] { ActorPolicy::Load(Path("version.bin")); },
               ThrowsMessage<std::runtime_error>(HasSubstr("unsupported format version (expected 1, got 2)")));
   PendulumEnv env;
-  Td3Trainer trainer(&env, SmallConfig());
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
   EXPECT_THAT([&] { trainer.LoadCheckpoint(Path("policy.bin")); },
               ThrowsMessage<std::runtime_error>(
                   HasSubstr("has the wrong kind (expected a training checkpoint, got a policy file)")));
@@ -256,17 +251,17 @@ TEST_F(CheckpointTest, WrongMagicVersionAndKindAreNamed) {
 
 TEST_F(CheckpointTest, WrongShapeIsNamed) {
   PendulumEnv env;
-  Td3Trainer small(&env, SmallConfig());
+  OffPolicyTrainer small = test::MakeTd3Trainer(&env, SmallConfig());
   small.SaveCheckpoint(Path("small.ckpt"));
-  Td3Config wider = SmallConfig();
+  test::Td3Training wider = SmallConfig();
   wider.actor_hidden_sizes = {16};
-  Td3Trainer wide(&env, wider);
-  const Eigen::VectorXf before = wide.agent().actor().parameters();
+  OffPolicyTrainer wide = test::MakeTd3Trainer(&env, wider);
+  const Eigen::VectorXf before = test::Td3Of(wide).actor().parameters();
   EXPECT_THAT([&] { wide.LoadCheckpoint(Path("small.ckpt")); },
               ThrowsMessage<std::runtime_error>(AllOf(
-                  HasSubstr("Td3Trainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
+                  HasSubstr("OffPolicyTrainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
                   HasSubstr("actor [3, 8, 1] relu-tanh"), HasSubstr("expected 3, actor [3, 16, 1] relu-tanh"))));
-  EXPECT_EQ(wide.agent().actor().parameters(), before);
+  EXPECT_EQ(test::Td3Of(wide).actor().parameters(), before);
 
   SmallPolicy().Save(Path("policy.bin"));
   EXPECT_THAT([&] { ActorPolicy::Load(Path("policy.bin"), 5, 2); },
@@ -276,20 +271,20 @@ TEST_F(CheckpointTest, WrongShapeIsNamed) {
 
 TEST_F(CheckpointTest, DifferentConfigurationIsNamedButRunLengthMayChange) {
   PendulumEnv env;
-  Td3Trainer trainer(&env, SmallConfig());
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
   trainer.SaveCheckpoint(Path("run.ckpt"));
-  Td3Config other = SmallConfig();
+  test::Td3Training other = SmallConfig();
   other.batch_size = 32;
   other.discount = 0.98;
-  Td3Trainer mismatched(&env, other);
+  OffPolicyTrainer mismatched = test::MakeTd3Trainer(&env, other);
   EXPECT_THAT([&] { mismatched.LoadCheckpoint(Path("run.ckpt")); },
               ThrowsMessage<std::runtime_error>(HasSubstr(
                   "configuration differs from the trainer's: discount (expected 0.97999999999999998, got "
                   "0.98999999999999999), batch_size (expected 32, got 16)")));
-  Td3Config longer = SmallConfig();
+  test::Td3Training longer = SmallConfig();
   longer.episodes = 10;
   longer.max_env_steps = 5000;
-  Td3Trainer extended(&env, longer);
+  OffPolicyTrainer extended = test::MakeTd3Trainer(&env, longer);
   EXPECT_NO_THROW(extended.LoadCheckpoint(Path("run.ckpt")));
   EXPECT_EQ(extended.config().episodes, 10);
 }
@@ -314,13 +309,13 @@ TEST_F(CheckpointTest, WritesAreAtomic) {
 
 TEST_F(CheckpointTest, FailedLoadLeavesTrainerUnchanged) {
   PendulumEnv env;
-  Td3Trainer trainer(&env, SmallConfig());
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
   trainer.Train();
   trainer.SaveCheckpoint(Path("run.ckpt"));
   std::string bytes = ReadBytes(Path("run.ckpt"));
   bytes[bytes.size() / 2] ^= 1;
   WriteBytes(Path("damaged.ckpt"), bytes);
-  Td3Trainer fresh(&env, SmallConfig());
+  OffPolicyTrainer fresh = test::MakeTd3Trainer(&env, SmallConfig());
   EXPECT_THROW(fresh.LoadCheckpoint(Path("damaged.ckpt")), std::runtime_error);
   EXPECT_EQ(fresh.env_steps(), 0);
   EXPECT_EQ(fresh.replay_buffer().size(), 0);

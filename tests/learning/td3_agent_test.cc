@@ -10,6 +10,7 @@
 #include "learning/common/random_generator.h"
 #include "tests/test_utilities/allocation_counter.h"
 #include "tests/test_utilities/reference_mlp.h"
+#include "tests/test_utilities/td3_training.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -22,13 +23,17 @@ using ::testing::ThrowsMessage;
 // Action bounds [-1, 3]: center 1, half-range 2, so every scaling by the half-range shows.
 ActionBounds Bounds() { return ActionBounds(Eigen::VectorXf::Constant(1, -1.0f), Eigen::VectorXf::Constant(1, 3.0f)); }
 
-Td3Config TinyConfig(int batch_size = 4) {
-  Td3Config config;
+test::Td3Training TinyConfig(int batch_size = 4) {
+  test::Td3Training config;
   config.actor_hidden_sizes = {3};
   config.critic_hidden_sizes = {5};
   config.batch_size = batch_size;
   config.seed = 17;
   return config;
+}
+
+Td3Agent MakeAgent(int observation_size, const ActionBounds& bounds, const test::Td3Training& config) {
+  return Td3Agent(observation_size, bounds, config.td3(), config.seed, config.batch_size);
 }
 
 ReplayBatch RandomBatch(int batch_size, uint64_t seed) {
@@ -58,7 +63,7 @@ Eigen::MatrixXd Stack(const Eigen::MatrixXf& top, const Eigen::MatrixXd& bottom)
 // for some samples and critic 2 for others, the target actor biased towards the upper bound, and
 // noise draws that exceed the noise clip both ways.
 TEST(Td3Agent, CriticTargetMatchesHandComputation) {
-  Td3Agent agent(2, Bounds(), TinyConfig());
+  Td3Agent agent = MakeAgent(2, Bounds(), TinyConfig());
   Mlp& target_actor = agent.mutable_target_actor();
   target_actor.mutable_parameters().tail(1)[0] = 1.5f;  // output bias: tanh near 0.9, a near 2.8
   const ReplayBatch batch = RandomBatch(4, 3);
@@ -104,9 +109,9 @@ TEST(Td3Agent, CriticTargetMatchesHandComputation) {
 // mean((Q1(s, a) - y)^2) for the critic, and of -mean(Q1(s, center + h tanh-actor(s))) with the
 // just-updated critic for the actor.
 TEST(Td3Agent, UpdateUsesTheGradientsOfTheTd3Losses) {
-  Td3Config config = TinyConfig();
+  test::Td3Training config = TinyConfig();
   config.policy_delay = 1;
-  Td3Agent agent(2, Bounds(), config);
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
   Td3Agent before = agent;
   const ReplayBatch batch = RandomBatch(4, 5);
   RandomGenerator generator = agent.generator();
@@ -115,7 +120,7 @@ TEST(Td3Agent, UpdateUsesTheGradientsOfTheTd3Losses) {
   Eigen::MatrixXf y(1, 4);
   before.CalcCriticTarget(batch, eps, y);
 
-  const Td3Agent::UpdateResult result = agent.Update(batch);
+  const OffPolicyUpdateResult result = agent.Update(batch);
   ASSERT_TRUE(result.actor_updated);
 
   const Eigen::MatrixXd critic_input = Stack(batch.observation, batch.action.cast<double>());
@@ -151,16 +156,16 @@ TEST(Td3Agent, UpdateUsesTheGradientsOfTheTd3Losses) {
 }
 
 TEST(Td3Agent, ActorAndTargetsUpdateEveryPolicyDelayCriticUpdates) {
-  Td3Config config = TinyConfig();
+  test::Td3Training config = TinyConfig();
   config.policy_delay = 3;
-  Td3Agent agent(2, Bounds(), config);
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
   const ReplayBatch batch = RandomBatch(4, 9);
   for (int call = 1; call <= 7; ++call) {
     const Eigen::VectorXf actor = agent.actor().parameters();
     const Eigen::VectorXf critic = agent.critic1().parameters();
     const Eigen::VectorXf targets[3] = {agent.target_actor().parameters(), agent.target_critic1().parameters(),
                                         agent.target_critic2().parameters()};
-    const Td3Agent::UpdateResult result = agent.Update(batch);
+    const OffPolicyUpdateResult result = agent.Update(batch);
     const bool expect_actor = call % 3 == 0;
     EXPECT_EQ(result.actor_updated, expect_actor) << "call " << call;
     EXPECT_EQ(agent.actor().parameters() != actor, expect_actor) << "call " << call;
@@ -177,10 +182,10 @@ TEST(Td3Agent, ActorAndTargetsUpdateEveryPolicyDelayCriticUpdates) {
 
 // target <- tau * online + (1 - tau) * target, with the online networks after their update.
 TEST(Td3Agent, PolyakUpdateOfAllThreeTargets) {
-  Td3Config config = TinyConfig();
+  test::Td3Training config = TinyConfig();
   config.policy_delay = 1;
   config.tau = 0.25;  // large, so that an error in the formula cannot hide in rounding
-  Td3Agent agent(2, Bounds(), config);
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
   // Move the targets away from the online networks first.
   agent.mutable_target_actor().Initialize(1);
   agent.mutable_target_critic1().Initialize(2);
@@ -198,10 +203,10 @@ TEST(Td3Agent, PolyakUpdateOfAllThreeTargets) {
 }
 
 TEST(Td3Agent, SameSeedGivesBitIdenticalNetworks) {
-  Td3Config config = TinyConfig(16);
-  Td3Agent a(2, Bounds(), config), b(2, Bounds(), config);
+  test::Td3Training config = TinyConfig(16);
+  Td3Agent a = MakeAgent(2, Bounds(), config), b = MakeAgent(2, Bounds(), config);
   config.seed = 18;
-  Td3Agent c(2, Bounds(), config);
+  Td3Agent c = MakeAgent(2, Bounds(), config);
   for (int k = 0; k < 6; ++k) {
     const ReplayBatch batch = RandomBatch(16, 100 + k);
     a.Update(batch);
@@ -218,10 +223,10 @@ TEST(Td3Agent, SameSeedGivesBitIdenticalNetworks) {
 }
 
 TEST(Td3Agent, RepeatedUpdatesOnOneBatchReduceTheCriticLoss) {
-  Td3Config config = TinyConfig(8);
+  test::Td3Training config = TinyConfig(8);
   config.critic_learning_rate = 1e-2;
   config.policy_delay = 1000;
-  Td3Agent agent(2, Bounds(), config);
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
   const ReplayBatch batch = RandomBatch(8, 4);
   const float first = agent.Update(batch).critic_loss;
   float last = first;
@@ -230,8 +235,8 @@ TEST(Td3Agent, RepeatedUpdatesOnOneBatchReduceTheCriticLoss) {
 }
 
 TEST(Td3Agent, ExplorationNoiseIsScaledToTheHalfRangeAndClipped) {
-  Td3Config config = TinyConfig();
-  Td3Agent agent(2, Bounds(), config);
+  test::Td3Training config = TinyConfig();
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
   agent.mutable_actor().mutable_parameters().tail(4).setZero();  // output layer: tanh(0) = 0, a = center
   const Eigen::VectorXf observation = Eigen::VectorXf::Constant(2, 0.3f);
   Eigen::VectorXf action(1);
@@ -249,7 +254,7 @@ TEST(Td3Agent, ExplorationNoiseIsScaledToTheHalfRangeAndClipped) {
   EXPECT_NEAR(std::sqrt(sum_squares / kSamples), 0.2, 0.006);
 
   config.exploration_noise = 5.0;
-  Td3Agent noisy(2, Bounds(), config);
+  Td3Agent noisy = MakeAgent(2, Bounds(), config);
   float low = 1.0f, high = 1.0f;
   for (int i = 0; i < 1000; ++i) {
     noisy.CalcExplorationAction(observation, action);
@@ -261,7 +266,7 @@ TEST(Td3Agent, ExplorationNoiseIsScaledToTheHalfRangeAndClipped) {
 }
 
 TEST(Td3Agent, RandomActionsAreUniformOnTheBounds) {
-  Td3Agent agent(2, Bounds(), TinyConfig());
+  Td3Agent agent = MakeAgent(2, Bounds(), TinyConfig());
   Eigen::VectorXf action(1);
   double sum = 0.0, sum_squares = 0.0;
   constexpr int kSamples = 20000;
@@ -277,13 +282,13 @@ TEST(Td3Agent, RandomActionsAreUniformOnTheBounds) {
 }
 
 TEST(Td3Agent, RejectsMisuse) {
-  Td3Config config = TinyConfig();
+  test::Td3Training config = TinyConfig();
   config.noise_clip = -1.0;
-  EXPECT_THAT([&] { Td3Agent(2, Bounds(), config); },
+  EXPECT_THAT([&] { MakeAgent(2, Bounds(), config); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("noise_clip is invalid (expected a finite value >= 0, got -1)")));
-  EXPECT_THAT([] { Td3Agent(0, Bounds(), TinyConfig()); },
+  EXPECT_THAT([] { MakeAgent(0, Bounds(), TinyConfig()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("observation size must be positive (got 0)")));
-  Td3Agent agent(2, Bounds(), TinyConfig());
+  Td3Agent agent = MakeAgent(2, Bounds(), TinyConfig());
   EXPECT_THAT([&] { agent.Update(RandomBatch(5, 1)); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("batch has 5 transitions of observation size 2 and action size 1 "
                                                              "(expected 4, 2, 1)")));
@@ -294,9 +299,9 @@ TEST(Td3Agent, RejectsMisuse) {
 
 // Once constructed, the agent's acting and learning paths allocate nothing.
 TEST(Td3Agent, ActingAndUpdatingAllocateNothing) {
-  Td3Config config;
+  test::Td3Training config;
   config.batch_size = 32;
-  Td3Agent agent(3, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)), config);
+  Td3Agent agent = MakeAgent(3, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)), config);
   ReplayBatch batch(3, 1, 32);
   batch.observation.setRandom();
   batch.next_observation.setRandom();

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include "tests/test_utilities/td3_training.h"
+
 #include "learning/environments/pendulum_env.h"
 #include "learning/td3/td3_config.h"
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -16,7 +18,7 @@ namespace {
 // 48 missed), so the bar holds with a wide margin whatever the rounding of the build; the run
 // takes under a second in Release and about a minute under the sanitizers.
 TEST(SlowTd3Pendulum, ReachesMinus600Within9000Steps) {
-  Td3Config config;
+  test::Td3Training config;
   config.actor_hidden_sizes = {64, 64};
   config.critic_hidden_sizes = {64, 64};
   config.batch_size = 32;
@@ -30,7 +32,7 @@ TEST(SlowTd3Pendulum, ReachesMinus600Within9000Steps) {
   config.seed = 0;
   PendulumEnv environment;
   PendulumEnv evaluation_environment;
-  Td3Trainer trainer(&environment, config, &evaluation_environment);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&environment, config, &evaluation_environment);
   trainer.Train();
   ASSERT_TRUE(trainer.has_best());
   EXPECT_GT(trainer.best_evaluation_return(), -600.0);

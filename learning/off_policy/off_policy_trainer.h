@@ -7,12 +7,12 @@
 
 #include <Eigen/Core>
 
-#include "learning/networks/actor_policy.h"
 #include "learning/common/checkpoint.h"
 #include "learning/environments/environment.h"
+#include "learning/networks/actor_policy.h"
+#include "learning/off_policy/off_policy_algorithm.h"
+#include "learning/off_policy/off_policy_config.h"
 #include "learning/replay/replay_buffer.h"
-#include "learning/td3/td3_agent.h"
-#include "learning/td3/td3_config.h"
 
 namespace rcdpr::learning {
 
@@ -29,7 +29,7 @@ struct EpisodeReport {
 
 // One evaluation of the noise-free actor, one episode per evaluation seed: the undiscounted return
 // (the sum of the episode's rewards, what the best actor is chosen by) and the discounted return
-// sum_k discount^k r_k from the episode's first step (what TD3's critics estimate).
+// sum_k discount^k r_k from the episode's first step (what the critics estimate).
 struct EvaluationReport {
   int64_t env_steps = 0;
   int episodes_completed = 0;
@@ -40,9 +40,9 @@ struct EvaluationReport {
   bool is_best = false;  // the best mean return so far (the best actor was just updated)
 };
 
-// Hooks called by Td3Trainer::Train; each returns false to stop training after it. Both run at an
-// episode boundary, where SaveCheckpoint captures a state that resumes exactly.
-struct Td3TrainerCallbacks {
+// Hooks called by OffPolicyTrainer::Train; each returns false to stop training after it. Both run
+// at an episode boundary, where SaveCheckpoint captures a state that resumes exactly.
+struct OffPolicyCallbacks {
   std::function<bool(const EpisodeReport&)> on_episode;
   std::function<bool(const EvaluationReport&)> on_evaluation;
 };
@@ -54,12 +54,12 @@ struct TrainingSummary {
   bool stopped_by_callback = false;
 };
 
-// The TD3 training loop of the reference main.py over any Environment, reusable for the pendulum
-// known-answer check and the four rCDPR agents of Table I:
+// The off-policy training loop of the TD3 authors' main.py over any Environment and any
+// OffPolicyAlgorithm (TD3 for the pendulum's known answer and the four rCDPR agents of Table I):
 //   - episode k is reset with seed EpisodeSeed(config.seed, k);
 //   - the first config.warmup_steps environment steps take uniformly random actions and do no
-//     updates; afterwards actions are the agent's Gaussian exploration and each step is followed by
-//     config.updates_per_step Td3Agent::Update calls on minibatches from the replay buffer;
+//     updates; afterwards actions are the algorithm's exploration and each step is followed by
+//     config.updates_per_step Update calls on minibatches from the replay buffer;
 //   - transitions store not_done = 0 only for a true termination (a truncation bootstraps);
 //   - after the episode that reaches each multiple of config.evaluation_period_steps, the noise-free
 //     actor is evaluated on config.evaluation_seeds; the best actor so far is kept;
@@ -69,20 +69,23 @@ struct TrainingSummary {
 // the step limit is reached ends there). Calling Train again continues where it stopped (after a
 // callback stopped it, or after LoadCheckpoint into a trainer configured with larger limits).
 //
-// Checkpoints hold everything that determines the continuation (networks, optimisers, replay
-// buffer, generators, counters, best actor, configuration), so train(N) + save + load + train(M)
-// gives bit-identical networks to train(N + M). Environments must be fully determined by
-// Reset(seed). Training episodes allocate nothing once running (an evaluation allocates its report).
-class Td3Trainer {
+// Checkpoints hold everything that determines the continuation (the algorithm's state, the replay
+// buffer, generators, counters, best actor, the algorithm's and the loop's settings), so train(N) +
+// save + load + train(M) gives bit-identical networks to train(N + M). Environments must be fully
+// determined by Reset(seed). Training episodes allocate nothing once running (an evaluation
+// allocates its report).
+class OffPolicyTrainer {
  public:
   // `environment` (and `evaluation_environment`, which defaults to `environment`) must outlive the
-  // trainer; both must have the same sizes and bounds.
-  Td3Trainer(Environment* environment, const Td3Config& config, Environment* evaluation_environment = nullptr);
+  // trainer; both must have the same sizes and bounds. Validates `config`; `make_algorithm` builds
+  // the algorithm for the environment's sizes (and validates its own settings).
+  OffPolicyTrainer(Environment* environment, OffPolicyAlgorithmFactory make_algorithm, const OffPolicyConfig& config,
+                   Environment* evaluation_environment = nullptr);
 
   // Seed of training episode `episode` of a run seeded with `seed`.
   static uint64_t EpisodeSeed(uint64_t seed, int episode);
 
-  TrainingSummary Train(const Td3TrainerCallbacks& callbacks = {});
+  TrainingSummary Train(const OffPolicyCallbacks& callbacks = {});
 
   // Evaluates the current noise-free actor on config.evaluation_seeds (is_best is left false). Does
   // not change the training state.
@@ -96,19 +99,20 @@ class Td3Trainer {
   void SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata = {}) const;
   // Restores a checkpoint written by SaveCheckpoint and returns its metadata. The file must match
   // this trainer: observation size, action bounds and network shapes ("wrong shape" otherwise) and
-  // every configuration field except the run length (episodes, max_env_steps), which keeps this
-  // trainer's values so that a run can be extended. Throws std::runtime_error naming the file and
-  // the problem; on failure the trainer is unchanged.
+  // every setting of the algorithm and of the loop except the run length (episodes,
+  // max_env_steps), which keeps this trainer's values so that a run can be extended. Throws
+  // std::runtime_error naming the file and the problem; on failure the trainer is unchanged.
   CheckpointMetadata LoadCheckpoint(const std::string& path);
-  // The configuration stored in a training checkpoint, to build a matching trainer.
-  static Td3Config ReadCheckpointConfig(const std::string& path);
+  // The settings stored in a training checkpoint: the algorithm's hyperparameters, then the
+  // loop's (OffPolicyConfig) fields.
+  static ConfigFields ReadCheckpointFields(const std::string& path);
 
   // The current actor, and the actor of the best evaluation so far (the current one if none yet).
   ActorPolicy MakePolicy(const CheckpointMetadata& metadata = {}) const;
   ActorPolicy MakeBestPolicy(const CheckpointMetadata& metadata = {}) const;
 
-  const Td3Config& config() const { return config_; }
-  const Td3Agent& agent() const { return agent_; }
+  const OffPolicyConfig& config() const { return config_; }
+  const OffPolicyAlgorithm& algorithm() const { return *algorithm_; }
   const ReplayBuffer& replay_buffer() const { return replay_buffer_; }
   int64_t env_steps() const { return env_steps_; }
   int episodes_completed() const { return episodes_completed_; }
@@ -121,10 +125,14 @@ class Td3Trainer {
   bool Finished() const;
   void CheckFinite(const Eigen::VectorXd& observation, double reward, const char* when) const;
 
+  // The algorithm's and the loop's settings, as checkpoints hold them.
+  ConfigFields SettingsFields() const;
+
   Environment* environment_;
   Environment* evaluation_environment_;
-  Td3Config config_;
-  Td3Agent agent_;
+  OffPolicyConfig config_;
+  OffPolicyAlgorithmFactory make_algorithm_;
+  std::unique_ptr<OffPolicyAlgorithm> algorithm_;
   ReplayBuffer replay_buffer_;
   ReplayBatch batch_;
 

@@ -1,5 +1,6 @@
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -13,7 +14,8 @@
 namespace rcdpr::learning {
 namespace {
 
-// Streams of RandomGenerator::DeriveSeed(config.seed, stream) used by the trainer (the agent uses 1-4).
+// Streams of RandomGenerator::DeriveSeed(config.seed, stream) used by the trainer (algorithms use
+// 1-4: TD3's networks and noise).
 constexpr uint64_t kReplayStream = 5;
 constexpr uint64_t kEpisodeStream = 6;
 
@@ -25,8 +27,26 @@ ActionBounds BoundsOf(const Environment& environment) {
 }
 
 Environment* CheckedEnvironment(Environment* environment) {
-  if (environment == nullptr) throw std::invalid_argument("Td3Trainer::Td3Trainer: environment is null");
+  if (environment == nullptr) throw std::invalid_argument("OffPolicyTrainer::OffPolicyTrainer: environment is null");
   return environment;
+}
+
+const OffPolicyConfig& Validated(const OffPolicyConfig& config) {
+  config.Validate();
+  return config;
+}
+
+std::unique_ptr<OffPolicyAlgorithm> MakeAlgorithm(const OffPolicyAlgorithmFactory& make, const Environment& environment,
+                                                  const OffPolicyConfig& config) {
+  if (!make) throw std::invalid_argument("OffPolicyTrainer::OffPolicyTrainer: no algorithm factory");
+  std::unique_ptr<OffPolicyAlgorithm> algorithm = make(environment.observation_size(), BoundsOf(environment), config);
+  if (algorithm == nullptr || algorithm->observation_size() != environment.observation_size() ||
+      algorithm->action_bounds().low() != BoundsOf(environment).low() ||
+      algorithm->action_bounds().high() != BoundsOf(environment).high()) {
+    throw std::invalid_argument("OffPolicyTrainer::OffPolicyTrainer: the algorithm factory made no algorithm of the "
+                                "environment's observation size and action bounds");
+  }
+  return algorithm;
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
@@ -37,31 +57,23 @@ std::string Describe(double value) { return std::to_string(value); }
 
 // What the trainer writes before the configuration, so that a mismatched file is reported as such
 // before anything else is compared.
-void WriteShapes(const Td3Agent& agent, BinaryWriter* writer) {
-  writer->WriteU64(static_cast<uint64_t>(agent.observation_size()));
-  writer->WriteFloats(agent.action_bounds().low().data(), agent.action_size());
-  writer->WriteFloats(agent.action_bounds().high().data(), agent.action_size());
-  writer->WriteString(agent.actor().DescribeShape());
-  writer->WriteString(agent.critic1().DescribeShape());
+void WriteShapes(const OffPolicyAlgorithm& algorithm, BinaryWriter* writer) {
+  writer->WriteU64(static_cast<uint64_t>(algorithm.observation_size()));
+  writer->WriteFloats(algorithm.action_bounds().low().data(), algorithm.action_size());
+  writer->WriteFloats(algorithm.action_bounds().high().data(), algorithm.action_size());
+  writer->WriteString(algorithm.actor().DescribeShape());
+  writer->WriteString(algorithm.DescribeCriticShape());
 }
 
-std::vector<std::pair<std::string, std::string>> ReadConfigFields(BinaryReader* reader) {
+ConfigFields ReadConfigFields(BinaryReader* reader) {
   const uint64_t count = reader->ReadU64("configuration field count");
-  std::vector<std::pair<std::string, std::string>> fields;
+  ConfigFields fields;
   for (uint64_t i = 0; i < count; ++i) {
     std::string name = reader->ReadString("configuration field name");
     std::string value = reader->ReadString("configuration field value");
     fields.emplace_back(std::move(name), std::move(value));
   }
   return fields;
-}
-
-Td3Config ParseConfig(BinaryReader* reader) {
-  try {
-    return Td3Config::FromFields(ReadConfigFields(reader));
-  } catch (const std::invalid_argument& error) {
-    reader->Fail(std::string("corrupt configuration: ") + error.what());
-  }
 }
 
 void SkipShapes(BinaryReader* reader) {
@@ -74,16 +86,18 @@ void SkipShapes(BinaryReader* reader) {
 
 }  // namespace
 
-Td3Trainer::Td3Trainer(Environment* environment, const Td3Config& config, Environment* evaluation_environment)
+OffPolicyTrainer::OffPolicyTrainer(Environment* environment, OffPolicyAlgorithmFactory make_algorithm,
+                                   const OffPolicyConfig& config, Environment* evaluation_environment)
     : environment_(CheckedEnvironment(environment)),
       evaluation_environment_(evaluation_environment == nullptr ? environment : evaluation_environment),
-      config_(config),
-      agent_(environment->observation_size(), BoundsOf(*environment), config),
+      config_(Validated(config)),
+      make_algorithm_(std::move(make_algorithm)),
+      algorithm_(MakeAlgorithm(make_algorithm_, *environment, config)),
       replay_buffer_(environment->observation_size(), environment->action_size(), config.buffer_capacity,
                      RandomGenerator::DeriveSeed(config.seed, kReplayStream)),
       batch_(environment->observation_size(), environment->action_size(), config.batch_size),
       next_evaluation_step_(config.evaluation_period_steps),
-      best_actor_parameters_(agent_.actor().parameters()),
+      best_actor_parameters_(algorithm_->actor().parameters()),
       observation_(Eigen::VectorXf::Zero(environment->observation_size())),
       next_observation_(Eigen::VectorXf::Zero(environment->observation_size())),
       action_(Eigen::VectorXf::Zero(environment->action_size())),
@@ -91,20 +105,20 @@ Td3Trainer::Td3Trainer(Environment* environment, const Td3Config& config, Enviro
   const Environment& evaluation = *evaluation_environment_;
   if (evaluation.observation_size() != environment->observation_size() ||
       evaluation.action_low() != environment->action_low() || evaluation.action_high() != environment->action_high()) {
-    throw std::invalid_argument("Td3Trainer::Td3Trainer: the evaluation environment differs from the training "
+    throw std::invalid_argument("OffPolicyTrainer::OffPolicyTrainer: the evaluation environment differs from the training "
                                 "environment (expected the same observation size and action bounds)");
   }
 }
 
-uint64_t Td3Trainer::EpisodeSeed(uint64_t seed, int episode) {
+uint64_t OffPolicyTrainer::EpisodeSeed(uint64_t seed, int episode) {
   return RandomGenerator::DeriveSeed(RandomGenerator::DeriveSeed(seed, kEpisodeStream), static_cast<uint64_t>(episode));
 }
 
-bool Td3Trainer::Finished() const {
+bool OffPolicyTrainer::Finished() const {
   return episodes_completed_ >= config_.episodes || (config_.max_env_steps > 0 && env_steps_ >= config_.max_env_steps);
 }
 
-TrainingSummary Td3Trainer::Train(const Td3TrainerCallbacks& callbacks) {
+TrainingSummary OffPolicyTrainer::Train(const OffPolicyCallbacks& callbacks) {
   const auto start = std::chrono::steady_clock::now();
   TrainingSummary summary;
   while (!summary.stopped_by_callback) {
@@ -127,7 +141,7 @@ TrainingSummary Td3Trainer::Train(const Td3TrainerCallbacks& callbacks) {
   return summary;
 }
 
-EpisodeReport Td3Trainer::RunEpisode() {
+EpisodeReport OffPolicyTrainer::RunEpisode() {
   const auto start = std::chrono::steady_clock::now();
   EpisodeReport report;
   report.episode = episodes_completed_;
@@ -138,9 +152,9 @@ EpisodeReport Td3Trainer::RunEpisode() {
   while (true) {
     const bool warmup = env_steps_ < config_.warmup_steps;
     if (warmup) {
-      agent_.CalcRandomAction(action_);
+      algorithm_->CalcRandomAction(action_);
     } else {
-      agent_.CalcExplorationAction(observation_, action_);
+      algorithm_->CalcExplorationAction(observation_, action_);
       report.warmup = false;
     }
     action_double_ = action_.cast<double>();
@@ -154,12 +168,12 @@ EpisodeReport Td3Trainer::RunEpisode() {
     if (!warmup) {
       for (int u = 0; u < config_.updates_per_step; ++u) {
         replay_buffer_.Sample(&batch_);
-        const Td3Agent::UpdateResult result = agent_.Update(batch_);
+        const OffPolicyUpdateResult result = algorithm_->Update(batch_);
         const bool finite = std::isfinite(result.critic_loss) && (!result.actor_updated || std::isfinite(result.actor_loss));
         if (!finite) {
-          throw std::runtime_error("Td3Trainer::Train: non-finite loss at environment step " + std::to_string(env_steps_) +
-                                   " (episode " + std::to_string(episodes_completed_) + ", critic update " +
-                                   std::to_string(agent_.num_critic_updates()) + ": critic loss " +
+          throw std::runtime_error("OffPolicyTrainer::Train: non-finite loss at environment step " +
+                                   std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) +
+                                   ", update " + std::to_string(algorithm_->num_updates()) + ": critic loss " +
                                    Describe(result.critic_loss) + ", actor loss " +
                                    (result.actor_updated ? Describe(result.actor_loss) : std::string("not computed")) +
                                    ")");
@@ -176,32 +190,32 @@ EpisodeReport Td3Trainer::RunEpisode() {
   return report;
 }
 
-void Td3Trainer::CheckFinite(const Eigen::VectorXd& observation, double reward, const char* when) const {
+void OffPolicyTrainer::CheckFinite(const Eigen::VectorXd& observation, double reward, const char* when) const {
   for (Eigen::Index i = 0; i < observation.size(); ++i) {
     if (!std::isfinite(observation[i])) {
-      throw std::runtime_error("Td3Trainer::Train: non-finite observation " + std::string(when) + " environment step " +
+      throw std::runtime_error("OffPolicyTrainer::Train: non-finite observation " + std::string(when) + " environment step " +
                                std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) +
                                ", entry " + std::to_string(i) + " is " + Describe(observation[i]) + ")");
     }
   }
   if (!std::isfinite(reward)) {
-    throw std::runtime_error("Td3Trainer::Train: non-finite reward at environment step " + std::to_string(env_steps_) +
+    throw std::runtime_error("OffPolicyTrainer::Train: non-finite reward at environment step " + std::to_string(env_steps_) +
                              " (episode " + std::to_string(episodes_completed_) + ", got " + Describe(reward) + ")");
   }
 }
 
-EvaluationReport Td3Trainer::EvaluateAndKeepBest() {
+EvaluationReport OffPolicyTrainer::EvaluateAndKeepBest() {
   EvaluationReport evaluation = Evaluate();
   if (!has_best_ || evaluation.mean_return > best_evaluation_return_) {
     has_best_ = true;
     best_evaluation_return_ = evaluation.mean_return;
-    best_actor_parameters_ = agent_.actor().parameters();
+    best_actor_parameters_ = algorithm_->actor().parameters();
     evaluation.is_best = true;
   }
   return evaluation;
 }
 
-EvaluationReport Td3Trainer::Evaluate() {
+EvaluationReport OffPolicyTrainer::Evaluate() {
   EvaluationReport report;
   report.env_steps = env_steps_;
   report.episodes_completed = episodes_completed_;
@@ -210,17 +224,17 @@ EvaluationReport Td3Trainer::Evaluate() {
     observation_ = first.cast<float>();
     double episode_return = 0.0, discounted_return = 0.0, weight = 1.0;
     while (true) {
-      agent_.CalcAction(observation_, action_);
+      algorithm_->CalcAction(observation_, action_);
       action_double_ = action_.cast<double>();
       const StepResult& step = evaluation_environment_->Step(action_double_);
       if (!step.observation.allFinite() || !std::isfinite(step.reward)) {
-        throw std::runtime_error("Td3Trainer::Evaluate: non-finite observation or reward in the evaluation episode "
+        throw std::runtime_error("OffPolicyTrainer::Evaluate: non-finite observation or reward in the evaluation episode "
                                  "with seed " + std::to_string(seed) + " (after " + std::to_string(env_steps_) +
                                  " training steps)");
       }
       episode_return += step.reward;
       discounted_return += weight * step.reward;
-      weight *= config_.discount;
+      weight *= algorithm_->discount();
       observation_ = step.observation.cast<float>();
       if (step.terminated || step.truncated) break;
     }
@@ -236,16 +250,16 @@ EvaluationReport Td3Trainer::Evaluate() {
   return report;
 }
 
-void Td3Trainer::SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata) const {
+void OffPolicyTrainer::SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata) const {
   BinaryWriter writer;
-  WriteShapes(agent_, &writer);
-  const auto fields = config_.ToFields();
+  WriteShapes(*algorithm_, &writer);
+  const ConfigFields fields = SettingsFields();
   writer.WriteU64(fields.size());
   for (const auto& [name, value] : fields) {
     writer.WriteString(name);
     writer.WriteString(value);
   }
-  agent_.WriteTo(&writer);
+  algorithm_->WriteTo(&writer);
   replay_buffer_.WriteTo(&writer);
   writer.WriteI64(env_steps_);
   writer.WriteI64(episodes_completed_);
@@ -254,11 +268,18 @@ void Td3Trainer::SaveCheckpoint(const std::string& path, const CheckpointMetadat
   writer.WriteF64(best_evaluation_return_);
   writer.WriteFloats(best_actor_parameters_.data(), best_actor_parameters_.size());
   metadata.WriteTo(&writer);
-  WriteCheckpointFile(path, CheckpointKind::kTraining, writer.bytes(), "Td3Trainer::SaveCheckpoint");
+  WriteCheckpointFile(path, CheckpointKind::kTraining, writer.bytes(), "OffPolicyTrainer::SaveCheckpoint");
 }
 
-CheckpointMetadata Td3Trainer::LoadCheckpoint(const std::string& path) {
-  const std::string caller = "Td3Trainer::LoadCheckpoint";
+ConfigFields OffPolicyTrainer::SettingsFields() const {
+  ConfigFields fields = algorithm_->HyperparameterFields();
+  const ConfigFields loop = config_.ToFields();
+  fields.insert(fields.end(), loop.begin(), loop.end());
+  return fields;
+}
+
+CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
+  const std::string caller = "OffPolicyTrainer::LoadCheckpoint";
   BinaryReader reader(ReadCheckpointFile(path, CheckpointKind::kTraining, caller), caller + ": file '" + path + "'");
 
   const uint64_t observation_size = reader.ReadU64("observation size");
@@ -266,29 +287,39 @@ CheckpointMetadata Td3Trainer::LoadCheckpoint(const std::string& path) {
   const Eigen::VectorXf high = reader.ReadFloatVector("action high");
   const std::string actor_shape = reader.ReadString("actor shape");
   const std::string critic_shape = reader.ReadString("critic shape");
-  if (observation_size != static_cast<uint64_t>(agent_.observation_size()) || low.size() != agent_.action_size() ||
-      actor_shape != agent_.actor().DescribeShape() || critic_shape != agent_.critic1().DescribeShape()) {
+  const OffPolicyAlgorithm& own = *algorithm_;
+  if (observation_size != static_cast<uint64_t>(own.observation_size()) || low.size() != own.action_size() ||
+      actor_shape != own.actor().DescribeShape() || critic_shape != own.DescribeCriticShape()) {
     reader.Fail("wrong shape: the checkpoint has observation size " + std::to_string(observation_size) + ", actor " +
-                actor_shape + ", critics " + critic_shape + " (expected " + std::to_string(agent_.observation_size()) +
-                ", actor " + agent_.actor().DescribeShape() + ", critics " + agent_.critic1().DescribeShape() + ")");
+                actor_shape + ", critics " + critic_shape + " (expected " + std::to_string(own.observation_size()) +
+                ", actor " + own.actor().DescribeShape() + ", critics " + own.DescribeCriticShape() + ")");
   }
-  if (low != agent_.action_bounds().low() || high != agent_.action_bounds().high()) {
+  if (low != own.action_bounds().low() || high != own.action_bounds().high()) {
     reader.Fail("the checkpoint's action bounds differ from the environment's");
   }
 
-  const Td3Config stored = ParseConfig(&reader);
-  const auto stored_fields = stored.ToFields();
-  const auto own_fields = config_.ToFields();
+  const ConfigFields stored_fields = ReadConfigFields(&reader);
+  const ConfigFields own_fields = SettingsFields();
   std::string differences;
-  for (size_t i = 0; i < own_fields.size(); ++i) {
-    if (IsRunLengthField(own_fields[i].first) || own_fields[i].second == stored_fields[i].second) continue;
-    differences += (differences.empty() ? "" : ", ") + own_fields[i].first + " (expected " + own_fields[i].second +
-                   ", got " + stored_fields[i].second + ")";
+  for (const auto& [name, value] : own_fields) {
+    if (IsRunLengthField(name)) continue;
+    const auto stored = std::find_if(stored_fields.begin(), stored_fields.end(),
+                                     [&name = name](const auto& field) { return field.first == name; });
+    if (stored == stored_fields.end()) {
+      differences += (differences.empty() ? "" : ", ") + name + " (expected " + value + ", got none)";
+    } else if (stored->second != value) {
+      differences += (differences.empty() ? "" : ", ") + name + " (expected " + value + ", got " + stored->second + ")";
+    }
+  }
+  for (const auto& [name, value] : stored_fields) {
+    const bool known = std::any_of(own_fields.begin(), own_fields.end(),
+                                   [&name = name](const auto& field) { return field.first == name; });
+    if (!known) differences += (differences.empty() ? "" : ", ") + name + " (not a setting of this trainer)";
   }
   if (!differences.empty()) reader.Fail("configuration differs from the trainer's: " + differences);
 
-  Td3Agent agent(agent_.observation_size(), agent_.action_bounds(), config_);
-  agent.ReadFrom(&reader);
+  std::unique_ptr<OffPolicyAlgorithm> algorithm = make_algorithm_(own.observation_size(), own.action_bounds(), config_);
+  algorithm->ReadFrom(&reader);
   ReplayBuffer replay_buffer(replay_buffer_.observation_size(), replay_buffer_.action_size(),
                              replay_buffer_.capacity(), 0);
   replay_buffer.ReadFrom(&reader);
@@ -297,7 +328,7 @@ CheckpointMetadata Td3Trainer::LoadCheckpoint(const std::string& path) {
   const int64_t next_evaluation_step = reader.ReadI64("next evaluation step");
   const bool has_best = reader.ReadBool("best actor flag");
   const double best_evaluation_return = reader.ReadF64("best evaluation return");
-  Eigen::VectorXf best_actor_parameters(agent_.actor().num_parameters());
+  Eigen::VectorXf best_actor_parameters(own.actor().num_parameters());
   reader.ReadFloats("best actor parameters", best_actor_parameters.data(), best_actor_parameters.size());
   CheckpointMetadata metadata = CheckpointMetadata::ReadFrom(&reader);
   reader.ExpectEnd();
@@ -305,7 +336,7 @@ CheckpointMetadata Td3Trainer::LoadCheckpoint(const std::string& path) {
     reader.Fail("corrupt payload: negative or oversized counters");
   }
 
-  agent_ = std::move(agent);
+  algorithm_ = std::move(algorithm);
   replay_buffer_ = std::move(replay_buffer);
   env_steps_ = env_steps;
   episodes_completed_ = static_cast<int>(episodes_completed);
@@ -316,22 +347,22 @@ CheckpointMetadata Td3Trainer::LoadCheckpoint(const std::string& path) {
   return metadata;
 }
 
-Td3Config Td3Trainer::ReadCheckpointConfig(const std::string& path) {
-  const std::string caller = "Td3Trainer::ReadCheckpointConfig";
+ConfigFields OffPolicyTrainer::ReadCheckpointFields(const std::string& path) {
+  const std::string caller = "OffPolicyTrainer::ReadCheckpointFields";
   BinaryReader reader(ReadCheckpointFile(path, CheckpointKind::kTraining, caller), caller + ": file '" + path + "'");
   SkipShapes(&reader);
-  return ParseConfig(&reader);
+  return ReadConfigFields(&reader);
 }
 
-ActorPolicy Td3Trainer::MakePolicy(const CheckpointMetadata& metadata) const {
-  return ActorPolicy(agent_.actor(), agent_.action_bounds(), metadata);
+ActorPolicy OffPolicyTrainer::MakePolicy(const CheckpointMetadata& metadata) const {
+  return ActorPolicy(algorithm_->actor(), algorithm_->action_bounds(), metadata);
 }
 
-ActorPolicy Td3Trainer::MakeBestPolicy(const CheckpointMetadata& metadata) const {
+ActorPolicy OffPolicyTrainer::MakeBestPolicy(const CheckpointMetadata& metadata) const {
   if (!has_best_) return MakePolicy(metadata);
-  Mlp actor = agent_.actor();
+  Mlp actor = algorithm_->actor();
   actor.mutable_parameters() = best_actor_parameters_;
-  return ActorPolicy(std::move(actor), agent_.action_bounds(), metadata);
+  return ActorPolicy(std::move(actor), algorithm_->action_bounds(), metadata);
 }
 
 }  // namespace rcdpr::learning

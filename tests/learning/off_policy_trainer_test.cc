@@ -1,4 +1,4 @@
-#include "learning/td3/td3_trainer.h"
+#include "learning/off_policy/off_policy_trainer.h"
 
 #include <unistd.h>
 
@@ -14,19 +14,22 @@
 
 #include "learning/environments/pendulum_env.h"
 #include "tests/test_utilities/allocation_counter.h"
+#include "tests/test_utilities/line_environment.h"
+#include "tests/test_utilities/td3_training.h"
 
 namespace rcdpr::learning {
 namespace {
 
 using test::AllocationCounter;
+using test::LineEnv;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 namespace fs = std::filesystem;
 
 // Small networks and batches so that hundreds of updates take milliseconds.
-Td3Config SmallConfig() {
-  Td3Config config;
+test::Td3Training SmallConfig() {
+  test::Td3Training config;
   config.actor_hidden_sizes = {16, 16};
   config.critic_hidden_sizes = {16, 16};
   config.batch_size = 32;
@@ -39,105 +42,67 @@ Td3Config SmallConfig() {
   return config;
 }
 
-// A one-dimensional test MDP: x' = x + a, reward -x^2 (or a poisoned value), terminated when
-// |x| > 5, truncated after `length` steps; records the reset seeds. Observation [x, step].
-class LineEnv final : public Environment {
- public:
-  explicit LineEnv(int length) : Environment(2, Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)), length_(length) {}
 
-  std::vector<uint64_t> seeds;
-  int poison_step = -1;  // global step whose reward (or observation) is poisoned
-  bool poison_observation = false;
-  double poison_value = std::numeric_limits<double>::quiet_NaN();
-  double drift = 0.0;    // added to x each step
-
- private:
-  void DoReset(uint64_t seed, Eigen::Ref<Eigen::VectorXd> observation) override {
-    seeds.push_back(seed);
-    x_ = 0.0;
-    step_ = 0;
-    observation << x_, 0.0;
-  }
-  void DoStep(const Eigen::Ref<const Eigen::VectorXd>& action, StepResult* result) override {
-    x_ += action[0] + drift;
-    ++step_;
-    ++global_step_;
-    result->observation << x_, static_cast<double>(step_);
-    result->reward = -x_ * x_;
-    if (global_step_ == poison_step) {
-      if (poison_observation) result->observation[1] = poison_value;
-      else result->reward = poison_value;
-    }
-    result->terminated = std::abs(x_) > 5.0;
-    result->truncated = step_ >= length_;
-  }
-
-  int length_;
-  double x_ = 0.0;
-  int step_ = 0;
-  int global_step_ = 0;
-};
-
-TEST(Td3Trainer, WarmupThenOneUpdatePerStep) {
+TEST(OffPolicyTrainer, WarmupThenOneUpdatePerStep) {
   PendulumEnv env;
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.episodes = 2;
   config.warmup_steps = 400;
-  Td3Trainer trainer(&env, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   std::vector<EpisodeReport> episodes;
   trainer.Train({[&](const EpisodeReport& report) { episodes.push_back(report); return true; }, nullptr});
   EXPECT_EQ(trainer.env_steps(), 400);
-  EXPECT_EQ(trainer.agent().num_critic_updates(), 0);
+  EXPECT_EQ(test::Td3Of(trainer).num_critic_updates(), 0);
   ASSERT_EQ(episodes.size(), 2u);
   EXPECT_TRUE(episodes[1].warmup);
 
-  Td3Config more = config;
+  test::Td3Training more = config;
   more.episodes = 3;
   more.updates_per_step = 2;
-  Td3Trainer longer(&env, more);
+  OffPolicyTrainer longer = test::MakeTd3Trainer(&env, more);
   longer.Train();
   EXPECT_EQ(longer.env_steps(), 600);
-  EXPECT_EQ(longer.agent().num_critic_updates(), 400);
-  EXPECT_EQ(longer.agent().num_actor_updates(), 200);
+  EXPECT_EQ(test::Td3Of(longer).num_critic_updates(), 400);
+  EXPECT_EQ(test::Td3Of(longer).num_actor_updates(), 200);
 }
 
-TEST(Td3Trainer, EpisodesUseDerivedSeedsAndReportProgress) {
+TEST(OffPolicyTrainer, EpisodesUseDerivedSeedsAndReportProgress) {
   LineEnv env(10);
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.warmup_steps = 20;
   config.episodes = 5;
   config.evaluation_period_steps = 0;
-  Td3Trainer trainer(&env, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   std::vector<EpisodeReport> episodes;
   trainer.Train({[&](const EpisodeReport& report) { episodes.push_back(report); return true; }, nullptr});
   ASSERT_EQ(env.seeds.size(), 5u);
   std::set<uint64_t> distinct(env.seeds.begin(), env.seeds.end());
   EXPECT_EQ(distinct.size(), 5u);
   for (int k = 0; k < 5; ++k) {
-    EXPECT_EQ(env.seeds[k], Td3Trainer::EpisodeSeed(7, k));
+    EXPECT_EQ(env.seeds[k], OffPolicyTrainer::EpisodeSeed(7, k));
     EXPECT_EQ(episodes[k].episode, k);
     EXPECT_EQ(episodes[k].episode_steps, 10);
     EXPECT_EQ(episodes[k].env_steps, 10 * (k + 1));
     EXPECT_EQ(episodes[k].warmup, k < 2);
     EXPECT_GT(episodes[k].steps_per_second, 0.0);
   }
-  EXPECT_NE(Td3Trainer::EpisodeSeed(7, 0), Td3Trainer::EpisodeSeed(8, 0));
+  EXPECT_NE(OffPolicyTrainer::EpisodeSeed(7, 0), OffPolicyTrainer::EpisodeSeed(8, 0));
 }
 
 // Truncation bootstraps (not_done = 1), termination does not (not_done = 0).
-TEST(Td3Trainer, StoresNotDoneOnlyForTermination) {
+TEST(OffPolicyTrainer, StoresNotDoneOnlyForTermination) {
   LineEnv truncating(6);
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.episodes = 3;
   config.evaluation_period_steps = 0;
-  Td3Trainer trainer(&truncating, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&truncating, config);
   trainer.Train();
   EXPECT_EQ(trainer.replay_buffer().size(), 18);
   EXPECT_EQ(trainer.replay_buffer().not_dones().leftCols(18).minCoeff(), 1.0f);
 
   LineEnv terminating(1000);
   terminating.drift = 1.5;  // x grows by 0.5 to 2.5 per step: past 5 within 11 steps
-  Td3Trainer other(&terminating, config);
+  OffPolicyTrainer other = test::MakeTd3Trainer(&terminating, config);
   other.Train();
   const ReplayBuffer& buffer = other.replay_buffer();
   int terminal = 0;
@@ -149,32 +114,32 @@ TEST(Td3Trainer, StoresNotDoneOnlyForTermination) {
   EXPECT_EQ(terminal, 3);
 }
 
-TEST(Td3Trainer, StopsAtTheStepLimitAndOnCallbackRequest) {
+TEST(OffPolicyTrainer, StopsAtTheStepLimitAndOnCallbackRequest) {
   LineEnv env(10);
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.max_env_steps = 25;
   config.episodes = 100;
   config.evaluation_period_steps = 0;
-  Td3Trainer trainer(&env, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   const TrainingSummary summary = trainer.Train();
   EXPECT_EQ(summary.env_steps, 25);
   EXPECT_EQ(summary.episodes_completed, 3);  // the third one cut at its 5th step
   EXPECT_FALSE(summary.stopped_by_callback);
 
-  Td3Trainer stopped(&env, SmallConfig());
+  OffPolicyTrainer stopped = test::MakeTd3Trainer(&env, SmallConfig());
   const TrainingSummary early = stopped.Train({[](const EpisodeReport& report) { return report.episode < 1; }, nullptr});
   EXPECT_TRUE(early.stopped_by_callback);
   EXPECT_EQ(early.episodes_completed, 2);
 }
 
-TEST(Td3Trainer, EvaluatesPeriodicallyAndKeepsTheBestActor) {
+TEST(OffPolicyTrainer, EvaluatesPeriodicallyAndKeepsTheBestActor) {
   PendulumEnv env;
-  Td3Trainer trainer(&env, SmallConfig());
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
   std::vector<EvaluationReport> evaluations;
   std::vector<Eigen::VectorXf> best_actors;
   trainer.Train({nullptr, [&](const EvaluationReport& report) {
                    evaluations.push_back(report);
-                   if (report.is_best) best_actors.push_back(trainer.agent().actor().parameters());
+                   if (report.is_best) best_actors.push_back(test::Td3Of(trainer).actor().parameters());
                    return true;
                  }});
   ASSERT_EQ(evaluations.size(), 2u);  // after 400 and 800 steps
@@ -187,10 +152,10 @@ TEST(Td3Trainer, EvaluatesPeriodicallyAndKeepsTheBestActor) {
   EXPECT_EQ(trainer.best_evaluation_return(), std::max(evaluations[0].mean_return, evaluations[1].mean_return));
   EXPECT_EQ(trainer.MakeBestPolicy().actor().parameters(), best_actors.back());
   // Evaluation is deterministic and leaves the training state alone.
-  const auto generator = trainer.agent().generator().state();
+  const auto generator = test::Td3Of(trainer).generator().state();
   const EvaluationReport again = trainer.Evaluate();
   EXPECT_EQ(again.returns, trainer.Evaluate().returns);
-  EXPECT_EQ(trainer.agent().generator().state(), generator);
+  EXPECT_EQ(test::Td3Of(trainer).generator().state(), generator);
   EXPECT_EQ(again.mean_return, evaluations[1].mean_return);
 }
 
@@ -214,11 +179,11 @@ class CountingRewardEnv final : public Environment {
   int step_ = 0;
 };
 
-TEST(Td3Trainer, EvaluationsReportTheDiscountedReturnToo) {
+TEST(OffPolicyTrainer, EvaluationsReportTheDiscountedReturnToo) {
   CountingRewardEnv env;
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.discount = 0.5;
-  Td3Trainer trainer(&env, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   const EvaluationReport report = trainer.Evaluate();
   ASSERT_EQ(report.discounted_returns.size(), 2u);
   EXPECT_EQ(report.returns[0], 6.0);                       // 1 + 2 + 3
@@ -226,18 +191,18 @@ TEST(Td3Trainer, EvaluationsReportTheDiscountedReturnToo) {
   EXPECT_EQ(report.mean_discounted_return, 2.75);
 }
 
-TEST(Td3Trainer, AFinalEvaluationCanBecomeTheBest) {
+TEST(OffPolicyTrainer, AFinalEvaluationCanBecomeTheBest) {
   PendulumEnv env;
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.evaluation_period_steps = 0;  // no periodic evaluations: the first one is the best so far
-  Td3Trainer trainer(&env, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   trainer.Train();
   ASSERT_FALSE(trainer.has_best());
   const EvaluationReport first = trainer.EvaluateAndKeepBest();
   EXPECT_TRUE(first.is_best);
   EXPECT_TRUE(trainer.has_best());
   EXPECT_EQ(trainer.best_evaluation_return(), first.mean_return);
-  EXPECT_EQ(trainer.MakeBestPolicy().actor().parameters(), trainer.agent().actor().parameters());
+  EXPECT_EQ(trainer.MakeBestPolicy().actor().parameters(), test::Td3Of(trainer).actor().parameters());
   // The same actor again is not better than itself.
   EXPECT_FALSE(trainer.EvaluateAndKeepBest().is_best);
   // Evaluate alone never changes the best.
@@ -247,14 +212,14 @@ TEST(Td3Trainer, AFinalEvaluationCanBecomeTheBest) {
 }
 
 // train(N + M) == train(N), save, load into a fresh trainer, train(M): bit for bit.
-TEST(Td3Trainer, ResumedTrainingIsBitIdentical) {
+TEST(OffPolicyTrainer, ResumedTrainingIsBitIdentical) {
   const fs::path path = fs::temp_directory_path() / ("rcdpr_resume_test_" + std::to_string(::getpid()) + ".ckpt");
   PendulumEnv straight_env;
-  Td3Trainer straight(&straight_env, SmallConfig());
+  OffPolicyTrainer straight = test::MakeTd3Trainer(&straight_env, SmallConfig());
   straight.Train();
 
   PendulumEnv first_env;
-  Td3Trainer first(&first_env, SmallConfig());
+  OffPolicyTrainer first = test::MakeTd3Trainer(&first_env, SmallConfig());
   first.Train({[&](const EpisodeReport& report) {
                  if (report.episode == 1) first.SaveCheckpoint(path.string());
                  return report.episode < 1;
@@ -263,40 +228,40 @@ TEST(Td3Trainer, ResumedTrainingIsBitIdentical) {
   ASSERT_EQ(first.episodes_completed(), 2);
 
   PendulumEnv second_env;
-  Td3Trainer second(&second_env, SmallConfig());
+  OffPolicyTrainer second = test::MakeTd3Trainer(&second_env, SmallConfig());
   second.LoadCheckpoint(path.string());
   second.Train();
   fs::remove(path);
 
   EXPECT_EQ(second.env_steps(), straight.env_steps());
-  EXPECT_EQ(second.agent().actor().parameters(), straight.agent().actor().parameters());
-  EXPECT_EQ(second.agent().critic1().parameters(), straight.agent().critic1().parameters());
-  EXPECT_EQ(second.agent().critic2().parameters(), straight.agent().critic2().parameters());
-  EXPECT_EQ(second.agent().target_actor().parameters(), straight.agent().target_actor().parameters());
-  EXPECT_EQ(second.agent().target_critic1().parameters(), straight.agent().target_critic1().parameters());
+  EXPECT_EQ(test::Td3Of(second).actor().parameters(), test::Td3Of(straight).actor().parameters());
+  EXPECT_EQ(test::Td3Of(second).critic1().parameters(), test::Td3Of(straight).critic1().parameters());
+  EXPECT_EQ(test::Td3Of(second).critic2().parameters(), test::Td3Of(straight).critic2().parameters());
+  EXPECT_EQ(test::Td3Of(second).target_actor().parameters(), test::Td3Of(straight).target_actor().parameters());
+  EXPECT_EQ(test::Td3Of(second).target_critic1().parameters(), test::Td3Of(straight).target_critic1().parameters());
   EXPECT_EQ(second.replay_buffer().observations(), straight.replay_buffer().observations());
   EXPECT_EQ(second.best_evaluation_return(), straight.best_evaluation_return());
   EXPECT_EQ(second.MakeBestPolicy().actor().parameters(), straight.MakeBestPolicy().actor().parameters());
 }
 
-TEST(Td3Trainer, NonFiniteValuesStopTrainingNamingStepAndQuantity) {
-  Td3Config config = SmallConfig();
+TEST(OffPolicyTrainer, NonFiniteValuesStopTrainingNamingStepAndQuantity) {
+  test::Td3Training config = SmallConfig();
   config.warmup_steps = 5;
   config.evaluation_period_steps = 0;
   {
     LineEnv env(10);
     env.poison_step = 7;
-    Td3Trainer trainer(&env, config);
+    OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
     EXPECT_THAT([&] { trainer.Train(); },
                 ThrowsMessage<std::runtime_error>(HasSubstr(
-                    "Td3Trainer::Train: non-finite reward at environment step 7 (episode 0, got nan)")));
+                    "OffPolicyTrainer::Train: non-finite reward at environment step 7 (episode 0, got nan)")));
   }
   {
     LineEnv env(10);
     env.poison_step = 13;
     env.poison_observation = true;
     env.poison_value = std::numeric_limits<double>::infinity();
-    Td3Trainer trainer(&env, config);
+    OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
     EXPECT_THAT([&] { trainer.Train(); },
                 ThrowsMessage<std::runtime_error>(HasSubstr(
                     "non-finite observation at environment step 13 (episode 1, entry 1 is inf)")));
@@ -306,28 +271,28 @@ TEST(Td3Trainer, NonFiniteValuesStopTrainingNamingStepAndQuantity) {
     LineEnv env(10);
     env.poison_step = 3;
     env.poison_value = -3e38;
-    Td3Trainer trainer(&env, config);
+    OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
     EXPECT_THAT([&] { trainer.Train(); },
                 ThrowsMessage<std::runtime_error>(HasSubstr("non-finite loss at environment step")));
   }
 }
 
-TEST(Td3Trainer, RejectsMismatchedEvaluationEnvironment) {
+TEST(OffPolicyTrainer, RejectsMismatchedEvaluationEnvironment) {
   PendulumEnv pendulum;
   LineEnv line(5);
-  EXPECT_THAT([&] { Td3Trainer(&pendulum, SmallConfig(), &line); },
+  EXPECT_THAT([&] { test::MakeTd3Trainer(&pendulum, SmallConfig(), &line); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("the evaluation environment differs")));
-  EXPECT_THAT([] { Td3Trainer(nullptr, SmallConfig()); },
+  EXPECT_THAT([] { test::MakeTd3Trainer(nullptr, SmallConfig()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("environment is null")));
 }
 
 // Once running, training episodes (acting, stepping, storing, sampling, updating) allocate nothing.
-TEST(Td3Trainer, SteadyStateTrainingAllocatesNothing) {
+TEST(OffPolicyTrainer, SteadyStateTrainingAllocatesNothing) {
   PendulumEnv env;
-  Td3Config config = SmallConfig();
+  test::Td3Training config = SmallConfig();
   config.evaluation_period_steps = 0;
   config.warmup_steps = 200;
-  Td3Trainer trainer(&env, config);
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   std::unique_ptr<AllocationCounter> counter;
   int64_t allocations = -1;
   trainer.Train({[&](const EpisodeReport& report) {
