@@ -17,6 +17,7 @@ rcdpr_add_library(systems
     framework/leaf_system.cc
     framework/output_port.cc
     framework/periodic_event.cc
+    framework/port_base.cc
     framework/prerequisites.cc
     framework/random_generator.cc
     framework/split_mix64.cc
@@ -58,6 +59,7 @@ rcdpr_add_library(systems
     framework/leaf_system.h
     framework/output_port.h
     framework/periodic_event.h
+    framework/port_base.h
     framework/port_type.h
     framework/prerequisites.h
     framework/random_generator.h

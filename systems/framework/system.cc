@@ -112,56 +112,36 @@ std::string System::GraphvizOutputEndpoint(const std::string& id, int port) cons
   return id + ":y" + std::to_string(port);
 }
 
-const InputPort& System::AddInputPort(std::string name, int size) {
-  if (size < 0) {
-    throw std::invalid_argument("System::AddInputPort: input port '" + name + "' of system '" + name_ +
-                                "' must have size >= 0, got " + std::to_string(size));
+template <class Port>
+const Port& System::AddPort(std::vector<std::unique_ptr<Port>>* ports, const char* caller, const char* kind,
+                            std::string name, int size, bool abstract, std::shared_ptr<const AbstractValue> model) {
+  const std::string port = std::string(kind) + " port '" + name + "' of system '" + name_ + "'";
+  if (size < 0) throw std::invalid_argument(std::string(caller) + ": " + port + " must have size >= 0, got " + std::to_string(size));
+  if (abstract && model == nullptr) throw std::invalid_argument(std::string(caller) + ": " + port + " needs a model value");
+  for (const auto& existing : *ports) {
+    if (existing->get_name() == name) {
+      throw std::invalid_argument("System::Add" + std::string(kind[0] == 'i' ? "Input" : "Output") + "Port: system '" +
+                                  name_ + "' already has an " + kind + " port '" + name + "'");
+    }
   }
-  return AddInputPortOfType(std::move(name), size, nullptr);
+  ports->push_back(std::make_unique<Port>(this, static_cast<int>(ports->size()), std::move(name), size, std::move(model)));
+  return *ports->back();
+}
+
+const InputPort& System::AddInputPort(std::string name, int size) {
+  return AddPort(&input_ports_, "System::AddInputPort", "input", std::move(name), size, false, nullptr);
 }
 
 const InputPort& System::AddAbstractInputPort(std::string name, std::shared_ptr<const AbstractValue> model) {
-  if (model == nullptr) {
-    throw std::invalid_argument("System::AddAbstractInputPort: input port '" + name + "' of system '" + name_ +
-                                "' needs a model value");
-  }
-  return AddInputPortOfType(std::move(name), 0, std::move(model));
-}
-
-const InputPort& System::AddInputPortOfType(std::string name, int size, std::shared_ptr<const AbstractValue> model) {
-  for (const auto& port : input_ports_) {
-    if (port->get_name() == name) {
-      throw std::invalid_argument("System::AddInputPort: system '" + name_ + "' already has an input port '" + name + "'");
-    }
-  }
-  input_ports_.push_back(std::make_unique<InputPort>(this, num_input_ports(), std::move(name), size, std::move(model)));
-  return *input_ports_.back();
+  return AddPort(&input_ports_, "System::AddAbstractInputPort", "input", std::move(name), 0, true, std::move(model));
 }
 
 const OutputPort& System::AddOutputPort(std::string name, int size) {
-  if (size < 0) {
-    throw std::invalid_argument("System::AddOutputPort: output port '" + name + "' of system '" + name_ +
-                                "' must have size >= 0, got " + std::to_string(size));
-  }
-  return AddOutputPortOfType(std::move(name), size, nullptr);
+  return AddPort(&output_ports_, "System::AddOutputPort", "output", std::move(name), size, false, nullptr);
 }
 
 const OutputPort& System::AddAbstractOutputPort(std::string name, std::shared_ptr<const AbstractValue> model) {
-  if (model == nullptr) {
-    throw std::invalid_argument("System::AddAbstractOutputPort: output port '" + name + "' of system '" + name_ +
-                                "' needs a model value");
-  }
-  return AddOutputPortOfType(std::move(name), 0, std::move(model));
-}
-
-const OutputPort& System::AddOutputPortOfType(std::string name, int size, std::shared_ptr<const AbstractValue> model) {
-  for (const auto& port : output_ports_) {
-    if (port->get_name() == name) {
-      throw std::invalid_argument("System::AddOutputPort: system '" + name_ + "' already has an output port '" + name + "'");
-    }
-  }
-  output_ports_.push_back(std::make_unique<OutputPort>(this, num_output_ports(), std::move(name), size, std::move(model)));
-  return *output_ports_.back();
+  return AddPort(&output_ports_, "System::AddAbstractOutputPort", "output", std::move(name), 0, true, std::move(model));
 }
 
 }  // namespace rcdpr::systems
