@@ -57,98 +57,89 @@ std::vector<PolicyBlock::ActionOutput> ActionOutputsOf(Agent agent) {
   throw std::logic_error("ActionOutputsOf: unhandled agent");
 }
 
-CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpec spec) {
-  const auto& robot = config.robot;
-  const std::string agent = AgentName(spec.agent);
-  const bool learns_sliders = spec.agent == Agent::kEndToEnd || spec.agent == Agent::kSlider;
-  const bool learns_tensions = spec.agent != Agent::kSlider;
+namespace {
+
+bool LearnsSliders(Agent agent) { return agent == Agent::kEndToEnd || agent == Agent::kSlider; }
+bool LearnsTensions(Agent agent) { return agent != Agent::kSlider; }
+
+// The blocks of the closed loop that `spec.agent` does not learn (taken from `spec`); its own
+// slots stay empty, to be fed by the action.
+ControllerBlocks FixedBlocks(CdprEnvironmentSpec* spec) {
   ControllerBlocks blocks;
-  if (spec.agent == Agent::kTau) {
+  if (spec->agent == Agent::kTau) {
     blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
     blocks.slider->set_name("fixed_sliders");
-  } else if (spec.agent == Agent::kTension) {
-    if (spec.slider_block == nullptr) throw std::invalid_argument("MakeCdprEnvironment: agent 'tension' needs a slider block");
-    blocks.slider = std::move(spec.slider_block);
+  } else if (spec->agent == Agent::kTension) {
+    if (spec->slider_block == nullptr) {
+      throw std::invalid_argument("MakeCdprEnvironment: agent 'tension' needs a slider block");
+    }
+    blocks.slider = std::move(spec->slider_block);
   }
-  if (spec.agent == Agent::kSlider) {
-    if (spec.tension_block == nullptr || spec.prior_block == nullptr) {
+  if (spec->agent == Agent::kSlider) {
+    if (spec->tension_block == nullptr || spec->prior_block == nullptr) {
       throw std::invalid_argument("MakeCdprEnvironment: agent 'slider' needs a tension block and a prior block");
     }
-    blocks.tension = std::move(spec.tension_block);
+    blocks.tension = std::move(spec->tension_block);
   }
-  ClosedLoopOptions options;
-  options.measurement_noise = spec.measurement_noise;
-  options.log = false;
-  auto loop = std::make_shared<ClosedLoop>(config, std::move(blocks), options);
+  return blocks;
+}
 
-  diagrams::DiagramBuilder builder;
-  const diagrams::Diagram* closed_loop = builder.AddSystem(loop->ReleaseDiagram());
-  auto signal = [closed_loop](const std::string& name) -> const systems::OutputPort& {
-    return closed_loop->GetOutputPort(name);
-  };
-  auto* observation = builder.AddSystem<ObservationBlock>(
-      loop->model(), MakeObservationScaling(robot, config.trajectory.peak_speed_m_per_s, spec.scales));
-  for (int i = 0; i < observation->num_input_ports(); ++i) {
-    builder.Connect(signal(observation->get_input_port(i).get_name()), observation->get_input_port(i));
+// Connects each input of `block` to the closed loop's output of the same name, but `skipped`.
+void ConnectByName(const diagrams::Diagram& closed_loop, const System& block, diagrams::DiagramBuilder* builder,
+                   const std::string& skipped = "") {
+  for (int i = 0; i < block.num_input_ports(); ++i) {
+    const systems::InputPort& input = block.get_input_port(i);
+    if (input.get_name() != skipped) builder->Connect(closed_loop.GetOutputPort(input.get_name()), input);
   }
-  RewardScales scales;
-  scales.position_error_m = spec.scales.position_error_scale_m;
-  scales.velocity_error_m_per_s = spec.scales.velocity_error_scale_m_per_s;
-  scales.tension_range_n = robot.tension_max_n - robot.tension_min_n;
-  scales.slider_travel_m = std::max(robot.slider_max_m - robot.slider_min_m, 1e-9);
-  scales.orientation_error_rad = spec.pose_error.orientation_error_rad;
-  scales.angular_velocity_error_rad_per_s = spec.pose_error.angular_velocity_error_rad_per_s;
-  auto* reward = builder.AddSystem<RewardBlock>(RewardOf(spec.agent), spec.weights, scales, robot.tension_min_n);
-  for (int i = 0; i < reward->num_input_ports(); ++i) {
-    const auto& input = reward->get_input_port(i);
-    if (input.get_name() == "slider_prior") continue;
-    builder.Connect(signal(input.get_name()), input);
-  }
-  if (spec.agent == Agent::kSlider) {
-    System* prior = builder.AddSystem(std::move(spec.prior_block));
-    builder.Connect(signal("desired_pose"), prior->GetInputPort("desired_pose"));
-    builder.Connect(prior->get_output_port(0), reward->GetInputPort("slider_prior"));
-  }
+}
 
-  // Action bounds: the rail travel for sliders, the tension limits for tensions (in a_t's order).
-  Eigen::VectorXd low, high;
-  auto append = [&low, &high](double lower, double upper) {
-    const Eigen::Index n = low.size();
-    low.conservativeResize(n + 4);
-    high.conservativeResize(n + 4);
-    low.tail(4).setConstant(lower);
-    high.tail(4).setConstant(upper);
+// The action bounds in a_t's order: the rail travel for sliders, the tension limits for tensions.
+void CalcActionBounds(Agent agent, const CdprParameters& robot, Eigen::VectorXd* low, Eigen::VectorXd* high) {
+  const auto append = [low, high](double lower, double upper) {
+    const Eigen::Index n = low->size();
+    low->conservativeResize(n + 4);
+    high->conservativeResize(n + 4);
+    low->tail(4).setConstant(lower);
+    high->tail(4).setConstant(upper);
   };
-  if (learns_sliders) append(robot.slider_min_m, robot.slider_max_m);
-  if (learns_tensions) append(robot.tension_min_n, robot.tension_max_n);
-  // The action reaches the closed loop through a hold sampled at each control instant, exactly as
-  // a periodic controller block's output does: updates due at the same instant (the slider clamp)
-  // still see the previous action, so a trained policy deployed as a PolicyBlock reproduces its
-  // training rollouts bit for bit.
-  auto* hold = builder.AddNamedSystem(
-      "action_hold", std::make_unique<systems::ZeroOrderHold>(config.simulation.control_period_s, 0.5 * (low + high)));
-  builder.ExportInput(hold->get_input_port(0), "action");
-  if (learns_sliders && learns_tensions) {
-    auto* split = builder.AddNamedSystem("action_split", std::make_unique<systems::Demultiplexer>(std::vector<int>{4, 4}));
-    builder.Connect(*hold, *split);
-    builder.Connect(split->get_output_port(0), closed_loop->GetInputPort("slider_command"));
-    builder.Connect(split->get_output_port(1), closed_loop->GetInputPort("tension_command"));
+  if (LearnsSliders(agent)) append(robot.slider_min_m, robot.slider_max_m);
+  if (LearnsTensions(agent)) append(robot.tension_min_n, robot.tension_max_n);
+}
+
+// The input "action" and its path to the agent's slots of the closed loop. It reaches them through
+// a hold sampled at each control instant, exactly as a periodic controller block's output does:
+// updates due at the same instant (the slider clamp) still see the previous action, so a trained
+// policy deployed as a PolicyBlock reproduces its training rollouts bit for bit.
+void AddActionInput(Agent agent, double control_period_s, const Eigen::VectorXd& initial_action,
+                    const diagrams::Diagram& closed_loop, diagrams::DiagramBuilder* builder) {
+  auto* hold = builder->AddNamedSystem("action_hold",
+                                       std::make_unique<systems::ZeroOrderHold>(control_period_s, initial_action));
+  builder->ExportInput(hold->get_input_port(0), "action");
+  if (LearnsSliders(agent) && LearnsTensions(agent)) {
+    auto* split =
+        builder->AddNamedSystem("action_split", std::make_unique<systems::Demultiplexer>(std::vector<int>{4, 4}));
+    builder->Connect(*hold, *split);
+    builder->Connect(split->get_output_port(0), closed_loop.GetInputPort("slider_command"));
+    builder->Connect(split->get_output_port(1), closed_loop.GetInputPort("tension_command"));
   } else {
-    builder.Connect(hold->get_output_port(0),
-                    closed_loop->GetInputPort(learns_sliders ? "slider_command" : "tension_command"));
+    builder->Connect(hold->get_output_port(0),
+                     closed_loop.GetInputPort(LearnsSliders(agent) ? "slider_command" : "tension_command"));
   }
-  builder.ExportOutput(observation->get_output_port(0), "observation");
-  builder.ExportOutput(reward->get_output_port(0), "reward");
-  auto environment = builder.Build("environment_" + agent);
+}
 
+// The episode's hooks: reset (the reference of the seed, the initial sliders), termination (the
+// platform outside the frame, the position error above the bound, a non-finite pose), truncation
+// when the reference ends, the termination reward, and the tracking statistics after each step.
+learning::DiagramEnv::Hooks MakeEpisodeHooks(const CdprConfig& config, const CdprEnvironmentSpec& spec,
+                                             std::shared_ptr<ClosedLoop> loop, const diagrams::Diagram* closed_loop,
+                                             std::shared_ptr<EpisodeTracking> tracking) {
   const double period_s = config.simulation.control_period_s;
-  const double side_m = robot.frame_side_m;
+  const double side_m = config.robot.frame_side_m;
   const double max_error_m = spec.max_position_error_m;
-  auto tracking = std::make_shared<EpisodeTracking>();
-  learning::DiagramEnv::Hooks hooks;
   // Resolved once: the hooks run every step.
   const systems::OutputPort* pose_port = &closed_loop->GetOutputPort("pose");
   const systems::OutputPort* desired_port = &closed_loop->GetOutputPort("desired_pose");
+  learning::DiagramEnv::Hooks hooks;
   hooks.reset = [loop, closed_loop, tracking, period_s, initial = spec.initial_sliders, on_reset = spec.on_reset](
                     const diagrams::Diagram& environment, systems::Context* root, std::uint64_t seed) {
     tracking->squared_error_sum_m2 = 0.0;
@@ -194,8 +185,43 @@ CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpe
     tracking->lifetime_squared_orientation_error_sum_rad2 += squared_orientation_error;
     ++tracking->lifetime_steps;
   };
-  return {std::make_unique<learning::DiagramEnv>(std::move(environment), period_s, config.simulation.integrator, low, high,
-                                       std::move(hooks)),
+  return hooks;
+}
+
+}  // namespace
+
+CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpec spec) {
+  const CdprParameters& robot = config.robot;
+  ClosedLoopOptions options;
+  options.measurement_noise = spec.measurement_noise;
+  options.log = false;
+  auto loop = std::make_shared<ClosedLoop>(config, FixedBlocks(&spec), options);
+
+  diagrams::DiagramBuilder builder;
+  const diagrams::Diagram* closed_loop = builder.AddSystem(loop->ReleaseDiagram());
+  auto* observation = builder.AddSystem<ObservationBlock>(
+      loop->model(), MakeObservationScaling(robot, config.trajectory.peak_speed_m_per_s, spec.scales));
+  ConnectByName(*closed_loop, *observation, &builder);
+  auto* reward = builder.AddSystem<RewardBlock>(RewardOf(spec.agent), spec.weights,
+                                                MakeRewardScales(robot, spec.scales, spec.pose_error),
+                                                robot.tension_min_n);
+  ConnectByName(*closed_loop, *reward, &builder, "slider_prior");
+  if (spec.agent == Agent::kSlider) {
+    System* prior = builder.AddSystem(std::move(spec.prior_block));
+    builder.Connect(closed_loop->GetOutputPort("desired_pose"), prior->GetInputPort("desired_pose"));
+    builder.Connect(prior->get_output_port(0), reward->GetInputPort("slider_prior"));
+  }
+  Eigen::VectorXd low, high;
+  CalcActionBounds(spec.agent, robot, &low, &high);
+  AddActionInput(spec.agent, config.simulation.control_period_s, 0.5 * (low + high), *closed_loop, &builder);
+  builder.ExportOutput(observation->get_output_port(0), "observation");
+  builder.ExportOutput(reward->get_output_port(0), "reward");
+  auto environment = builder.Build("environment_" + AgentName(spec.agent));
+
+  auto tracking = std::make_shared<EpisodeTracking>();
+  learning::DiagramEnv::Hooks hooks = MakeEpisodeHooks(config, spec, loop, closed_loop, tracking);
+  return {std::make_unique<learning::DiagramEnv>(std::move(environment), config.simulation.control_period_s,
+                                                 config.simulation.integrator, low, high, std::move(hooks)),
           tracking};
 }
 

@@ -1,14 +1,16 @@
 #include "cdpr/learning/reward.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace rcdpr::cdpr {
 
 double CalcReward(RewardKind kind, const RewardWeights& w, const RewardScales& s, const RewardInputs& in) {
-  const double orientation = s.orientation_error_rad > 0.0 ? in.orientation_error_rad / s.orientation_error_rad : 0.0;
-  const double angular_velocity = s.angular_velocity_error_rad_per_s > 0.0
-                                      ? in.angular_velocity_error_rad_per_s / s.angular_velocity_error_rad_per_s
+  const PoseErrorScales& pose = s.pose_error;
+  const double orientation = pose.orientation_error_rad > 0.0 ? in.orientation_error_rad / pose.orientation_error_rad : 0.0;
+  const double angular_velocity = pose.angular_velocity_error_rad_per_s > 0.0
+                                      ? in.angular_velocity_error_rad_per_s / pose.angular_velocity_error_rad_per_s
                                       : 0.0;
   const double position = std::hypot(in.position_error_m.norm() / s.position_error_m, orientation);
   const double velocity = std::hypot(in.velocity_error_m_per_s.norm() / s.velocity_error_m_per_s, angular_velocity);
@@ -25,6 +27,17 @@ double CalcReward(RewardKind kind, const RewardWeights& w, const RewardScales& s
              w.w2 * (1.0 - in.kappa) - w.w3 * (1.0 - in.lambda);
   }
   throw std::logic_error("CalcReward: unhandled reward kind");
+}
+
+RewardScales MakeRewardScales(const CdprParameters& robot, const ObservationScales& observation,
+                              const PoseErrorScales& pose_error) {
+  RewardScales scales;
+  scales.position_error_m = observation.position_error_scale_m;
+  scales.velocity_error_m_per_s = observation.velocity_error_scale_m_per_s;
+  scales.tension_range_n = robot.tension_max_n - robot.tension_min_n;
+  scales.slider_travel_m = std::max(robot.slider_max_m - robot.slider_min_m, 1e-9);
+  scales.pose_error = pose_error;
+  return scales;
 }
 
 }  // namespace rcdpr::cdpr

@@ -4,6 +4,9 @@
 
 #include <Eigen/Core>
 
+#include "cdpr/learning/observation.h"
+#include "cdpr/model/cdpr_parameters.h"
+
 namespace rcdpr::cdpr {
 
 // Which reward of Section V-VI an agent learns from.
@@ -25,16 +28,6 @@ struct RewardWeights {
   double w5 = 0.1;
 };
 
-struct RewardScales {
-  double position_error_m = 0.01;
-  double velocity_error_m_per_s = 0.05;
-  double tension_range_n = 1.5;
-  double slider_travel_m = 0.57;
-  // The orientation's part of e_x and e_x' (PoseErrorScales); 0: x and y only.
-  double orientation_error_rad = 0.0;
-  double angular_velocity_error_rad_per_s = 0.0;
-};
-
 // How e_x and e_x' of eqs. (8), (9) and (11) read the pose x_e = [x, y, phi] of eq. (2): with
 // scales > 0 the whole pose error, |e_x| = |((x_d, y_d) - (x, y)) / s_p, (phi_d - phi) / s_phi|
 // (and e_x' likewise with the angular velocity), so that the platform's orientation is part of the
@@ -43,6 +36,14 @@ struct RewardScales {
 struct PoseErrorScales {
   double orientation_error_rad = 0.0;
   double angular_velocity_error_rad_per_s = 0.0;
+};
+
+struct RewardScales {
+  double position_error_m = 0.01;
+  double velocity_error_m_per_s = 0.05;
+  double tension_range_n = 1.5;
+  double slider_travel_m = 0.57;
+  PoseErrorScales pose_error;  // the orientation's part of e_x and e_x'
 };
 
 // What the rewards are computed from, at the end of a control step (true state).
@@ -66,5 +67,10 @@ struct RewardInputs {
 // (eqs. (9) and (11) coincide; their agents differ in what moves the sliders), with the scalings
 // above; |e_x| and |e_x'| include the orientation when its scales are > 0 (PoseErrorScales).
 double CalcReward(RewardKind kind, const RewardWeights& weights, const RewardScales& scales, const RewardInputs& in);
+
+// The scales of a robot's rewards: the observation's error scales, the robot's tension range and
+// slider travel, and the pose term's.
+RewardScales MakeRewardScales(const CdprParameters& robot, const ObservationScales& observation,
+                              const PoseErrorScales& pose_error);
 
 }  // namespace rcdpr::cdpr

@@ -61,8 +61,8 @@ TEST(Reward, EquationsEightToElevenByHand) {
 TEST(Reward, ThePoseErrorIncludesTheOrientationWhenScaled) {
   RewardWeights w{1.0, 0.5, 0.25, 0.0, 0.0};
   RewardScales s;
-  s.orientation_error_rad = 0.02;
-  s.angular_velocity_error_rad_per_s = 0.1;
+  s.pose_error.orientation_error_rad = 0.02;
+  s.pose_error.angular_velocity_error_rad_per_s = 0.1;
   RewardInputs in;
   in.position_error_m << 0.003, 0.004;
   in.velocity_error_m_per_s << 0.025, 0.0;
