@@ -19,147 +19,234 @@
 #include "systems/math/constants.h"
 
 namespace rcdpr::experiments {
-std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& spec,
-                       const std::function<void(const std::string& line)>& report) {
-  using cdpr::Agent;
-  if (!spec.slider_policy.empty() && spec.agent != Agent::kTension) {
-    throw std::invalid_argument("TrainAgent: a slider policy goes with the tension agent");
-  }
-  const std::string agent_name = cdpr::AgentName(spec.agent);
-  const AgentTrainingConfig& settings = config.learning.For(spec.agent, spec.slider_policy.empty());
-  learning::OffPolicyConfig loop = settings.loop;
-  loop.seed = spec.seed;
-  if (spec.episodes) loop.episodes = *spec.episodes;
-  cdpr::CdprEnvironment training = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
-  cdpr::CdprEnvironment evaluation = MakeAgentEnvironment(config, spec.agent, spec.slider_policy);
-  learning::OffPolicyTrainer trainer(training.env.get(), learning::Td3Agent::Factory(settings.td3), loop,
-                                     evaluation.env.get());
-  const std::filesystem::path directory = spec.out_dir;
-  const std::string setting = FormatSettingFields(TrainingFields(config, spec.agent, spec.slider_policy));
-  TrainingRecord record;
-  if (!spec.resume.empty()) {
-    const learning::CheckpointMetadata stored = trainer.LoadCheckpoint(spec.resume);
-    const auto recorded = stored.strings.find(kTrainingSettingKey);
-    if (recorded == stored.strings.end()) {
-      throw std::runtime_error(spec.resume +
-                               ": records no training setting (written before checkpoints did), so it "
-                               "cannot be checked against this configuration; start a new run");
-    }
-    const std::string differences =
-        DescribeSettingDifferences(ParseSettingFields(recorded->second), ParseSettingFields(setting));
-    if (!differences.empty()) {
-      throw std::runtime_error(spec.resume + ": trained with another configuration (" + differences + ")");
-    }
-    try {
-      record.RestoreFrom(stored);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(spec.resume + ": " + e.what());
-    }
-  }
+namespace {
 
-  const TrainingFolder folder(spec.out_dir, spec.resume, spec.overwrite);
-  learning::CheckpointMetadata metadata;
-  metadata.strings["agent"] = agent_name;
-  metadata.strings["config"] = spec.config_path;
-  metadata.strings["seed"] = std::to_string(spec.seed);
-  metadata.strings["slider_policy"] = spec.slider_policy;
-  RecordDeploymentFields(config, &metadata);
-  cdpr::PolicyBlock::StoreScaling(
-      cdpr::MakeObservationScaling(config.cdpr.robot, config.cdpr.trajectory.peak_speed_m_per_s,
-                                       config.learning.scales),
-      &metadata);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto path = [&](const char* name) { return (directory / name).string(); };
-  auto save = [&] {
-    learning::CheckpointMetadata checkpoint_metadata = metadata;
-    checkpoint_metadata.strings[kTrainingSettingKey] = setting;
-    record.StoreIn(elapsed_s(), &checkpoint_metadata);
-    trainer.SaveCheckpoint(path("checkpoint.ckpt"), checkpoint_metadata);
-    trainer.MakePolicy(metadata).Save(path("policy.policy"));
-    record.Write(directory.string());
-  };
+// The progress line every 10 episodes: the mean RMSE since the last line, the steps per second,
+// and an ETA. The ETA assumes the remaining episodes run their references to the end (early
+// episodes end after a few steps when the platform strays; extrapolating them underestimates
+// badly), at the rate of the last ten past the warm-up (whose random actions need no updates):
+// remaining episodes x the mean reference length / recent steps per second.
+class TrainingProgress {
+ public:
+  TrainingProgress(std::string agent_name, int episodes) : agent_name_(std::move(agent_name)), episodes_(episodes) {}
 
-  double rmse_sum = 0.0;
-  int rmse_count = 0;
-  // The ETA assumes the remaining episodes run their references to the end (early episodes end
-  // after a few steps when the platform strays; extrapolating them underestimates badly), at the
-  // rate of the last ten past the warm-up (whose random actions need no updates): remaining
-  // episodes x the mean reference length / recent steps per second.
-  double reference_steps_sum = 0.0, recent_steps = 0.0, recent_seconds = 0.0, shown_steps = 0.0, shown_seconds = 0.0;
-  int references = 0;
-  learning::OffPolicyCallbacks callbacks;
-  callbacks.on_episode = [&](const learning::EpisodeReport& episode) {
-    const double rmse_mm = training.tracking->RmseMm();
-    record.AddEpisode(episode, rmse_mm);
-    rmse_sum += rmse_mm;
-    ++rmse_count;
-    reference_steps_sum += training.tracking->reference_steps;
-    ++references;
+  // Counts the episode; returns the progress line when one is due, else an empty string.
+  std::string AddEpisode(const learning::EpisodeReport& episode, double rmse_mm, int reference_steps) {
+    rmse_sum_ += rmse_mm;
+    ++rmse_count_;
+    reference_steps_sum_ += reference_steps;
+    ++references_;
     if (episode.steps_per_second > 0.0) {
       const double seconds = episode.episode_steps / episode.steps_per_second;
-      shown_steps += episode.episode_steps;
-      shown_seconds += seconds;
+      shown_steps_ += episode.episode_steps;
+      shown_seconds_ += seconds;
       if (!episode.warmup) {
-        recent_steps += episode.episode_steps;
-        recent_seconds += seconds;
+        recent_steps_ += episode.episode_steps;
+        recent_seconds_ += seconds;
       }
     }
     const int done = episode.episode + 1;
-    if (done % 10 == 0 || done == loop.episodes) {
-      const double rate = recent_seconds > 0.0 ? recent_steps / recent_seconds : 0.0;
-      const std::string eta =
-          rate > 0.0 ? StringPrintf("%.0f s", (loop.episodes - done) * (reference_steps_sum / references) / rate)
-                     : std::string("unknown (warm-up)");
-      const double shown_rate = shown_seconds > 0.0 ? shown_steps / shown_seconds : 0.0;
-      recent_steps = recent_seconds = shown_steps = shown_seconds = 0.0;
-      report(StringPrintf(
-          "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
-          agent_name.c_str(), done, loop.episodes, episode.episode_return, rmse_sum / rmse_count, rmse_count,
-          shown_rate, eta.c_str()));
-      rmse_sum = 0.0;
-      rmse_count = 0;
-    }
-    if (done % config.learning.checkpoint_every_episodes == 0) save();
+    if (done % 10 != 0 && done != episodes_) return "";
+    const double rate = recent_seconds_ > 0.0 ? recent_steps_ / recent_seconds_ : 0.0;
+    const std::string eta =
+        rate > 0.0 ? StringPrintf("%.0f s", (episodes_ - done) * (reference_steps_sum_ / references_) / rate)
+                   : std::string("unknown (warm-up)");
+    const double shown_rate = shown_seconds_ > 0.0 ? shown_steps_ / shown_seconds_ : 0.0;
+    const std::string line = StringPrintf(
+        "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
+        agent_name_.c_str(), done, episodes_, episode.episode_return, rmse_sum_ / rmse_count_, rmse_count_, shown_rate,
+        eta.c_str());
+    recent_steps_ = recent_seconds_ = shown_steps_ = shown_seconds_ = 0.0;
+    rmse_sum_ = 0.0;
+    rmse_count_ = 0;
+    return line;
+  }
+
+ private:
+  std::string agent_name_;
+  int episodes_;
+  double rmse_sum_ = 0.0;
+  int rmse_count_ = 0;
+  double reference_steps_sum_ = 0.0, recent_steps_ = 0.0, recent_seconds_ = 0.0, shown_steps_ = 0.0,
+         shown_seconds_ = 0.0;
+  int references_ = 0;
+};
+
+// The held-out tracking of one evaluation: what the evaluation environment's lifetime statistics
+// gained since the previous one.
+class EvaluationTracking {
+ public:
+  explicit EvaluationTracking(const cdpr::EpisodeTracking& tracking) : tracking_(tracking), before_(tracking) {}
+
+  // RMSE (mm) and phi RMS (deg) over the steps since the last call.
+  std::pair<double, double> TakeRmseMmAndPhiRmsDeg() {
+    const double steps = static_cast<double>(tracking_.lifetime_steps - before_.lifetime_steps);
+    const double squared_m2 = tracking_.lifetime_squared_error_sum_m2 - before_.lifetime_squared_error_sum_m2;
+    const double squared_rad2 = tracking_.lifetime_squared_orientation_error_sum_rad2 -
+                                before_.lifetime_squared_orientation_error_sum_rad2;
+    before_ = tracking_;
+    return {steps > 0 ? 1e3 * std::sqrt(squared_m2 / steps) : 0.0,
+            steps > 0 ? 180.0 / systems::kPi * std::sqrt(squared_rad2 / steps) : 0.0};
+  }
+
+ private:
+  const cdpr::EpisodeTracking& tracking_;
+  cdpr::EpisodeTracking before_;
+};
+
+// One run of TrainAgent: its environments, trainer, record and folder.
+class AgentTrainingRun {
+ public:
+  AgentTrainingRun(const ExperimentConfig& config, const AgentTrainingSpec& spec)
+      : config_(config),
+        spec_(spec),
+        agent_name_(cdpr::AgentName(spec.agent)),
+        loop_(LoopOf(config, spec)),
+        training_(MakeAgentEnvironment(config, spec.agent, spec.slider_policy)),
+        evaluation_(MakeAgentEnvironment(config, spec.agent, spec.slider_policy)),
+        trainer_(training_.env.get(),
+                 learning::Td3Agent::Factory(config.learning.For(spec.agent, spec.slider_policy.empty()).td3), loop_,
+                 evaluation_.env.get()),
+        setting_(FormatSettingFields(TrainingFields(config, spec.agent, spec.slider_policy))) {}
+
+  std::string Run(const std::function<void(const std::string& line)>& report);
+
+ private:
+  static learning::OffPolicyConfig LoopOf(const ExperimentConfig& config, const AgentTrainingSpec& spec) {
+    learning::OffPolicyConfig loop = config.learning.For(spec.agent, spec.slider_policy.empty()).loop;
+    loop.seed = spec.seed;
+    if (spec.episodes) loop.episodes = *spec.episodes;
+    return loop;
+  }
+
+  // Continues spec.resume, which must have been trained with this configuration.
+  void Resume();
+  // What the policies and checkpoints record: the agent, the configuration, the robot it was
+  // trained with, the observation scaling.
+  learning::CheckpointMetadata PolicyMetadata() const;
+  std::string Path(const char* name) const { return (std::filesystem::path(spec_.out_dir) / name).string(); }
+  void Save(double elapsed_s) const;
+  std::string Summary(const learning::TrainingSummary& summary) const;
+
+  const ExperimentConfig& config_;
+  const AgentTrainingSpec& spec_;
+  std::string agent_name_;
+  learning::OffPolicyConfig loop_;
+  cdpr::CdprEnvironment training_;
+  cdpr::CdprEnvironment evaluation_;
+  learning::OffPolicyTrainer trainer_;
+  std::string setting_;
+  TrainingRecord record_;
+  learning::CheckpointMetadata metadata_;
+};
+
+void AgentTrainingRun::Resume() {
+  const learning::CheckpointMetadata stored = trainer_.LoadCheckpoint(spec_.resume);
+  const auto recorded = stored.strings.find(kTrainingSettingKey);
+  if (recorded == stored.strings.end()) {
+    throw std::runtime_error(spec_.resume +
+                             ": records no training setting (written before checkpoints did), so it "
+                             "cannot be checked against this configuration; start a new run");
+  }
+  const std::string differences =
+      DescribeSettingDifferences(ParseSettingFields(recorded->second), ParseSettingFields(setting_));
+  if (!differences.empty()) {
+    throw std::runtime_error(spec_.resume + ": trained with another configuration (" + differences + ")");
+  }
+  try {
+    record_.RestoreFrom(stored);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(spec_.resume + ": " + e.what());
+  }
+}
+
+learning::CheckpointMetadata AgentTrainingRun::PolicyMetadata() const {
+  learning::CheckpointMetadata metadata;
+  metadata.strings["agent"] = agent_name_;
+  metadata.strings["config"] = spec_.config_path;
+  metadata.strings["seed"] = std::to_string(spec_.seed);
+  metadata.strings["slider_policy"] = spec_.slider_policy;
+  RecordDeploymentFields(config_, &metadata);
+  cdpr::PolicyBlock::StoreScaling(cdpr::MakeObservationScaling(config_.cdpr.robot,
+                                                               config_.cdpr.trajectory.peak_speed_m_per_s,
+                                                               config_.learning.scales),
+                                  &metadata);
+  return metadata;
+}
+
+void AgentTrainingRun::Save(double elapsed_s) const {
+  learning::CheckpointMetadata checkpoint_metadata = metadata_;
+  checkpoint_metadata.strings[kTrainingSettingKey] = setting_;
+  record_.StoreIn(elapsed_s, &checkpoint_metadata);
+  trainer_.SaveCheckpoint(Path("checkpoint.ckpt"), checkpoint_metadata);
+  trainer_.MakePolicy(metadata_).Save(Path("policy.policy"));
+  record_.Write(spec_.out_dir);
+}
+
+std::string AgentTrainingRun::Summary(const learning::TrainingSummary& summary) const {
+  std::ostringstream text;
+  text << "command: " << spec_.command << "\nagent: " << agent_name_ << "\nseed: " << loop_.seed
+       << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps
+       << "\nwall_time_s: " << record_.total_wall_time_s(summary.wall_time_s)
+       << "\nbest_evaluation_return: " << record_.best_return()
+       << "\nbest_evaluation_rmse_mm: " << record_.best_rmse_mm()
+       << "\nfinal_evaluation_return: " << record_.last_evaluation_return()
+       << "\nfinal_evaluation_rmse_mm: " << record_.last_evaluation_rmse_mm()
+       << "\nbest_evaluation_phi_rms_deg: " << record_.best_phi_rms_deg()
+       << "\nfinal_evaluation_phi_rms_deg: " << record_.last_evaluation_phi_rms_deg() << "\n";
+  return text.str();
+}
+
+std::string AgentTrainingRun::Run(const std::function<void(const std::string& line)>& report) {
+  if (!spec_.resume.empty()) Resume();
+  const TrainingFolder folder(spec_.out_dir, spec_.resume, spec_.overwrite);
+  metadata_ = PolicyMetadata();
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+  TrainingProgress progress(agent_name_, loop_.episodes);
+  learning::OffPolicyCallbacks callbacks;
+  callbacks.on_episode = [&](const learning::EpisodeReport& episode) {
+    const double rmse_mm = training_.tracking->RmseMm();
+    record_.AddEpisode(episode, rmse_mm);
+    const std::string line = progress.AddEpisode(episode, rmse_mm, training_.tracking->reference_steps);
+    if (!line.empty()) report(line);
+    if ((episode.episode + 1) % config_.learning.checkpoint_every_episodes == 0) Save(elapsed_s());
     return true;
   };
-  cdpr::EpisodeTracking before_evaluation = *evaluation.tracking;
+  EvaluationTracking held_out(*evaluation_.tracking);
   callbacks.on_evaluation = [&](const learning::EvaluationReport& evaluated) {
-    const cdpr::EpisodeTracking& after = *evaluation.tracking;
-    const double steps = static_cast<double>(after.lifetime_steps - before_evaluation.lifetime_steps);
-    const double squared_m2 = after.lifetime_squared_error_sum_m2 - before_evaluation.lifetime_squared_error_sum_m2;
-    const double squared_rad2 = after.lifetime_squared_orientation_error_sum_rad2 -
-                                before_evaluation.lifetime_squared_orientation_error_sum_rad2;
-    const double rmse_mm = steps > 0 ? 1e3 * std::sqrt(squared_m2 / steps) : 0.0;
-    const double phi_rms_deg = steps > 0 ? 180.0 / systems::kPi * std::sqrt(squared_rad2 / steps) : 0.0;
-    before_evaluation = after;
-    record.AddEvaluation(evaluated, rmse_mm, phi_rms_deg);
-    if (evaluated.is_best) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
+    const auto [rmse_mm, phi_rms_deg] = held_out.TakeRmseMmAndPhiRmsDeg();
+    record_.AddEvaluation(evaluated, rmse_mm, phi_rms_deg);
+    if (evaluated.is_best) trainer_.MakeBestPolicy(metadata_).Save(Path("best.policy"));
     report(StringPrintf("rcdpr train %s: evaluation after %lld steps: mean return %.2f, rmse %.2f mm, phi %.2f deg%s",
-                        agent_name.c_str(), static_cast<long long>(evaluated.env_steps), evaluated.mean_return,
+                        agent_name_.c_str(), static_cast<long long>(evaluated.env_steps), evaluated.mean_return,
                         rmse_mm, phi_rms_deg, evaluated.is_best ? " (best so far)" : ""));
     return true;
   };
-  const learning::TrainingSummary summary = trainer.Train(callbacks);
-  callbacks.on_evaluation(trainer.EvaluateAndKeepBest());
-  save();
-  if (!std::filesystem::exists(path("best.policy"))) trainer.MakeBestPolicy(metadata).Save(path("best.policy"));
-  std::ostringstream text;
-  text << "command: " << spec.command << "\nagent: " << agent_name << "\nseed: " << loop.seed
-       << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps
-       << "\nwall_time_s: " << record.total_wall_time_s(summary.wall_time_s)
-       << "\nbest_evaluation_return: " << record.best_return() << "\nbest_evaluation_rmse_mm: " << record.best_rmse_mm()
-       << "\nfinal_evaluation_return: " << record.last_evaluation_return()
-       << "\nfinal_evaluation_rmse_mm: " << record.last_evaluation_rmse_mm()
-       << "\nbest_evaluation_phi_rms_deg: " << record.best_phi_rms_deg()
-       << "\nfinal_evaluation_phi_rms_deg: " << record.last_evaluation_phi_rms_deg() << "\n";
-  systems::WriteFileAtomically(path("training.txt"), text.str(), "TrainAgent");
+  const learning::TrainingSummary summary = trainer_.Train(callbacks);
+  callbacks.on_evaluation(trainer_.EvaluateAndKeepBest());
+  Save(elapsed_s());
+  if (!std::filesystem::exists(Path("best.policy"))) trainer_.MakeBestPolicy(metadata_).Save(Path("best.policy"));
+  const std::string text = Summary(summary);
+  systems::WriteFileAtomically(Path("training.txt"), text, "TrainAgent");
   if (GnuplotAvailable()) {
-    PlotLearningCurve(directory.string(), "rcdpr train: " + agent_name);
+    PlotLearningCurve(spec_.out_dir, "rcdpr train: " + agent_name_);
   } else {
     report("gnuplot not found: no learning_curve.png (install gnuplot-nox); the CSV files are complete");
   }
-  return text.str();
+  return text;
+}
+
+}  // namespace
+
+std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& spec,
+                       const std::function<void(const std::string& line)>& report) {
+  if (!spec.slider_policy.empty() && spec.agent != cdpr::Agent::kTension) {
+    throw std::invalid_argument("TrainAgent: a slider policy goes with the tension agent");
+  }
+  AgentTrainingRun run(config, spec);
+  return run.Run(report);
 }
 
 void PlotLearningCurve(const std::string& directory, const std::string& title) {
