@@ -1,5 +1,5 @@
 // The rCDPR closed loop wired by hand from the library's blocks, as one would to change its
-// structure (diagrams::ClosedLoop does the same wiring): a seeded Bezier reference, computed torque
+// structure (cdpr::ClosedLoop does the same wiring): a seeded Bezier reference, computed torque
 // with the sliders fixed at 0, the tension limits, the slider clamp of eq. (1), the plant of
 // eq. (2) and measurement noise. Prints the tracking error; exits 1 if it is not below 1.5 mm.
 //   build/release/examples/cdpr_by_hand [CONFIG.yaml]

@@ -28,7 +28,7 @@ struct SliderPrior {
   std::string status;         // the solver's return status, or why the global point was kept
 };
 
-// Computes slider priors (DESIGN.md section 4): maximises the pose quality of a desired pose over
+// Computes slider priors (docs/robot_model.md, "Slider priors"): maximises the pose quality of a desired pose over
 // the slider positions. Cold solves run NLopt's global stage (SearchSlidersGlobally) and polish its
 // best point with Ipopt (SliderPriorProblem). Warm solves start from the previous solution and its
 // multipliers: first with WarmInteriorPoint (the same problem without Ipopt's per-solve overhead,

@@ -17,7 +17,7 @@
 
 namespace rcdpr::cdpr {
 
-// The two swappable controller blocks of the closed loop (DESIGN.md section 6).
+// The two swappable controller blocks of the closed loop (docs/architecture.md, "A simulation").
 //  - The slider block outputs "slider_command" (4, m), the tension block "tension_command"
 //    (4, N); a block with a single 4-vector output may name it otherwise.
 //  - Or one combined block outputs both (an end-to-end policy, a replay of recorded inputs); then

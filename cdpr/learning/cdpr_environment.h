@@ -79,12 +79,12 @@ struct CdprEnvironment {
   std::shared_ptr<const EpisodeTracking> tracking;
 };
 
-// The closed loop of DESIGN.md section 6 with the agent's slot fed by the input "action" (through a
-// hold sampled at each control instant, as a PolicyBlock's output is), the eq. (7) observation and
-// the agent's reward. One step is one control period; the episode is
-// truncated when the reference ends and terminated when the position error exceeds
-// spec.max_position_error_m or the platform leaves the frame. Action bounds: the rail travel for
-// sliders, [tension_min, tension_max] for tensions.
+// The closed loop (ClosedLoop) with the agent's slot fed by the input "action" (through a hold
+// sampled at each control instant, as a PolicyBlock's output is), the eq. (7) observation and the
+// agent's reward. One step is one control period; the episode is truncated when the reference ends
+// and terminated when the position error exceeds spec.max_position_error_m, the platform's centre
+// leaves the frame or the pose is not finite. Action bounds: the rail travel for sliders,
+// [tension_min, tension_max] for tensions.
 CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpec spec);
 
 }  // namespace rcdpr::cdpr

@@ -27,7 +27,7 @@ struct TensionInterval {
   bool degenerate = true;  // rank(P) < 3: no 1-D null space, the interval is meaningless
 };
 
-// Kinematics and statics of the planar rCDPR (Section III, DESIGN.md section 3). Cable i runs from
+// Kinematics and statics of the planar rCDPR (Section III; docs/robot_model.md). Cable i runs from
 // body point b_i to anchor a_i(l_s,i) = o_i + l_s,i d_i on its slider rail. The pulling map (wrench
 // Jacobian) P has columns [u_i; cross(R b_i, u_i)] with u_i the unit cable direction, so that
 // P tau is the wrench [f_x, f_y, m_z] of the tensions on the platform, and P^T = -dL/dx_e.

@@ -18,7 +18,7 @@ struct CableMount {
   Eigen::Vector2d attachment_m;
 };
 
-// The physical description of the planar rCDPR of Section III (DESIGN.md section 3): geometry,
+// The physical description of the planar rCDPR of Section III (docs/robot_model.md): geometry,
 // mass and damping, and the actuator limits.
 struct CdprParameters {
   double frame_side_m = 0.0;  // the square frame [0, side]^2

@@ -1,6 +1,6 @@
 # The authors' cable layout (uncrossed: each cable ends on the near long edge of the platform),
 # otherwise identical to default.yaml. At phi = 0 it is wrench-feasible only on a thin diagonal
-# band that the sliders barely widen, so random trajectories are drawn with a lower kappa margin.
+# band that the sliders barely widen.
 robot:
   frame_side_m: 0.86            # square frame, origin at its lower-left corner
   slider_travel_m: [0.0, 0.57]  # l_s,i in [min, max]; l_s = 0 is the classic fixed CDPR of pi1

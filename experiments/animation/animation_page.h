@@ -9,7 +9,7 @@
 namespace rcdpr::experiments {
 
 // The animated view of closed-loop runs of one robot: a single HTML file, its script, styles and
-// data inline (nothing loaded from the network, no build step), that plays diagrams::ClosedLoop
+// data inline (nothing loaded from the network, no build step), that plays cdpr::ClosedLoop
 // logs in a browser, offline. Each run gets a view of the frame: the rails, each slider's
 // carriage at its realised position (ls1..ls4; its command ls_cmd as a dashed ghost), the four
 // cables from carriage to attachment coloured and widened by tension (the limits on the legend),

@@ -4,7 +4,7 @@
 
 namespace rcdpr::experiments {
 
-// The controllers rcdpr knows: those of DESIGN.md section 6, as registrations (the files are those
+// The controllers rcdpr knows: pi0-pi4 and the baselines, as registrations (the files are those
 // of examples/policies/, written by rcdpr train),
 //   pi0  Ipopt priors + computed torque (the model-based reference)      sliders from the initial point
 //   pi1  pi_tau: A_tau (tau.policy) with the sliders fixed at 0          sliders at 0

@@ -34,9 +34,9 @@ struct ControllerNeeds {
   SliderStart slider_start = SliderStart::kZero;
 };
 
-// One controller of the closed loop (DESIGN.md section 6): a name, what it is, what it needs, and a
+// One controller of the closed loop (docs/adding_a_controller.md): a name, what it is, what it needs, and a
 // factory that fills the closed loop's slots from the experiment's resources. The factory returns
-// a slider block and a tension block, or one combined block (diagrams::ControllerBlocks); both
+// a slider block and a tension block, or one combined block (cdpr::ControllerBlocks); both
 // slots must be filled.
 struct ControllerDefinition {
   std::string name;         // letters, digits, '-', '_' and '.'
@@ -48,7 +48,7 @@ struct ControllerDefinition {
 };
 
 // The controllers an experiment program knows, in registration order: the paper's pi0-pi4
-// (experiments::PaperControllers) and any a user adds. Every command (compare, simulate, graph)
+// (experiments::BuiltInControllers) and any a user adds. Every command (compare, simulate, graph)
 // takes its controllers from a registry; nothing else lists them.
 class ControllerRegistry {
  public:

@@ -32,7 +32,7 @@ class ControllerResources {
 
   // The declared actor `file` (ControllerNeeds::actors) as a controller block named `block_name`,
   // its actions split over the closed loop's commands as its agent's are
-  // (learning::ActionOutputsOf). Throws std::logic_error for an undeclared file.
+  // (cdpr::ActionOutputsOf). Throws std::logic_error for an undeclared file.
   std::unique_ptr<cdpr::PolicyBlock> MakePolicyBlock(const std::string& file, const std::string& block_name) const;
   const learning::ActorPolicy& actor(const std::string& file) const;
 
@@ -44,7 +44,7 @@ class ControllerResources {
   // Sliders held at `positions_m` (a ConstantVectorSource named "fixed_sliders").
   std::unique_ptr<systems::System> MakeFixedSliders(const Eigen::Vector4d& positions_m = Eigen::Vector4d::Zero()) const;
   // The model-based tension block of pi0: computed torque on eq. (2) with the configuration's gains
-  // and minimum-norm tensions (systems::ComputedTorqueController).
+  // and minimum-norm tensions (cdpr::ComputedTorqueController).
   std::unique_ptr<systems::System> MakeComputedTorque() const;
 
   // Whether MakeSliderPriors played back the shared solve (whose CPU time the run is charged).

@@ -21,7 +21,7 @@ struct ControllerRun {
   double compute_us_per_step = 0.0;  // CPU time of the controller blocks per control step
 };
 
-// The columns of a comparison, derived from diagrams::EpisodeMetricList (those with a heading) and
+// The columns of a comparison, derived from cdpr::EpisodeMetricList (those with a heading) and
 // the compute time: (CSV column, table heading, value of a run).
 struct RunColumn {
   std::string name;
@@ -41,7 +41,7 @@ struct ControllerSimulationOptions {
 };
 
 // One controller on one reference: its closed loop (the controller's blocks in the slots of
-// diagrams::ClosedLoop), a Simulator with the configuration's integrator timing the controller
+// cdpr::ClosedLoop), a Simulator with the configuration's integrator timing the controller
 // blocks' updates, the episode prepared (the reference's seed, the sliders where the controller
 // declares they start, a prior block started warm from there).
 class ControllerSimulation {

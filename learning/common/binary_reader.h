@@ -10,7 +10,7 @@ namespace rcdpr::learning {
 // Reads back what BinaryWriter wrote, checking every read against the bytes left. Every problem
 // (running out of bytes, a count that does not match the object being restored) is thrown as a
 // std::runtime_error prefixed with `context`, which names the caller and the file, e.g.
-// "Td3Trainer::LoadCheckpoint: file 'run/ckpt.bin': ...".
+// "OffPolicyTrainer::LoadCheckpoint: file 'run/ckpt.bin': ...".
 class BinaryReader {
  public:
   BinaryReader(std::string bytes, std::string context);

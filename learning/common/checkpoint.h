@@ -9,7 +9,7 @@
 #include "learning/common/binary_reader.h"
 #include "learning/common/binary_writer.h"
 
-// The checkpoint file format shared by training checkpoints (Td3Trainer::SaveCheckpoint, everything
+// The checkpoint file format shared by training checkpoints (OffPolicyTrainer::SaveCheckpoint, everything
 // needed to resume) and policy files (ActorPolicy::Save, the actor alone, for deployment):
 //
 //   offset 0   8 bytes  magic "RCDPRTD3"
@@ -35,7 +35,7 @@ inline constexpr char kCheckpointMagic[8] = {'R', 'C', 'D', 'P', 'R', 'T', 'D', 
 inline constexpr size_t kCheckpointHeaderBytes = 24;
 
 // Free-form data stored with a checkpoint or policy, e.g. strings {"agent": "tau", "config":
-// <config file text>} and vectors {"observation_scale": ...}.
+// <the configuration file's path>} and vectors {"observation_scale": ...}.
 struct CheckpointMetadata {
   void WriteTo(BinaryWriter* writer) const;
   static CheckpointMetadata ReadFrom(BinaryReader* reader);

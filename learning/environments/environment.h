@@ -18,7 +18,7 @@ struct StepResult {
 };
 
 // A Markov decision process with a continuous box action space, seen by the training loop
-// (Td3Trainer) the way Gym sees an env: Reset(seed) starts an episode, Step(action) advances one
+// (OffPolicyTrainer) the way Gym sees an env: Reset(seed) starts an episode, Step(action) advances one
 // decision step. Framework-free: a simulated block diagram (DiagramEnv) and a hand-written plant
 // (PendulumEnv) implement it alike.
 //

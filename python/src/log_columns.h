@@ -1,7 +1,7 @@
 #pragma once
 
 // The closed loop's log for Python: {column name: NumPy array}, "time" first, then
-// diagrams::ClosedLoop::LogColumnNames() in their order (copies).
+// cdpr::ClosedLoop::LogColumnNames() in their order (copies).
 
 #include <pybind11/pybind11.h>
 

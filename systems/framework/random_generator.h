@@ -14,8 +14,8 @@ namespace rcdpr::systems {
 // last bit wherever the C library's functions round alike, as glibc's do on every platform).
 //
 // The state is the four words and nothing else (no distribution caches a second sample): a copy,
-// or state() restored with set_state(), continues the identical sequence. Abstract state of a
-// Context holds one (it is copyable).
+// or state() restored with set_state(), continues the identical sequence. A block keeps its
+// generator in the Context's scratch (it is copyable, so Context::Clone copies it).
 class RandomGenerator {
  public:
   using State = std::array<std::uint64_t, 4>;

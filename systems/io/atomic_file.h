@@ -6,7 +6,8 @@
 namespace rcdpr::systems {
 
 // The one way this project writes a file that someone may be reading, or that must survive a crash
-// (checkpoints, policies, CSV files, figures): the contents go to a temporary file beside `path`
+// (checkpoints, policies, CSV files, figures; a sweep job's train.log, a log a process appends to
+// as it runs, is the one file written otherwise): the contents go to a temporary file beside `path`
 // ("<path>.tmp.<process id>", so two processes never share one), which is flushed to disk (fsync),
 // closed and renamed over `path`; then the directory is flushed so that the rename itself lasts.
 // A reader sees the old file or the new one, never a part of either; a failed write leaves the old

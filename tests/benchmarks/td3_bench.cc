@@ -1,4 +1,4 @@
-// TD3 throughput on Pendulum-v1 with 64-64 networks (DESIGN.md section 8: >= 8,000 environment
+// TD3 throughput on Pendulum-v1 with 64-64 networks (the performance target: >= 8,000 environment
 // steps/s single-threaded at batch 100, one gradient update per step), single-sample actor
 // inference (< 2 us), and Eigen sgemm as the hand-written baseline that anchors the FLOP rate.
 //

@@ -1,7 +1,7 @@
 // The animation page in a real browser: `rcdpr animate` writes a page of known logs, Debian's
 // headless Chromium opens it from disk and the page reports what it drew and what its canvas shows
 // (AnimationPage's probe); the positions are computed here from the logs, the robot's geometry
-// (systems::CdprModel) and the view transform that animation_page.h documents. Skipped, with a
+// (cdpr::CdprModel) and the view transform that animation_page.h documents. Skipped, with a
 // message, where Chromium is not installed.
 #include <unistd.h>
 

@@ -119,7 +119,7 @@ TEST_F(CdprModelTest, LambdaIsTheRatioOfTranslationalSingularValues) {
 
 TEST_F(CdprModelTest, PeaksAtTheCentreOfTheDefaultRobot) {
   const PoseQuality centre = model_.CalcPoseQuality({0.43, 0.43, 0.0}, Eigen::Vector4d::Zero());
-  EXPECT_NEAR(centre.kappa, 0.834, 0.001);  // DESIGN.md: kappa peaks at the centre (0.83)
+  EXPECT_NEAR(centre.kappa, 0.834, 0.001);  // kappa peaks at the centre (0.83, docs/robot_model.md)
   const PoseQuality edge = model_.CalcPoseQuality({0.2, 0.43, 0.0}, Eigen::Vector4d::Zero());
   EXPECT_LT(edge.kappa, centre.kappa);
 }

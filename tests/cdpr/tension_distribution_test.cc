@@ -74,7 +74,7 @@ TEST(TensionDistribution, HoldsThePlatformAtTheCentreWithMinimumTensions) {
                                        Eigen::Vector3d::Zero());
   ASSERT_TRUE(solution.feasible);
   EXPECT_NEAR(solution.tensions_n.minCoeff(), model.parameters().tension_min_n, 1e-12);
-  // DESIGN.md: balanced tensions near the centre are 0.5-0.9 N.
+  // The default robot: balanced tensions near the centre are 0.5-0.9 N.
   EXPECT_LT(solution.tensions_n.maxCoeff(), 0.9);
 }
 

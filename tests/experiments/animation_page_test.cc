@@ -70,7 +70,7 @@ TEST(AnimationPage, EmbedsTheLogsExactly) {
   }
 }
 
-// The geometry is the configuration's: the default robot of DESIGN.md section 3 (rails from
+// The geometry is the configuration's: the default robot (docs/robot_model.md) (rails from
 // (0.145, 0), (0.86, 0.145), (0.715, 0.86), (0, 0.715) along 0, pi/2, pi, 3pi/2 over a travel
 // of 0.57 m), and another one with its frame, travel, platform and tension limits changed.
 TEST(AnimationPage, DrawsTheRobotOfTheConfiguration) {

@@ -12,7 +12,7 @@ rcdpr_add_simulation_test(NAME scenario_a_failing_bound_fails SEED 1 EXPECT "rms
 rcdpr_add_simulation_test(NAME scenario_open_loop_replay CONTROLLER open-loop
                           EXPECT "min_kappa>0.8, mean_tension_n<0.7, duration_s>=0.99"
                           ARGS --inputs ${CMAKE_CURRENT_SOURCE_DIR}/replay_inputs.csv --initial-pose 0.43,0.43,0)
-# The model-based controller with the Ipopt slider priors (pi0 of DESIGN.md section 6), and the paper's
+# The model-based controller with the Ipopt slider priors (pi0), and the paper's
 # learned policies with the shipped actors, each held to the paper's bar of 5 mm on one reference.
 rcdpr_add_simulation_test(NAME scenario_slider_priors CONTROLLER pi0 SEED 5
                           EXPECT "rmse_mm<1.5, feasible_share>=1, mean_lambda>0.85")

@@ -1,4 +1,4 @@
-# The default reconfigurable planar CDPR (DESIGN.md section 3). It follows the authors' own planar
+# The default reconfigurable planar CDPR (docs/robot_model.md, "The default robot"). It follows the authors' own planar
 # rCDPR with four deliberate changes, marked (*) below.
 robot:
   frame_side_m: 0.86            # square frame, origin at its lower-left corner

@@ -9,9 +9,10 @@
 // A controller of one's own, as a user of the installed rcdpr package writes it: a PD law on the
 // pose error, w = Kp (x_d - x) + Kd (x_d' - x'), without the model's feed-forward, whose wrench
 // the library's minimum-norm TensionDistribution turns into cable tensions, every control period.
-// Gains: x and y at 15 rad/s, critically damped together with the platform's own damping (0.1 kg,
-// 1 N s/m: Kp = m w^2, Kd = 2 m w - D), well inside the 50 ms sampling; phi at 15 rad/s on its own
-// damping. Without feed-forward it lags the reference by about D v / Kp (4 mm at 0.1 m/s).
+// Gains: x and y at about 16 rad/s (Kp = 25 N/m = m w^2 with the platform's 0.1 kg), damped
+// nearly critically together with the platform's own damping (Kd + D = 2 + 1 N s/m: damping ratio
+// 0.95), well inside the 50 ms sampling; phi on its own damping. Without feed-forward it lags the
+// reference by about D v / Kp (4 mm at 0.1 m/s).
 // Ports: inputs "desired_pose", "desired_velocity", "measured_pose", "measured_velocity" (3 each),
 // "realized_sliders" (4); output "tension_command" (4, N). State: the held tensions.
 class PdTensionController final : public rcdpr::systems::LeafSystem {
