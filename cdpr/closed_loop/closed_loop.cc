@@ -43,6 +43,123 @@ void ConnectInputs(diagrams::DiagramBuilder* builder, const System& block, const
   }
 }
 
+// The robot's blocks of the loop, in the order they are added (the order of their events).
+struct RobotBlocks {
+  BezierTrajectorySource* trajectory = nullptr;
+  CdprPlant* plant = nullptr;
+  SliderClamp* clamp = nullptr;
+  System* limits = nullptr;
+  MeasurementNoise* noise = nullptr;
+};
+
+// The reference, the plant, the slider clamp, the tension limits and the measurement noise, wired
+// to each other.
+RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams::DiagramBuilder* builder) {
+  const CdprModel model(config.robot);
+  const CdprParameters& robot = config.robot;
+  const SimulationConfig& simulation = config.simulation;
+  RobotBlocks blocks;
+  blocks.trajectory = builder->AddSystem<BezierTrajectorySource>(model, config.trajectory);
+  blocks.plant = builder->AddSystem<CdprPlant>(model);
+  blocks.clamp = builder->AddSystem<SliderClamp>(simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
+                                                 robot.slider_speed_limit_m_per_s, robot.slider_min_m,
+                                                 robot.slider_max_m);
+  blocks.limits = builder->AddNamedSystem(
+      "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(kCables, robot.tension_min_n),
+                                                              Eigen::VectorXd::Constant(kCables, robot.tension_max_n)));
+  const Eigen::Matrix<double, 6, 1> sigmas =
+      measurement_noise ? config.noise.sigmas : Eigen::Matrix<double, 6, 1>::Zero();
+  blocks.noise = builder->AddSystem<MeasurementNoise>(sigmas, simulation.control_period_s);
+  builder->Connect(blocks.plant->GetOutputPort("pose"), blocks.noise->GetInputPort("pose"));
+  builder->Connect(blocks.plant->GetOutputPort("velocity"), blocks.noise->GetInputPort("velocity"));
+  builder->Connect(blocks.clamp->get_output_port(0), blocks.plant->GetInputPort("sliders"));
+  builder->Connect(blocks.limits->get_output_port(0), blocks.plant->GetInputPort("tensions"));
+  return blocks;
+}
+
+// What a controller block may read, by name.
+diagrams::DiagramBuilder::Signals ControllerSignals(const RobotBlocks& robot) {
+  return {{"desired_pose", &robot.trajectory->GetOutputPort("pose")},
+          {"desired_velocity", &robot.trajectory->GetOutputPort("velocity")},
+          {"desired_acceleration", &robot.trajectory->GetOutputPort("acceleration")},
+          {"measured_pose", &robot.noise->GetOutputPort("measured_pose")},
+          {"measured_velocity", &robot.noise->GetOutputPort("measured_velocity")},
+          {"realized_sliders", &robot.clamp->get_output_port(0)},
+          {"realized_tensions", &robot.limits->get_output_port(0)}};
+}
+
+// The controller slots: their blocks (null for a slot left to a diagram input; one block in both
+// for a combined block) and the outputs that command the sliders and the tensions.
+struct ControllerSlots {
+  System* slider_block = nullptr;
+  System* tension_block = nullptr;
+  const OutputPort* slider_command = nullptr;
+  const OutputPort* tension_command = nullptr;
+};
+
+// A pass-through exported as the input `name`: an empty slot's command.
+const OutputPort& ExportedCommand(const std::string& name, diagrams::DiagramBuilder* builder) {
+  auto* pass = builder->AddNamedSystem(name, std::make_unique<systems::PassThrough>(kCables));
+  builder->ExportInput(pass->get_input_port(0), name);
+  return pass->get_output_port(0);
+}
+
+ControllerSlots AddControllers(ControllerBlocks blocks, diagrams::DiagramBuilder* builder) {
+  ControllerSlots slots;
+  if (blocks.combined != nullptr) {
+    if (blocks.slider != nullptr || blocks.tension != nullptr) {
+      throw std::invalid_argument("ClosedLoop: a combined block takes the place of both the slider and the tension block");
+    }
+    slots.slider_block = slots.tension_block = builder->AddSystem(std::move(blocks.combined));
+    slots.slider_command = &CommandPort(*slots.slider_block, "slider_command", false, "combined");
+    slots.tension_command = &CommandPort(*slots.slider_block, "tension_command", false, "combined");
+  }
+  if (blocks.slider != nullptr) {
+    slots.slider_block = builder->AddSystem(std::move(blocks.slider));
+    slots.slider_command = &CommandPort(*slots.slider_block, "slider_command", true, "slider");
+  } else if (slots.slider_command == nullptr) {
+    slots.slider_command = &ExportedCommand("slider_command", builder);
+  }
+  if (blocks.tension != nullptr) {
+    slots.tension_block = builder->AddSystem(std::move(blocks.tension));
+    slots.tension_command = &CommandPort(*slots.tension_block, "tension_command", true, "tension");
+  } else if (slots.tension_command == nullptr) {
+    slots.tension_command = &ExportedCommand("tension_command", builder);
+  }
+  return slots;
+}
+
+// The commands into the clamp and the limits, the blocks' inputs from the signals of their names
+// (a tension block may read the slider command too, which joins `signals`).
+void ConnectControllers(const ControllerSlots& slots, const RobotBlocks& robot,
+                        diagrams::DiagramBuilder::Signals* signals, diagrams::DiagramBuilder* builder) {
+  builder->Connect(*slots.slider_command, robot.clamp->get_input_port(0));
+  builder->Connect(*slots.tension_command, robot.limits->get_input_port(0));
+  System* slider = slots.slider_block;
+  System* tension = slots.tension_block;
+  if (slider != nullptr && slider != tension) ConnectInputs(builder, *slider, *signals, "slider");
+  if (slider != nullptr && slider == tension) ConnectInputs(builder, *slider, *signals, "combined");
+  (*signals)["slider_command"] = slots.slider_command;
+  if (tension != nullptr && tension != slider) ConnectInputs(builder, *tension, *signals, "tension");
+}
+
+// The log: the signals of the log's columns, multiplexed into a sink sampled every log period.
+const systems::VectorLogSink* AddLog(const diagrams::DiagramBuilder::Signals& signals, const CdprConfig& config,
+                                     double expected_duration_s, diagrams::DiagramBuilder* builder) {
+  const std::vector<std::string> logged = {"desired_pose",      "desired_velocity", "pose",           "velocity",
+                                           "measured_pose",     "measured_velocity", "realized_tensions",
+                                           "realized_sliders", "slider_command",   "pose_quality"};
+  std::vector<int> sizes;
+  for (const auto& name : logged) sizes.push_back(signals.at(name)->size());
+  auto* mux = builder->AddNamedSystem("log_signals", std::make_unique<systems::Multiplexer>(sizes));
+  for (std::size_t i = 0; i < logged.size(); ++i) builder->Connect(*signals.at(logged[i]), mux->get_input_port(i));
+  const double period_s = config.simulation.log_period_s;
+  auto* log = builder->AddSystem<systems::VectorLogSink>(static_cast<int>(ClosedLoop::LogColumnNames().size()),
+                                                         period_s, static_cast<int>(expected_duration_s / period_s) + 2);
+  builder->Connect(*mux, *log);
+  return log;
+}
+
 }  // namespace
 
 const std::vector<std::string>& ClosedLoop::LogColumnNames() {
@@ -62,91 +179,23 @@ int ClosedLoop::LogRow(const std::string& column) {
 
 ClosedLoop::ClosedLoop(const CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options)
     : config_(config) {
-  const CdprModel model(config.robot);
-  const auto& robot = config.robot;
-  const auto& simulation = config.simulation;
   diagrams::DiagramBuilder builder;
-  trajectory_ = builder.AddSystem<BezierTrajectorySource>(model, config.trajectory);
-  plant_ = builder.AddSystem<CdprPlant>(model);
-  clamp_ = builder.AddSystem<SliderClamp>(simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
-                                                   robot.slider_speed_limit_m_per_s, robot.slider_min_m,
-                                                   robot.slider_max_m);
-  auto* limits = builder.AddNamedSystem(
-      "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(kCables, robot.tension_min_n),
-                                                              Eigen::VectorXd::Constant(kCables, robot.tension_max_n)));
-  tension_limits_ = limits;
-  const Eigen::Matrix<double, 6, 1> sigmas =
-      options.measurement_noise ? config.noise.sigmas : Eigen::Matrix<double, 6, 1>::Zero();
-  auto* noise = builder.AddSystem<MeasurementNoise>(sigmas, simulation.control_period_s);
-  builder.Connect(plant_->GetOutputPort("pose"), noise->GetInputPort("pose"));
-  builder.Connect(plant_->GetOutputPort("velocity"), noise->GetInputPort("velocity"));
-  builder.Connect(clamp_->get_output_port(0), plant_->GetInputPort("sliders"));
-  builder.Connect(limits->get_output_port(0), plant_->GetInputPort("tensions"));
-
-  diagrams::DiagramBuilder::Signals signals = {
-      {"desired_pose", &trajectory_->GetOutputPort("pose")},
-      {"desired_velocity", &trajectory_->GetOutputPort("velocity")},
-      {"desired_acceleration", &trajectory_->GetOutputPort("acceleration")},
-      {"measured_pose", &noise->GetOutputPort("measured_pose")},
-      {"measured_velocity", &noise->GetOutputPort("measured_velocity")},
-      {"realized_sliders", &clamp_->get_output_port(0)},
-      {"realized_tensions", &limits->get_output_port(0)}};
-
-  auto exported_command = [&builder](const std::string& name) -> const OutputPort& {
-    auto* pass = builder.AddNamedSystem(name, std::make_unique<systems::PassThrough>(kCables));
-    builder.ExportInput(pass->get_input_port(0), name);
-    return pass->get_output_port(0);
-  };
-  const OutputPort* slider_command = nullptr;
-  const OutputPort* tension_command = nullptr;
-  System* slider_block = nullptr;
-  System* tension_block = nullptr;
-  if (blocks.combined != nullptr) {
-    if (blocks.slider != nullptr || blocks.tension != nullptr) {
-      throw std::invalid_argument("ClosedLoop: a combined block takes the place of both the slider and the tension block");
-    }
-    slider_block = tension_block = builder.AddSystem(std::move(blocks.combined));
-    slider_command = &CommandPort(*slider_block, "slider_command", false, "combined");
-    tension_command = &CommandPort(*slider_block, "tension_command", false, "combined");
-  }
-  if (blocks.slider != nullptr) {
-    slider_block = builder.AddSystem(std::move(blocks.slider));
-    slider_command = &CommandPort(*slider_block, "slider_command", true, "slider");
-  } else if (slider_command == nullptr) {
-    slider_command = &exported_command("slider_command");
-  }
-  if (blocks.tension != nullptr) {
-    tension_block = builder.AddSystem(std::move(blocks.tension));
-    tension_command = &CommandPort(*tension_block, "tension_command", true, "tension");
-  } else if (tension_command == nullptr) {
-    tension_command = &exported_command("tension_command");
-  }
-  builder.Connect(*slider_command, clamp_->get_input_port(0));
-  builder.Connect(*tension_command, limits->get_input_port(0));
-  if (slider_block != nullptr && slider_block != tension_block) ConnectInputs(&builder, *slider_block, signals, "slider");
-  if (slider_block != nullptr && slider_block == tension_block) ConnectInputs(&builder, *slider_block, signals, "combined");
-  signals["slider_command"] = slider_command;
-  if (tension_block != nullptr && tension_block != slider_block) ConnectInputs(&builder, *tension_block, signals, "tension");
-  slider_block_ = slider_block;
-  tension_block_ = tension_block;
+  const RobotBlocks robot = AddRobot(config, options.measurement_noise, &builder);
+  trajectory_ = robot.trajectory;
+  plant_ = robot.plant;
+  clamp_ = robot.clamp;
+  tension_limits_ = robot.limits;
+  diagrams::DiagramBuilder::Signals signals = ControllerSignals(robot);
+  const ControllerSlots slots = AddControllers(std::move(blocks), &builder);
+  ConnectControllers(slots, robot, &signals, &builder);
+  slider_block_ = slots.slider_block;
+  tension_block_ = slots.tension_block;
 
   signals["pose"] = &plant_->GetOutputPort("pose");
   signals["velocity"] = &plant_->GetOutputPort("velocity");
   signals["pose_quality"] = &plant_->GetOutputPort("pose_quality");
   for (const auto& [name, port] : signals) builder.ExportOutput(*port, name);
-
-  if (options.log) {
-    const std::vector<std::string> logged = {"desired_pose",      "desired_velocity", "pose",           "velocity",
-                                             "measured_pose",     "measured_velocity", "realized_tensions",
-                                             "realized_sliders", "slider_command",   "pose_quality"};
-    std::vector<int> sizes;
-    for (const auto& name : logged) sizes.push_back(signals.at(name)->size());
-    auto* mux = builder.AddNamedSystem("log_signals", std::make_unique<systems::Multiplexer>(sizes));
-    for (std::size_t i = 0; i < logged.size(); ++i) builder.Connect(*signals.at(logged[i]), mux->get_input_port(i));
-    log_ = builder.AddSystem<systems::VectorLogSink>(static_cast<int>(LogColumnNames().size()), simulation.log_period_s,
-                                                     static_cast<int>(options.expected_duration_s / simulation.log_period_s) + 2);
-    builder.Connect(*mux, *log_);
-  }
+  if (options.log) log_ = AddLog(signals, config, options.expected_duration_s, &builder);
   diagram_ = builder.Build("closed_loop");
   diagram_view_ = diagram_.get();
 }

@@ -132,96 +132,114 @@ void AdvanceWithProgress(systems::Simulator* simulator, double duration_s) {
   progress.Finish();
 }
 
-}  // namespace
+// What simulate was asked for, checked.
+struct SimulateRequest {
+  std::string controller;
+  bool open_loop = false;
+  SliderSwap sliders = SliderSwap::kOwn;
+  std::uint64_t seed = 0;
+  std::vector<std::string> metric_names;  // what the summary reports (no tracking in open loop)
+  std::vector<Expectation> expectations;
+};
 
-int RunSimulateCommand(const std::string& program, const ControllerRegistry& registry,
-                       const std::vector<std::string>& arguments) {
-  CommandLine line = MakeSimulateCommandLine(program + " simulate", registry);
-  if (!line.Parse(arguments)) {
-    std::cout << line.Usage();
-    return 0;
-  }
+SimulateRequest ParseRequest(const CommandLine& line, const ControllerRegistry& registry) {
   const std::string& command = line.command();
-  const std::string controller = line.Get("controller");
-  const bool open_loop = controller == kOpenLoopReplay;
-  if (!open_loop && !registry.Has(controller)) {
-    throw UsageError(command + ": --controller: no controller '" + controller +
+  SimulateRequest request;
+  request.controller = line.Get("controller");
+  request.open_loop = request.controller == kOpenLoopReplay;
+  if (!request.open_loop && !registry.Has(request.controller)) {
+    throw UsageError(command + ": --controller: no controller '" + request.controller +
                      "' (registered: " + Join(registry.Names(), ", ") + ", and the replay, open-loop)");
   }
-  if (!open_loop && (line.Has("inputs") || line.Has("initial-pose"))) {
+  if (!request.open_loop && (line.Has("inputs") || line.Has("initial-pose"))) {
     throw UsageError(command + ": --inputs and --initial-pose go with --controller open-loop");
   }
-  SliderSwap sliders = SliderSwap::kOwn;
   try {
-    sliders = ParseSliderSwap(line.Get("sliders"));
+    request.sliders = ParseSliderSwap(line.Get("sliders"));
   } catch (const std::invalid_argument& e) {
     throw UsageError(command + ": --sliders: " + e.what());
   }
-  const std::uint64_t seed = line.GetUnsigned("seed");
-  std::vector<std::string> metric_names;
+  request.seed = line.GetUnsigned("seed");
   for (const cdpr::EpisodeMetricInfo& metric : cdpr::EpisodeMetricList()) {
-    if (!(open_loop && metric.tracking)) metric_names.push_back(metric.name);
+    if (!(request.open_loop && metric.tracking)) request.metric_names.push_back(metric.name);
   }
-  const std::vector<Expectation> expectations =
-      line.Has("expect") ? ParseExpectations(line.Get("expect"), metric_names) : std::vector<Expectation>{};
-  const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
+  if (line.Has("expect")) request.expectations = ParseExpectations(line.Get("expect"), request.metric_names);
+  return request;
+}
 
-  const cdpr::ClosedLoop* loop = nullptr;
-  const systems::Context* context = nullptr;
+// One simulated run, replayed or of a registered controller, advanced to its end, and the loop
+// and context its log is read from.
+struct SimulatedRun {
   Replay replay;
   std::unique_ptr<ControllerEpisode> episode;
-  if (open_loop) {
-    replay = PrepareReplay(line, config, seed);
-    AdvanceWithProgress(replay.simulator.get(), replay.duration_s);
-    loop = replay.loop.get();
-    context = &replay.simulator->get_context();
-  } else {
-    const ControllerDefinition definition = WithSliders(registry.Get(controller), sliders);
-    const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&definition}, config);
-    if (!definition.needs.actors.empty()) std::printf("actors from %s\n", actors.directory().c_str());
-    ControllerSimulationOptions options;
-    options.measurement_noise = !line.GetSwitch("no-noise");
-    options.play_back_shared_priors = false;
-    episode = std::make_unique<ControllerEpisode>(definition, config, actors, seed, options);
-    AdvanceWithProgress(&episode->simulation.simulator(), episode->reference.duration_s());
-    loop = &episode->simulation.loop();
-    context = &episode->simulation.context();
-  }
-  const systems::VectorLog* log = &loop->GetLog(*context);
-  std::vector<std::pair<std::string, double>> metrics;
-  for (const auto& entry : cdpr::NamedMetrics(cdpr::CalcEpisodeMetrics(*log))) {
-    if (std::find(metric_names.begin(), metric_names.end(), entry.first) != metric_names.end())
-      metrics.push_back(entry);
-  }
+  const cdpr::ClosedLoop* loop = nullptr;
+  const systems::Context* context = nullptr;
+};
 
-  const std::filesystem::path directory = line.Get("out");
-  std::filesystem::create_directories(directory);
-  const std::string log_csv = (directory / "log.csv").string();
-  WriteClosedLoopLog(log_csv, *log);
+void Simulate(const CommandLine& line, const ControllerRegistry& registry, const SimulateRequest& request,
+              const ExperimentConfig& config, SimulatedRun* run) {
+  if (request.open_loop) {
+    run->replay = PrepareReplay(line, config, request.seed);
+    AdvanceWithProgress(run->replay.simulator.get(), run->replay.duration_s);
+    run->loop = run->replay.loop.get();
+    run->context = &run->replay.simulator->get_context();
+    return;
+  }
+  const ControllerDefinition definition = WithSliders(registry.Get(request.controller), request.sliders);
+  const TrainedActors actors = TrainedActors::Load(line.Get("policies"), {&definition}, config);
+  if (!definition.needs.actors.empty()) std::printf("actors from %s\n", actors.directory().c_str());
+  ControllerSimulationOptions options;
+  options.measurement_noise = !line.GetSwitch("no-noise");
+  options.play_back_shared_priors = false;
+  run->episode = std::make_unique<ControllerEpisode>(definition, config, actors, request.seed, options);
+  AdvanceWithProgress(&run->episode->simulation.simulator(), run->episode->reference.duration_s());
+  run->loop = &run->episode->simulation.loop();
+  run->context = &run->episode->simulation.context();
+}
+
+// The summary's metrics, in simulate's order.
+std::vector<std::pair<std::string, double>> SummaryMetrics(const systems::VectorLog& log,
+                                                           const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, double>> metrics;
+  for (const auto& entry : cdpr::NamedMetrics(cdpr::CalcEpisodeMetrics(log))) {
+    if (std::find(names.begin(), names.end(), entry.first) != names.end()) metrics.push_back(entry);
+  }
+  return metrics;
+}
+
+void PrintSummary(const std::vector<std::pair<std::string, double>>& metrics, const SimulateRequest& request,
+                  const SimulatedRun& run) {
   std::printf("summary:\n");
   for (const auto& [name, value] : metrics) std::printf("  %-26s %.6g\n", name.c_str(), value);
-  if (open_loop) std::printf("  (open loop: no reference, so no tracking metrics)\n");
-  if (const auto* prior = dynamic_cast<const optim::SliderPriorBlock*>(loop->slider_block())) {
-    const auto statistics = prior->GetStatistics(loop->diagram().GetSubsystemContext(*prior, *context));
+  if (request.open_loop) std::printf("  (open loop: no reference, so no tracking metrics)\n");
+  if (const auto* prior = dynamic_cast<const optim::SliderPriorBlock*>(run.loop->slider_block())) {
+    const auto statistics = prior->GetStatistics(run.loop->diagram().GetSubsystemContext(*prior, *run.context));
     std::printf("  slider priors: %ld solves, %ld global searches, %ld failures (kept the last sliders)\n",
                 statistics.solves, statistics.global_searches, statistics.failures);
   }
-  std::printf("wrote %s\n", log_csv.c_str());
-  if (!line.GetSwitch("no-plot")) {
-    const std::string title = command + ": " + controller + ", seed " + std::to_string(seed);
-    const std::string png = (directory / "trajectory.png").string();
-    if (GnuplotAvailable()) {
-      PlotTrajectory(log_csv, png, loop->model(), *log, title);
-      std::printf("wrote %s\n", png.c_str());
-    } else {
-      std::printf("gnuplot not found: no %s (install gnuplot-nox); the CSV is complete\n", png.c_str());
-    }
-    const std::string html = (directory / "trajectory.html").string();
-    AnimationPage page(loop->model(), title);
-    page.AddRun(controller, *log, log_csv);
-    page.Write(html);
-    std::printf("wrote %s\n", html.c_str());
+}
+
+// trajectory.png (with gnuplot) and trajectory.html beside the log.
+void WritePictures(const std::filesystem::path& directory, const std::string& log_csv, const std::string& title,
+                   const std::string& controller, const SimulatedRun& run) {
+  const systems::VectorLog& log = run.loop->GetLog(*run.context);
+  const std::string png = (directory / "trajectory.png").string();
+  if (GnuplotAvailable()) {
+    PlotTrajectory(log_csv, png, run.loop->model(), log, title);
+    std::printf("wrote %s\n", png.c_str());
+  } else {
+    std::printf("gnuplot not found: no %s (install gnuplot-nox); the CSV is complete\n", png.c_str());
   }
+  const std::string html = (directory / "trajectory.html").string();
+  AnimationPage page(run.loop->model(), title);
+  page.AddRun(controller, log, log_csv);
+  page.Write(html);
+  std::printf("wrote %s\n", html.c_str());
+}
+
+// Prints each bound's result; 1 when one failed.
+int CheckBounds(const std::string& command, const std::vector<Expectation>& expectations,
+                const std::vector<std::pair<std::string, double>>& metrics) {
   int status = 0;
   for (const ExpectationResult& result : CheckExpectations(expectations, metrics)) {
     std::printf("expect %s\n", result.Describe().c_str());
@@ -231,6 +249,36 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
     }
   }
   return status;
+}
+
+}  // namespace
+
+int RunSimulateCommand(const std::string& program, const ControllerRegistry& registry,
+                       const std::vector<std::string>& arguments) {
+  CommandLine line = MakeSimulateCommandLine(program + " simulate", registry);
+  if (!line.Parse(arguments)) {
+    std::cout << line.Usage();
+    return 0;
+  }
+  const SimulateRequest request = ParseRequest(line, registry);
+  const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
+  SimulatedRun run;
+  Simulate(line, registry, request, config, &run);
+  const systems::VectorLog& log = run.loop->GetLog(*run.context);
+  const std::vector<std::pair<std::string, double>> metrics = SummaryMetrics(log, request.metric_names);
+
+  const std::filesystem::path directory = line.Get("out");
+  std::filesystem::create_directories(directory);
+  const std::string log_csv = (directory / "log.csv").string();
+  WriteClosedLoopLog(log_csv, log);
+  PrintSummary(metrics, request, run);
+  std::printf("wrote %s\n", log_csv.c_str());
+  if (!line.GetSwitch("no-plot")) {
+    const std::string title =
+        line.command() + ": " + request.controller + ", seed " + std::to_string(request.seed);
+    WritePictures(directory, log_csv, title, request.controller, run);
+  }
+  return CheckBounds(line.command(), request.expectations, metrics);
 }
 
 }  // namespace rcdpr::experiments
