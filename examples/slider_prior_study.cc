@@ -14,10 +14,6 @@
 #include "cdpr/closed_loop/closed_loop.h"
 #include "cdpr/closed_loop/episode_metrics.h"
 #include "optim/prior_episode.h"
-#include "optim/slider_prior_block.h"
-#include "systems/analysis/simulator.h"
-#include "cdpr/controllers/computed_torque_controller.h"
-#include "systems/primitives/constant_vector_source.h"
 
 using namespace rcdpr;
 
@@ -32,25 +28,7 @@ struct Result {
 
 Result Run(const cdpr::CdprConfig& config, const optim::PriorConfig& prior_config, bool priors, std::uint64_t seed) {
   const cdpr::CdprModel model(config.robot);
-  const double period = config.simulation.control_period_s;
-  cdpr::ControllerBlocks blocks;
-  if (priors) {
-    blocks.slider = std::make_unique<optim::SliderPriorBlock>(model, prior_config, period);
-  } else {
-    blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-  }
-  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(model, config.controller, period);
-  const cdpr::ClosedLoop loop(config, std::move(blocks));
-  systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
-  systems::Context& context = simulator.get_mutable_context();
-  Eigen::Vector4d initial = Eigen::Vector4d::Zero();
-  if (priors) {
-    optim::InitialPointOptimizer initial_point(model, prior_config);
-    initial = optim::SolveInitialPoint(loop, seed, &initial_point);
-  }
-  optim::PrepareEpisode(loop, &context, seed, initial);
-  simulator.AdvanceTo(loop.GetDuration(context));
-  const systems::VectorLog& log = loop.GetLog(context);
+  const systems::VectorLog log = optim::RunComputedTorqueEpisode(config, prior_config, priors, seed);
   Result result{cdpr::CalcEpisodeMetrics(log)};
   const auto data = log.data();
   for (Eigen::Index k = 0; k < data.cols(); ++k) {

@@ -9,29 +9,10 @@ namespace rcdpr::learning {
 BinaryReader::BinaryReader(std::string bytes, std::string context)
     : bytes_(std::move(bytes)), context_(std::move(context)) {}
 
-uint32_t BinaryReader::ReadU32(const char* what) {
-  uint32_t value = 0;
-  Take(what, &value, sizeof(value));
-  return value;
-}
-
-uint64_t BinaryReader::ReadU64(const char* what) {
-  uint64_t value = 0;
-  Take(what, &value, sizeof(value));
-  return value;
-}
-
-int64_t BinaryReader::ReadI64(const char* what) {
-  int64_t value = 0;
-  Take(what, &value, sizeof(value));
-  return value;
-}
-
-double BinaryReader::ReadF64(const char* what) {
-  double value = 0.0;
-  Take(what, &value, sizeof(value));
-  return value;
-}
+uint32_t BinaryReader::ReadU32(const char* what) { return ReadScalar<uint32_t>(what); }
+uint64_t BinaryReader::ReadU64(const char* what) { return ReadScalar<uint64_t>(what); }
+int64_t BinaryReader::ReadI64(const char* what) { return ReadScalar<int64_t>(what); }
+double BinaryReader::ReadF64(const char* what) { return ReadScalar<double>(what); }
 
 bool BinaryReader::ReadBool(const char* what) {
   const uint32_t value = ReadU32(what);

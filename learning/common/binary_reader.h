@@ -40,6 +40,14 @@ class BinaryReader {
   [[noreturn]] void Fail(const std::string& problem) const;
 
  private:
+  // A trivially copyable value as BinaryWriter wrote its bytes.
+  template <typename T>
+  T ReadScalar(const char* what) {
+    T value{};
+    Take(what, &value, sizeof(value));
+    return value;
+  }
+
   void Take(const char* what, void* data, size_t size);
 
   std::string bytes_;

@@ -6,14 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "cdpr/closed_loop/closed_loop.h"
 #include "cdpr/closed_loop/episode_metrics.h"
 #include "optim/prior_episode.h"
-#include "optim/slider_prior_block.h"
 #include "optim/slider_prior_solver.h"
-#include "systems/analysis/simulator.h"
-#include "cdpr/controllers/computed_torque_controller.h"
-#include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::optim {
@@ -81,26 +76,7 @@ TEST(SliderPriorSolver, MatchesARefinedBruteForceGridOn200RandomPoses) {
 
 // The metrics of one closed-loop run.
 cdpr::EpisodeMetrics RunClosedLoop(const cdpr::CdprConfig& config, bool priors, std::uint64_t seed) {
-  const cdpr::CdprModel model(config.robot);
-  cdpr::ControllerBlocks blocks;
-  const double period = config.simulation.control_period_s;
-  if (priors) {
-    blocks.slider = std::make_unique<SliderPriorBlock>(model, PriorConfig{}, period);
-  } else {
-    blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-  }
-  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(model, config.controller, period);
-  const cdpr::ClosedLoop loop(config, std::move(blocks));
-  systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
-  systems::Context& context = simulator.get_mutable_context();
-  Eigen::Vector4d initial = Eigen::Vector4d::Zero();
-  if (priors) {
-    InitialPointOptimizer initial_point(model, PriorConfig{});
-    initial = SolveInitialPoint(loop, seed, &initial_point);
-  }
-  PrepareEpisode(loop, &context, seed, initial);
-  simulator.AdvanceTo(loop.GetDuration(context));
-  return cdpr::CalcEpisodeMetrics(loop.GetLog(context));
+  return cdpr::CalcEpisodeMetrics(RunComputedTorqueEpisode(config, PriorConfig{}, priors, seed));
 }
 
 TEST(SliderPriorBlock, PriorsRaiseManipulabilityAndTheWorstKappaInClosedLoop) {
