@@ -167,6 +167,42 @@ TEST_F(CdprModelTest, TensionIntervalContainsExactlyTheAdmissibleTensions) {
   }
 }
 
+// A cable whose null-space component is exactly zero takes the same tension in every solution:
+// P = [e1, e2, e3, e1 + e2] gives z = (1, 1, 0, -1) / sqrt(3) (its cofactors, exactly), so cable 3
+// carries m_z alone. Inside the limits [0.5, 2] N it leaves the interval to the others; outside
+// them on either side no tensions are admissible.
+TEST_F(CdprModelTest, ACableFixedByTheWrenchEmptiesTheIntervalWhenOutsideItsLimits) {
+  PullingMap map;
+  map << 1, 0, 0, 1,  //
+      0, 1, 0, 1,     //
+      0, 0, 1, 0;
+  ASSERT_EQ(CalcPoseQuality(map).null_vector[2], 0.0);
+  const TensionInterval inside = model_.CalcTensionInterval(map, Eigen::Vector3d(1.5, 1.5, 1.0));
+  EXPECT_FALSE(inside.empty);
+  EXPECT_DOUBLE_EQ(inside.particular[2], 1.0);
+  for (const double m_z : {3.0, 0.2}) {
+    SCOPED_TRACE(m_z);
+    const TensionInterval fixed_outside = model_.CalcTensionInterval(map, Eigen::Vector3d(1.5, 1.5, m_z));
+    EXPECT_FALSE(fixed_outside.degenerate);
+    EXPECT_TRUE(fixed_outside.empty);
+  }
+}
+
+// The frame check is of the platform's rotated rectangle, not of its centre or of the rectangle at
+// phi = 0: the 0.16 m x 0.04 m platform reaches furthest along x, sqrt(0.08^2 + 0.02^2) = 0.0825 m
+// from its centre, at phi = atan(0.02 / 0.08) = 0.245 rad. At x = 0.081 m it is inside at phi = 0
+// and at 90 deg, and outside when turned by 0.245 rad either way; likewise at the top wall.
+TEST_F(CdprModelTest, ThePlatformLeavesTheFrameWhenItsTurnedCornersDo) {
+  const double side = model_.parameters().frame_side_m;
+  const double reach = std::atan2(0.02, 0.08);
+  EXPECT_TRUE(model_.PlatformInsideFrame(Eigen::Vector3d(0.081, 0.43, 0.0)));
+  EXPECT_TRUE(model_.PlatformInsideFrame(Eigen::Vector3d(0.081, 0.43, M_PI / 2)));
+  EXPECT_FALSE(model_.PlatformInsideFrame(Eigen::Vector3d(0.081, 0.43, reach)));
+  EXPECT_FALSE(model_.PlatformInsideFrame(Eigen::Vector3d(0.081, 0.43, -reach)));
+  EXPECT_TRUE(model_.PlatformInsideFrame(Eigen::Vector3d(0.43, side - 0.081, M_PI / 2)));
+  EXPECT_FALSE(model_.PlatformInsideFrame(Eigen::Vector3d(0.43, side - 0.081, M_PI / 2 - reach)));
+}
+
 TEST(CdprModel, RejectsInvalidParametersListingEveryProblem) {
   CdprParameters parameters = test::DefaultConfig().robot;
   parameters.mass_kg = 0.0;

@@ -57,6 +57,31 @@ TEST(ClosedLoop, ComputedTorqueTracksUnderHalfAMillimetreWithoutNoise) {
   }
 }
 
+// The slider clamp of eq. (1) runs at the dynamics period dt_d = 1 ms, not at the control period:
+// commanded far away, every slider moves at its speed limit (0.05 m/s) smoothly, 0.5 mm in each
+// 10 ms log period, where a clamp at the 50 ms control period would jump 2.5 mm every fifth.
+TEST(ClosedLoop, SlidersMoveAtTheirSpeedLimitEveryDynamicsStep) {
+  const CdprConfig config = test::DefaultConfig();
+  ControllerBlocks blocks = ComputedTorqueWithFixedSliders(config);
+  blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Constant(0.3));
+  ClosedLoopOptions options;
+  options.measurement_noise = false;
+  ClosedLoop loop(config, std::move(blocks), options);
+  systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
+  loop.PrepareEpisode(&simulator.get_mutable_context(), 1, Eigen::Vector4d::Zero());
+  simulator.AdvanceTo(0.2);
+  const systems::VectorLog& log = loop.GetLog(simulator.get_context());
+  const double step_m = config.robot.slider_speed_limit_m_per_s * config.simulation.log_period_s;
+  ASSERT_DOUBLE_EQ(step_m, 0.0005);
+  ASSERT_GE(log.num_samples(), 15);
+  for (int k = 1; k < log.num_samples(); ++k) {
+    for (int i = 0; i < 4; ++i) {
+      const int row = ClosedLoop::LogRow("ls" + std::to_string(i + 1));
+      EXPECT_NEAR(log.data()(row, k) - log.data()(row, k - 1), step_m, 1e-12) << "slider " << i << ", sample " << k;
+    }
+  }
+}
+
 TEST(ClosedLoop, LogRowsAreFoundByNameAndUnknownNamesRejected) {
   const auto& names = ClosedLoop::LogColumnNames();
   for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ClosedLoop::LogRow(names[i]), static_cast<int>(i));

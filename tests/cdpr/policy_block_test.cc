@@ -73,21 +73,25 @@ TEST(PolicyBlock, DeployedPolicyReproducesItsTrainingEnvironmentRollout) {
     observation = result.observation;
   }
   ASSERT_GE(actions.size(), 60u);
-  // The same policy as the slider block of the closed loop, same episode seed.
+  // The same policy as the slider block of the closed loop, same episode seed. The two runs differ
+  // in nothing but how the action reaches the slider slot (a hold fed from outside, or the policy
+  // block): both without a log and advanced one control period at a time, so that they stop the
+  // integrator at the same instants (a log's publish events in one run only, or one long AdvanceTo,
+  // would make bit equality rest on how event times happen to coincide).
   ControllerBlocks blocks;
   blocks.slider = std::make_unique<PolicyBlock>(policy, model, std::vector<PolicyBlock::ActionOutput>{{"slider_command", 0, 4}},
                                                 period);
   blocks.tension = std::make_unique<ComputedTorqueController>(model, config.controller, period);
-  const ClosedLoop loop(config, std::move(blocks));
+  ClosedLoopOptions options;
+  options.log = false;
+  const ClosedLoop loop(config, std::move(blocks), options);
   systems::Simulator simulator(loop.diagram(), nullptr, config.simulation.integrator);
   loop.PrepareEpisode(&simulator.get_mutable_context(), 11, Eigen::Vector4d::Zero());
-  simulator.AdvanceTo(actions.size() * period);
-  const systems::VectorLog& log = loop.GetLog(simulator.get_context());
-  const int samples_per_step = static_cast<int>(std::lround(period / config.simulation.log_period_s));
+  const systems::OutputPort& command = loop.diagram().GetOutputPort("slider_command");
   for (std::size_t k = 0; k < actions.size(); ++k) {
-    // Slider commands (rows 26-29) just after the update at step k: the same, bit for bit.
-    const Eigen::Vector4d commanded = log.data().col(k * samples_per_step + 1).segment<4>(ClosedLoop::LogRow("ls_cmd1"));
-    ASSERT_EQ(commanded, Eigen::Vector4d(actions[k])) << "step " << k;
+    // The command held over step k, read at its end: the same, bit for bit.
+    simulator.AdvanceTo((k + 1) * period);
+    ASSERT_EQ(Eigen::Vector4d(command.Eval(simulator.get_context())), Eigen::Vector4d(actions[k])) << "step " << k;
   }
 }
 

@@ -105,6 +105,40 @@ TEST(Td3Agent, CriticTargetMatchesHandComputation) {
   EXPECT_GE(picks_critic2, 1);
 }
 
+// Target policy smoothing clips the noise itself, not only the resulting action: with the target
+// actor at the centre of the bounds (a zero output layer: tanh(0) = 0, a = 1), draws of +-3 give
+// noise 0.2 * 2 * 3 = 1.2, clipped to 0.5 * 2 = 1, so actions 2 and 0, inside [-1, 3] either way
+// (the action clip cannot do the noise clip's work). The target equals the hand computation at the
+// clipped actions, and the one at the unclipped actions (2.2 and -0.2) differs from it.
+TEST(Td3Agent, TargetPolicySmoothingClipsTheNoiseInsideTheActionBounds) {
+  Td3Agent agent = MakeAgent(2, Bounds(), TinyConfig());
+  agent.mutable_target_actor().mutable_parameters().tail(4).setZero();  // output layer: 3 weights, 1 bias
+  const ReplayBatch batch = RandomBatch(4, 5);
+  Eigen::MatrixXf eps(1, 4);
+  eps << 3.0f, 0.0f, -3.0f, 0.5f;  // sample 1 is terminal
+  Eigen::MatrixXf y(1, 4);
+  agent.CalcCriticTarget(batch, eps, y);
+  const auto target_at = [&](const Eigen::MatrixXd& actions) {
+    const Eigen::MatrixXd input = Stack(batch.next_observation, actions);
+    const Eigen::MatrixXd q1 = ReferenceForward(agent.target_critic1(), input);
+    const Eigen::MatrixXd q2 = ReferenceForward(agent.target_critic2(), input);
+    Eigen::VectorXd target(4);
+    for (int j = 0; j < 4; ++j) {
+      target[j] = batch.reward(0, j) + 0.99 * batch.not_done(0, j) * std::min(q1(0, j), q2(0, j));
+    }
+    return target;
+  };
+  Eigen::MatrixXd clipped(1, 4), unclipped(1, 4);
+  clipped << 2.0, 1.0, 0.0, 1.2;
+  unclipped << 2.2, 1.0, -0.2, 1.2;
+  const Eigen::VectorXd expected = target_at(clipped);
+  const Eigen::VectorXd without_clip = target_at(unclipped);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(y(0, j), expected[j], 1e-5) << "sample " << j;
+  // Far beyond the tolerance above, so that an unclipped noise would fail it.
+  EXPECT_GT(std::abs(expected[0] - without_clip[0]), 1e-4);
+  EXPECT_GT(std::abs(expected[2] - without_clip[2]), 1e-4);
+}
+
 // The gradients the update applies are those of the TD3 losses: finite differences of
 // mean((Q1(s, a) - y)^2) for the critic, and of -mean(Q1(s, center + h tanh-actor(s))) with the
 // just-updated critic for the actor.
