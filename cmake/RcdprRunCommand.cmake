@@ -1,7 +1,8 @@
 # Runs a command as a test and checks its exit status and its output (ctest's
 # PASS_REGULAR_EXPRESSION alone ignores the exit status):
-#   cmake -DEXIT_CODE=<n> [-DMATCH=<regex>] [-DNO_MATCH=<regex>] -P RcdprRunCommand.cmake -- <command> [<arg>...]
-# Fails unless the command exits with status EXIT_CODE (default 0), its standard output and error
+#   cmake -DEXIT_CODE=<n> [-DMATCH=<regex>] [-DNO_MATCH=<regex>] [-DCLEAN=<dir>] -P RcdprRunCommand.cmake -- <command> [<arg>...]
+# Removes the folder CLEAN (when given) first, so that the command starts from nothing; fails
+# unless the command exits with status EXIT_CODE (default 0), its standard output and error
 # together match MATCH (when given) and do not match NO_MATCH (when given). Prints the output.
 cmake_minimum_required(VERSION 3.22)
 if(NOT DEFINED EXIT_CODE)
@@ -20,6 +21,9 @@ endforeach()
 list(LENGTH command length)
 if(length EQUAL 0)
   message(FATAL_ERROR "RcdprRunCommand: no command after --")
+endif()
+if(DEFINED CLEAN)
+  file(REMOVE_RECURSE ${CLEAN})
 endif()
 execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
 message("${output}")

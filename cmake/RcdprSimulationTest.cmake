@@ -2,13 +2,14 @@
 set(RCDPR_RUN_COMMAND_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/RcdprRunCommand.cmake)
 
 # rcdpr_add_command_test(NAME <name> [EXIT_CODE <n>] [MATCH <regex>] [NO_MATCH <regex>]
-#                        COMMAND <program> [<arg>...])
+#                        [CLEAN <dir>] COMMAND <program> [<arg>...])
 # A test that runs <program> (a target or a path) and passes only when it exits with status
 # EXIT_CODE (default 0) and its output (stdout and stderr together) matches MATCH and not
 # NO_MATCH. (ctest's PASS_REGULAR_EXPRESSION alone would ignore the exit status.) The regular
-# expressions may not hold a semicolon.
+# expressions may not hold a semicolon. CLEAN: a folder removed before the command runs, so that
+# it starts from nothing (an output folder of an earlier run of the suite).
 function(rcdpr_add_command_test)
-  cmake_parse_arguments(ARG "" "NAME;EXIT_CODE;MATCH;NO_MATCH" "COMMAND" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;EXIT_CODE;MATCH;NO_MATCH;CLEAN" "COMMAND" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_COMMAND)
     message(FATAL_ERROR "rcdpr_add_command_test: NAME and COMMAND are required")
   endif()
@@ -28,6 +29,9 @@ function(rcdpr_add_command_test)
   endif()
   if(DEFINED ARG_NO_MATCH)
     list(APPEND checks "-DNO_MATCH=${ARG_NO_MATCH}")
+  endif()
+  if(DEFINED ARG_CLEAN)
+    list(APPEND checks "-DCLEAN=${ARG_CLEAN}")
   endif()
   add_test(NAME ${ARG_NAME}
            COMMAND ${CMAKE_COMMAND} ${checks} -P ${RCDPR_RUN_COMMAND_SCRIPT} -- ${program} ${ARG_COMMAND})

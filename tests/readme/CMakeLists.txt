@@ -14,7 +14,7 @@ string(SUBSTRING "${rest}" 0 ${end} snippet)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cc "${snippet}")
 add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cc)
 target_link_libraries(readme_example PRIVATE rcdpr::diagrams rcdpr_compile_options)
-add_test(NAME readme_example COMMAND readme_example)
+rcdpr_add_command_test(NAME readme_example MATCH "\\|x\\| at 5 s: 0\\.[0-9]+ \\(envelope 0\\.3679\\)" COMMAND readme_example)
 
 # The README's other blocks are copies or excerpts of files that ctest builds and runs: they must
 # agree with them.

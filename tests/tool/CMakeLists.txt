@@ -242,12 +242,10 @@ rcdpr_add_command_test(NAME tool_compare_across_training_seeds
 set_tests_properties(tool_compare_across_training_seeds PROPERTIES FIXTURES_REQUIRED seed_folders)
 
 # A sweep of three trainings over two seeds, run twice: the second run keeps what the first trained.
-add_test(NAME tool_sweep_starts_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/sweep)
-set_tests_properties(tool_sweep_starts_clean PROPERTIES FIXTURES_SETUP clean_sweep)
-rcdpr_add_command_test(NAME tool_sweep MATCH "rcdpr sweep: 6/6 tension-slider seed [01] done"
+rcdpr_add_command_test(NAME tool_sweep MATCH "rcdpr sweep: 6/6 tension-slider seed [01] done" CLEAN ${out}/sweep
   COMMAND rcdpr sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
           --out ${out}/sweep)
-set_tests_properties(tool_sweep PROPERTIES FIXTURES_REQUIRED clean_sweep FIXTURES_SETUP swept)
+set_tests_properties(tool_sweep PROPERTIES FIXTURES_SETUP swept)
 # Each record names the rcdpr train command that trains the same actor; each training has its figure.
 rcdpr_add_command_test(NAME tool_sweep_gathers_the_policies
   MATCH "command: rcdpr train --agent tension --slider-policy [^ ]*/sweep/seed-1/slider/best.policy --config [^ ]*quick[^ ]*yaml --seed 1 --episodes 3 --out [^ ]*/sweep/seed-1/tension-slider \\(rcdpr sweep: tension-slider\\)"
@@ -307,20 +305,17 @@ if(RCDPR_WITH_MPI)
 
   # The same small sweep locally and on the ranks, each with --out relative to its own folder: the
   # policy files record the path of the slider agent that tension-slider trained on.
-  add_test(NAME tool_sweep_on_mpi_ranks_starts_clean
-    COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/ranks_local/sweep ${out}/ranks_mpi/sweep)
-  set_tests_properties(tool_sweep_on_mpi_ranks_starts_clean PROPERTIES FIXTURES_SETUP clean_sweep_mpi)
   file(MAKE_DIRECTORY ${out}/ranks_local ${out}/ranks_mpi)
   set(small_sweep sweep --config ${quick_config} --seeds 0-1 --trainings tau,slider,tension-slider --episodes 3
                   --out sweep)
   rcdpr_add_command_test(NAME tool_sweep_locally_beside_the_ranks MATCH "rcdpr sweep: 6/6 "
-    COMMAND $<TARGET_FILE:rcdpr> ${small_sweep})
-  set_tests_properties(tool_sweep_locally_beside_the_ranks PROPERTIES FIXTURES_REQUIRED clean_sweep_mpi
+    CLEAN ${out}/ranks_local/sweep COMMAND $<TARGET_FILE:rcdpr> ${small_sweep})
+  set_tests_properties(tool_sweep_locally_beside_the_ranks PROPERTIES
     FIXTURES_SETUP swept_beside_ranks WORKING_DIRECTORY ${out}/ranks_local)
   rcdpr_add_command_test(NAME tool_sweep_on_mpi_ranks
-    MATCH "rcdpr sweep: rank 1 of 2: 4/4 tension-slider seed 1 done"
+    MATCH "rcdpr sweep: rank 1 of 2: 4/4 tension-slider seed 1 done" CLEAN ${out}/ranks_mpi/sweep
     COMMAND ${mpirun} $<TARGET_FILE:rcdpr> ${small_sweep})
-  set_tests_properties(tool_sweep_on_mpi_ranks PROPERTIES FIXTURES_REQUIRED clean_sweep_mpi
+  set_tests_properties(tool_sweep_on_mpi_ranks PROPERTIES
     FIXTURES_SETUP swept_on_ranks ENVIRONMENT "${mpi_environment}" WORKING_DIRECTORY ${out}/ranks_mpi)
   add_test(NAME tool_sweep_on_mpi_ranks_matches_the_local_run
     COMMAND ${CMAKE_COMMAND} -DA=${out}/ranks_local/sweep/policies -DB=${out}/ranks_mpi/sweep/policies
@@ -331,6 +326,6 @@ if(RCDPR_WITH_MPI)
   # Slow under the sanitizers (two sweeps of six trainings, 150 s of the suite's 255), so left to the
   # Release suite there: tool_sweep runs the sweep's code under them, tool_compare_on_mpi_ranks the
   # ranks' (leak checks off there, as above).
-  set_tests_properties(tool_sweep_on_mpi_ranks_starts_clean tool_sweep_locally_beside_the_ranks tool_sweep_on_mpi_ranks
+  set_tests_properties(tool_sweep_locally_beside_the_ranks tool_sweep_on_mpi_ranks
     tool_sweep_on_mpi_ranks_matches_the_local_run PROPERTIES LABELS slow)
 endif()
