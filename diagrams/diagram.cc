@@ -11,10 +11,9 @@ using systems::SubsystemInputSource;
 using systems::SubsystemOutputRef;
 using systems::System;
 
-Diagram::Diagram(std::string name, std::vector<std::unique_ptr<System>> subsystems,
-                 std::vector<Connection> connections, std::vector<std::string> input_names,
-                 std::vector<std::vector<PortRef>> exported_inputs, std::vector<std::string> output_names,
-                 std::vector<PortRef> exported_outputs)
+Diagram::Diagram(std::string name, std::vector<std::unique_ptr<System>> subsystems, std::vector<Connection> connections,
+                 std::vector<std::string> input_names, std::vector<std::vector<PortRef>> exported_inputs,
+                 std::vector<std::string> output_names, std::vector<PortRef> exported_outputs)
     : System(std::move(name)),
       subsystems_(std::move(subsystems)),
       connections_(std::move(connections)),
@@ -151,18 +150,19 @@ Context& Diagram::GetMutableSubsystemContext(const System& subsystem, Context* d
 void Diagram::AppendGraphviz(const std::string& id, std::string* out) const {
   *out += "  subgraph cluster_" + id + " {\n  label=" + systems::internal::QuoteForGraphviz(get_name()) + ";\n";
   for (int k = 0; k < num_input_ports(); ++k) {
-    *out += "  " + id + "_u" + std::to_string(k) + " [shape=rarrow, label=" + systems::internal::QuoteForGraphviz(get_input_port(k).get_name()) +
-            "];\n";
+    *out += "  " + id + "_u" + std::to_string(k) +
+            " [shape=rarrow, label=" + systems::internal::QuoteForGraphviz(get_input_port(k).get_name()) + "];\n";
   }
   for (int k = 0; k < num_output_ports(); ++k) {
-    *out += "  " + id + "_y" + std::to_string(k) + " [shape=rarrow, label=" + systems::internal::QuoteForGraphviz(get_output_port(k).get_name()) +
-            "];\n";
+    *out += "  " + id + "_y" + std::to_string(k) +
+            " [shape=rarrow, label=" + systems::internal::QuoteForGraphviz(get_output_port(k).get_name()) + "];\n";
   }
   for (int s = 0; s < num_subsystems(); ++s) subsystems_[s]->AppendGraphviz(id + "_" + std::to_string(s), out);
   *out += "  }\n";
   auto child_id = [&id](int s) { return id + "_" + std::to_string(s); };
   for (const Connection& c : connections_) {
-    *out += "  " + subsystems_[c.output.subsystem]->GraphvizOutputEndpoint(child_id(c.output.subsystem), c.output.port) +
+    *out += "  " +
+            subsystems_[c.output.subsystem]->GraphvizOutputEndpoint(child_id(c.output.subsystem), c.output.port) +
             " -> " + subsystems_[c.input.subsystem]->GraphvizInputEndpoint(child_id(c.input.subsystem), c.input.port) +
             ";\n";
   }

@@ -39,9 +39,9 @@ namespace {
 
 const OutputPort& OnlyOutputPort(const System& source, const std::string& other_end) {
   if (source.num_output_ports() != 1) {
-    throw std::invalid_argument("DiagramBuilder::Connect: connecting system '" + source.get_name() + "' to " + other_end +
-                                " needs one output port on it (it has " + std::to_string(source.num_output_ports()) +
-                                "); connect a port instead");
+    throw std::invalid_argument("DiagramBuilder::Connect: connecting system '" + source.get_name() + "' to " +
+                                other_end + " needs one output port on it (it has " +
+                                std::to_string(source.num_output_ports()) + "); connect a port instead");
   }
   return source.get_output_port(0);
 }
@@ -177,7 +177,8 @@ void DiagramBuilder::CheckConnections(std::vector<std::string>* errors) const {
 
 void DiagramBuilder::CheckExports(std::vector<std::string>* errors) const {
   for (const PendingInputExport& e : input_exports_) {
-    if (e.name.empty()) errors->push_back("ExportInput: an exported input of " + e.inputs.front()->Describe() + " has an empty name");
+    if (e.name.empty())
+      errors->push_back("ExportInput: an exported input of " + e.inputs.front()->Describe() + " has an empty name");
     for (const InputPort* input : e.inputs) {
       if (IndexOf(input->get_system()) < 0) {
         errors->push_back("ExportInput: system '" + input->get_system().get_name() + "' (exporting " +

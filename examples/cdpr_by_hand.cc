@@ -7,14 +7,14 @@
 #include <cstdio>
 #include <string>
 
-#include "diagrams/diagram_builder.h"
-#include "systems/analysis/simulator.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
-#include "cdpr/config/cdpr_config.h"
 #include "cdpr/blocks/cdpr_plant.h"
 #include "cdpr/blocks/measurement_noise.h"
 #include "cdpr/blocks/slider_clamp.h"
+#include "cdpr/config/cdpr_config.h"
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "diagrams/diagram_builder.h"
+#include "systems/analysis/simulator.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/multiplexer.h"
 #include "systems/primitives/saturation.h"
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   auto* plant = builder.AddSystem<cdpr::CdprPlant>(model);
   auto* clamp =
       builder.AddSystem<cdpr::SliderClamp>(config.simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
-                                              robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
+                                           robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
   auto* limits = builder.AddNamedSystem(
       "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(4, robot.tension_min_n),
                                                               Eigen::VectorXd::Constant(4, robot.tension_max_n)));

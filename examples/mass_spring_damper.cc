@@ -1,11 +1,12 @@
 // A small closed loop built from framework blocks: a mass-spring-damper (m = 1 kg, k = 4 N/m,
 // c = 0.4 N s/m) under PD control u = kp (x_ref - x) - kd v, sampled and held every 50 ms, driven
 // from rest to x_ref = 0.5 m. Prints the diagram in GraphViz and the logged state.
+#include "systems/plants/mass_spring_damper.h"
+
 #include <cstdio>
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "systems/plants/mass_spring_damper.h"
 #include "systems/primitives/adder.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/demultiplexer.h"

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "learning/environments/pendulum_env.h"
-#include "learning/td3/td3_config.h"
 #include "learning/off_policy/off_policy_trainer.h"
 #include "learning/td3/td3_agent.h"
+#include "learning/td3/td3_config.h"
 
 namespace {
 
@@ -33,8 +33,10 @@ struct Options {
 };
 
 [[noreturn]] void Usage(const std::string& problem) {
-  std::fprintf(stderr, "pendulum_td3: %s\nusage: pendulum_td3 [--seeds 0,1,2] [--steps 20000] [--batch 256] "
-               "[--warmup 1000]\n", problem.c_str());
+  std::fprintf(stderr,
+               "pendulum_td3: %s\nusage: pendulum_td3 [--seeds 0,1,2] [--steps 20000] [--batch 256] "
+               "[--warmup 1000]\n",
+               problem.c_str());
   std::exit(2);
 }
 
@@ -78,17 +80,17 @@ Options ParseOptions(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using rcdpr::learning::EvaluationReport;
-  using rcdpr::learning::PendulumEnv;
   using rcdpr::learning::OffPolicyConfig;
   using rcdpr::learning::OffPolicyTrainer;
+  using rcdpr::learning::PendulumEnv;
   using rcdpr::learning::Td3Agent;
   using rcdpr::learning::Td3Config;
 
   const Options options = ParseOptions(argc, argv);
-  std::printf("TD3 on Pendulum-v1: 64-64 networks, batch %d, %lld steps, warm-up %lld, evaluation every 5000 "
-              "steps on 10 episodes, pass above %.0f\n",
-              options.batch, static_cast<long long>(options.steps), static_cast<long long>(options.warmup),
-              kPassReturn);
+  std::printf(
+      "TD3 on Pendulum-v1: 64-64 networks, batch %d, %lld steps, warm-up %lld, evaluation every 5000 "
+      "steps on 10 episodes, pass above %.0f\n",
+      options.batch, static_cast<long long>(options.steps), static_cast<long long>(options.warmup), kPassReturn);
   bool all_passed = true;
   for (uint64_t seed : options.seeds) {
     Td3Config td3;

@@ -3,7 +3,8 @@
 // same seeded random references, in parallel on all cores (the Ipopt solves themselves are serialised:
 // MUMPS is not thread-safe). Prints, over the trajectories, kappa and lambda as realised in closed
 // loop (true pose, sliders after the speed clamp), at the reference (the commanded sliders at the
-// desired pose) and in between (the realised sliders at the desired pose), the share of wrench-feasible samples, the position RMSE and the mean tension.
+// desired pose) and in between (the realised sliders at the desired pose), the share of wrench-feasible samples, the
+// position RMSE and the mean tension.
 //   slider_prior_study [trajectories (default 100)] [config (default: the shipped default.yaml)]
 #include <cstdio>
 #include <cstdlib>
@@ -21,9 +22,9 @@ namespace {
 
 struct Result {
   cdpr::EpisodeMetrics metrics;
-  double reference_kappa = 0.0;   // kappa(x_d, commanded sliders), mean over the log
+  double reference_kappa = 0.0;  // kappa(x_d, commanded sliders), mean over the log
   double reference_lambda = 0.0;
-  double clamped_kappa = 0.0;     // kappa(x_d, realised sliders): the reference with the clamp's lag
+  double clamped_kappa = 0.0;  // kappa(x_d, realised sliders): the reference with the clamp's lag
 };
 
 Result Run(const cdpr::CdprConfig& config, const optim::PriorConfig& prior_config, bool priors, std::uint64_t seed) {

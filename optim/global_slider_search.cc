@@ -47,7 +47,8 @@ GlobalSearchResult SearchSlidersGlobally(const SliderQuality& quality, int max_e
   for (const auto& point : data.evaluated) {
     if (static_cast<int>(result.candidates.size()) >= num_candidates) break;
     bool apart = true;
-    for (const auto& kept : result.candidates) apart = apart && (kept.sliders_m - point.sliders_m).norm() >= separation_m;
+    for (const auto& kept : result.candidates)
+      apart = apart && (kept.sliders_m - point.sliders_m).norm() >= separation_m;
     if (apart) result.candidates.push_back(point);
   }
   return result;

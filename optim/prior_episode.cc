@@ -16,8 +16,7 @@ void PrepareEpisode(const cdpr::ClosedLoop& loop, systems::Context* context, std
   }
 }
 
-Eigen::Vector4d SolveInitialPoint(const cdpr::ClosedLoop& loop, std::uint64_t seed,
-                                  InitialPointOptimizer* optimizer) {
+Eigen::Vector4d SolveInitialPoint(const cdpr::ClosedLoop& loop, std::uint64_t seed, InitialPointOptimizer* optimizer) {
   auto context = loop.diagram().CreateDefaultContext();
   loop.PrepareEpisode(context.get(), seed, Eigen::Vector4d::Zero());
   const systems::Context& source = loop.diagram().GetSubsystemContext(loop.trajectory(), *context);

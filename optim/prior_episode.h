@@ -20,8 +20,7 @@ void PrepareEpisode(const cdpr::ClosedLoop& loop, systems::Context* context, std
 
 // The paper's initial-point optimisation for the reference `loop` draws for `seed`: the cold prior
 // at its first desired pose.
-Eigen::Vector4d SolveInitialPoint(const cdpr::ClosedLoop& loop, std::uint64_t seed,
-                                  InitialPointOptimizer* optimizer);
+Eigen::Vector4d SolveInitialPoint(const cdpr::ClosedLoop& loop, std::uint64_t seed, InitialPointOptimizer* optimizer);
 
 // One closed-loop run of the model-based controller (computed torque) on the reference of `seed`,
 // with the sliders fixed at 0 (`priors` false) or following the slider priors from the

@@ -22,7 +22,8 @@ SliderPriorBlock::SliderPriorBlock(const cdpr::CdprModel& model, const PriorConf
       },
       systems::Prerequisites::AbstractState());
   DeclarePeriodicAbstractUpdate<SliderHold>(
-      control_period_s, 0.0, hold, [this](const systems::Context& context, SliderHold* next) { Update(context, next); });
+      control_period_s, 0.0, hold,
+      [this](const systems::Context& context, SliderHold* next) { Update(context, next); });
 }
 
 void SliderPriorBlock::SetInitialSolution(systems::Context* context, const Eigen::Vector4d& sliders_m) const {
@@ -49,8 +50,8 @@ void SliderPriorBlock::Step(SliderPriorSolver* solver, const Eigen::Vector3d& de
                             Statistics* statistics) {
   ++statistics->solves;
   try {
-    const SliderPrior prior = hold->has_solution ? solver->SolveWarm(desired_pose, hold->sliders_m)
-                                                 : solver->SolveCold(desired_pose);
+    const SliderPrior prior =
+        hold->has_solution ? solver->SolveWarm(desired_pose, hold->sliders_m) : solver->SolveCold(desired_pose);
     if (prior.used_global_search) ++statistics->global_searches;
     if (!prior.sliders_m.allFinite() || (!prior.converged && hold->has_solution)) {
       ++statistics->failures;

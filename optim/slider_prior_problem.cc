@@ -46,7 +46,7 @@ bool SliderPriorProblem::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::I
                                       Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = kNumVariables;
   m = kNumConstraints;
-  nnz_jac_g = kNumVariables * kNumConstraints;  // dense: the problem is tiny
+  nnz_jac_g = kNumVariables * kNumConstraints;          // dense: the problem is tiny
   nnz_h_lag = kNumVariables * (kNumVariables + 1) / 2;  // dense lower triangle
   index_style = C_STYLE;
   return true;

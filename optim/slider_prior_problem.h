@@ -1,8 +1,7 @@
 #pragma once
 
-#include <IpTNLP.hpp>
-
 #include <Eigen/Core>
+#include <IpTNLP.hpp>
 
 #include "optim/slider_quality.h"
 
@@ -62,8 +61,8 @@ class SliderPriorProblem final : public Ipopt::TNLP {
               const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* rows,
               Ipopt::Index* columns, Ipopt::Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_l,
-                         const Ipopt::Number* z_u, Ipopt::Index m, const Ipopt::Number* g,
-                         const Ipopt::Number* lambda, Ipopt::Number objective, const Ipopt::IpoptData* data,
+                         const Ipopt::Number* z_u, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number objective, const Ipopt::IpoptData* data,
                          Ipopt::IpoptCalculatedQuantities* quantities) override;
 
  private:

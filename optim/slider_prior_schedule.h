@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "optim/slider_prior_block.h"
 #include "cdpr/model/bezier_trajectory.h"
+#include "optim/slider_prior_block.h"
 
 namespace rcdpr::optim {
 
@@ -15,8 +15,8 @@ namespace rcdpr::optim {
 // systems::SequenceSource, they give the same simulation as the block, to the last bit (tested).
 struct SliderPriorSchedule {
   Eigen::Vector4d initial_sliders_m = Eigen::Vector4d::Zero();  // before the first update
-  std::vector<Eigen::VectorXd> sliders_m;  // the block's sliders after its update k
-  double solve_cpu_s = 0.0;                 // thread CPU time of all the solves
+  std::vector<Eigen::VectorXd> sliders_m;                       // the block's sliders after its update k
+  double solve_cpu_s = 0.0;                                     // thread CPU time of all the solves
   SliderPriorBlock::Statistics statistics;
 };
 

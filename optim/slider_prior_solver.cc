@@ -1,11 +1,11 @@
 #include "optim/slider_prior_solver.h"
 
-#include <IpSolveStatistics.hpp>
-
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <utility>
+
+#include <IpSolveStatistics.hpp>
 
 #include "optim/global_slider_search.h"
 
@@ -100,8 +100,8 @@ SliderPriorSolver::Polished SliderPriorSolver::Polish(const SliderQuality& quali
     problem_->Reset(quality, start, kappa_bound);
   }
   if (warm) problem_->SetStartMultipliers(*warm_start);
-  const Ipopt::ApplicationReturnStatus status = first_solve ? application_->OptimizeTNLP(GetRawPtr(problem_))
-                                                            : application_->ReOptimizeTNLP(GetRawPtr(problem_));
+  const Ipopt::ApplicationReturnStatus status =
+      first_solve ? application_->OptimizeTNLP(GetRawPtr(problem_)) : application_->ReOptimizeTNLP(GetRawPtr(problem_));
   const SliderPriorProblem* problem = GetRawPtr(problem_);
   const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   const Eigen::Vector4d sliders = converged ? Eigen::Vector4d(problem->solution().head<4>()) : start;
@@ -125,8 +125,8 @@ SliderPriorSolver::Polished SliderPriorSolver::PolishWarm(const SliderQuality& q
   } else {
     warm_problem_->Reset(quality, start, kappa_bound);
   }
-  const WarmInteriorPoint::Result solved =
-      WarmInteriorPoint(config_.ipopt_tolerance, config_.ipopt_max_iterations).Solve(GetRawPtr(warm_problem_), warm_start);
+  const WarmInteriorPoint::Result solved = WarmInteriorPoint(config_.ipopt_tolerance, config_.ipopt_max_iterations)
+                                               .Solve(GetRawPtr(warm_problem_), warm_start);
   Polished polished;
   polished.prior = Describe(quality, solved.converged ? Eigen::Vector4d(solved.x.head<4>()) : start);
   polished.prior.converged = solved.converged;

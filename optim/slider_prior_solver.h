@@ -3,14 +3,13 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Core>
 #include <IpIpoptApplication.hpp>
 
-#include <Eigen/Core>
-
+#include "cdpr/model/cdpr_model.h"
 #include "optim/prior_config.h"
 #include "optim/slider_prior_problem.h"
 #include "optim/warm_interior_point.h"
-#include "cdpr/model/cdpr_model.h"
 
 namespace rcdpr::optim {
 
@@ -23,9 +22,9 @@ struct SliderPrior {
   bool converged = false;     // Ipopt reported an (acceptable) optimum; for cold solves, also the global point
                               // standing when no polish improved on it
   bool used_global_search = false;
-  std::string solver;         // "interior point" (WarmInteriorPoint), "ipopt" or "global stage"
-  int iterations = 0;         // of that solver
-  std::string status;         // the solver's return status, or why the global point was kept
+  std::string solver;  // "interior point" (WarmInteriorPoint), "ipopt" or "global stage"
+  int iterations = 0;  // of that solver
+  std::string status;  // the solver's return status, or why the global point was kept
 };
 
 // Computes slider priors (docs/robot_model.md, "Slider priors"): maximises the pose quality of a desired pose over
@@ -73,7 +72,7 @@ class SliderPriorSolver {
   cdpr::CdprModel model_;
   PriorConfig config_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> application_;
-  Ipopt::SmartPtr<SliderPriorProblem> problem_;  // created by the first solve, then re-posed
+  Ipopt::SmartPtr<SliderPriorProblem> problem_;       // created by the first solve, then re-posed
   Ipopt::SmartPtr<SliderPriorProblem> warm_problem_;  // WarmInteriorPoint's, likewise
   // The multipliers of the solution last returned; unset when it was no converged Ipopt solve.
   std::optional<SliderPriorProblem::Multipliers> warm_start_;

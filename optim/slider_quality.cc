@@ -110,8 +110,9 @@ SliderQuality::Evaluation SliderQuality::Evaluate(const Eigen::Vector4d& sliders
       Eigen::Vector4d second;
       for (int j = 0; j < 4; ++j) second[j] = ddn[j](x, y);
       const Eigen::Vector4d dn_x = dn.col(x), dn_y = dn.col(y);
-      const Eigen::Vector4d value = (second - dz.col(y) * z.dot(dn_x) - z * (dz.col(y).dot(dn_x) + z.dot(second))) / norm -
-                                    (dn_x - z * z.dot(dn_x)) * z.dot(dn_y) / (norm * norm);
+      const Eigen::Vector4d value =
+          (second - dz.col(y) * z.dot(dn_x) - z * (dz.col(y).dot(dn_x) + z.dot(second))) / norm -
+          (dn_x - z * z.dot(dn_x)) * z.dot(dn_y) / (norm * norm);
       for (int j = 0; j < 4; ++j) result.null_vector_hessians[j](x, y) = value[j];
     }
   }

@@ -28,7 +28,7 @@ class SliderQuality {
   struct Evaluation {
     Eigen::Vector4d null_vector = Eigen::Vector4d::Zero();
     Eigen::Matrix4d null_vector_jacobian = Eigen::Matrix4d::Zero();  // (j, i) = dz_j / dl_i
-    std::array<Eigen::Matrix4d, 4> null_vector_hessians{};            // [j](a, b) = d2 z_j / dl_a dl_b
+    std::array<Eigen::Matrix4d, 4> null_vector_hessians{};           // [j](a, b) = d2 z_j / dl_a dl_b
     double gram_determinant = 0.0;
     double gram_trace = 0.0;
     Eigen::Vector4d gram_determinant_gradient = Eigen::Vector4d::Zero();

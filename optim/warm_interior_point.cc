@@ -35,7 +35,7 @@ struct Point {
   VectorN x;
   double f = 0.0;
   VectorN gradient;
-  VectorM c;        // c(x) >= 0
+  VectorM c;  // c(x) >= 0
   MatrixMN jacobian;
 };
 
@@ -171,8 +171,8 @@ WarmInteriorPoint::Result WarmInteriorPoint::Solve(SliderPriorProblem* problem,
     const VectorM sigma = y.cwiseQuotient(s);
     const VectorM complementarity = s.cwiseProduct(y).array() - mu;
     const MatrixN reduced = hessian + point.jacobian.transpose() * sigma.asDiagonal() * point.jacobian;
-    const VectorN rhs = -dual - point.jacobian.transpose() *
-                                    (complementarity + y.cwiseProduct(primal)).cwiseQuotient(s);
+    const VectorN rhs =
+        -dual - point.jacobian.transpose() * (complementarity + y.cwiseProduct(primal)).cwiseQuotient(s);
     Eigen::LLT<MatrixN> factor;
     double regularisation = 0.0;
     factor.compute(reduced);

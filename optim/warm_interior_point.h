@@ -19,7 +19,8 @@ namespace rcdpr::optim {
 // inequality c_j(x) >= 0 with slack s_j > 0 and multiplier y_j > 0; the Lagrangian is
 // f(x) - y^T c(x). As in Ipopt, bounds and constraints are relaxed by 1e-8 (bound_relax_factor)
 // and the solution is projected into the original bounds, and a point whose KKT error is below
-// 1e-6 is taken when no further progress can be made (acceptable_tol). Each iteration takes the Newton step of the perturbed KKT conditions
+// 1e-6 is taken when no further progress can be made (acceptable_tol). Each iteration takes the Newton step of the
+// perturbed KKT conditions
 //   grad f - J^T y = 0,   c(x) - s = 0,   s_j y_j = mu,
 // reduced to (H + J^T S^-1 Y J) dx = -(grad f - J^T y) - J^T S^-1 (S Y e - mu e + Y (c - s)), with H
 // the Hessian of the Lagrangian (regularised by a multiple of I until the reduced matrix is

@@ -32,7 +32,9 @@ BezierTrajectorySource::BezierTrajectorySource(const CdprModel& model, const Tra
   for (int which = 0; which < 3; ++which) {
     DeclareVectorOutputPort(
         names[which], 3,
-        [this, which](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> value) { CalcOutput(context, which, value); },
+        [this, which](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> value) {
+          CalcOutput(context, which, value);
+        },
         systems::Prerequisites::Time() | systems::Prerequisites::Parameters());
   }
 }
@@ -41,7 +43,8 @@ bool BezierTrajectorySource::IsAdmissible(const Eigen::Vector2d& point) const {
   const double low = config_.workspace_margin_m;
   const double high = model_.parameters().frame_side_m - config_.workspace_margin_m;
   if ((point.array() < low).any() || (point.array() > high).any()) return false;
-  const PoseQuality quality = model_.CalcPoseQuality(Eigen::Vector3d(point.x(), point.y(), 0.0), Eigen::Vector4d::Zero());
+  const PoseQuality quality =
+      model_.CalcPoseQuality(Eigen::Vector3d(point.x(), point.y(), 0.0), Eigen::Vector4d::Zero());
   return quality.kappa > config_.kappa_margin;
 }
 
@@ -64,7 +67,8 @@ BezierTrajectory BezierTrajectorySource::DrawTrajectory(std::uint64_t seed) cons
       for (int tries = 0; tries < kTriesPerWaypoint && !placed; ++tries) {
         const double angle = generator.Uniform(-systems::kPi, systems::kPi);
         const double distance = generator.Uniform(config_.spacing_min_m, config_.spacing_max_m);
-        const Eigen::Vector2d candidate = waypoints.back() + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        const Eigen::Vector2d candidate =
+            waypoints.back() + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
         if (IsAdmissible(candidate)) {
           waypoints.push_back(candidate);
           placed = true;
@@ -81,9 +85,9 @@ BezierTrajectory BezierTrajectorySource::DrawTrajectory(std::uint64_t seed) cons
     }
     if (admissible) return trajectory;
   }
-  throw std::runtime_error("BezierTrajectorySource: no trajectory with kappa > " + std::to_string(config_.kappa_margin) +
-                           " along its path found in " + std::to_string(config_.max_attempts) +
-                           " draws for seed " + std::to_string(seed) +
+  throw std::runtime_error("BezierTrajectorySource: no trajectory with kappa > " +
+                           std::to_string(config_.kappa_margin) + " along its path found in " +
+                           std::to_string(config_.max_attempts) + " draws for seed " + std::to_string(seed) +
                            "; lower trajectory.kappa_margin, the waypoint spacing or the workspace margin");
 }
 
@@ -119,7 +123,8 @@ const BezierTrajectory& BezierTrajectorySource::Trajectory(const systems::Contex
   return *trajectory;
 }
 
-void BezierTrajectorySource::CalcOutput(const systems::Context& context, int which, Eigen::Ref<Eigen::VectorXd> value) const {
+void BezierTrajectorySource::CalcOutput(const systems::Context& context, int which,
+                                        Eigen::Ref<Eigen::VectorXd> value) const {
   const TrajectorySample sample = Trajectory(context).Evaluate(context.get_time());
   value = which == 0 ? sample.pose : which == 1 ? sample.velocity : sample.acceleration;
 }

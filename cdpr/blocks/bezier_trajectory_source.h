@@ -15,8 +15,8 @@ struct TrajectoryConfig {
   double spacing_min_m = 0.08;  // distance between consecutive waypoints, drawn uniformly
   double spacing_max_m = 0.15;
   double peak_speed_m_per_s = 0.1;
-  double kappa_margin = 0.05;        // kappa of the fixed robot (sliders at 0, phi = 0) must exceed it
-  double workspace_margin_m = 0.1;   // waypoints and path keep this far from the frame
+  double kappa_margin = 0.05;       // kappa of the fixed robot (sliders at 0, phi = 0) must exceed it
+  double workspace_margin_m = 0.1;  // waypoints and path keep this far from the frame
   int max_attempts = 1000;
 };
 
@@ -26,9 +26,9 @@ struct TrajectoryConfig {
 // kappa above the margin at every waypoint and at points every 2 mm along the path; a draw that
 // violates this is rejected. The draws come from RandomGenerator(seed) in this order, so a seed
 // gives the same reference everywhere: the first waypoint x, then y, each Uniform(margin,
-// side - margin); each next one a heading Uniform(-pi, pi), then a distance Uniform(min, max). Ports: outputs "pose", "velocity", "acceleration" (3 each, phi_d = 0;
-// depend on time and the trajectory). Parameters: abstract parameter 0, the trajectory (drawn when
-// a context is created or re-seeded, so it is never empty in a context).
+// side - margin); each next one a heading Uniform(-pi, pi), then a distance Uniform(min, max). Ports: outputs "pose",
+// "velocity", "acceleration" (3 each, phi_d = 0; depend on time and the trajectory). Parameters: abstract parameter 0,
+// the trajectory (drawn when a context is created or re-seeded, so it is never empty in a context).
 class BezierTrajectorySource final : public systems::LeafSystem {
  public:
   BezierTrajectorySource(const CdprModel& model, const TrajectoryConfig& config);

@@ -18,11 +18,14 @@ InputReplay::InputReplay(const Eigen::VectorXd& times_s, const Eigen::MatrixXd& 
   for (Eigen::Index k = 1; k < times_s.size(); ++k) {
     if (!(times_s[k] > times_s[k - 1])) {
       throw std::invalid_argument("InputReplay: times must increase strictly, but row " + std::to_string(k) +
-                                  " has t = " + std::to_string(times_s[k]) + " after " + std::to_string(times_s[k - 1]));
+                                  " has t = " + std::to_string(times_s[k]) + " after " +
+                                  std::to_string(times_s[k - 1]));
     }
   }
   const int row_group = DeclareDiscreteState(1);
-  const auto set_row = [this](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) { SetRowFromTime(context, next); };
+  const auto set_row = [this](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+    SetRowFromTime(context, next);
+  };
   DeclareInitializationDiscreteUpdate(row_group, set_row);
   // Right after the crossing t is at or past times[k + 1], so the row at t is the next one (or a
   // later one, should the crossing step over several).
@@ -47,7 +50,9 @@ InputReplay::InputReplay(const Eigen::VectorXd& times_s, const Eigen::MatrixXd& 
       systems::Prerequisites::DiscreteState());
 }
 
-int InputReplay::HeldRow(const systems::Context& context) const { return static_cast<int>(context.get_discrete_state(0)[0]); }
+int InputReplay::HeldRow(const systems::Context& context) const {
+  return static_cast<int>(context.get_discrete_state(0)[0]);
+}
 
 void InputReplay::SetRowFromTime(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
   next[0] = RowAt(context.get_time());
@@ -74,13 +79,13 @@ RecordedInputs FromTable(const systems::CsvTable& table, const std::string& path
   const auto at = [&](Eigen::Index row) { return path + ":" + std::to_string(table.line_numbers[row]); };
   for (Eigen::Index k = 0; k < times.size(); ++k) {
     if (k > 0 && !(times[k] > times[k - 1])) {
-      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) + " s does not come after t = " +
-                               systems::FormatShortest(times[k - 1]) + " s of line " + std::to_string(table.line_numbers[k - 1]) +
-                               " (times must increase)");
+      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) +
+                               " s does not come after t = " + systems::FormatShortest(times[k - 1]) + " s of line " +
+                               std::to_string(table.line_numbers[k - 1]) + " (times must increase)");
     }
     if (times[k] > kLongestReplay_s) {
-      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) + " s is beyond the longest replay, " +
-                               systems::FormatShortest(kLongestReplay_s) + " s");
+      throw std::runtime_error(at(k) + ": t = " + systems::FormatShortest(times[k]) +
+                               " s is beyond the longest replay, " + systems::FormatShortest(kLongestReplay_s) + " s");
     }
   }
   if (!(times[times.size() - 1] > 0.0)) throw std::runtime_error(path + ": the inputs must reach a time t > 0 s");

@@ -22,7 +22,9 @@ MeasurementNoise::MeasurementNoise(const Eigen::Matrix<double, 6, 1>& sigmas, do
   for (int channel = 0; channel < 2; ++channel) {
     DeclareVectorOutputPort(
         channel == 0 ? "measured_pose" : "measured_velocity", 3,
-        [this, channel](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) { CalcMeasured(context, channel, y); },
+        [this, channel](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) {
+          CalcMeasured(context, channel, y);
+        },
         systems::Prerequisites::Input(channel) | systems::Prerequisites::DiscreteState());
   }
   DeclarePeriodicDiscreteUpdate(sampling_period_s, sampling_period_s, group, &MeasurementNoise::Draw);
@@ -38,7 +40,8 @@ void MeasurementNoise::Draw(const systems::Context& context, Eigen::Ref<Eigen::V
   for (int i = 0; i < 6; ++i) sample[i] = generator.Normal();
 }
 
-void MeasurementNoise::CalcMeasured(const systems::Context& context, int channel, Eigen::Ref<Eigen::VectorXd> measured) const {
+void MeasurementNoise::CalcMeasured(const systems::Context& context, int channel,
+                                    Eigen::Ref<Eigen::VectorXd> measured) const {
   measured = get_input_port(channel).Eval(context);
   const auto sample = context.get_discrete_state(0).segment<3>(3 * channel);
   for (int i = 0; i < 3; ++i) {

@@ -23,7 +23,8 @@ SliderClamp::SliderClamp(double period_s, double speed_min_m_per_s, double speed
   DeclareVectorInputPort("commanded", kNumCables);
   const int group = DeclareDiscreteState(kNumCables);
   DeclareVectorOutputPort(
-      "realized", kNumCables, [](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0); },
+      "realized", kNumCables,
+      [](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0); },
       systems::Prerequisites::DiscreteState());
   DeclarePeriodicDiscreteUpdate(period_s, 0.0, group, &SliderClamp::Step);
 }

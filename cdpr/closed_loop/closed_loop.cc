@@ -33,8 +33,8 @@ const OutputPort& CommandPort(const System& block, const std::string& name, bool
 }
 
 // Connects every input port of `block` to the closed-loop signal of the same name.
-void ConnectInputs(diagrams::DiagramBuilder* builder, const System& block, const diagrams::DiagramBuilder::Signals& signals,
-                   const char* role) {
+void ConnectInputs(diagrams::DiagramBuilder* builder, const System& block,
+                   const diagrams::DiagramBuilder::Signals& signals, const char* role) {
   try {
     builder->ConnectInputsByName(block, signals);
   } catch (const std::invalid_argument& e) {
@@ -61,9 +61,9 @@ RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams:
   RobotBlocks blocks;
   blocks.trajectory = builder->AddSystem<BezierTrajectorySource>(model, config.trajectory);
   blocks.plant = builder->AddSystem<CdprPlant>(model);
-  blocks.clamp = builder->AddSystem<SliderClamp>(simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
-                                                 robot.slider_speed_limit_m_per_s, robot.slider_min_m,
-                                                 robot.slider_max_m);
+  blocks.clamp =
+      builder->AddSystem<SliderClamp>(simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
+                                      robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
   blocks.limits = builder->AddNamedSystem(
       "tension_limits", std::make_unique<systems::Saturation>(Eigen::VectorXd::Constant(kCables, robot.tension_min_n),
                                                               Eigen::VectorXd::Constant(kCables, robot.tension_max_n)));
@@ -108,7 +108,8 @@ ControllerSlots AddControllers(ControllerBlocks blocks, diagrams::DiagramBuilder
   ControllerSlots slots;
   if (blocks.combined != nullptr) {
     if (blocks.slider != nullptr || blocks.tension != nullptr) {
-      throw std::invalid_argument("ClosedLoop: a combined block takes the place of both the slider and the tension block");
+      throw std::invalid_argument(
+          "ClosedLoop: a combined block takes the place of both the slider and the tension block");
     }
     slots.slider_block = slots.tension_block = builder->AddSystem(std::move(blocks.combined));
     slots.slider_command = &CommandPort(*slots.slider_block, "slider_command", false, "combined");
@@ -146,16 +147,17 @@ void ConnectControllers(const ControllerSlots& slots, const RobotBlocks& robot,
 // The log: the signals of the log's columns, multiplexed into a sink sampled every log period.
 const systems::VectorLogSink* AddLog(const diagrams::DiagramBuilder::Signals& signals, const CdprConfig& config,
                                      double expected_duration_s, diagrams::DiagramBuilder* builder) {
-  const std::vector<std::string> logged = {"desired_pose",      "desired_velocity", "pose",           "velocity",
-                                           "measured_pose",     "measured_velocity", "realized_tensions",
-                                           "realized_sliders", "slider_command",   "pose_quality"};
+  const std::vector<std::string> logged = {
+      "desired_pose",      "desired_velocity", "pose",           "velocity",    "measured_pose", "measured_velocity",
+      "realized_tensions", "realized_sliders", "slider_command", "pose_quality"};
   std::vector<int> sizes;
   for (const auto& name : logged) sizes.push_back(signals.at(name)->size());
   auto* mux = builder->AddNamedSystem("log_signals", std::make_unique<systems::Multiplexer>(sizes));
   for (std::size_t i = 0; i < logged.size(); ++i) builder->Connect(*signals.at(logged[i]), mux->get_input_port(i));
   const double period_s = config.simulation.log_period_s;
-  auto* log = builder->AddSystem<systems::VectorLogSink>(static_cast<int>(ClosedLoop::LogColumnNames().size()),
-                                                         period_s, static_cast<int>(expected_duration_s / period_s) + 2);
+  auto* log =
+      builder->AddSystem<systems::VectorLogSink>(static_cast<int>(ClosedLoop::LogColumnNames().size()), period_s,
+                                                 static_cast<int>(expected_duration_s / period_s) + 2);
   builder->Connect(*mux, *log);
   return log;
 }
@@ -164,9 +166,9 @@ const systems::VectorLogSink* AddLog(const diagrams::DiagramBuilder::Signals& si
 
 const std::vector<std::string>& ClosedLoop::LogColumnNames() {
   static const std::vector<std::string> names = {
-      "x_d", "y_d", "phi_d", "vx_d", "vy_d", "wphi_d", "x", "y", "phi", "vx", "vy", "wphi",
-      "x_m", "y_m", "phi_m", "vx_m", "vy_m", "wphi_m", "tau1", "tau2", "tau3", "tau4", "ls1", "ls2",
-      "ls3", "ls4", "ls_cmd1", "ls_cmd2", "ls_cmd3", "ls_cmd4", "kappa", "lambda"};
+      "x_d",  "y_d", "phi_d", "vx_d",  "vy_d",    "wphi_d",  "x",       "y",       "phi",   "vx",    "vy",
+      "wphi", "x_m", "y_m",   "phi_m", "vx_m",    "vy_m",    "wphi_m",  "tau1",    "tau2",  "tau3",  "tau4",
+      "ls1",  "ls2", "ls3",   "ls4",   "ls_cmd1", "ls_cmd2", "ls_cmd3", "ls_cmd4", "kappa", "lambda"};
   return names;
 }
 

@@ -7,12 +7,12 @@
 
 #include <Eigen/Core>
 
-#include "diagrams/diagram.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
-#include "cdpr/config/cdpr_config.h"
 #include "cdpr/blocks/cdpr_plant.h"
 #include "cdpr/blocks/measurement_noise.h"
 #include "cdpr/blocks/slider_clamp.h"
+#include "cdpr/config/cdpr_config.h"
+#include "diagrams/diagram.h"
 #include "systems/primitives/vector_log_sink.h"
 
 namespace rcdpr::cdpr {

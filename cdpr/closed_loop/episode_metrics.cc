@@ -44,7 +44,8 @@ EpisodeMetrics CalcEpisodeMetrics(const systems::VectorLog& log) {
   double rate_squares = 0.0;
   for (Eigen::Index k = 1; k < n; ++k) {
     const double dt = times[k] - times[k - 1];
-    rate_squares += ((data.col(k).segment<4>(kTensions) - data.col(k - 1).segment<4>(kTensions)) / dt).squaredNorm() / 4.0;
+    rate_squares +=
+        ((data.col(k).segment<4>(kTensions) - data.col(k - 1).segment<4>(kTensions)) / dt).squaredNorm() / 4.0;
   }
   m.tension_rate_rms_n_per_s = std::sqrt(rate_squares / static_cast<double>(n - 1));
   const Eigen::VectorXd orientation_error = (data.row(kOrientation) - data.row(kDesiredOrientation)).transpose();

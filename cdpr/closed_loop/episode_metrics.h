@@ -18,8 +18,8 @@ struct EpisodeMetrics {
   double mean_kappa = 0.0;
   double min_kappa = 0.0;
   double mean_lambda = 0.0;
-  double feasible_share = 0.0;  // share of samples with kappa > 0
-  double mean_tension_n = 0.0;  // over samples and cables
+  double feasible_share = 0.0;            // share of samples with kappa > 0
+  double mean_tension_n = 0.0;            // over samples and cables
   double tension_rate_rms_n_per_s = 0.0;  // RMS of the tension change rate: how much tensions fluctuate
   double orientation_rms_deg = 0.0;       // of phi against phi_d (the platform's tilt; phi_d = 0)
   double max_orientation_error_deg = 0.0;

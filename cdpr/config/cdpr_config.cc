@@ -86,7 +86,8 @@ SimulationConfig ReadSimulation(const systems::ConfigNode& node) {
     node.Fail("control_period_s", "a whole multiple of dynamics_period_s");
   }
   s.log_period_s = ReadPeriod(node, "log_period_s", s.dynamics_period_s, kMaxSamplingPeriodS);
-  if (!IsMultiple(s.log_period_s, s.dynamics_period_s)) node.Fail("log_period_s", "a whole multiple of dynamics_period_s");
+  if (!IsMultiple(s.log_period_s, s.dynamics_period_s))
+    node.Fail("log_period_s", "a whole multiple of dynamics_period_s");
   const std::string integrator = node.GetString("integrator");
   if (integrator == "rk4") {
     s.integrator.type = systems::IntegratorType::kRungeKutta4;
@@ -148,20 +149,21 @@ std::string Number(double value) {
   return text.str();
 }
 
-TrajectoryConfig ReadTrajectory(const systems::ConfigNode& node, const CdprParameters& robot, const SimulationConfig& simulation) {
+TrajectoryConfig ReadTrajectory(const systems::ConfigNode& node, const CdprParameters& robot,
+                                const SimulationConfig& simulation) {
   TrajectoryConfig t;
   t.num_waypoints = node.GetInt("waypoints", 2, kMaxWaypoints);
   const auto spacing = node.GetDoubles("waypoint_spacing_m", 2);
   if (!(spacing[0] >= kMinSpacingM && spacing[0] <= spacing[1] && spacing[1] <= robot.frame_side_m)) {
-    node.Fail("waypoint_spacing_m", "[min, max] with " + Number(kMinSpacingM) +
-                                        " <= min <= max <= robot.frame_side_m (m)");
+    node.Fail("waypoint_spacing_m",
+              "[min, max] with " + Number(kMinSpacingM) + " <= min <= max <= robot.frame_side_m (m)");
   }
   t.spacing_min_m = spacing[0];
   t.spacing_max_m = spacing[1];
   t.peak_speed_m_per_s = node.GetDouble("peak_speed_m_per_s");
   if (!(t.peak_speed_m_per_s >= kMinPeakSpeedMPerS && t.peak_speed_m_per_s <= kMaxPeakSpeedMPerS)) {
-    node.Fail("peak_speed_m_per_s", "a speed in [" + Number(kMinPeakSpeedMPerS) + ", " + Number(kMaxPeakSpeedMPerS) +
-                                        "] m/s");
+    node.Fail("peak_speed_m_per_s",
+              "a speed in [" + Number(kMinPeakSpeedMPerS) + ", " + Number(kMaxPeakSpeedMPerS) + "] m/s");
   }
   const double segments = t.num_waypoints - 1.0;
   const double shortest_s = segments * t.spacing_min_m / t.peak_speed_m_per_s;

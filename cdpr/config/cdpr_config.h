@@ -4,11 +4,11 @@
 
 #include <Eigen/Core>
 
-#include "systems/analysis/integrator_config.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
-#include "cdpr/model/cdpr_parameters.h"
-#include "systems/config/config_file.h"
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "cdpr/model/cdpr_parameters.h"
+#include "systems/analysis/integrator_config.h"
+#include "systems/config/config_file.h"
 
 namespace rcdpr::cdpr {
 

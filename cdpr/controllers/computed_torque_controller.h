@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 
-#include "cdpr/model/cdpr_model.h"
 #include "cdpr/controllers/wrench_tension_controller.h"
+#include "cdpr/model/cdpr_model.h"
 
 namespace rcdpr::cdpr {
 

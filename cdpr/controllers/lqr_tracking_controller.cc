@@ -12,7 +12,8 @@ namespace rcdpr::cdpr {
 namespace {
 
 // Zero-order-hold discretisation over period T: exp([[A, B], [0, 0]] T) = [[A_d, B_d], [0, I]].
-std::pair<Eigen::MatrixXd, Eigen::MatrixXd> DiscretiseWithHold(const systems::LinearSystemMatrices& linear, double period_s) {
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> DiscretiseWithHold(const systems::LinearSystemMatrices& linear,
+                                                               double period_s) {
   const Eigen::Index n = linear.A.rows();
   const Eigen::Index m = linear.B.cols();
   Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + m, n + m);
@@ -29,10 +30,11 @@ Eigen::Matrix<double, 3, 6> DesignGain(const CdprModel& model, const LqrTracking
   Eigen::Matrix<double, 6, 1> state_scale;
   state_scale << weights.pose_error_scale, weights.velocity_error_scale;
   if (!(state_scale.minCoeff() > 0.0) || !(wrench_scale.minCoeff() > 0.0) || !(control_period_s > 0.0)) {
-    throw std::invalid_argument("LqrTrackingController: the error and wrench scales and the control period must be "
-                                "positive, got a smallest error scale of " + std::to_string(state_scale.minCoeff()) +
-                                ", wrench scale " + std::to_string(wrench_scale.minCoeff()) + " and period " +
-                                std::to_string(control_period_s) + " s");
+    throw std::invalid_argument(
+        "LqrTrackingController: the error and wrench scales and the control period must be "
+        "positive, got a smallest error scale of " +
+        std::to_string(state_scale.minCoeff()) + ", wrench scale " + std::to_string(wrench_scale.minCoeff()) +
+        " and period " + std::to_string(control_period_s) + " s");
   }
   const Eigen::MatrixXd Q = state_scale.cwiseInverse().cwiseAbs2().asDiagonal();
   const Eigen::MatrixXd R = wrench_scale.cwiseInverse().cwiseAbs2().asDiagonal();

@@ -2,9 +2,9 @@
 
 #include <Eigen/Core>
 
-#include "systems/analysis/linearize.h"
-#include "cdpr/model/cdpr_model.h"
 #include "cdpr/controllers/wrench_tension_controller.h"
+#include "cdpr/model/cdpr_model.h"
+#include "systems/analysis/linearize.h"
 
 namespace rcdpr::cdpr {
 

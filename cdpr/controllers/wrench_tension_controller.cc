@@ -5,7 +5,8 @@ namespace rcdpr::cdpr {
 WrenchTensionController::WrenchTensionController(const std::string& name, const CdprModel& model,
                                                  double control_period_s)
     : systems::LeafSystem(name), model_(model), distribution_(model_) {
-  for (const char* port : {"desired_pose", "desired_velocity", "desired_acceleration", "measured_pose", "measured_velocity"}) {
+  for (const char* port :
+       {"desired_pose", "desired_velocity", "desired_acceleration", "measured_pose", "measured_velocity"}) {
     DeclareVectorInputPort(port, 3);
   }
   DeclareVectorInputPort("realized_sliders", kNumCables);
@@ -14,7 +15,9 @@ WrenchTensionController::WrenchTensionController(const std::string& name, const 
   const int group = DeclareDiscreteState(initial);
   DeclareVectorOutputPort(
       "tension_command", kNumCables,
-      [](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0).head<kNumCables>(); },
+      [](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) {
+        y = context.get_discrete_state(0).head<kNumCables>();
+      },
       systems::Prerequisites::DiscreteState());
   DeclarePeriodicDiscreteUpdate(control_period_s, 0.0, group, &WrenchTensionController::Update);
 }

@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "cdpr/model/cdpr_model.h"
 #include "cdpr/controllers/tension_distribution.h"
+#include "cdpr/model/cdpr_model.h"
 #include "systems/framework/leaf_system.h"
 
 namespace rcdpr::cdpr {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "diagrams/diagram_builder.h"
 #include "cdpr/learning/observation_block.h"
 #include "cdpr/learning/reward_block.h"
+#include "diagrams/diagram_builder.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/demultiplexer.h"
 #include "systems/primitives/zero_order_hold.h"
@@ -47,12 +47,9 @@ int ActionSizeOf(Agent agent) { return agent == Agent::kEndToEnd ? 8 : 4; }
 std::vector<PolicyBlock::ActionOutput> ActionOutputsOf(Agent agent) {
   switch (agent) {
     case Agent::kTau:
-    case Agent::kTension:
-      return {{"tension_command", 0, 4}};
-    case Agent::kSlider:
-      return {{"slider_command", 0, 4}};
-    case Agent::kEndToEnd:
-      return {{"slider_command", 0, 4}, {"tension_command", 4, 4}};
+    case Agent::kTension: return {{"tension_command", 0, 4}};
+    case Agent::kSlider: return {{"slider_command", 0, 4}};
+    case Agent::kEndToEnd: return {{"slider_command", 0, 4}, {"tension_command", 4, 4}};
   }
   throw std::logic_error("ActionOutputsOf: unhandled agent");
 }
@@ -159,7 +156,7 @@ learning::DiagramEnv::Hooks MakeEpisodeHooks(const CdprConfig& config, const Cdp
     if (on_reset) on_reset(environment, root, sliders);
   };
   hooks.terminated = [closed_loop, pose_port, desired_port, side_m, max_error_m](const diagrams::Diagram& environment,
-                                                                                  const systems::Context& root) {
+                                                                                 const systems::Context& root) {
     const systems::Context& context = environment.GetSubsystemContext(*closed_loop, root);
     const Eigen::Vector3d pose = pose_port->Eval(context);
     const Eigen::Vector3d desired = desired_port->Eval(context);
@@ -202,9 +199,8 @@ CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpe
   auto* observation = builder.AddSystem<ObservationBlock>(
       loop->model(), MakeObservationScaling(robot, config.trajectory.peak_speed_m_per_s, spec.scales));
   ConnectByName(*closed_loop, *observation, &builder);
-  auto* reward = builder.AddSystem<RewardBlock>(RewardOf(spec.agent), spec.weights,
-                                                MakeRewardScales(robot, spec.scales, spec.pose_error),
-                                                robot.tension_min_n);
+  auto* reward = builder.AddSystem<RewardBlock>(
+      RewardOf(spec.agent), spec.weights, MakeRewardScales(robot, spec.scales, spec.pose_error), robot.tension_min_n);
   ConnectByName(*closed_loop, *reward, &builder, "slider_prior");
   if (spec.agent == Agent::kSlider) {
     System* prior = builder.AddSystem(std::move(spec.prior_block));

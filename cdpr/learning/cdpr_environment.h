@@ -8,20 +8,20 @@
 #include <Eigen/Core>
 
 #include "cdpr/closed_loop/closed_loop.h"
-#include "learning/environments/diagram_env.h"
+#include "cdpr/config/cdpr_config.h"
 #include "cdpr/learning/observation.h"
 #include "cdpr/learning/policy_block.h"
 #include "cdpr/learning/reward.h"
-#include "cdpr/config/cdpr_config.h"
+#include "learning/environments/diagram_env.h"
 
 namespace rcdpr::cdpr {
 
 // The four agents of Table I.
 enum class Agent {
-  kTau,        // A_tau: tensions only, sliders fixed at 0, eq. (9)
-  kEndToEnd,   // A_{ls,tau}: sliders then tensions (a_t of eq. 6), eq. (8)
-  kSlider,     // dA_ls: sliders, imitating the priors, eq. (10); tensions from a given controller
-  kTension,    // dA_tau: tensions, eq. (11); sliders from a given block (priors or a slider policy)
+  kTau,       // A_tau: tensions only, sliders fixed at 0, eq. (9)
+  kEndToEnd,  // A_{ls,tau}: sliders then tensions (a_t of eq. 6), eq. (8)
+  kSlider,    // dA_ls: sliders, imitating the priors, eq. (10); tensions from a given controller
+  kTension,   // dA_tau: tensions, eq. (11); sliders from a given block (priors or a slider policy)
 };
 
 // "tau", "end-to-end", "slider", "tension"; throws std::invalid_argument otherwise.
@@ -40,7 +40,7 @@ struct CdprEnvironmentSpec {
   Agent agent = Agent::kTau;
   RewardWeights weights;
   ObservationScales scales;
-  PoseErrorScales pose_error;  // the orientation's part of the rewards' e_x (0: x and y only)
+  PoseErrorScales pose_error;         // the orientation's part of the rewards' e_x (0: x and y only)
   double max_position_error_m = 0.1;  // a larger tracking error terminates the episode
   // A terminated episode also receives this reward for every step its reference had left: the
   // rewards are costs, and without it ending an episode early would be the best policy.
@@ -66,7 +66,7 @@ struct EpisodeTracking {
   double squared_error_sum_m2 = 0.0;  // this episode
   double squared_orientation_error_sum_rad2 = 0.0;
   int steps = 0;
-  int reference_steps = 0;  // control periods the episode's reference lasts (the truncation)
+  int reference_steps = 0;                     // control periods the episode's reference lasts (the truncation)
   double lifetime_squared_error_sum_m2 = 0.0;  // every episode of the environment
   double lifetime_squared_orientation_error_sum_rad2 = 0.0;
   long lifetime_steps = 0;

@@ -24,8 +24,8 @@ ObservationScaling MakeObservationScaling(const CdprParameters& robot, double pe
   return s;
 }
 
-void CalcObservation(const CdprModel& model, const ObservationScaling& scaling,
-                     const ObservationInputs& inputs, Eigen::Ref<Eigen::VectorXd> observation) {
+void CalcObservation(const CdprModel& model, const ObservationScaling& scaling, const ObservationInputs& inputs,
+                     Eigen::Ref<Eigen::VectorXd> observation) {
   const PoseQuality quality = model.CalcPoseQuality(inputs.measured_pose, inputs.realized_sliders);
   observation.segment<3>(0) = inputs.measured_pose;
   observation.segment<3>(3) = inputs.measured_velocity;

@@ -42,7 +42,7 @@ struct ObservationInputs {
 
 // Eq. (7), normalised: [x_e, x_e', e_x = x_d - x_e, e_x' = x_d' - x_e', kappa, lambda, tau', l_s'],
 // with kappa and lambda of the measured pose and the realised sliders. Allocates nothing.
-void CalcObservation(const CdprModel& model, const ObservationScaling& scaling,
-                     const ObservationInputs& inputs, Eigen::Ref<Eigen::VectorXd> observation);
+void CalcObservation(const CdprModel& model, const ObservationScaling& scaling, const ObservationInputs& inputs,
+                     Eigen::Ref<Eigen::VectorXd> observation);
 
 }  // namespace rcdpr::cdpr

@@ -10,8 +10,9 @@ ObservationScaling PolicyBlock::ScalingOf(const learning::ActorPolicy& policy) {
   const auto scale = vectors.find("observation_scale");
   if (offset == vectors.end() || scale == vectors.end() || offset->second.size() != kObservationSize ||
       scale->second.size() != kObservationSize) {
-    throw std::invalid_argument("PolicyBlock: the policy carries no eq. (7) observation scaling (metadata vectors "
-                                "'observation_offset' and 'observation_scale' of size 22)");
+    throw std::invalid_argument(
+        "PolicyBlock: the policy carries no eq. (7) observation scaling (metadata vectors "
+        "'observation_offset' and 'observation_scale' of size 22)");
   }
   ObservationScaling scaling;
   scaling.offset = offset->second.cast<double>();

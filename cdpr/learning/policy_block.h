@@ -3,21 +3,20 @@
 #include <string>
 #include <vector>
 
-#include "learning/networks/actor_policy.h"
 #include "cdpr/learning/observation.h"
 #include "cdpr/learning/observation_input_block.h"
 #include "cdpr/model/cdpr_model.h"
+#include "learning/networks/actor_policy.h"
 
 namespace rcdpr::cdpr {
 
-// A trained actor as a controller block (docs/adding_an_agent.md, "Policy files and deployment"): every control period it forms the
-// eq. (7) observation from its inputs, normalised with the scaling stored in the policy, evaluates
-// the actor (no allocation) and holds the action. The action is split over named outputs, e.g. an
-// end-to-end policy's first four entries to "slider_command" and the last four to "tension_command".
-// Ports: inputs "measured_pose", "measured_velocity", "desired_pose", "desired_velocity" (3 each),
-// "realized_tensions", "realized_sliders" (4 each), the closed-loop signals of those names
-// (ObservationInputBlock); one output per ActionOutput, named by it (no feedthrough): for the agents
-// of Table I, cdpr::ActionOutputsOf gives "slider_command" and/or "tension_command".
+// A trained actor as a controller block (docs/adding_an_agent.md, "Policy files and deployment"): every control period
+// it forms the eq. (7) observation from its inputs, normalised with the scaling stored in the policy, evaluates the
+// actor (no allocation) and holds the action. The action is split over named outputs, e.g. an end-to-end policy's first
+// four entries to "slider_command" and the last four to "tension_command". Ports: inputs "measured_pose",
+// "measured_velocity", "desired_pose", "desired_velocity" (3 each), "realized_tensions", "realized_sliders" (4 each),
+// the closed-loop signals of those names (ObservationInputBlock); one output per ActionOutput, named by it (no
+// feedthrough): for the agents of Table I, cdpr::ActionOutputsOf gives "slider_command" and/or "tension_command".
 // State: discrete group 0, the held action (initially the middle of the action box); scratch
 // 0, the policy with its inference workspace.
 class PolicyBlock final : public ObservationInputBlock {

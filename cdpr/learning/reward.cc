@@ -8,18 +8,18 @@ namespace rcdpr::cdpr {
 
 double CalcReward(RewardKind kind, const RewardWeights& w, const RewardScales& s, const RewardInputs& in) {
   const PoseErrorScales& pose = s.pose_error;
-  const double orientation = pose.orientation_error_rad > 0.0 ? in.orientation_error_rad / pose.orientation_error_rad : 0.0;
+  const double orientation =
+      pose.orientation_error_rad > 0.0 ? in.orientation_error_rad / pose.orientation_error_rad : 0.0;
   const double angular_velocity = pose.angular_velocity_error_rad_per_s > 0.0
                                       ? in.angular_velocity_error_rad_per_s / pose.angular_velocity_error_rad_per_s
                                       : 0.0;
   const double position = std::hypot(in.position_error_m.norm() / s.position_error_m, orientation);
   const double velocity = std::hypot(in.velocity_error_m_per_s.norm() / s.velocity_error_m_per_s, angular_velocity);
-  const double tension = ((Eigen::Vector4d::Constant(in.tension_min_n) - in.realized_tensions_n) / s.tension_range_n)
-                             .squaredNorm();
+  const double tension =
+      ((Eigen::Vector4d::Constant(in.tension_min_n) - in.realized_tensions_n) / s.tension_range_n).squaredNorm();
   switch (kind) {
     case RewardKind::kTensionsOnly:
-    case RewardKind::kTension:
-      return -w.w1 * position - w.w2 * velocity - w.w3 * tension;
+    case RewardKind::kTension: return -w.w1 * position - w.w2 * velocity - w.w3 * tension;
     case RewardKind::kEndToEnd:
       return -w.w1 * position - w.w2 * velocity - w.w3 * tension - w.w4 * (1.0 - in.kappa) - w.w5 * (1.0 - in.lambda);
     case RewardKind::kSlider:

@@ -48,13 +48,13 @@ struct RewardScales {
 
 // What the rewards are computed from, at the end of a control step (true state).
 struct RewardInputs {
-  Eigen::Vector2d position_error_m;             // (x_d, y_d) - (x, y)
+  Eigen::Vector2d position_error_m;  // (x_d, y_d) - (x, y)
   Eigen::Vector2d velocity_error_m_per_s;
-  double orientation_error_rad = 0.0;            // phi_d - phi
+  double orientation_error_rad = 0.0;  // phi_d - phi
   double angular_velocity_error_rad_per_s = 0.0;
   Eigen::Vector4d realized_tensions_n;
   Eigen::Vector4d realized_sliders_m;
-  Eigen::Vector4d slider_prior_m;               // l_s*, eq. (10) only
+  Eigen::Vector4d slider_prior_m;  // l_s*, eq. (10) only
   double tension_min_n = 0.0;
   double kappa = 0.0;
   double lambda = 0.0;

@@ -2,7 +2,8 @@
 
 namespace rcdpr::cdpr {
 
-RewardBlock::RewardBlock(RewardKind kind, const RewardWeights& weights, const RewardScales& scales, double tension_min_n)
+RewardBlock::RewardBlock(RewardKind kind, const RewardWeights& weights, const RewardScales& scales,
+                         double tension_min_n)
     : LeafSystem("reward"), kind_(kind), weights_(weights), scales_(scales), tension_min_n_(tension_min_n) {
   for (const char* name : {"desired_pose", "desired_velocity", "pose", "velocity"}) DeclareVectorInputPort(name, 3);
   DeclareVectorInputPort("realized_tensions", 4);
@@ -26,8 +27,8 @@ void RewardBlock::CalcReward(const systems::Context& context, Eigen::Ref<Eigen::
   in.kappa = quality[0];
   in.lambda = quality[1];
   in.tension_min_n = tension_min_n_;
-  in.slider_prior_m = kind_ == RewardKind::kSlider ? Eigen::Vector4d(get_input_port(7).Eval(context))
-                                                   : Eigen::Vector4d::Zero();
+  in.slider_prior_m =
+      kind_ == RewardKind::kSlider ? Eigen::Vector4d(get_input_port(7).Eval(context)) : Eigen::Vector4d::Zero();
   reward[0] = cdpr::CalcReward(kind_, weights_, scales_, in);
 }
 

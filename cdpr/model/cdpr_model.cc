@@ -34,7 +34,8 @@ CdprModel::CdprModel(const CdprParameters& parameters) : parameters_(parameters)
   }
   for (int i = 0; i < kNumCables; ++i) {
     rail_origins_.col(i) = parameters.cables[i].rail_origin_m;
-    rail_directions_.col(i) << std::cos(parameters.cables[i].rail_angle_rad), std::sin(parameters.cables[i].rail_angle_rad);
+    rail_directions_.col(i) << std::cos(parameters.cables[i].rail_angle_rad),
+        std::sin(parameters.cables[i].rail_angle_rad);
   }
 }
 

@@ -57,9 +57,9 @@ std::vector<ParameterProblem> FindParameterProblems(const CdprParameters& p) {
       require(distance > kCoincidenceM, "cables",
               "anchors that never coincide, but the rails of cables " + std::to_string(i) + " and " +
                   std::to_string(j) + " meet");
-      require((a.attachment_m - b.attachment_m).norm() > kCoincidenceM, "cables",
-              "distinct attachment points, but cables " + std::to_string(i) + " and " + std::to_string(j) +
-                  " share one");
+      require(
+          (a.attachment_m - b.attachment_m).norm() > kCoincidenceM, "cables",
+          "distinct attachment points, but cables " + std::to_string(i) + " and " + std::to_string(j) + " share one");
     }
   }
   return problems;

@@ -41,8 +41,8 @@ double CalcManipulability(const PullingMap& pulling_map, double kappa) {
   const Eigen::Matrix<double, 2, 4> translational = pulling_map.topRows<2>();
   const Eigen::Matrix2d gram = translational * translational.transpose();
   const double half_trace = 0.5 * gram.trace();
-  const double spread = std::sqrt(std::max(0.0, 0.25 * (gram(0, 0) - gram(1, 1)) * (gram(0, 0) - gram(1, 1)) +
-                                                     gram(0, 1) * gram(0, 1)));
+  const double spread =
+      std::sqrt(std::max(0.0, 0.25 * (gram(0, 0) - gram(1, 1)) * (gram(0, 0) - gram(1, 1)) + gram(0, 1) * gram(0, 1)));
   const double largest = half_trace + spread;
   const double smallest = std::max(0.0, half_trace - spread);
   const double lambda = largest > 0.0 ? std::sqrt(smallest / largest) : 0.0;

@@ -8,10 +8,10 @@ using PullingMap = Eigen::Matrix<double, 3, 4>;
 
 // The pose-quality indices of Section IV, computed from the pulling map P (3 x 4).
 struct PoseQuality {
-  double kappa = -1.0;   // wrench quality, eq. (4); < 0: not wrench feasible
-  double lambda = -1.0;  // manipulability, eq. (5), signed like kappa
+  double kappa = -1.0;                                    // wrench quality, eq. (4); < 0: not wrench feasible
+  double lambda = -1.0;                                   // manipulability, eq. (5), signed like kappa
   Eigen::Vector4d null_vector = Eigen::Vector4d::Zero();  // unit z with P z = 0 (zero if degenerate)
-  bool degenerate = true;  // rank(P) < 3 or a cable of zero length: no 1-D null space
+  bool degenerate = true;                                 // rank(P) < 3 or a cable of zero length: no 1-D null space
 };
 
 // The null space of a rank-3 P (3 x 4) as the generalised cross product of its rows:

@@ -2,8 +2,8 @@
 // (pi0-pi4 and the model-based ones). Every command (simulate, graph, prior, train, sweep,
 // convert-policy, compare, animate) comes from experiments::ExperimentSubcommands, so a program of
 // one's own with experiments::ExperimentMain offers the same ones.
-#include "experiments/controllers/built_in_controllers.h"
 #include "experiments/commands/experiment_main.h"
+#include "experiments/controllers/built_in_controllers.h"
 
 int main(int argc, char** argv) {
   const rcdpr::experiments::ControllerRegistry registry = rcdpr::experiments::BuiltInControllers();

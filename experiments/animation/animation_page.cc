@@ -53,11 +53,11 @@ std::string EscapeHtml(const std::string& text) {
 std::string RobotJson(const cdpr::CdprModel& model) {
   const cdpr::CdprParameters& p = model.parameters();
   const auto number = [](double value) { return systems::FormatShortest(value); };
-  std::string json = "{\"frame_side_m\":" + number(p.frame_side_m) + ",\"platform_width_m\":" +
-                     number(p.platform_width_m) + ",\"platform_height_m\":" + number(p.platform_height_m) +
-                     ",\"slider_min_m\":" + number(p.slider_min_m) + ",\"slider_max_m\":" + number(p.slider_max_m) +
-                     ",\"tension_min_n\":" + number(p.tension_min_n) + ",\"tension_max_n\":" +
-                     number(p.tension_max_n) + ",\"rails\":[";
+  std::string json =
+      "{\"frame_side_m\":" + number(p.frame_side_m) + ",\"platform_width_m\":" + number(p.platform_width_m) +
+      ",\"platform_height_m\":" + number(p.platform_height_m) + ",\"slider_min_m\":" + number(p.slider_min_m) +
+      ",\"slider_max_m\":" + number(p.slider_max_m) + ",\"tension_min_n\":" + number(p.tension_min_n) +
+      ",\"tension_max_n\":" + number(p.tension_max_n) + ",\"rails\":[";
   for (int i = 0; i < cdpr::kNumCables; ++i) {
     json += std::string(i ? "," : "") + "{\"start\":" + JsonPoint(model.Anchor(i, p.slider_min_m)) +
             ",\"end\":" + JsonPoint(model.Anchor(i, p.slider_max_m)) +
@@ -69,9 +69,9 @@ std::string RobotJson(const cdpr::CdprModel& model) {
 }  // namespace
 
 const std::vector<std::string>& AnimationPage::EmbeddedColumns() {
-  static const std::vector<std::string> columns = {
-      "time", "x_d", "y_d", "x", "y", "phi", "tau1", "tau2", "tau3", "tau4", "ls1", "ls2", "ls3", "ls4",
-      "ls_cmd1", "ls_cmd2", "ls_cmd3", "ls_cmd4", "kappa", "lambda"};
+  static const std::vector<std::string> columns = {"time",    "x_d",     "y_d",     "x",       "y",     "phi",   "tau1",
+                                                   "tau2",    "tau3",    "tau4",    "ls1",     "ls2",   "ls3",   "ls4",
+                                                   "ls_cmd1", "ls_cmd2", "ls_cmd3", "ls_cmd4", "kappa", "lambda"};
   return columns;
 }
 
@@ -90,14 +90,13 @@ void AnimationPage::AddRun(const std::string& label, const systems::VectorLog& l
                      ",\"description\":" + JsonString(description) + ",\"columns\":{";
   for (const std::string& column : EmbeddedColumns()) {
     const bool time = column == "time";
-    const Eigen::VectorXd values =
-        time ? Eigen::VectorXd(log.sample_times())
-             : Eigen::VectorXd(log.data().row(cdpr::ClosedLoop::LogRow(column)).transpose());
+    const Eigen::VectorXd values = time ? Eigen::VectorXd(log.sample_times())
+                                        : Eigen::VectorXd(log.data().row(cdpr::ClosedLoop::LogRow(column)).transpose());
     json += std::string(time ? "" : ",") + "\"" + column + "\":[";
     for (Eigen::Index k = 0; k < values.size(); ++k) {
       if (!std::isfinite(values[k])) {
-        throw std::invalid_argument(what + ": " + column + " is " + systems::FormatShortest(values[k]) +
-                                    " at sample " + std::to_string(k));
+        throw std::invalid_argument(what + ": " + column + " is " + systems::FormatShortest(values[k]) + " at sample " +
+                                    std::to_string(k));
       }
       json += (k ? "," : "") + systems::FormatShortest(values[k]);
     }

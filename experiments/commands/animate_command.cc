@@ -5,10 +5,10 @@
 #include <iostream>
 
 #include "experiments/animation/animation_page.h"
-#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/commands/command_line.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/reporting/text_format.h"
 
 namespace rcdpr::experiments {

@@ -62,8 +62,8 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments) {
     }
   }
   if (static_cast<int>(operand_values_.size()) < operands_.min_count) {
-    throw UsageError(command_ + ": needs at least " + std::to_string(operands_.min_count) + " " +
-                     operands_.value_name + " (got " + std::to_string(operand_values_.size()) + ")");
+    throw UsageError(command_ + ": needs at least " + std::to_string(operands_.min_count) + " " + operands_.value_name +
+                     " (got " + std::to_string(operand_values_.size()) + ")");
   }
   return true;
 }

@@ -48,7 +48,7 @@ class CommandLine {
   // The operands, in the order given.
   const std::vector<std::string>& operands() const { return operand_values_; }
 
-  bool Has(const std::string& name) const;  // given, or with a default
+  bool Has(const std::string& name) const;    // given, or with a default
   bool Given(const std::string& name) const;  // on the command line, not by its default
   bool GetSwitch(const std::string& name) const;
   std::string Get(const std::string& name) const;

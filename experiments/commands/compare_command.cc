@@ -5,15 +5,15 @@
 #include <iostream>
 
 #include "experiments/animation/animation_page.h"
-#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/commands/command_line.h"
 #include "experiments/comparison/comparison.h"
 #include "experiments/comparison/comparison_report.h"
 #include "experiments/comparison/paper_claims.h"
-#include "experiments/parallel/process_group.h"
-#include "experiments/controllers/policy_sets.h"
-#include "experiments/reporting/gnuplot.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/controllers/policy_sets.h"
+#include "experiments/parallel/process_group.h"
+#include "experiments/reporting/closed_loop_log.h"
+#include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/text_format.h"
 
 namespace rcdpr::experiments {

@@ -3,25 +3,24 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cdpr/learning/cdpr_environment.h"
+#include "cdpr/learning/policy_block.h"
 #include "experiments/commands/command_line.h"
 #include "experiments/config/shipped_files.h"
 #include "experiments/training/training_setting.h"
-#include "cdpr/learning/cdpr_environment.h"
-#include "cdpr/learning/policy_block.h"
 
 namespace rcdpr::experiments {
 
 int RunConvertPolicyCommand(const std::string& program, const std::vector<std::string>& arguments) {
-  CommandLine line(
-      program + " convert-policy",
-      "Converts a policy file written before policy files recorded the robot they were trained with:\n"
-      "adds the robot and control period of --config (the configuration it was trained with) to it.\n"
-      "Nothing is retrained. The file must be an actor of a Table I agent (its metadata names one) and\n"
-      "the observation scaling it carries must be the one --config gives, which a configuration with\n"
-      "another frame, other limits or another peak speed would not.",
-      {{"policy", "FILE", "the policy file", "", true},
-       {"config", "FILE", "the configuration it was trained with", ShippedPath("config/default.yaml")},
-       {"out", "FILE", "where to write the converted file (default: in place, atomically)", ""}});
+  CommandLine line(program + " convert-policy",
+                   "Converts a policy file written before policy files recorded the robot they were trained with:\n"
+                   "adds the robot and control period of --config (the configuration it was trained with) to it.\n"
+                   "Nothing is retrained. The file must be an actor of a Table I agent (its metadata names one) and\n"
+                   "the observation scaling it carries must be the one --config gives, which a configuration with\n"
+                   "another frame, other limits or another peak speed would not.",
+                   {{"policy", "FILE", "the policy file", "", true},
+                    {"config", "FILE", "the configuration it was trained with", ShippedPath("config/default.yaml")},
+                    {"out", "FILE", "where to write the converted file (default: in place, atomically)", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
@@ -34,8 +33,7 @@ int RunConvertPolicyCommand(const std::string& program, const std::vector<std::s
     throw std::runtime_error(path + ": names no agent in its metadata, so it is not an actor rcdpr train wrote");
   }
   const cdpr::Agent agent = cdpr::ParseAgent(agent_entry->second);
-  if (policy.action_size() != cdpr::ActionSizeOf(agent) ||
-      policy.observation_size() != cdpr::kObservationSize) {
+  if (policy.action_size() != cdpr::ActionSizeOf(agent) || policy.observation_size() != cdpr::kObservationSize) {
     throw std::runtime_error(path + ": an actor of agent " + agent_entry->second + " with the wrong shape");
   }
   const cdpr::ObservationScaling stored = cdpr::PolicyBlock::ScalingOf(policy);

@@ -4,9 +4,9 @@
 
 #include "cdpr/closed_loop/closed_loop.h"
 #include "experiments/commands/command_line.h"
-#include "experiments/controllers/controller_resources.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/controllers/controller_resources.h"
 
 namespace rcdpr::experiments {
 

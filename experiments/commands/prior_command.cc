@@ -31,10 +31,9 @@ int RunPriorCommand(const std::string& program, const std::vector<std::string>& 
   const Eigen::Vector3d pose(p[0], p[1], p[2]);
   const cdpr::CdprModel model(config.cdpr.robot);
   if (!model.PlatformInsideFrame(pose)) {
-    throw UsageError(line.command() + ": '--pose' " + line.Get("pose") +
-                                  " puts the platform outside the frame [0, " +
-                                  systems::FormatShortest(model.parameters().frame_side_m) + "] m x [0, " +
-                                  systems::FormatShortest(model.parameters().frame_side_m) + "] m");
+    throw UsageError(line.command() + ": '--pose' " + line.Get("pose") + " puts the platform outside the frame [0, " +
+                     systems::FormatShortest(model.parameters().frame_side_m) + "] m x [0, " +
+                     systems::FormatShortest(model.parameters().frame_side_m) + "] m");
   }
   optim::SliderPriorSolver solver(model, config.prior);
   std::optional<Eigen::Vector4d> warm;
@@ -42,9 +41,9 @@ int RunPriorCommand(const std::string& program, const std::vector<std::string>& 
     const std::vector<double> w = line.GetDoubles("warm-start", 4);
     warm = Eigen::Vector4d(w[0], w[1], w[2], w[3]);
     if (!model.SlidersWithinTravel(*warm)) {
-      throw UsageError(line.command() + ": '--warm-start' " + line.Get("warm-start") +
-                                    " leaves the slider travel [" + systems::FormatShortest(model.parameters().slider_min_m) +
-                                    ", " + systems::FormatShortest(model.parameters().slider_max_m) + "] m");
+      throw UsageError(line.command() + ": '--warm-start' " + line.Get("warm-start") + " leaves the slider travel [" +
+                       systems::FormatShortest(model.parameters().slider_min_m) + ", " +
+                       systems::FormatShortest(model.parameters().slider_max_m) + "] m");
     }
   }
   const auto start = std::chrono::steady_clock::now();

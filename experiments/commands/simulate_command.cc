@@ -5,22 +5,22 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cdpr/blocks/input_replay.h"
 #include "cdpr/closed_loop/closed_loop.h"
 #include "cdpr/closed_loop/episode_metrics.h"
 #include "experiments/animation/animation_page.h"
-#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/commands/command_line.h"
-#include "experiments/controllers/controller_run.h"
 #include "experiments/commands/expectations.h"
 #include "experiments/config/experiment_config.h"
+#include "experiments/config/shipped_files.h"
+#include "experiments/controllers/controller_run.h"
+#include "experiments/controllers/slider_swap.h"
+#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/progress.h"
-#include "experiments/config/shipped_files.h"
-#include "experiments/controllers/slider_swap.h"
 #include "experiments/reporting/text_format.h"
 #include "experiments/reporting/trajectory_figure.h"
 #include "optim/slider_prior_block.h"
-#include "cdpr/blocks/input_replay.h"
 #include "systems/io/csv_file.h"
 
 namespace rcdpr::experiments {
@@ -81,15 +81,17 @@ Replay PrepareReplay(const CommandLine& line, const ExperimentConfig& config, st
   const cdpr::CdprModel model(config.cdpr.robot);
   if (!model.PlatformInsideFrame(initial_pose)) {
     throw UsageError(line.command() + ": '--initial-pose' " + line.Get("initial-pose") +
-                     " puts the platform outside the frame [0, " + systems::FormatShortest(model.parameters().frame_side_m) +
-                     "] m x [0, " + systems::FormatShortest(model.parameters().frame_side_m) + "] m");
+                     " puts the platform outside the frame [0, " +
+                     systems::FormatShortest(model.parameters().frame_side_m) + "] m x [0, " +
+                     systems::FormatShortest(model.parameters().frame_side_m) + "] m");
   }
   const Eigen::Vector4d initial_sliders = commands.row(0).tail<4>().transpose();
   const cdpr::PoseQuality quality = model.CalcPoseQuality(initial_pose, initial_sliders);
   if (!(quality.kappa > 0.0)) {
-    std::fprintf(stderr, "%s: warning: the cables cannot hold the platform at the initial pose %s with the first "
-                 "row's sliders (kappa = %.3g: not wrench-feasible)\n", line.command().c_str(),
-                 line.Get("initial-pose").c_str(), quality.kappa);
+    std::fprintf(stderr,
+                 "%s: warning: the cables cannot hold the platform at the initial pose %s with the first "
+                 "row's sliders (kappa = %.3g: not wrench-feasible)\n",
+                 line.command().c_str(), line.Get("initial-pose").c_str(), quality.kappa);
   }
   cdpr::ControllerBlocks blocks;
   blocks.combined = std::make_unique<cdpr::InputReplay>(times, commands);
@@ -274,8 +276,7 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
   PrintSummary(metrics, request, run);
   std::printf("wrote %s\n", log_csv.c_str());
   if (!line.GetSwitch("no-plot")) {
-    const std::string title =
-        line.command() + ": " + request.controller + ", seed " + std::to_string(request.seed);
+    const std::string title = line.command() + ": " + request.controller + ", seed " + std::to_string(request.seed);
     WritePictures(directory, log_csv, title, request.controller, run);
   }
   return CheckBounds(line.command(), request.expectations, metrics);

@@ -5,10 +5,10 @@
 #include <thread>
 
 #include "experiments/commands/command_line.h"
-#include "experiments/parallel/process_group.h"
 #include "experiments/config/shipped_files.h"
-#include "experiments/training/sweep.h"
+#include "experiments/parallel/process_group.h"
 #include "experiments/reporting/text_format.h"
+#include "experiments/training/sweep.h"
 
 namespace rcdpr::experiments {
 namespace {
@@ -17,8 +17,7 @@ namespace {
 std::vector<std::uint64_t> ParseSeeds(const CommandLine& line) {
   const std::string text = line.Get("seeds");
   const auto fail = [&]() -> std::vector<std::uint64_t> {
-    throw UsageError(line.command() + ": '--seeds' expects a range a-b or a list a,b,c of seeds, got '" +
-                                  text + "'");
+    throw UsageError(line.command() + ": '--seeds' expects a range a-b or a list a,b,c of seeds, got '" + text + "'");
   };
   const auto number = [&](const std::string& item) {
     if (item.empty() || item.find_first_not_of("0123456789") != std::string::npos || item.size() > 9) fail();
@@ -73,7 +72,7 @@ int RunSweepCommand(const std::string& program, const std::vector<std::string>& 
   spec.ranks = LaunchedProcessGroup();
   if (spec.ranks != nullptr && line.Given("parallel")) {
     throw UsageError(line.command() + ": '--parallel' does not apply under MPI: each of the " +
-                                  std::to_string(spec.ranks->Size()) + " ranks trains one job at a time");
+                     std::to_string(spec.ranks->Size()) + " ranks trains one job at a time");
   }
   if (spec.parallel == 0) spec.parallel = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
@@ -82,8 +81,7 @@ int RunSweepCommand(const std::string& program, const std::vector<std::string>& 
     throw UsageError(line.command() + ": " + e.what());
   }
   const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
-  const int failed =
-      RunSweep(config, spec, [](const std::string& text) { std::printf("%s\n", text.c_str()); });
+  const int failed = RunSweep(config, spec, [](const std::string& text) { std::printf("%s\n", text.c_str()); });
   if (failed > 0 && spec.ranks != nullptr && !spec.ranks->IsRoot()) return 1;  // rank 0 says so
   if (failed > 0) {
     std::fprintf(stderr, "%s: %d training(s) failed; their train.log says why\n", line.command().c_str(), failed);

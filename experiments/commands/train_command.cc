@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "experiments/training/agent_training.h"
 #include "experiments/commands/command_line.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/training/agent_training.h"
 
 namespace rcdpr::experiments {
 
@@ -55,8 +55,8 @@ int RunTrainCommand(const std::string& program, const std::vector<std::string>& 
   spec.command = line.command();
   for (const std::string& argument : arguments) spec.command += " " + argument;
   const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
-  const std::string summary = TrainAgent(
-      config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
+  const std::string summary =
+      TrainAgent(config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
   std::cout << summary;
   return 0;
 }

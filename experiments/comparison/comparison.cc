@@ -8,8 +8,8 @@
 #include <thread>
 #include <type_traits>
 
-#include "experiments/parallel/rank_work.h"
 #include "experiments/controllers/trained_actors.h"
+#include "experiments/parallel/rank_work.h"
 #include "experiments/parallel/worker_processes.h"
 
 namespace rcdpr::experiments {
@@ -32,8 +32,9 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
   result.runs.assign(controllers.size(), std::vector<ControllerRun>(count));
   const long cores = std::max(1u, std::thread::hardware_concurrency());
   result.on_ranks = spec.ranks != nullptr;
-  result.workers = spec.ranks != nullptr ? spec.ranks->Size()
-                                         : static_cast<int>(std::min<long>(spec.workers == 0 ? cores : spec.workers, count));
+  result.workers = spec.ranks != nullptr
+                       ? spec.ranks->Size()
+                       : static_cast<int>(std::min<long>(spec.workers == 0 ? cores : spec.workers, count));
 
   struct Record {
     std::int64_t controller, reference;
@@ -57,9 +58,9 @@ ComparisonResult RunComparison(const ControllerRegistry& registry, const Experim
                 : "";
         Record record{static_cast<std::int64_t>(c), t, {}};
         try {
-          record.run = RunController(
-              *controllers[c], config, actors, &reference, log_csv,
-              spec.figure_title_prefix + ": " + controllers[c]->name + " " + controllers[c]->description);
+          record.run =
+              RunController(*controllers[c], config, actors, &reference, log_csv,
+                            spec.figure_title_prefix + ": " + controllers[c]->name + " " + controllers[c]->description);
         } catch (const std::exception& e) {
           throw std::runtime_error(controllers[c]->name + ", reference " + std::to_string(result.seeds[t]) + ": " +
                                    e.what());

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "experiments/config/experiment_config.h"
 #include "experiments/controllers/controller_registry.h"
 #include "experiments/controllers/controller_run.h"
-#include "experiments/config/experiment_config.h"
 #include "experiments/controllers/policy_sets.h"
 #include "experiments/parallel/process_group.h"
 
@@ -34,8 +34,8 @@ struct ComparisonResult {
   std::string policy_set;  // the label of the trained actors (PolicySet), e.g. "seed-0"
   std::vector<std::string> controllers;
   std::vector<std::string> descriptions;
-  std::vector<std::uint64_t> seeds;               // of the references
-  std::vector<std::vector<ControllerRun>> runs;   // [controller][reference]
+  std::vector<std::uint64_t> seeds;              // of the references
+  std::vector<std::vector<ControllerRun>> runs;  // [controller][reference]
   int workers = 0;
   bool on_ranks = false;  // the workers were the ranks of an MPI job
   double wall_time_s = 0.0;

@@ -81,11 +81,10 @@ std::string FormatComparisonTable(const ComparisonResult& result, const Comparis
   for (std::size_t c = 0; c < statistics.size(); ++c) {
     for (const ColumnStatistics& s : statistics[c]) cells[c].emplace_back(s.mean, s.sd);
   }
-  const std::string first_line =
-      StringPrintf("%zu references (seeds %llu..%llu), %d %s, %.1f s\n", result.seeds.size(),
-                   static_cast<unsigned long long>(result.seeds.front()),
-                   static_cast<unsigned long long>(result.seeds.back()), result.workers, WorkersNoun(result),
-                   result.wall_time_s);
+  const std::string first_line = StringPrintf("%zu references (seeds %llu..%llu), %d %s, %.1f s\n", result.seeds.size(),
+                                              static_cast<unsigned long long>(result.seeds.front()),
+                                              static_cast<unsigned long long>(result.seeds.back()), result.workers,
+                                              WorkersNoun(result), result.wall_time_s);
   return FormatTable(first_line, result.controllers, result.descriptions, cells, baseline);
 }
 

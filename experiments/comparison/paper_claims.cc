@@ -44,7 +44,7 @@ std::string Verdict(const Claim& claim, const MeanInterval& statistic) {
   // 0 (or of the bound), is reversed when it lies on the other side.
   const double reference = Paired(claim) ? 0.0 : claim.bound;
   const bool claims_lower = claim.kind == Kind::kLowerThan || claim.kind == Kind::kBelow;
-  const bool below = statistic.high() < reference, above = statistic.low() > reference;
+  const bool below = statistic.high()<reference, above = statistic.low()> reference;
   if (statistic.n < 2) return "not distinguishable";
   if (claims_lower ? below : above) return "holds";
   if (claims_lower ? above : below) return "reversed";
@@ -88,7 +88,8 @@ std::vector<ClaimVerdict> EvaluateClaims(const std::vector<ComparisonResult>& pe
       verdict.basis = StringPrintf("1 training seed: %d references", verdict.statistic.n);
     } else {
       std::vector<double> means;
-      for (const ComparisonResult& result : per_seed) means.push_back(CalcMeanInterval(PerReference(result, claim)).mean);
+      for (const ComparisonResult& result : per_seed)
+        means.push_back(CalcMeanInterval(PerReference(result, claim)).mean);
       verdict.statistic = CalcMeanInterval(means);
       verdict.basis = StringPrintf("%d training seeds", verdict.statistic.n);
     }
@@ -103,8 +104,8 @@ std::string FormatClaimVerdicts(const std::vector<ClaimVerdict>& verdicts) {
   if (verdicts.empty()) return text;
   text += "the paper's findings (95% intervals):\n";
   for (const ClaimVerdict& v : verdicts) {
-    const std::string what = Paired(v.claim) ? v.claim.column + " " + v.claim.a + " - " + v.claim.b
-                                             : v.claim.column + " " + v.claim.a;
+    const std::string what =
+        Paired(v.claim) ? v.claim.column + " " + v.claim.a + " - " + v.claim.b : v.claim.column + " " + v.claim.a;
     text += StringPrintf("  %-42s %-38s %9.4g [%9.4g, %9.4g]  %-19s (%s)\n", v.claim.finding.c_str(), what.c_str(),
                          v.statistic.mean, v.statistic.low(), v.statistic.high(), v.verdict.c_str(), v.basis.c_str());
   }
@@ -112,8 +113,8 @@ std::string FormatClaimVerdicts(const std::vector<ClaimVerdict>& verdicts) {
 }
 
 void WriteClaimVerdictsCsv(const std::vector<ClaimVerdict>& verdicts, const std::string& path) {
-  systems::CsvWriter csv({"finding", "column", "a", "relation", "b_or_bound", "mean", "ci_low", "ci_high", "n", "basis",
-                          "verdict"});
+  systems::CsvWriter csv(
+      {"finding", "column", "a", "relation", "b_or_bound", "mean", "ci_low", "ci_high", "n", "basis", "verdict"});
   for (const ClaimVerdict& v : verdicts) {
     const std::string other = Paired(v.claim) ? v.claim.b : systems::FormatShortest(v.claim.bound);
     std::string finding = v.claim.finding, basis = v.basis;

@@ -18,8 +18,8 @@ struct Claim {
   std::string column;   // of RunColumns()
   std::string a;
   Kind kind;
-  std::string b;        // paired claims
-  double bound = 0.0;   // bounds
+  std::string b;       // paired claims
+  double bound = 0.0;  // bounds
 };
 
 // The paper's findings that a comparison of pi0-pi4 can test (Section VI; examples/RESULTS.md):

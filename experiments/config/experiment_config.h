@@ -2,9 +2,9 @@
 
 #include <string>
 
+#include "cdpr/config/cdpr_config.h"
 #include "experiments/config/learning_config.h"
 #include "optim/prior_config.h"
-#include "cdpr/config/cdpr_config.h"
 
 namespace rcdpr::experiments {
 

@@ -1,11 +1,11 @@
 #include "experiments/config/learning_config.h"
 
-#include "experiments/config/table_i.h"
-
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <vector>
+
+#include "experiments/config/table_i.h"
 
 namespace rcdpr::experiments {
 namespace {

@@ -1,7 +1,7 @@
 #include "experiments/controllers/built_in_controllers.h"
 
-#include "experiments/controllers/controller_resources.h"
 #include "cdpr/controllers/lqr_tracking_controller.h"
+#include "experiments/controllers/controller_resources.h"
 
 namespace rcdpr::experiments {
 
@@ -9,28 +9,34 @@ using cdpr::Agent;
 
 ControllerRegistry BuiltInControllers() {
   ControllerRegistry registry;
-  registry.Register({"pi0", "Ipopt priors + computed torque (model-based reference)",
-                     {{}, true, SliderStart::kInitialPoint}, [](const ControllerResources& r) {
+  registry.Register({"pi0",
+                     "Ipopt priors + computed torque (model-based reference)",
+                     {{}, true, SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
                        cdpr::ControllerBlocks blocks;
                        blocks.slider = r.MakeSliderPriors();
                        blocks.tension = r.MakeComputedTorque();
                        return blocks;
                      }});
-  registry.Register({"pi1", "pi_tau: tensions only, sliders fixed at 0",
-                     {{{"tau.policy", Agent::kTau}}, false, SliderStart::kZero}, [](const ControllerResources& r) {
+  registry.Register({"pi1",
+                     "pi_tau: tensions only, sliders fixed at 0",
+                     {{{"tau.policy", Agent::kTau}}, false, SliderStart::kZero},
+                     [](const ControllerResources& r) {
                        cdpr::ControllerBlocks blocks;
                        blocks.slider = r.MakeFixedSliders();
                        blocks.tension = r.MakePolicyBlock("tau.policy", "tau_policy");
                        return blocks;
                      }});
-  registry.Register({"pi2", "pi_{ls,tau}: end-to-end",
+  registry.Register({"pi2",
+                     "pi_{ls,tau}: end-to-end",
                      {{{"end-to-end.policy", Agent::kEndToEnd}}, false, SliderStart::kInitialPoint},
                      [](const ControllerResources& r) {
                        cdpr::ControllerBlocks blocks;
                        blocks.combined = r.MakePolicyBlock("end-to-end.policy", "end_to_end_policy");
                        return blocks;
                      }});
-  registry.Register({"pi3", "dpi_tau o dpi*_ls: tension agent on the Ipopt priors",
+  registry.Register({"pi3",
+                     "dpi_tau o dpi*_ls: tension agent on the Ipopt priors",
                      {{{"tension-priors.policy", Agent::kTension}}, true, SliderStart::kInitialPoint},
                      [](const ControllerResources& r) {
                        cdpr::ControllerBlocks blocks;
@@ -38,7 +44,8 @@ ControllerRegistry BuiltInControllers() {
                        blocks.tension = r.MakePolicyBlock("tension-priors.policy", "tension_policy");
                        return blocks;
                      }});
-  registry.Register({"pi4", "dpi_tau o dpi_ls: tension agent on the slider agent",
+  registry.Register({"pi4",
+                     "dpi_tau o dpi_ls: tension agent on the slider agent",
                      {{{"slider.policy", Agent::kSlider}, {"tension-slider.policy", Agent::kTension}},
                       false,
                       SliderStart::kInitialPoint},
@@ -48,8 +55,10 @@ ControllerRegistry BuiltInControllers() {
                        blocks.tension = r.MakePolicyBlock("tension-slider.policy", "tension_policy");
                        return blocks;
                      }});
-  ControllerDefinition computed_torque{"computed-torque", "computed torque with the sliders fixed at 0",
-                                       {{}, false, SliderStart::kZero}, [](const ControllerResources& r) {
+  ControllerDefinition computed_torque{"computed-torque",
+                                       "computed torque with the sliders fixed at 0",
+                                       {{}, false, SliderStart::kZero},
+                                       [](const ControllerResources& r) {
                                          cdpr::ControllerBlocks blocks;
                                          blocks.slider = r.MakeFixedSliders();
                                          blocks.tension = r.MakeComputedTorque();
@@ -58,8 +67,10 @@ ControllerRegistry BuiltInControllers() {
   computed_torque.compared_by_default = false;
   registry.Register(std::move(computed_torque));
   // pi0 with its computed torque swapped for the tracking LQR: same sliders, same distribution.
-  ControllerDefinition lqr{"lqr", "Ipopt priors + tracking LQR (sampled-data gain, Bryson weights)",
-                           {{}, true, SliderStart::kInitialPoint}, [](const ControllerResources& r) {
+  ControllerDefinition lqr{"lqr",
+                           "Ipopt priors + tracking LQR (sampled-data gain, Bryson weights)",
+                           {{}, true, SliderStart::kInitialPoint},
+                           [](const ControllerResources& r) {
                              cdpr::ControllerBlocks blocks;
                              blocks.slider = r.MakeSliderPriors();
                              blocks.tension = std::make_unique<cdpr::LqrTrackingController>(

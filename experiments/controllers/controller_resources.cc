@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "optim/slider_prior_block.h"
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "optim/slider_prior_block.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/sequence_source.h"
 
@@ -24,10 +24,10 @@ const learning::ActorPolicy& ControllerResources::actor(const std::string& file)
 }
 
 std::unique_ptr<cdpr::PolicyBlock> ControllerResources::MakePolicyBlock(const std::string& file,
-                                                                            const std::string& block_name) const {
+                                                                        const std::string& block_name) const {
   const learning::ActorPolicy& policy = actor(file);
   return std::make_unique<cdpr::PolicyBlock>(policy, model_, cdpr::ActionOutputsOf(actors_.AgentOf(file)),
-                                                 control_period_s(), block_name);
+                                             control_period_s(), block_name);
 }
 
 std::unique_ptr<systems::System> ControllerResources::MakeSliderPriors() const {

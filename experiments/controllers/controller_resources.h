@@ -5,12 +5,12 @@
 
 #include <Eigen/Core>
 
-#include "experiments/controllers/controller_registry.h"
-#include "experiments/config/experiment_config.h"
-#include "experiments/controllers/trained_actors.h"
 #include "cdpr/learning/policy_block.h"
-#include "optim/slider_prior_schedule.h"
 #include "cdpr/model/cdpr_model.h"
+#include "experiments/config/experiment_config.h"
+#include "experiments/controllers/controller_registry.h"
+#include "experiments/controllers/trained_actors.h"
+#include "optim/slider_prior_schedule.h"
 
 namespace rcdpr::experiments {
 

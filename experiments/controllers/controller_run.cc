@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/controllers/controller_resources.h"
+#include "experiments/reporting/closed_loop_log.h"
 #include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/trajectory_figure.h"
 #include "optim/prior_episode.h"

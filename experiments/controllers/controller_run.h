@@ -7,8 +7,8 @@
 
 #include "cdpr/closed_loop/closed_loop.h"
 #include "cdpr/closed_loop/episode_metrics.h"
-#include "experiments/controllers/controller_registry.h"
 #include "experiments/config/experiment_config.h"
+#include "experiments/controllers/controller_registry.h"
 #include "experiments/controllers/shared_reference.h"
 #include "experiments/controllers/trained_actors.h"
 #include "systems/analysis/simulator.h"

@@ -8,7 +8,7 @@ namespace rcdpr::experiments {
 // One set of trained actors: a folder holding the policy files the controllers declare, e.g. the
 // actors of one training seed.
 struct PolicySet {
-  std::string label;      // "seed-0", or the folder's name for a lone set
+  std::string label;  // "seed-0", or the folder's name for a lone set
   std::string directory;
 };
 

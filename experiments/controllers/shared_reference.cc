@@ -18,9 +18,9 @@ const Eigen::Vector4d& SharedReference::InitialSliders() {
 
 const optim::SliderPriorSchedule& SharedReference::Priors() {
   if (!priors_) {
-    priors_ = optim::ComputeSliderPriorSchedule(cdpr::CdprModel(config_.cdpr.robot), config_.prior, *reference_,
-                                                config_.cdpr.simulation.control_period_s, duration_s_,
-                                                InitialSliders());
+    priors_ =
+        optim::ComputeSliderPriorSchedule(cdpr::CdprModel(config_.cdpr.robot), config_.prior, *reference_,
+                                          config_.cdpr.simulation.control_period_s, duration_s_, InitialSliders());
   }
   return *priors_;
 }

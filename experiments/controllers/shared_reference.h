@@ -6,10 +6,10 @@
 #include <Eigen/Core>
 
 #include "cdpr/closed_loop/closed_loop.h"
+#include "cdpr/model/bezier_trajectory.h"
 #include "experiments/config/experiment_config.h"
 #include "optim/slider_prior_block.h"
 #include "optim/slider_prior_schedule.h"
-#include "cdpr/model/bezier_trajectory.h"
 
 namespace rcdpr::experiments {
 

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "cdpr/learning/observation.h"
 #include "experiments/controllers/policy_sets.h"
 #include "experiments/training/training_setting.h"
-#include "cdpr/learning/observation.h"
 
 namespace rcdpr::experiments {
 

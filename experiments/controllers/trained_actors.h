@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/controllers/controller_registry.h"
 #include "experiments/config/experiment_config.h"
+#include "experiments/controllers/controller_registry.h"
 #include "learning/networks/actor_policy.h"
 
 namespace rcdpr::experiments {

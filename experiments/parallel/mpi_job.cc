@@ -1,11 +1,11 @@
+#include "experiments/parallel/mpi_job.h"
+
 #include <mpi.h>
 
 #include <climits>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "experiments/parallel/mpi_job.h"
 
 namespace rcdpr::experiments::internal {
 namespace {

@@ -26,7 +26,8 @@ std::vector<int> RanksOfJobs(const std::vector<std::vector<int>>& after, int ran
   std::iota(parent.begin(), parent.end(), 0);
   for (int j = 0; j < count; ++j) {
     for (int d : after[j]) {
-      if (d < 0 || d >= count) throw std::invalid_argument("RanksOfJobs: job " + std::to_string(j) + " waits for no job " + std::to_string(d));
+      if (d < 0 || d >= count)
+        throw std::invalid_argument("RanksOfJobs: job " + std::to_string(j) + " waits for no job " + std::to_string(d));
       parent[Root(&parent, d)] = Root(&parent, j);
     }
   }
@@ -77,7 +78,8 @@ int RunJobsOnRanks(const ProcessGroup& group, const std::vector<std::vector<int>
     ++failed;
     done(j, false, 0.0);
   }
-  const std::vector<std::string> counts = group.GatherToRoot(std::string(reinterpret_cast<const char*>(&failed), sizeof(failed)));
+  const std::vector<std::string> counts =
+      group.GatherToRoot(std::string(reinterpret_cast<const char*>(&failed), sizeof(failed)));
   if (!group.IsRoot()) return failed;
   int total = 0;
   for (const std::string& bytes : counts) {

@@ -20,7 +20,8 @@ std::vector<std::string> SplitFrames(const std::string& message, std::size_t at,
   std::vector<std::string> frames;
   while (at < message.size()) {
     std::uint32_t length;
-    if (message.size() - at < sizeof(length)) throw std::runtime_error("rank " + std::to_string(rank) + " sent a cut frame");
+    if (message.size() - at < sizeof(length))
+      throw std::runtime_error("rank " + std::to_string(rank) + " sent a cut frame");
     std::memcpy(&length, message.data() + at, sizeof(length));
     at += sizeof(length);
     if (message.size() - at < length) throw std::runtime_error("rank " + std::to_string(rank) + " sent a cut frame");
@@ -43,7 +44,8 @@ void RunWorkOnRanks(const ProcessGroup& group, const std::function<void(int work
   }
   const std::vector<std::string> gathered = group.GatherToRoot(message);
   if (message[0] == 'E' && !group.IsRoot()) {
-    throw std::runtime_error("rank " + std::to_string(group.Rank()) + ": " + SplitFrames(message, 1, group.Rank()).back());
+    throw std::runtime_error("rank " + std::to_string(group.Rank()) + ": " +
+                             SplitFrames(message, 1, group.Rank()).back());
   }
   std::string failure;
   for (int rank = 0; rank < static_cast<int>(gathered.size()); ++rank) {

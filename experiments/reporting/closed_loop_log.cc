@@ -50,9 +50,8 @@ systems::VectorLog ReadClosedLoopLog(const std::string& log_csv, const cdpr::Cdp
                                std::to_string(table.line_numbers[k - 1]) + " (times must increase)");
     }
   }
-  const Bounded bounded[] = {
-      {"ls", robot.slider_min_m, robot.slider_max_m, " m", "slider travel"},
-      {"tau", robot.tension_min_n, robot.tension_max_n, " N", "tension limits"}};
+  const Bounded bounded[] = {{"ls", robot.slider_min_m, robot.slider_max_m, " m", "slider travel"},
+                             {"tau", robot.tension_min_n, robot.tension_max_n, " N", "tension limits"}};
   for (const Bounded& bound : bounded) {
     for (int i = 1; i <= cdpr::kNumCables; ++i) {
       const std::string name = bound.prefix + std::to_string(i);
@@ -62,8 +61,8 @@ systems::VectorLog ReadClosedLoopLog(const std::string& log_csv, const cdpr::Cdp
         if (value >= bound.min - kBoundSlack && value <= bound.max + kBoundSlack) continue;
         throw std::runtime_error(at(k) + ": column '" + name + "': " + systems::FormatShortest(value) + bound.unit +
                                  " is outside the " + bound.what + " [" + systems::FormatShortest(bound.min) + ", " +
-                                 systems::FormatShortest(bound.max) + "]" + bound.unit +
-                                 " of " + config.source + " (was the run made with another configuration?)");
+                                 systems::FormatShortest(bound.max) + "]" + bound.unit + " of " + config.source +
+                                 " (was the run made with another configuration?)");
       }
     }
   }

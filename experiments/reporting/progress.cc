@@ -1,8 +1,8 @@
 #include "experiments/reporting/progress.h"
 
-#include <cstdio>
-
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace rcdpr::experiments {
 

@@ -70,9 +70,9 @@ void PlotTrajectory(const std::string& log_csv, const std::string& png, const cd
          << "set title 'path in the frame (cables at start, middle, end)'\n"
          << "set size ratio -1\nset xrange [0:" << side << "]\nset yrange [0:" << side << "]\n"
          << "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-         << "plot " << geometry << " index 0 with lines lw 6 lc 'gray' title 'rails', "
-         << geometry << " index 1 with lines lc 'orange' title 'cables', "
-         << geometry << " index 2 with lines lw 2 lc 'black' title 'platform', \\\n"
+         << "plot " << geometry << " index 0 with lines lw 6 lc 'gray' title 'rails', " << geometry
+         << " index 1 with lines lc 'orange' title 'cables', " << geometry
+         << " index 2 with lines lw 2 lc 'black' title 'platform', \\\n"
          << "  " << data << " using " << Column("x_d") << ":" << Column("y_d")
          << " skip 1 with lines dt 2 lw 2 lc 'blue' title 'desired' noautoscale, '' using " << Column("x") << ":"
          << Column("y") << " skip 1 with lines lc 'red' title 'actual'\n"
@@ -81,15 +81,18 @@ void PlotTrajectory(const std::string& log_csv, const std::string& png, const cd
          << "plot " << data << " using 1:(1000*sqrt((" << Value("x") << "-" << Value("x_d") << ")**2+(" << Value("y")
          << "-" << Value("y_d") << ")**2)) skip 1 with lines title '|e_x|'\n"
          << "set title 'realised tensions'\nset ylabel 'N'\n"
-         << "plot for [i=1:4] " << data << " using 1:(column(" << Column("tau1") << "-1+i)) skip 1 with lines title sprintf('tau%d', i)\n"
+         << "plot for [i=1:4] " << data << " using 1:(column(" << Column("tau1")
+         << "-1+i)) skip 1 with lines title sprintf('tau%d', i)\n"
          << "set title 'slider positions (dashed: commands)'\nset ylabel 'm'\n"
          << "set yrange [" << model.parameters().slider_min_m - 0.02 << ":" << model.parameters().slider_max_m + 0.02
          << "]\n"
-         << "plot for [i=1:4] " << data << " using 1:(column(" << Column("ls1") << "-1+i)) skip 1 with lines lc i title sprintf('l_s%d', i), "
-         << "for [i=1:4] " << data << " using 1:(column(" << Column("ls_cmd1") << "-1+i)) skip 1 with lines dt 2 lc i notitle\n"
+         << "plot for [i=1:4] " << data << " using 1:(column(" << Column("ls1")
+         << "-1+i)) skip 1 with lines lc i title sprintf('l_s%d', i), "
+         << "for [i=1:4] " << data << " using 1:(column(" << Column("ls_cmd1")
+         << "-1+i)) skip 1 with lines dt 2 lc i notitle\n"
          << "set autoscale y\nset title 'pose quality'\nset ylabel ''\n"
-         << "plot " << data << " using 1:" << Column("kappa") << " skip 1 with lines title 'kappa', '' using 1:"
-         << Column("lambda") << " skip 1 with lines title 'lambda'\n"
+         << "plot " << data << " using 1:" << Column("kappa")
+         << " skip 1 with lines title 'kappa', '' using 1:" << Column("lambda") << " skip 1 with lines title 'lambda'\n"
          << "set title 'speed'\nset ylabel 'm/s'\n"
          << "plot " << data << " using 1:(sqrt(" << Value("vx_d") << "**2+" << Value("vy_d")
          << "**2)) skip 1 with lines dt 2 title 'desired', '' using 1:(sqrt(" << Value("vx") << "**2+" << Value("vy")

@@ -2,16 +2,16 @@
 
 #include <memory>
 
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "experiments/training/training_setting.h"
 #include "optim/slider_prior_block.h"
-#include "cdpr/controllers/computed_torque_controller.h"
 
 namespace rcdpr::experiments {
 
 using cdpr::Agent;
 
 cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent agent,
-                                               const std::string& slider_policy) {
+                                           const std::string& slider_policy) {
   const cdpr::CdprConfig& cdpr = config.cdpr;
   const cdpr::CdprModel model(cdpr.robot);
   const double period = cdpr.simulation.control_period_s;
@@ -40,11 +40,11 @@ cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent
       prior = block.get();
       spec.slider_block = std::move(block);
     } else {
-      const learning::ActorPolicy policy = learning::ActorPolicy::Load(slider_policy, cdpr::kObservationSize,
-                                                                       cdpr::ActionSizeOf(Agent::kSlider));
+      const learning::ActorPolicy policy =
+          learning::ActorPolicy::Load(slider_policy, cdpr::kObservationSize, cdpr::ActionSizeOf(Agent::kSlider));
       CheckActorFits(policy, slider_policy, Agent::kSlider, config);
-      spec.slider_block = std::make_unique<cdpr::PolicyBlock>(
-          policy, model, cdpr::ActionOutputsOf(Agent::kSlider), period, "slider_policy");
+      spec.slider_block = std::make_unique<cdpr::PolicyBlock>(policy, model, cdpr::ActionOutputsOf(Agent::kSlider),
+                                                              period, "slider_policy");
     }
   }
   if (prior != nullptr) {

@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "experiments/config/experiment_config.h"
 #include "cdpr/learning/cdpr_environment.h"
+#include "experiments/config/experiment_config.h"
 
 namespace rcdpr::experiments {
 
@@ -16,6 +16,6 @@ namespace rcdpr::experiments {
 // Every episode but tau's starts the sliders at the initial-point optimum of its first pose, and a
 // prior block starts warm from there. Rewards, scales and termination come from config.learning.
 cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, cdpr::Agent agent,
-                                               const std::string& slider_policy);
+                                           const std::string& slider_policy);
 
 }  // namespace rcdpr::experiments

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "experiments/training/agent_environment.h"
 #include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/text_format.h"
+#include "experiments/training/agent_environment.h"
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
 #include "experiments/training/training_setting.h"
@@ -52,10 +52,10 @@ class TrainingProgress {
         rate > 0.0 ? StringPrintf("%.0f s", (episodes_ - done) * (reference_steps_sum_ / references_) / rate)
                    : std::string("unknown (warm-up)");
     const double shown_rate = shown_seconds_ > 0.0 ? shown_steps_ / shown_seconds_ : 0.0;
-    const std::string line = StringPrintf(
-        "rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
-        agent_name_.c_str(), done, episodes_, episode.episode_return, rmse_sum_ / rmse_count_, rmse_count_, shown_rate,
-        eta.c_str());
+    const std::string line =
+        StringPrintf("rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
+                     agent_name_.c_str(), done, episodes_, episode.episode_return, rmse_sum_ / rmse_count_, rmse_count_,
+                     shown_rate, eta.c_str());
     recent_steps_ = recent_seconds_ = shown_steps_ = shown_seconds_ = 0.0;
     rmse_sum_ = 0.0;
     rmse_count_ = 0;
@@ -82,8 +82,8 @@ class EvaluationTracking {
   std::pair<double, double> TakeRmseMmAndPhiRmsDeg() {
     const double steps = static_cast<double>(tracking_.lifetime_steps - before_.lifetime_steps);
     const double squared_m2 = tracking_.lifetime_squared_error_sum_m2 - before_.lifetime_squared_error_sum_m2;
-    const double squared_rad2 = tracking_.lifetime_squared_orientation_error_sum_rad2 -
-                                before_.lifetime_squared_orientation_error_sum_rad2;
+    const double squared_rad2 =
+        tracking_.lifetime_squared_orientation_error_sum_rad2 - before_.lifetime_squared_orientation_error_sum_rad2;
     before_ = tracking_;
     return {steps > 0 ? 1e3 * std::sqrt(squared_m2 / steps) : 0.0,
             steps > 0 ? 180.0 / systems::kPi * std::sqrt(squared_rad2 / steps) : 0.0};
@@ -167,10 +167,10 @@ learning::CheckpointMetadata AgentTrainingRun::PolicyMetadata() const {
   metadata.strings["seed"] = std::to_string(spec_.seed);
   metadata.strings["slider_policy"] = spec_.slider_policy;
   RecordDeploymentFields(config_, &metadata);
-  cdpr::PolicyBlock::StoreScaling(cdpr::MakeObservationScaling(config_.cdpr.robot,
-                                                               config_.cdpr.trajectory.peak_speed_m_per_s,
-                                                               config_.learning.scales),
-                                  &metadata);
+  cdpr::PolicyBlock::StoreScaling(
+      cdpr::MakeObservationScaling(config_.cdpr.robot, config_.cdpr.trajectory.peak_speed_m_per_s,
+                                   config_.learning.scales),
+      &metadata);
   return metadata;
 }
 
@@ -202,7 +202,9 @@ std::string AgentTrainingRun::Run(const std::function<void(const std::string& li
   const TrainingFolder folder(spec_.out_dir, spec_.resume, spec_.overwrite);
   metadata_ = PolicyMetadata();
   const auto start = std::chrono::steady_clock::now();
-  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
 
   TrainingProgress progress(agent_name_, loop_.episodes);
   learning::OffPolicyCallbacks callbacks;

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "experiments/config/experiment_config.h"
 #include "cdpr/learning/cdpr_environment.h"
+#include "experiments/config/experiment_config.h"
 
 namespace rcdpr::experiments {
 
@@ -15,14 +15,14 @@ struct AgentTrainingSpec {
   cdpr::Agent agent = cdpr::Agent::kTau;
   // Tension agent: sliders from this slider policy (pi4) instead of the Ipopt priors (pi3).
   std::string slider_policy;
-  std::uint64_t seed = 0;          // networks, exploration, replay sampling, episode references
-  std::optional<int> episodes;     // default: Table I's, or the configuration's override
-  std::string resume;              // a checkpoint to continue from (same configuration)
+  std::uint64_t seed = 0;       // networks, exploration, replay sampling, episode references
+  std::optional<int> episodes;  // default: Table I's, or the configuration's override
+  std::string resume;           // a checkpoint to continue from (same configuration)
   std::string out_dir;
   // Replace a run that out_dir already holds (else that is an error, unless this run resumes it).
   bool overwrite = false;
-  std::string config_path;         // recorded in the checkpoint and the policies
-  std::string command;             // the command line, recorded in training.txt
+  std::string config_path;  // recorded in the checkpoint and the policies
+  std::string command;      // the command line, recorded in training.txt
 };
 
 // Trains `spec.agent` with TD3 (learning::OffPolicyTrainer over a Td3Agent) on its environment (MakeAgentEnvironment)

@@ -9,13 +9,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiments/training/agent_training.h"
-#include "experiments/reporting/gnuplot.h"
 #include "experiments/parallel/job_processes.h"
 #include "experiments/parallel/rank_jobs.h"
+#include "experiments/reporting/gnuplot.h"
+#include "experiments/reporting/text_format.h"
+#include "experiments/training/agent_training.h"
 #include "experiments/training/sweep_eta.h"
 #include "experiments/training/sweep_figure.h"
-#include "experiments/reporting/text_format.h"
 #include "systems/io/atomic_file.h"
 
 namespace rcdpr::experiments {
@@ -101,14 +101,15 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec) {
   return jobs;
 }
 
-int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::function<void(const std::string&)>& report) {
+int RunSweep(const ExperimentConfig& config, const SweepSpec& spec,
+             const std::function<void(const std::string&)>& report) {
   const std::vector<SweepJob> jobs = PlanSweep(spec);
   std::vector<std::vector<int>> after;
   for (const SweepJob& job : jobs) after.push_back(job.after);
   std::map<std::string, std::vector<double>> durations;
   // The jobs this process runs and reports: all, or its rank's.
-  const std::vector<int> rank_of = spec.ranks != nullptr ? RanksOfJobs(after, spec.ranks->Size())
-                                                         : std::vector<int>(jobs.size(), 0);
+  const std::vector<int> rank_of =
+      spec.ranks != nullptr ? RanksOfJobs(after, spec.ranks->Size()) : std::vector<int>(jobs.size(), 0);
   const int rank = spec.ranks != nullptr ? spec.ranks->Rank() : 0;
   const int parallel = spec.ranks != nullptr ? 1 : spec.parallel;
   const auto mine = [&](std::size_t j) { return rank_of[j] == rank; };
@@ -146,8 +147,7 @@ int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::f
     if (succeeded && seconds > 1.0) durations[job.training.name].push_back(seconds);
     report(StringPrintf("%s%d/%zu %s seed %llu %s in %.0f s (%s)%s", reporter.c_str(), ended_count, my_jobs,
                         job.training.name.c_str(), static_cast<unsigned long long>(job.seed),
-                        succeeded ? "done" : "FAILED", seconds, job.directory.c_str(),
-                        eta().c_str()));
+                        succeeded ? "done" : "FAILED", seconds, job.directory.c_str(), eta().c_str()));
   };
   const int failed = spec.ranks != nullptr
                          ? RunJobsOnRanks(*spec.ranks, after, run, done)

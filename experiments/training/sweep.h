@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "cdpr/learning/cdpr_environment.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/parallel/process_group.h"
-#include "cdpr/learning/cdpr_environment.h"
 
 namespace rcdpr::experiments {
 
@@ -27,7 +27,7 @@ struct SweepSpec {
   std::vector<std::uint64_t> seeds;
   std::string out_dir;
   std::string config_path;
-  int parallel = 1;  // trainings at a time (processes)
+  int parallel = 1;             // trainings at a time (processes)
   std::optional<int> episodes;  // every training's, instead of Table I's or the configuration's
   // The ranks of an MPI job (LaunchedProcessGroup()) instead of local processes: each rank trains
   // its share of the jobs (RanksOfJobs: a seed's slider and tension-slider together), one at a
@@ -39,7 +39,7 @@ struct SweepSpec {
 struct SweepJob {
   SweepTraining training;
   std::uint64_t seed = 0;
-  std::string directory;  // <out>/seed-<n>/<training>
+  std::string directory;   // <out>/seed-<n>/<training>
   std::vector<int> after;  // jobs that must finish first (tension-slider: the seed's slider)
 };
 
@@ -59,6 +59,7 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec);
 // seeds, and each training's held-out evaluations over its seeds are plotted in
 // <out>/evaluations_<training>.png (PlotSweepEvaluations; with gnuplot). Returns the number of jobs
 // that failed.
-int RunSweep(const ExperimentConfig& config, const SweepSpec& spec, const std::function<void(const std::string&)>& report);
+int RunSweep(const ExperimentConfig& config, const SweepSpec& spec,
+             const std::function<void(const std::string&)>& report);
 
 }  // namespace rcdpr::experiments

@@ -11,9 +11,8 @@ namespace {
 
 const std::vector<std::string> kEpisodeColumns = {"episode", "env_steps",   "return",     "rmse_mm",
                                                   "steps",   "steps_per_s", "wall_time_s"};
-const std::vector<std::string> kEvaluationColumns = {"episodes",     "env_steps", "mean_return",
-                                                     "mean_rmse_mm", "is_best",   "mean_discounted_return",
-                                                     "mean_phi_rms_deg"};
+const std::vector<std::string> kEvaluationColumns = {
+    "episodes", "env_steps", "mean_return", "mean_rmse_mm", "is_best", "mean_discounted_return", "mean_phi_rms_deg"};
 
 }  // namespace
 

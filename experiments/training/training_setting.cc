@@ -55,8 +55,8 @@ SettingFields TrainingFields(const ExperimentConfig& config, cdpr::Agent agent, 
   const cdpr::PoseErrorScales& pose_error = learning.For(agent, slider_policy.empty()).pose_error;
   fields.emplace_back("agent", cdpr::AgentName(agent));
   fields.emplace_back("slider_block", agent != cdpr::Agent::kTension ? "-"
-                                      : slider_policy.empty()            ? "priors"
-                                                                         : "slider policy " + slider_policy);
+                                      : slider_policy.empty()        ? "priors"
+                                                                     : "slider policy " + slider_policy);
   AddVector(&fields, "noise.sigmas", config.cdpr.noise.sigmas);
   const std::vector<std::pair<const char*, double>> numbers = {
       {"simulation.dynamics_period_s", config.cdpr.simulation.dynamics_period_s},
@@ -106,9 +106,10 @@ void CheckActorFits(const learning::ActorPolicy& policy, const std::string& path
   }
   const auto trained_with = strings.find(kTrainedWithKey);
   if (trained_with == strings.end()) {
-    throw std::runtime_error(path + ": written before policy files recorded the robot they were trained with; "
-                             "convert it once with: rcdpr convert-policy --policy " + path +
-                             " --config <the configuration it was trained with>");
+    throw std::runtime_error(path +
+                             ": written before policy files recorded the robot they were trained with; "
+                             "convert it once with: rcdpr convert-policy --policy " +
+                             path + " --config <the configuration it was trained with>");
   }
   const std::string differences =
       DescribeSettingDifferences(ParseSettingFields(trained_with->second), DeploymentFields(config));

@@ -4,9 +4,9 @@
 #include <utility>
 #include <vector>
 
+#include "cdpr/learning/cdpr_environment.h"
 #include "experiments/config/experiment_config.h"
 #include "learning/networks/actor_policy.h"
-#include "cdpr/learning/cdpr_environment.h"
 
 namespace rcdpr::experiments {
 

@@ -35,8 +35,8 @@ void ActionBounds::ScaleFromUnit(const Eigen::Ref<const Eigen::MatrixXf>& unit,
 
 void ActionBounds::Clip(Eigen::Ref<Eigen::MatrixXf> action) const {
   if (action.rows() != size()) {
-    throw std::invalid_argument("ActionBounds::Clip: action has " + std::to_string(action.rows()) +
-                                " rows (expected " + std::to_string(size()) + ")");
+    throw std::invalid_argument("ActionBounds::Clip: action has " + std::to_string(action.rows()) + " rows (expected " +
+                                std::to_string(size()) + ")");
   }
   for (Eigen::Index j = 0; j < action.cols(); ++j) action.col(j) = action.col(j).cwiseMax(low_).cwiseMin(high_);
 }

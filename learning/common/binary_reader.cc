@@ -16,7 +16,8 @@ double BinaryReader::ReadF64(const char* what) { return ReadScalar<double>(what)
 
 bool BinaryReader::ReadBool(const char* what) {
   const uint32_t value = ReadU32(what);
-  if (value > 1) Fail(std::string("corrupt payload: ") + what + " is not a boolean (got " + std::to_string(value) + ")");
+  if (value > 1)
+    Fail(std::string("corrupt payload: ") + what + " is not a boolean (got " + std::to_string(value) + ")");
   return value == 1;
 }
 

@@ -1,6 +1,7 @@
 #include "learning/common/binary_writer.h"
 
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "checkpoints are written in host order, which must be little-endian");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "checkpoints are written in host order, which must be little-endian");
 
 namespace rcdpr::learning {
 
@@ -32,8 +33,6 @@ void BinaryWriter::WriteMatrix(const Eigen::Ref<const Eigen::MatrixXf>& matrix) 
   }
 }
 
-void BinaryWriter::Append(const void* data, size_t size) {
-  bytes_.append(static_cast<const char*>(data), size);
-}
+void BinaryWriter::Append(const void* data, size_t size) { bytes_.append(static_cast<const char*>(data), size); }
 
 }  // namespace rcdpr::learning

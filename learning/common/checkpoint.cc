@@ -162,8 +162,8 @@ std::string CheckpointPayload(const std::string& bytes, CheckpointKind kind, con
   const uint64_t stored_checksum = Load<uint64_t>(bytes, checked);
   const uint64_t checksum = Fnv1a64(bytes.data(), checked);
   if (checksum != stored_checksum) {
-    throw std::runtime_error(where + " is corrupt: checksum mismatch (stored " + Hex(stored_checksum) +
-                             ", computed " + Hex(checksum) + ")");
+    throw std::runtime_error(where + " is corrupt: checksum mismatch (stored " + Hex(stored_checksum) + ", computed " +
+                             Hex(checksum) + ")");
   }
   // Only an intact file can be of the wrong kind (a damaged kind field fails the checksum).
   if (stored_kind != static_cast<uint32_t>(kind)) {
@@ -181,8 +181,7 @@ std::string ReadCheckpointFile(const std::string& path, CheckpointKind kind, con
   if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode)) {
     const bool directory = S_ISDIR(status.st_mode);
     ::close(fd);
-    throw std::runtime_error(where + (directory ? " is a directory" : " is not a regular file") +
-                             ", not a checkpoint");
+    throw std::runtime_error(where + (directory ? " is a directory" : " is not a regular file") + ", not a checkpoint");
   }
   // Read to the end rather than trusting st_size (the file may change while it is read).
   std::string bytes;

@@ -14,8 +14,7 @@ Environment::Environment(int observation_size, const Eigen::VectorXd& action_low
   }
   if (action_low.size() == 0 || action_low.size() != action_high.size()) {
     throw std::invalid_argument("Environment::Environment: action bounds must be non-empty and of equal size (got " +
-                                std::to_string(action_low.size()) + " and " + std::to_string(action_high.size()) +
-                                ")");
+                                std::to_string(action_low.size()) + " and " + std::to_string(action_high.size()) + ")");
   }
   for (Eigen::Index i = 0; i < action_low.size(); ++i) {
     if (!std::isfinite(action_low[i]) || !std::isfinite(action_high[i]) || !(action_low[i] < action_high[i])) {
@@ -36,12 +35,13 @@ const Eigen::VectorXd& Environment::Reset(uint64_t seed) {
 
 const StepResult& Environment::Step(const Eigen::Ref<const Eigen::VectorXd>& action) {
   if (!episode_running_) {
-    throw std::logic_error("Environment::Step: no episode is running (call Reset first, and again after an episode "
-                           "terminated or was truncated)");
+    throw std::logic_error(
+        "Environment::Step: no episode is running (call Reset first, and again after an episode "
+        "terminated or was truncated)");
   }
   if (action.size() != action_size()) {
-    throw std::invalid_argument("Environment::Step: action has size " + std::to_string(action.size()) +
-                                " (expected " + std::to_string(action_size()) + ")");
+    throw std::invalid_argument("Environment::Step: action has size " + std::to_string(action.size()) + " (expected " +
+                                std::to_string(action_size()) + ")");
   }
   step_result_.reward = 0.0;
   step_result_.terminated = false;

@@ -40,8 +40,8 @@ void PendulumEnv::DoStep(const Eigen::Ref<const Eigen::VectorXd>& action, StepRe
   const double u = std::clamp(action[0], -kMaxTorqueNm, kMaxTorqueNm);
   const double angle = NormalizeAngle(theta_rad_);
   const double cost = angle * angle + 0.1 * theta_dot_rad_per_s_ * theta_dot_rad_per_s_ + 0.001 * u * u;
-  const double acceleration = 3.0 * kGravityMPerS2 / (2.0 * kLengthM) * std::sin(theta_rad_) +
-                              3.0 / (kMassKg * kLengthM * kLengthM) * u;
+  const double acceleration =
+      3.0 * kGravityMPerS2 / (2.0 * kLengthM) * std::sin(theta_rad_) + 3.0 / (kMassKg * kLengthM * kLengthM) * u;
   theta_dot_rad_per_s_ =
       std::clamp(theta_dot_rad_per_s_ + acceleration * kTimeStepS, -kMaxSpeedRadPerS, kMaxSpeedRadPerS);
   theta_rad_ += theta_dot_rad_per_s_ * kTimeStepS;

@@ -57,13 +57,11 @@ void ActorPolicy::Save(const std::string& path) const {
   WriteCheckpointFile(path, CheckpointKind::kPolicy, writer.bytes(), "ActorPolicy::Save");
 }
 
-void ActorPolicy::CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation,
-                             Eigen::Ref<Eigen::VectorXf> action) {
+void ActorPolicy::CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action) {
   CalcAction(observation, action, &workspace_);
 }
 
-void ActorPolicy::CalcAction(const Eigen::Ref<const Eigen::VectorXd>& observation,
-                             Eigen::Ref<Eigen::VectorXd> action) {
+void ActorPolicy::CalcAction(const Eigen::Ref<const Eigen::VectorXd>& observation, Eigen::Ref<Eigen::VectorXd> action) {
   if (observation.size() != observation_size() || action.size() != action_size()) {
     throw std::invalid_argument("ActorPolicy::CalcAction: expected an observation of size " +
                                 std::to_string(observation_size()) + " and an action of size " +

@@ -15,10 +15,11 @@ Adam::Adam(int num_parameters, const Options& options) : options_(options) {
   }
   if (!(options.learning_rate > 0.0) || !(options.beta1 >= 0.0 && options.beta1 < 1.0) ||
       !(options.beta2 >= 0.0 && options.beta2 < 1.0) || !(options.epsilon > 0.0)) {
-    throw std::invalid_argument("Adam::Adam: invalid options (expected learning_rate > 0, 0 <= beta1, beta2 < 1, "
-                                "epsilon > 0, got learning_rate " + std::to_string(options.learning_rate) +
-                                ", beta1 " + std::to_string(options.beta1) + ", beta2 " +
-                                std::to_string(options.beta2) + ", epsilon " + std::to_string(options.epsilon) + ")");
+    throw std::invalid_argument(
+        "Adam::Adam: invalid options (expected learning_rate > 0, 0 <= beta1, beta2 < 1, "
+        "epsilon > 0, got learning_rate " +
+        std::to_string(options.learning_rate) + ", beta1 " + std::to_string(options.beta1) + ", beta2 " +
+        std::to_string(options.beta2) + ", epsilon " + std::to_string(options.epsilon) + ")");
   }
   m_ = Eigen::VectorXf::Zero(num_parameters);
   v_ = Eigen::VectorXf::Zero(num_parameters);
@@ -38,8 +39,7 @@ void Adam::Step(Eigen::Ref<Eigen::VectorXf> parameters, const Eigen::Ref<const E
   const auto beta2 = static_cast<float>(options_.beta2);
   const auto one_minus_beta1 = static_cast<float>(1.0 - options_.beta1);
   const auto one_minus_beta2 = static_cast<float>(1.0 - options_.beta2);
-  const auto step_size =
-      static_cast<float>(options_.learning_rate / (1.0 - std::pow(options_.beta1, t)));
+  const auto step_size = static_cast<float>(options_.learning_rate / (1.0 - std::pow(options_.beta1, t)));
   const auto sqrt_correction2 = static_cast<float>(std::sqrt(1.0 - std::pow(options_.beta2, t)));
   const auto epsilon = static_cast<float>(options_.epsilon);
   m_ = beta1 * m_ + one_minus_beta1 * gradient;

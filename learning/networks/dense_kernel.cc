@@ -15,8 +15,8 @@ constexpr int kTileColumns = 3;
 template <DenseEpilogue epilogue, int RowPackets, int Columns>
 void Tile(const float* a, Eigen::Index lda, const float* b, Eigen::Index b_row_stride, Eigen::Index b_col_stride,
           Eigen::Index k, const float* extra, Eigen::Index ld_extra, float* c, Eigen::Index ldc) {
-  using Eigen::internal::pmadd;
   using Eigen::internal::ploadu;
+  using Eigen::internal::pmadd;
   using Eigen::internal::pset1;
   constexpr bool has_bias = epilogue == DenseEpilogue::kBias || epilogue == DenseEpilogue::kBiasRelu;
   Packet accumulator[Columns][RowPackets];

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "learning/networks/dense_kernel.h"
 #include "learning/common/random_generator.h"
+#include "learning/networks/dense_kernel.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -21,14 +21,9 @@ std::string JoinSizes(const std::vector<int>& sizes) {
 // activation, written in terms of the activation's output `y`: relu' = [y > 0], tanh' = 1 - y^2.
 void ApplyActivationDerivative(Activation activation, const Eigen::MatrixXf& y, Eigen::MatrixXf* delta) {
   switch (activation) {
-    case Activation::kIdentity:
-      return;
-    case Activation::kRelu:
-      *delta = (y.array() > 0.0f).select(delta->array(), 0.0f);
-      return;
-    case Activation::kTanh:
-      delta->array() *= 1.0f - y.array().square();
-      return;
+    case Activation::kIdentity: return;
+    case Activation::kRelu: *delta = (y.array() > 0.0f).select(delta->array(), 0.0f); return;
+    case Activation::kTanh: delta->array() *= 1.0f - y.array().square(); return;
   }
 }
 
@@ -47,12 +42,9 @@ void PropagateDelta(const Eigen::Map<const Eigen::MatrixXf>& w, const Eigen::Mat
 
 std::string ActivationName(Activation activation) {
   switch (activation) {
-    case Activation::kIdentity:
-      return "identity";
-    case Activation::kRelu:
-      return "relu";
-    case Activation::kTanh:
-      return "tanh";
+    case Activation::kIdentity: return "identity";
+    case Activation::kRelu: return "relu";
+    case Activation::kTanh: return "tanh";
   }
   throw std::invalid_argument("ActivationName: unknown activation value " +
                               std::to_string(static_cast<int>(activation)));
@@ -68,8 +60,7 @@ Activation ParseActivation(const std::string& name) {
 
 Mlp::Workspace::Workspace(const Mlp& mlp, int batch_size) : batch_size_(batch_size) {
   if (batch_size <= 0) {
-    throw std::invalid_argument("Mlp::Workspace: batch size must be positive (got " + std::to_string(batch_size) +
-                                ")");
+    throw std::invalid_argument("Mlp::Workspace: batch size must be positive (got " + std::to_string(batch_size) + ")");
   }
   for (int size : mlp.layer_sizes_) activations_.emplace_back(Eigen::MatrixXf::Zero(size, batch_size));
   for (int l = 0; l < mlp.num_layers(); ++l) {
@@ -140,8 +131,8 @@ const Eigen::MatrixXf& Mlp::Forward(const Eigen::Ref<const Eigen::MatrixXf>& inp
   CheckWorkspace("Mlp::Forward", *workspace);
   if (input.rows() != input_size() || input.cols() != workspace->batch_size_) {
     throw std::invalid_argument("Mlp::Forward: input has size " + std::to_string(input.rows()) + "x" +
-                                std::to_string(input.cols()) + " (expected " + std::to_string(input_size()) +
-                                "x" + std::to_string(workspace->batch_size_) + ")");
+                                std::to_string(input.cols()) + " (expected " + std::to_string(input_size()) + "x" +
+                                std::to_string(workspace->batch_size_) + ")");
   }
   std::vector<Eigen::MatrixXf>& y = workspace->activations_;
   y[0] = input;
@@ -161,15 +152,9 @@ const Eigen::MatrixXf& Mlp::Forward(const Eigen::Ref<const Eigen::MatrixXf>& inp
     out.noalias() = w * y[l];
     // Bias and activation in one pass over the product.
     switch (activations_[l]) {
-      case Activation::kIdentity:
-        out.colwise() += b;
-        break;
-      case Activation::kRelu:
-        out = (out.colwise() + b).cwiseMax(0.0f);
-        break;
-      case Activation::kTanh:
-        out = (out.colwise() + b).array().tanh().matrix();
-        break;
+      case Activation::kIdentity: out.colwise() += b; break;
+      case Activation::kRelu: out = (out.colwise() + b).cwiseMax(0.0f); break;
+      case Activation::kTanh: out = (out.colwise() + b).array().tanh().matrix(); break;
     }
   }
   workspace->has_forward_ = true;
@@ -290,8 +275,8 @@ void Mlp::ReadParametersFrom(BinaryReader* reader, const std::string& what) {
 
 void Mlp::CheckLayer(const char* caller, int layer) const {
   if (layer < 0 || layer >= num_layers()) {
-    throw std::out_of_range(std::string(caller) + ": layer index " + std::to_string(layer) + " out of range (expected 0 to " +
-                            std::to_string(num_layers() - 1) + ")");
+    throw std::out_of_range(std::string(caller) + ": layer index " + std::to_string(layer) +
+                            " out of range (expected 0 to " + std::to_string(num_layers() - 1) + ")");
   }
 }
 

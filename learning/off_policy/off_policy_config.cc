@@ -50,8 +50,8 @@ void OffPolicyConfig::Validate() const {
                Range(0, kMaxSteps) + " (0: no limit)", FormatField(max_env_steps));
   RequireField(updates_per_step >= 0 && updates_per_step <= kMaxUpdatesPerStep, caller, "updates_per_step",
                Range(0, kMaxUpdatesPerStep), FormatField(updates_per_step));
-  RequireField(evaluation_period_steps >= 0 && evaluation_period_steps <= kMaxSteps, caller,
-               "evaluation_period_steps", Range(0, kMaxSteps) + " (0: never)", FormatField(evaluation_period_steps));
+  RequireField(evaluation_period_steps >= 0 && evaluation_period_steps <= kMaxSteps, caller, "evaluation_period_steps",
+               Range(0, kMaxSteps) + " (0: never)", FormatField(evaluation_period_steps));
   RequireField(evaluation_seeds.size() <= kMaxEvaluationSeeds, caller, "evaluation_seeds",
                "at most " + std::to_string(kMaxEvaluationSeeds) + " seeds",
                std::to_string(evaluation_seeds.size()) + " seeds");

@@ -43,8 +43,9 @@ std::unique_ptr<OffPolicyAlgorithm> MakeAlgorithm(const OffPolicyAlgorithmFactor
   if (algorithm == nullptr || algorithm->observation_size() != environment.observation_size() ||
       algorithm->action_bounds().low() != BoundsOf(environment).low() ||
       algorithm->action_bounds().high() != BoundsOf(environment).high()) {
-    throw std::invalid_argument("OffPolicyTrainer::OffPolicyTrainer: the algorithm factory made no algorithm of the "
-                                "environment's observation size and action bounds");
+    throw std::invalid_argument(
+        "OffPolicyTrainer::OffPolicyTrainer: the algorithm factory made no algorithm of the "
+        "environment's observation size and action bounds");
   }
   return algorithm;
 }
@@ -105,8 +106,9 @@ OffPolicyTrainer::OffPolicyTrainer(Environment* environment, OffPolicyAlgorithmF
   const Environment& evaluation = *evaluation_environment_;
   if (evaluation.observation_size() != environment->observation_size() ||
       evaluation.action_low() != environment->action_low() || evaluation.action_high() != environment->action_high()) {
-    throw std::invalid_argument("OffPolicyTrainer::OffPolicyTrainer: the evaluation environment differs from the training "
-                                "environment (expected the same observation size and action bounds)");
+    throw std::invalid_argument(
+        "OffPolicyTrainer::OffPolicyTrainer: the evaluation environment differs from the training "
+        "environment (expected the same observation size and action bounds)");
   }
 }
 
@@ -169,7 +171,8 @@ EpisodeReport OffPolicyTrainer::RunEpisode() {
       for (int u = 0; u < config_.updates_per_step; ++u) {
         replay_buffer_.Sample(&batch_);
         const OffPolicyUpdateResult result = algorithm_->Update(batch_);
-        const bool finite = std::isfinite(result.critic_loss) && (!result.actor_updated || std::isfinite(result.actor_loss));
+        const bool finite =
+            std::isfinite(result.critic_loss) && (!result.actor_updated || std::isfinite(result.actor_loss));
         if (!finite) {
           throw std::runtime_error("OffPolicyTrainer::Train: non-finite loss at environment step " +
                                    std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) +
@@ -193,14 +196,16 @@ EpisodeReport OffPolicyTrainer::RunEpisode() {
 void OffPolicyTrainer::CheckFinite(const Eigen::VectorXd& observation, double reward, const char* when) const {
   for (Eigen::Index i = 0; i < observation.size(); ++i) {
     if (!std::isfinite(observation[i])) {
-      throw std::runtime_error("OffPolicyTrainer::Train: non-finite observation " + std::string(when) + " environment step " +
-                               std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) +
-                               ", entry " + std::to_string(i) + " is " + Describe(observation[i]) + ")");
+      throw std::runtime_error("OffPolicyTrainer::Train: non-finite observation " + std::string(when) +
+                               " environment step " + std::to_string(env_steps_) + " (episode " +
+                               std::to_string(episodes_completed_) + ", entry " + std::to_string(i) + " is " +
+                               Describe(observation[i]) + ")");
     }
   }
   if (!std::isfinite(reward)) {
-    throw std::runtime_error("OffPolicyTrainer::Train: non-finite reward at environment step " + std::to_string(env_steps_) +
-                             " (episode " + std::to_string(episodes_completed_) + ", got " + Describe(reward) + ")");
+    throw std::runtime_error("OffPolicyTrainer::Train: non-finite reward at environment step " +
+                             std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) +
+                             ", got " + Describe(reward) + ")");
   }
 }
 
@@ -228,9 +233,10 @@ EvaluationReport OffPolicyTrainer::Evaluate() {
       action_double_ = action_.cast<double>();
       const StepResult& step = evaluation_environment_->Step(action_double_);
       if (!step.observation.allFinite() || !std::isfinite(step.reward)) {
-        throw std::runtime_error("OffPolicyTrainer::Evaluate: non-finite observation or reward in the evaluation episode "
-                                 "with seed " + std::to_string(seed) + " (after " + std::to_string(env_steps_) +
-                                 " training steps)");
+        throw std::runtime_error(
+            "OffPolicyTrainer::Evaluate: non-finite observation or reward in the evaluation episode "
+            "with seed " +
+            std::to_string(seed) + " (after " + std::to_string(env_steps_) + " training steps)");
       }
       episode_return += step.reward;
       discounted_return += weight * step.reward;
@@ -320,8 +326,8 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
 
   std::unique_ptr<OffPolicyAlgorithm> algorithm = make_algorithm_(own.observation_size(), own.action_bounds(), config_);
   algorithm->ReadFrom(&reader);
-  ReplayBuffer replay_buffer(replay_buffer_.observation_size(), replay_buffer_.action_size(),
-                             replay_buffer_.capacity(), 0);
+  ReplayBuffer replay_buffer(replay_buffer_.observation_size(), replay_buffer_.action_size(), replay_buffer_.capacity(),
+                             0);
   replay_buffer.ReadFrom(&reader);
   const int64_t env_steps = reader.ReadI64("environment step count");
   const int64_t episodes_completed = reader.ReadI64("episode count");

@@ -18,13 +18,13 @@ namespace rcdpr::learning {
 
 // One finished training episode.
 struct EpisodeReport {
-  int episode = 0;            // 0-based index of the episode that just ended
-  int64_t env_steps = 0;      // environment steps since the start of training, this episode included
+  int episode = 0;        // 0-based index of the episode that just ended
+  int64_t env_steps = 0;  // environment steps since the start of training, this episode included
   int episode_steps = 0;
   double episode_return = 0.0;
-  bool warmup = false;        // every step of the episode was a warm-up step
+  bool warmup = false;            // every step of the episode was a warm-up step
   double steps_per_second = 0.0;  // this episode, gradient updates included
-  double wall_time_s = 0.0;   // since the current Train call started
+  double wall_time_s = 0.0;       // since the current Train call started
 };
 
 // One evaluation of the noise-free actor, one episode per evaluation seed: the undiscounted return

@@ -36,11 +36,10 @@ void ReplayBuffer::Add(const Eigen::Ref<const Eigen::VectorXf>& observation,
                        const Eigen::Ref<const Eigen::VectorXf>& next_observation, bool terminated) {
   if (observation.size() != observation_size_ || next_observation.size() != observation_size_ ||
       action.size() != action_size_) {
-    throw std::invalid_argument("ReplayBuffer::Add: expected observations of size " +
-                                std::to_string(observation_size_) + " and an action of size " +
-                                std::to_string(action_size_) + " (got " + std::to_string(observation.size()) +
-                                ", " + std::to_string(next_observation.size()) + " and " +
-                                std::to_string(action.size()) + ")");
+    throw std::invalid_argument(
+        "ReplayBuffer::Add: expected observations of size " + std::to_string(observation_size_) +
+        " and an action of size " + std::to_string(action_size_) + " (got " + std::to_string(observation.size()) +
+        ", " + std::to_string(next_observation.size()) + " and " + std::to_string(action.size()) + ")");
   }
   auto column = storage_.col(next_index_);
   column.segment(0, observation_size_) = observation;
@@ -94,8 +93,8 @@ void ReplayBuffer::ReadFrom(BinaryReader* reader) {
   }
   const uint64_t size = reader->ReadU64("replay buffer size");
   const uint64_t next_index = reader->ReadU64("replay buffer next index");
-  const bool consistent = size <= capacity_read && next_index < capacity_read &&
-                          (size == capacity_read || next_index == size);
+  const bool consistent =
+      size <= capacity_read && next_index < capacity_read && (size == capacity_read || next_index == size);
   if (!consistent) {
     reader->Fail("corrupt payload: replay buffer size " + std::to_string(size) + " and next index " +
                  std::to_string(next_index) + " are inconsistent with capacity " + std::to_string(capacity_read));

@@ -200,8 +200,8 @@ OffPolicyUpdateResult Td3Agent::Update(const ReplayBatch& batch) {
     result.actor_updated = true;
     q_gradient_.setConstant(-1.0f / static_cast<float>(b));
     critic1_.Backward(q_gradient_, &critic1_workspace_, Mlp::Gradients::kInput);
-    actor_output_gradient_ = critic1_workspace_.input_gradient().bottomRows(m).array().colwise() *
-                             action_bounds_.half_range().array();
+    actor_output_gradient_ =
+        critic1_workspace_.input_gradient().bottomRows(m).array().colwise() * action_bounds_.half_range().array();
     actor_.Backward(actor_output_gradient_, &actor_workspace_, Mlp::Gradients::kParameters);
     actor_optimizer_.Step(actor_.mutable_parameters(), actor_.gradient());
     SoftUpdate(critic1_, &target_critic1_);

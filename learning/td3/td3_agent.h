@@ -128,13 +128,13 @@ class Td3Agent final : public OffPolicyAlgorithm {
   Mlp::Workspace target_critic1_workspace_;
   Mlp::Workspace target_critic2_workspace_;
   Mlp::Workspace inference_workspace_;
-  Eigen::MatrixXf critic_input_;         // [s; a] or [s; pi(s)]
-  Eigen::MatrixXf target_critic_input_;  // [s'; a']
-  Eigen::MatrixXf noise_;                // standard normal draws, action_size x B
-  Eigen::MatrixXf critic_target_;        // y, 1 x B
-  Eigen::MatrixXf q_gradient_;           // d loss / d Q, 1 x B
+  Eigen::MatrixXf critic_input_;           // [s; a] or [s; pi(s)]
+  Eigen::MatrixXf target_critic_input_;    // [s'; a']
+  Eigen::MatrixXf noise_;                  // standard normal draws, action_size x B
+  Eigen::MatrixXf critic_target_;          // y, 1 x B
+  Eigen::MatrixXf q_gradient_;             // d loss / d Q, 1 x B
   Eigen::MatrixXf actor_output_gradient_;  // d loss / d tanh output, action_size x B
-  Eigen::VectorXf noise_sample_;         // one exploration noise draw
+  Eigen::VectorXf noise_sample_;           // one exploration noise draw
 };
 
 }  // namespace rcdpr::learning

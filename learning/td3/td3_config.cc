@@ -63,8 +63,10 @@ void Td3Config::Validate() const {
                FormatField(actor_learning_rate));
   RequireField(finite_positive(critic_learning_rate), caller, "critic_learning_rate", "a finite value > 0",
                FormatField(critic_learning_rate));
-  RequireField(adam_beta1 >= 0.0 && adam_beta1 < 1.0, caller, "adam_beta1", "a value in [0, 1)", FormatField(adam_beta1));
-  RequireField(adam_beta2 >= 0.0 && adam_beta2 < 1.0, caller, "adam_beta2", "a value in [0, 1)", FormatField(adam_beta2));
+  RequireField(adam_beta1 >= 0.0 && adam_beta1 < 1.0, caller, "adam_beta1", "a value in [0, 1)",
+               FormatField(adam_beta1));
+  RequireField(adam_beta2 >= 0.0 && adam_beta2 < 1.0, caller, "adam_beta2", "a value in [0, 1)",
+               FormatField(adam_beta2));
   RequireField(finite_positive(adam_epsilon), caller, "adam_epsilon", "a finite value > 0", FormatField(adam_epsilon));
 }
 

@@ -6,9 +6,9 @@
 #include <random>
 #include <string>
 
-#include "experiments/training/agent_environment.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/training/agent_environment.h"
 
 using namespace rcdpr;
 

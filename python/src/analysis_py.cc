@@ -81,13 +81,16 @@ void BindAnalysis(py::module_& m) {
       .def("get_statistics", &Simulator::get_statistics)
       .def("ResetStatistics", &Simulator::ResetStatistics)
       .def("set_measure_update_time", &Simulator::set_measure_update_time, py::arg("measure"))
-      .def("GetUpdateTimings", [](const Simulator& simulator) {
-        py::list timings;
-        for (const Simulator::UpdateTiming& timing : simulator.GetUpdateTimings()) {
-          timings.append(py::make_tuple(timing.system->get_name(), timing.calls, timing.cpu_time_s));
-        }
-        return timings;
-      }, "[(system name, calls, cpu_time_s)] of the discrete updates, when measured.");
+      .def(
+          "GetUpdateTimings",
+          [](const Simulator& simulator) {
+            py::list timings;
+            for (const Simulator::UpdateTiming& timing : simulator.GetUpdateTimings()) {
+              timings.append(py::make_tuple(timing.system->get_name(), timing.calls, timing.cpu_time_s));
+            }
+            return timings;
+          },
+          "[(system name, calls, cpu_time_s)] of the discrete updates, when measured.");
 
   py::class_<systems::LinearizeOptions>(m, "LinearizeOptions")
       .def(py::init<>())

@@ -5,8 +5,9 @@
 // may look at but not change behind the Context's back (input values, state). A view refers to
 // memory owned elsewhere: `base` keeps that owner alive (none: valid only during a callback).
 
-#include <Eigen/Core>
 #include <pybind11/numpy.h>
+
+#include <Eigen/Core>
 
 namespace rcdpr::python {
 

@@ -20,7 +20,6 @@ void BindCdprLearning(py::module_& m) {
   m.def("ParseAgent", &cdpr::ParseAgent, py::arg("name"));
   m.def("AgentName", &cdpr::AgentName, py::arg("agent"));
 
-
   py::class_<cdpr::EpisodeTracking>(m, "EpisodeTracking")
       .def_readonly("squared_error_sum_m2", &cdpr::EpisodeTracking::squared_error_sum_m2)
       .def_readonly("steps", &cdpr::EpisodeTracking::steps)
@@ -32,8 +31,9 @@ void BindCdprLearning(py::module_& m) {
       .def_property_readonly(
           "env", [](const cdpr::CdprEnvironment& environment) -> DiagramEnv& { return *environment.env; },
           py::return_value_policy::reference_internal)
-      .def("tracking", [](const cdpr::CdprEnvironment& environment) { return *environment.tracking; },
-           "A copy of the current episode's tracking statistics.");
+      .def(
+          "tracking", [](const cdpr::CdprEnvironment& environment) { return *environment.tracking; },
+          "A copy of the current episode's tracking statistics.");
 }
 
 }  // namespace rcdpr::python

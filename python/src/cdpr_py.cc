@@ -3,16 +3,16 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "python/src/bindings.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
-#include "cdpr/config/cdpr_config.h"
-#include "cdpr/model/cdpr_model.h"
 #include "cdpr/blocks/cdpr_plant.h"
 #include "cdpr/blocks/input_replay.h"
 #include "cdpr/blocks/measurement_noise.h"
 #include "cdpr/blocks/slider_clamp.h"
+#include "cdpr/config/cdpr_config.h"
 #include "cdpr/controllers/computed_torque_controller.h"
 #include "cdpr/controllers/tension_distribution.h"
+#include "cdpr/model/cdpr_model.h"
+#include "python/src/bindings.h"
 
 namespace py = pybind11;
 

@@ -36,8 +36,8 @@ void BindClosedLoop(py::module_& m) {
                          "diagram input. It takes the blocks over, as DiagramBuilder.AddSystem does.")
       .def(
           "__init__",
-          [](py::detail::value_and_holder& v_h, const cdpr::CdprConfig& config, py::object slider,
-             py::object tension, py::object combined, const cdpr::ClosedLoopOptions& options) {
+          [](py::detail::value_and_holder& v_h, const cdpr::CdprConfig& config, py::object slider, py::object tension,
+             py::object combined, const cdpr::ClosedLoopOptions& options) {
             py::handle self(reinterpret_cast<PyObject*>(v_h.inst));
             // Validated on mimics of the blocks first (port_mimic.h), then built with the blocks.
             ClosedLoop(config, {Mimic(slider), Mimic(tension), Mimic(combined)}, options);
@@ -63,9 +63,7 @@ void BindClosedLoop(py::module_& m) {
           py::arg("context"), "The log as {column: NumPy array}: 'time', then LogColumnNames() (copies).")
       .def(
           "GetMetrics",
-          [](const ClosedLoop& loop, const Context& context) {
-            return cdpr::CalcEpisodeMetrics(loop.GetLog(context));
-          },
+          [](const ClosedLoop& loop, const Context& context) { return cdpr::CalcEpisodeMetrics(loop.GetLog(context)); },
           py::arg("context"))
       .def_static("LogColumnNames", &ClosedLoop::LogColumnNames)
       .def_static("LogRow", &ClosedLoop::LogRow, py::arg("column"))

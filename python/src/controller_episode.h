@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
+#include "experiments/config/experiment_config.h"
 #include "experiments/controllers/controller_registry.h"
 #include "experiments/controllers/controller_run.h"
-#include "experiments/config/experiment_config.h"
 #include "experiments/controllers/shared_reference.h"
 #include "experiments/controllers/slider_swap.h"
 #include "experiments/controllers/trained_actors.h"

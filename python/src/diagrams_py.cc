@@ -69,10 +69,10 @@ void BindBuilder(py::module_& m) {
            py::arg("output"), py::arg("input"))
       .def("Connect", py::overload_cast<const System&, const System&>(&DiagramBuilder::Connect), py::arg("source"),
            py::arg("destination"))
-      .def("Connect", py::overload_cast<const System&, const InputPort&>(&DiagramBuilder::Connect),
-           py::arg("source"), py::arg("input"))
-      .def("Connect", py::overload_cast<const OutputPort&, const System&>(&DiagramBuilder::Connect),
-           py::arg("output"), py::arg("destination"))
+      .def("Connect", py::overload_cast<const System&, const InputPort&>(&DiagramBuilder::Connect), py::arg("source"),
+           py::arg("input"))
+      .def("Connect", py::overload_cast<const OutputPort&, const System&>(&DiagramBuilder::Connect), py::arg("output"),
+           py::arg("destination"))
       .def(
           "ConnectInputsByName",
           [](DiagramBuilder& builder, const System& block, const std::map<std::string, const OutputPort*>& signals) {

@@ -4,12 +4,12 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "experiments/training/agent_environment.h"
-#include "experiments/controllers/built_in_controllers.h"
-#include "experiments/controllers/controller_registry.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/controllers/built_in_controllers.h"
+#include "experiments/controllers/controller_registry.h"
 #include "experiments/controllers/slider_swap.h"
+#include "experiments/training/agent_environment.h"
 #include "python/src/bindings.h"
 #include "python/src/controller_episode.h"
 #include "python/src/log_columns.h"
@@ -47,8 +47,8 @@ void BindExperiments(py::module_& m) {
       .def(py::init([](const ControllerRegistry& registry, const std::string& controller,
                        const ExperimentConfig& config, const std::string& policies, std::uint64_t seed,
                        bool measurement_noise, const std::string& sliders) {
-             return std::make_unique<ControllerEpisode>(registry, controller, config, policies, seed,
-                                                        measurement_noise, experiments::ParseSliderSwap(sliders));
+             return std::make_unique<ControllerEpisode>(registry, controller, config, policies, seed, measurement_noise,
+                                                        experiments::ParseSliderSwap(sliders));
            }),
            py::arg("registry"), py::arg("controller"), py::arg("config"),
            py::arg("policies") = experiments::ShippedPath("policies"), py::arg("seed") = 0,
@@ -60,14 +60,16 @@ void BindExperiments(py::module_& m) {
       .def("metrics", [](ControllerEpisode& episode) { return episode.simulation().Result().metrics; })
       .def("compute_us_per_step",
            [](ControllerEpisode& episode) { return episode.simulation().Result().compute_us_per_step; })
-      .def("log", [](ControllerEpisode& episode) { return LogColumns(episode.simulation().log()); },
-           "The closed-loop log as {column: NumPy array} ('time' first).")
+      .def(
+          "log", [](ControllerEpisode& episode) { return LogColumns(episode.simulation().log()); },
+          "The closed-loop log as {column: NumPy array} ('time' first).")
       .def(
           "loop", [](ControllerEpisode& episode) -> const cdpr::ClosedLoop& { return episode.simulation().loop(); },
-           py::return_value_policy::reference_internal)
-      .def("simulator",
-           [](ControllerEpisode& episode) -> systems::Simulator& { return episode.simulation().simulator(); },
-           py::return_value_policy::reference_internal);
+          py::return_value_policy::reference_internal)
+      .def(
+          "simulator",
+          [](ControllerEpisode& episode) -> systems::Simulator& { return episode.simulation().simulator(); },
+          py::return_value_policy::reference_internal);
 
   m.def(
       "MakeAgentEnvironment",

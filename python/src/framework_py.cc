@@ -1,11 +1,11 @@
 // rcdpr.systems, the framework: Prerequisites, WitnessDirection, InputPort, OutputPort, Context, System and
 // LeafSystem (subclassable from Python, see py_leaf_system.h).
-#include <optional>
-#include <stdexcept>
-
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
+
+#include <optional>
+#include <stdexcept>
 
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
@@ -110,8 +110,7 @@ void BindContext(py::module_& m) {
            })
       .def(
           "SetContinuousState",
-          [](Context& context, const Eigen::VectorXd& state) { context.SetContinuousState(state); },
-          py::arg("state"))
+          [](Context& context, const Eigen::VectorXd& state) { context.SetContinuousState(state); }, py::arg("state"))
       .def("num_discrete_state_groups", &Context::num_discrete_state_groups)
       .def(
           "get_discrete_state",
@@ -179,8 +178,8 @@ void BindSystem(py::module_& m) {
 }
 
 void BindWitnessDirection(py::module_& m) {
-  py::enum_<systems::WitnessDirection>(m, "WitnessDirection",
-                                       "Which sign changes of a witness trigger it (w(t0) < 0 <= w(t1) is positive-going).")
+  py::enum_<systems::WitnessDirection>(
+      m, "WitnessDirection", "Which sign changes of a witness trigger it (w(t0) < 0 <= w(t1) is positive-going).")
       .value("kPositiveGoing", systems::WitnessDirection::kPositiveGoing)
       .value("kNegativeGoing", systems::WitnessDirection::kNegativeGoing)
       .value("kCrossesZero", systems::WitnessDirection::kCrossesZero);
@@ -257,7 +256,8 @@ void BindLeafSystem(py::module_& m) {
             PyLeafSystem& block = AsPythonBlock(self, "DeclareWitnessFunction");
             if (publish.has_value() == update.has_value()) {
               throw std::invalid_argument("LeafSystem.DeclareWitnessFunction: witness '" + name + "' of system '" +
-                                          self.get_name() + "' needs exactly one action: publish=f or group=g, update=f");
+                                          self.get_name() +
+                                          "' needs exactly one action: publish=f or group=g, update=f");
             }
             if (publish.has_value()) {
               block.DeclarePythonWitnessPublish(std::move(name), direction, std::move(calc), std::move(*publish));

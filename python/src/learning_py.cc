@@ -5,11 +5,11 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
-#include "learning/networks/actor_policy.h"
+#include "experiments/config/learning_config.h"
 #include "learning/environments/diagram_env.h"
 #include "learning/environments/environment.h"
-#include "experiments/config/learning_config.h"
 #include "learning/environments/pendulum_env.h"
+#include "learning/networks/actor_policy.h"
 #include "python/src/bindings.h"
 #include "python/src/ownership.h"
 #include "python/src/port_mimic.h"
@@ -39,8 +39,8 @@ DiagramEnv::Hooks MakeHooks(py::function reset, py::function terminated, py::fun
     return truncated(View(diagram), View(root), steps).cast<bool>();
   };
   if (termination_reward) {
-    hooks.termination_reward = [f = *termination_reward](const diagrams::Diagram& diagram,
-                                                          const systems::Context& root, int steps) {
+    hooks.termination_reward = [f = *termination_reward](const diagrams::Diagram& diagram, const systems::Context& root,
+                                                         int steps) {
       return f(View(diagram), View(root), steps).cast<double>();
     };
   }
@@ -60,8 +60,9 @@ void BindEnvironments(py::module_& m) {
       .def("action_size", &Environment::action_size)
       .def("action_low", &Environment::action_low)
       .def("action_high", &Environment::action_high)
-      .def("Reset", [](Environment& env, std::uint64_t seed) { return Eigen::VectorXd(env.Reset(seed)); },
-           py::arg("seed"))
+      .def(
+          "Reset", [](Environment& env, std::uint64_t seed) { return Eigen::VectorXd(env.Reset(seed)); },
+          py::arg("seed"))
       .def(
           "Step",
           [](Environment& env, const Eigen::VectorXd& action) {
@@ -82,22 +83,21 @@ void BindEnvironments(py::module_& m) {
           "__init__",
           [](py::detail::value_and_holder& v_h, py::object diagram, double step_period_s,
              const systems::IntegratorConfig& integrator, const Eigen::VectorXd& action_low,
-             const Eigen::VectorXd& action_high, py::function reset, py::function terminated,
-             py::function truncated, std::optional<py::function> termination_reward,
-             std::optional<py::function> after_step) {
+             const Eigen::VectorXd& action_high, py::function reset, py::function terminated, py::function truncated,
+             std::optional<py::function> termination_reward, std::optional<py::function> after_step) {
             py::handle self(reinterpret_cast<PyObject*>(v_h.inst));
             DiagramEnv::Hooks hooks = MakeHooks(reset, terminated, truncated, termination_reward, after_step);
             // Validated on a mimic of the diagram first (port_mimic.h), then built with the diagram.
             DiagramEnv(MakeDiagramMimic(diagram.cast<const diagrams::Diagram&>()), step_period_s, integrator,
                        action_low, action_high, hooks);
-            std::unique_ptr<diagrams::Diagram> taken(static_cast<diagrams::Diagram*>(TakeSystem(diagram, self).release()));
-            v_h.value_ptr() = new DiagramEnv(std::move(taken), step_period_s, integrator, action_low, action_high,
-                                             std::move(hooks));
+            std::unique_ptr<diagrams::Diagram> taken(
+                static_cast<diagrams::Diagram*>(TakeSystem(diagram, self).release()));
+            v_h.value_ptr() =
+                new DiagramEnv(std::move(taken), step_period_s, integrator, action_low, action_high, std::move(hooks));
           },
-          py::detail::is_new_style_constructor(), py::arg("diagram"), py::arg("step_period_s"),
-          py::arg("integrator"), py::arg("action_low"), py::arg("action_high"), py::arg("reset"),
-          py::arg("terminated"), py::arg("truncated"), py::arg("termination_reward") = py::none(),
-          py::arg("after_step") = py::none())
+          py::detail::is_new_style_constructor(), py::arg("diagram"), py::arg("step_period_s"), py::arg("integrator"),
+          py::arg("action_low"), py::arg("action_high"), py::arg("reset"), py::arg("terminated"), py::arg("truncated"),
+          py::arg("termination_reward") = py::none(), py::arg("after_step") = py::none())
       .def("diagram", &DiagramEnv::diagram, py::return_value_policy::reference_internal)
       .def("context", &DiagramEnv::context, py::return_value_policy::reference_internal)
       .def("step_period_s", &DiagramEnv::step_period_s);
@@ -110,7 +110,6 @@ void BindEnvironments(py::module_& m) {
       .def_readwrite("termination_reward_per_step", &experiments::LearningConfig::termination_reward_per_step)
       .def_readwrite("evaluation_trajectories", &experiments::LearningConfig::evaluation_trajectories)
       .def_readwrite("first_evaluation_seed", &experiments::LearningConfig::first_evaluation_seed);
-
 }
 
 void BindActors(py::module_& m) {
@@ -121,8 +120,9 @@ void BindActors(py::module_& m) {
       .def("Save", &learning::ActorPolicy::Save, py::arg("path"))
       .def("observation_size", &learning::ActorPolicy::observation_size)
       .def("action_size", &learning::ActorPolicy::action_size)
-      .def("metadata", [](const learning::ActorPolicy& policy) { return policy.metadata().strings; },
-           "The policy's string metadata (agent, robot, ...).")
+      .def(
+          "metadata", [](const learning::ActorPolicy& policy) { return policy.metadata().strings; },
+          "The policy's string metadata (agent, robot, ...).")
       .def(
           "CalcAction",
           [](learning::ActorPolicy& policy, const Eigen::VectorXd& observation) {

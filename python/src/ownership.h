@@ -19,11 +19,11 @@
 // a dynamic_attr class twice and then never collects a cycle through it, so LeafSystem has none
 // and its Python subclasses get Python's own.)
 
+#include <pybind11/pybind11.h>
+
 #include <memory>
 #include <stdexcept>
 #include <string>
-
-#include <pybind11/pybind11.h>
 
 #include "systems/framework/system.h"
 

@@ -38,10 +38,10 @@ void BindPrimitives(py::module_& m) {
           [](py::object self) {
             // size x num_samples, one column per sample, column-major as the log stores it.
             auto data = self.cast<const VectorLog&>().data();
-            py::array_t<double> view({data.rows(), data.cols()},
-                                     {static_cast<Eigen::Index>(sizeof(double)),
-                                      static_cast<Eigen::Index>(sizeof(double) * data.rows())},
-                                     data.data(), self);
+            py::array_t<double> view(
+                {data.rows(), data.cols()},
+                {static_cast<Eigen::Index>(sizeof(double)), static_cast<Eigen::Index>(sizeof(double) * data.rows())},
+                data.data(), self);
             py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
             return view;
           },
@@ -67,8 +67,9 @@ void BindPrimitives(py::module_& m) {
   py::class_<VectorLogSink, LeafSystem>(m, "VectorLogSink")
       .def(py::init<int, double, int>(), py::arg("size"), py::arg("publish_period_s") = 0.0,
            py::arg("reserve_samples") = 0)
-      .def("GetLog", [](const VectorLogSink& sink, const Context& context) { return VectorLog(sink.GetLog(context)); },
-           py::arg("context"), "A copy of the log recorded in `context`.");
+      .def(
+          "GetLog", [](const VectorLogSink& sink, const Context& context) { return VectorLog(sink.GetLog(context)); },
+          py::arg("context"), "A copy of the log recorded in `context`.");
   py::enum_<RandomSource::Distribution>(m, "RandomDistribution")
       .value("kGaussian", RandomSource::Distribution::kGaussian)
       .value("kUniform", RandomSource::Distribution::kUniform);

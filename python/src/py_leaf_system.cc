@@ -69,10 +69,9 @@ systems::WitnessFunction::Calc PyLeafSystem::WitnessCalc(Callback calc) {
 void PyLeafSystem::DeclarePythonWitnessPublish(std::string name, systems::WitnessDirection direction, py::function calc,
                                                py::function publish) {
   Callback action(this, std::move(publish));
-  DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))),
-                         [action](const systems::Context& context) {
-                           action(py::cast(&context, py::return_value_policy::reference));
-                         });
+  DeclareWitnessFunction(
+      std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))),
+      [action](const systems::Context& context) { action(py::cast(&context, py::return_value_policy::reference)); });
 }
 
 void PyLeafSystem::DeclarePythonWitnessUpdate(std::string name, systems::WitnessDirection direction, py::function calc,
@@ -86,10 +85,10 @@ void PyLeafSystem::DeclarePythonWitnessUpdate(std::string name, systems::Witness
 
 void PyLeafSystem::DeclarePythonInitializationDiscreteUpdate(int group, py::function update) {
   Callback callback(this, std::move(update));
-  DeclareInitializationDiscreteUpdate(group, [callback](const systems::Context& context,
-                                                         Eigen::Ref<Eigen::VectorXd> next) {
-    callback(py::cast(&context, py::return_value_policy::reference), WritableView(next));
-  });
+  DeclareInitializationDiscreteUpdate(
+      group, [callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+        callback(py::cast(&context, py::return_value_policy::reference), WritableView(next));
+      });
 }
 
 void PyLeafSystem::DoCalcTimeDerivatives(const systems::Context& context,

@@ -11,9 +11,9 @@
 // cycle that Python's garbage collector cannot see. The block's Python object is found again at
 // each call; it lives as long as the C++ block (python/src/ownership.h).
 
-#include <string>
-
 #include <pybind11/pybind11.h>
+
+#include <string>
 
 #include "systems/framework/leaf_system.h"
 

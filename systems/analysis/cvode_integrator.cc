@@ -1,17 +1,17 @@
 #include "systems/analysis/cvode_integrator.h"
 
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 namespace rcdpr::systems {
 
@@ -196,7 +196,8 @@ int CvodeIntegrator::DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vec
 int CvodeIntegrator::RootFunction(sunrealtype t, N_Vector y, sunrealtype* values, void* user_data) {
   auto* self = static_cast<CvodeIntegrator*>(user_data);
   try {
-    self->active_context_->SetTimeAndContinuousState(t, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), self->size_));
+    self->active_context_->SetTimeAndContinuousState(
+        t, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), self->size_));
     Eigen::Map<Eigen::VectorXd> witness_values(values, self->num_root_functions_);
     self->witness_search_.Evaluate(witness_values);
     self->last_witness_values_ = witness_values;

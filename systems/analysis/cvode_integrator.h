@@ -1,14 +1,14 @@
 #pragma once
 
-#include <exception>
-#include <string>
-#include <vector>
-
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nonlinearsolver.h>
 #include <sundials/sundials_nvector.h>
+
+#include <exception>
+#include <string>
+#include <vector>
 
 #include "systems/analysis/integrator.h"
 

@@ -15,8 +15,8 @@ void Integrator::EvalDerivatives(Context* context, double time_s, const Eigen::R
     if (!std::isfinite(derivatives[i])) {
       std::ostringstream message;
       message.precision(17);
-      message << "Integrator: the time derivative of continuous state " << i << " of system '"
-              << system_.get_name() << "' is " << derivatives[i] << " at t = " << time_s << " s";
+      message << "Integrator: the time derivative of continuous state " << i << " of system '" << system_.get_name()
+              << "' is " << derivatives[i] << " at t = " << time_s << " s";
       throw std::runtime_error(message.str());
     }
   }

@@ -42,11 +42,14 @@ void CheckProblem(const char* caller, const Eigen::MatrixXd& A, const Eigen::Mat
   const Eigen::Index n = A.rows();
   const Eigen::Index m = B.cols();
   const std::string sizes = " (A is " + Shape(A) + ", B " + Shape(B) + ", Q " + Shape(Q) + ", R " + Shape(R) + ")";
-  if (n == 0 || A.cols() != n) throw std::invalid_argument(std::string(caller) + ": A must be square and non-empty" + sizes);
+  if (n == 0 || A.cols() != n)
+    throw std::invalid_argument(std::string(caller) + ": A must be square and non-empty" + sizes);
   if (B.rows() != n || m == 0) {
-    throw std::invalid_argument(std::string(caller) + ": B must have as many rows as A and at least one column" + sizes);
+    throw std::invalid_argument(std::string(caller) + ": B must have as many rows as A and at least one column" +
+                                sizes);
   }
-  if (Q.rows() != n || Q.cols() != n) throw std::invalid_argument(std::string(caller) + ": Q must be the size of A" + sizes);
+  if (Q.rows() != n || Q.cols() != n)
+    throw std::invalid_argument(std::string(caller) + ": Q must be the size of A" + sizes);
   if (R.rows() != m || R.cols() != m) {
     throw std::invalid_argument(std::string(caller) + ": R must be square with B's column count" + sizes);
   }
@@ -75,8 +78,8 @@ bool IsStable(std::complex<double> eigenvalue, Time time, double margin) {
 // [A - l I, B] of full row rank (the mode is reachable from the input).
 void CheckStabilisable(const char* caller, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, Time time) {
   const Eigen::Index n = A.rows();
-  const Eigen::VectorXcd eigenvalues = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(A.cast<std::complex<double>>(),
-                                                                                   false).eigenvalues();
+  const Eigen::VectorXcd eigenvalues =
+      Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(A.cast<std::complex<double>>(), false).eigenvalues();
   const double scale = Scale(A) + Scale(B);
   for (Eigen::Index i = 0; i < n; ++i) {
     if (IsStable(eigenvalues[i], time, kStructureTolerance * scale)) continue;
@@ -85,7 +88,8 @@ void CheckStabilisable(const char* caller, const Eigen::MatrixXd& A, const Eigen
         B.cast<std::complex<double>>();
     const Eigen::VectorXd singular_values = Eigen::JacobiSVD<Eigen::MatrixXcd>(pencil).singularValues();
     if (singular_values[n - 1] < 1e-9 * scale) {
-      throw std::runtime_error(std::string(caller) + ": the pair (A, B) is not stabilisable: the mode of A at eigenvalue " +
+      throw std::runtime_error(std::string(caller) +
+                               ": the pair (A, B) is not stabilisable: the mode of A at eigenvalue " +
                                Format(eigenvalues[i]) + " is not stable and not reachable from B");
     }
   }
@@ -96,7 +100,8 @@ void CheckClosedLoopStable(const char* caller, const Eigen::MatrixXd& closed_loo
   for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
     if (!IsStable(eigenvalues[i], time, 0.0)) {
       throw std::runtime_error(std::string(caller) + ": no stabilising solution: A - B K keeps the eigenvalue " +
-                               Format(eigenvalues[i]) + " (is a mode of (Q, A) unobservable on the stability boundary?)");
+                               Format(eigenvalues[i]) +
+                               " (is a mode of (Q, A) unobservable on the stability boundary?)");
     }
   }
 }

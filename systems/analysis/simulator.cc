@@ -46,8 +46,8 @@ std::unique_ptr<Integrator> MakeIntegrator(const System& system, const Integrato
     return std::make_unique<RungeKutta4Integrator>(system, config.fixed_step_s, config.witness_time_tolerance_s);
   }
   CvodeIntegrator::Settings settings;
-  settings.method = config.type == IntegratorType::kCvodeBdf ? CvodeIntegrator::Method::kBdf
-                                                             : CvodeIntegrator::Method::kAdams;
+  settings.method =
+      config.type == IntegratorType::kCvodeBdf ? CvodeIntegrator::Method::kBdf : CvodeIntegrator::Method::kAdams;
   settings.relative_tolerance = config.relative_tolerance;
   settings.absolute_tolerance = config.absolute_tolerance;
   settings.max_step_s = config.max_step_s;
@@ -104,7 +104,8 @@ void Simulator::CollectEvents(Context* context) {
     witnesses_.push_back({{context, &witness}, Eigen::VectorXd(size)});
   }
   for (const InitializationDiscreteUpdate& event : leaf->initialization_discrete_updates()) {
-    initialization_updates_.push_back({context, &event, Eigen::VectorXd(context->get_discrete_state(event.group).size())});
+    initialization_updates_.push_back(
+        {context, &event, Eigen::VectorXd(context->get_discrete_state(event.group).size())});
   }
 }
 
@@ -271,7 +272,8 @@ double Simulator::NextEventTime(double end_time_s) const {
     if (t < next_s && !SameInstant(t, next_s)) next_s = t;
   };
   for (const TimedUpdate& u : updates_) consider(PeriodicEventTime(u.offset_s, u.period_s, u.next_index));
-  for (const TimedPublish& p : publishes_) consider(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index));
+  for (const TimedPublish& p : publishes_)
+    consider(PeriodicEventTime(p.event->offset_s, p.event->period_s, p.next_index));
   return next_s;
 }
 
@@ -296,8 +298,8 @@ void Simulator::AdvanceTo(double end_time_s) {
   if (!std::isfinite(end_time_s) || (end_time_s < now_s && !SameInstant(end_time_s, now_s))) {
     std::ostringstream message;
     message.precision(17);
-    message << "Simulator::AdvanceTo: the end time " << end_time_s << " s is not finite or lies before the current time "
-            << now_s << " s";
+    message << "Simulator::AdvanceTo: the end time " << end_time_s
+            << " s is not finite or lies before the current time " << now_s << " s";
     throw std::invalid_argument(message.str());
   }
   const bool has_continuous_state = context_->num_continuous_states() > 0;

@@ -15,13 +15,13 @@
 namespace rcdpr::systems {
 
 struct SimulatorStatistics {
-  long steps = 0;                 // simulator steps: intervals between event times
-  long integrator_steps = 0;      // internal steps of the integrator
+  long steps = 0;             // simulator steps: intervals between event times
+  long integrator_steps = 0;  // internal steps of the integrator
   long derivative_evaluations = 0;
-  long discrete_updates = 0;      // discrete update callbacks run
-  long publishes = 0;             // publish callbacks run (periodic, witness and per-step)
-  long integrator_resets = 0;     // integrator (re)initialisations
-  long witness_events = 0;        // witness crossings that triggered an action
+  long discrete_updates = 0;   // discrete update callbacks run
+  long publishes = 0;          // publish callbacks run (periodic, witness and per-step)
+  long integrator_resets = 0;  // integrator (re)initialisations
+  long witness_events = 0;     // witness crossings that triggered an action
 };
 
 // Advances a System in time. Between event times it integrates the continuous state (CVODE BDF or
@@ -51,10 +51,10 @@ struct SimulatorStatistics {
 //
 // Order at one instant. All discrete and abstract updates due at the same time read the state from
 // before any of them (simultaneous semantics), then their results are written together, each only
-// if it changed the value; so the result does not depend on an order. Updates are computed in subsystem order; witness updates of one group that
-// trigger together run in declaration order on one value. Publish events see the state at the end
-// of a step: periodic publishes due then, then the triggered witnesses' publishes, then per-step
-// publishes, then the monitor.
+// if it changed the value; so the result does not depend on an order. Updates are computed in subsystem order; witness
+// updates of one group that trigger together run in declaration order on one value. Publish events see the state at the
+// end of a step: periodic publishes due then, then the triggered witnesses' publishes, then per-step publishes, then
+// the monitor.
 //
 // The integrator is reset only when something its derivatives see changed other than through
 // integration (Context::get_derivative_inputs_version): a discrete update that changed a value,
@@ -111,7 +111,7 @@ class Simulator {
     const PeriodicDiscreteUpdate* discrete;
     const PeriodicAbstractUpdate* abstract;
     long next_index;
-    Eigen::VectorXd next_value;                   // the value a discrete update computes
+    Eigen::VectorXd next_value;                    // the value a discrete update computes
     std::unique_ptr<AbstractValue> next_abstract;  // the value an abstract update computes
     long calls = 0;
     double cpu_time_s = 0.0;

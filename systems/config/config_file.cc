@@ -72,7 +72,7 @@ class KeyChecker final : public YAML::EventHandler {
     std::map<std::string, int> lines;  // mappings: each key's 1-based line
     std::string key;                   // mappings: the key whose value is being read
     bool expecting_key = true;
-    int index = 0;                     // lists: the element being read
+    int index = 0;  // lists: the element being read
   };
 
   bool ExpectingKey() const { return !open_.empty() && open_.back().is_map && open_.back().expecting_key; }
@@ -90,8 +90,8 @@ class KeyChecker final : public YAML::EventHandler {
     if (!inserted) {
       const bool section = map.path.empty();
       throw ConfigError(name_ + ":" + std::to_string(line) + ": duplicate " + (section ? "section '" : "field '") +
-                        (section ? key : map.path + "." + key) + "' (first at line " +
-                        std::to_string(first->second) + ", again at line " + std::to_string(line) + ")");
+                        (section ? key : map.path + "." + key) + "' (first at line " + std::to_string(first->second) +
+                        ", again at line " + std::to_string(line) + ")");
     }
     map.key = key;
     map.expecting_key = false;
@@ -226,7 +226,8 @@ void ConfigFile::RejectUnreadSections() const {
   for (const auto& entry : root_) {
     const std::string name = entry.first.as<std::string>();
     if (read_sections_->count(name) == 0) {
-      unknown += (unknown.empty() ? "" : ", ") + ("'" + name + "' (line " + std::to_string(entry.first.Mark().line + 1) + ")");
+      unknown +=
+          (unknown.empty() ? "" : ", ") + ("'" + name + "' (line " + std::to_string(entry.first.Mark().line + 1) + ")");
     }
   }
   if (!unknown.empty()) throw ConfigError(*path_ + ": unknown section(s): " + unknown);
@@ -299,8 +300,8 @@ std::string ConfigNode::GetString(const std::string& key) const {
 
 std::vector<double> ConfigNode::GetDoubles(const std::string& key, int expected_size) const {
   const YAML::Node value = Find(key, "a list of numbers");
-  const std::string expectation =
-      expected_size >= 0 ? "a list of " + std::to_string(expected_size) + " finite numbers" : "a list of finite numbers";
+  const std::string expectation = expected_size >= 0 ? "a list of " + std::to_string(expected_size) + " finite numbers"
+                                                     : "a list of finite numbers";
   if (!value.IsSequence()) Fail(key, expectation);
   if (expected_size >= 0 && static_cast<int>(value.size()) != expected_size) {
     throw ConfigError(Where(value) + ": field '" + FieldPath(key) + "': expected " + expectation + ", got " +

@@ -50,7 +50,8 @@ void Context::CopyOwnDataFrom(const Context& source) {
   for (std::size_t i = 0; i < scratch_.size(); ++i) scratch_[i] = source.scratch_[i]->Clone();
   fixed_values_ = source.fixed_values_;
   for (std::size_t i = 0; i < fixed_abstract_values_.size(); ++i) {
-    if (source.fixed_abstract_values_[i] != nullptr) fixed_abstract_values_[i] = source.fixed_abstract_values_[i]->Clone();
+    if (source.fixed_abstract_values_[i] != nullptr)
+      fixed_abstract_values_[i] = source.fixed_abstract_values_[i]->Clone();
   }
   fixed_ = source.fixed_;
   random_seed_ = source.random_seed_;
@@ -72,8 +73,9 @@ Eigen::Map<Eigen::VectorXd> Context::get_mutable_continuous_state() {
 }
 
 void Context::SetContinuousState(const Eigen::Ref<const Eigen::VectorXd>& state) {
-  CheckSize("Context::SetContinuousState", [this] { return "the continuous state of " + DescribeSystem(); },
-            continuous_size_, state.size());
+  CheckSize(
+      "Context::SetContinuousState", [this] { return "the continuous state of " + DescribeSystem(); }, continuous_size_,
+      state.size());
   get_mutable_continuous_state() = state;
 }
 
@@ -82,8 +84,9 @@ void Context::SetTimeAndContinuousState(double time_s, const Eigen::Ref<const Ei
     throw std::logic_error("Context::SetTimeAndContinuousState: only for a root context, called on " +
                            DescribeSystem());
   }
-  CheckSize("Context::SetTimeAndContinuousState", [this] { return "the continuous state of " + DescribeSystem(); },
-            continuous_size_, state.size());
+  CheckSize(
+      "Context::SetTimeAndContinuousState", [this] { return "the continuous state of " + DescribeSystem(); },
+      continuous_size_, state.size());
   time_ = time_s;
   continuous_storage_ = state;
   InvalidateTicket(kTimeTicket, false);
@@ -105,9 +108,10 @@ Eigen::Map<Eigen::VectorXd> Context::get_mutable_discrete_state(int group) {
 
 void Context::SetDiscreteState(int group, const Eigen::Ref<const Eigen::VectorXd>& value) {
   CheckGroupIndex(group, "Context::SetDiscreteState");
-  CheckSize("Context::SetDiscreteState",
-            [&] { return "discrete group " + std::to_string(group) + " of " + DescribeSystem(); },
-            root_->all_groups_[groups_[group]].size, value.size());
+  CheckSize(
+      "Context::SetDiscreteState",
+      [&] { return "discrete group " + std::to_string(group) + " of " + DescribeSystem(); },
+      root_->all_groups_[groups_[group]].size, value.size());
   get_mutable_discrete_state(group) = value;
 }
 
@@ -124,9 +128,9 @@ Eigen::VectorXd& Context::get_mutable_numeric_parameter(int index) {
 
 void Context::SetNumericParameter(int index, const Eigen::Ref<const Eigen::VectorXd>& value) {
   CheckParameterIndex(index, "Context::SetNumericParameter");
-  CheckSize("Context::SetNumericParameter",
-            [&] { return "parameter " + std::to_string(index) + " of " + DescribeSystem(); },
-            parameters_[index].size(), value.size());
+  CheckSize(
+      "Context::SetNumericParameter", [&] { return "parameter " + std::to_string(index) + " of " + DescribeSystem(); },
+      parameters_[index].size(), value.size());
   get_mutable_numeric_parameter(index) = value;
 }
 

@@ -223,7 +223,7 @@ class Context {
   // This context's view.
   int continuous_offset_ = 0;
   int continuous_size_ = 0;
-  std::vector<int> groups_;  // indices into root_->all_groups_
+  std::vector<int> groups_;                             // indices into root_->all_groups_
   std::vector<Context*> leaves_with_continuous_state_;  // in this subtree, in state order
 
   // Leaf data.

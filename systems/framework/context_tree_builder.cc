@@ -169,10 +169,8 @@ InputSource ContextTreeBuilder::DependencyGraph::ResolveInput(Context* context, 
         resolved.upstream_output = upstream.output;
         return resolved;
       }
-      case SubsystemInputSource::Kind::kDiagramInput:
-        return ResolveInput(parent, source.port);
-      case SubsystemInputSource::Kind::kUnconnected:
-        break;
+      case SubsystemInputSource::Kind::kDiagramInput: return ResolveInput(parent, source.port);
+      case SubsystemInputSource::Kind::kUnconnected: break;
     }
   }
   InputSource fixed;

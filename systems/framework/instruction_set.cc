@@ -43,7 +43,7 @@ RCDPR_BASELINE std::string DescribeMissingInstructions(const std::string& build,
     const char* shown;
     bool avx2_builds;  // needed by "avx2" builds too (all are needed by "avx512" builds)
   };
-  static const Feature kFeatures[] = {{"avx512f", "AVX-512F", false}, {"avx512dq", "AVX-512DQ", false},
+  static const Feature kFeatures[] = {{"avx512f", "AVX-512F", false},   {"avx512dq", "AVX-512DQ", false},
                                       {"avx512vl", "AVX-512VL", false}, {"avx512bw", "AVX-512BW", false},
                                       {"avx2", "AVX2", true},           {"fma", "FMA", true}};
   std::string missing;

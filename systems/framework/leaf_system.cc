@@ -91,7 +91,8 @@ const OutputPort& LeafSystem::DeclareVectorOutputPort(std::string name, int size
   return port;
 }
 
-const OutputPort& LeafSystem::DeclareAbstractOutputPortValue(std::string name, std::shared_ptr<const AbstractValue> model,
+const OutputPort& LeafSystem::DeclareAbstractOutputPortValue(std::string name,
+                                                             std::shared_ptr<const AbstractValue> model,
                                                              AbstractOutputCalc calc, Prerequisites prerequisites) {
   const OutputPort& port = AddAbstractOutputPort(std::move(name), std::move(model));
   output_calcs_.emplace_back();

@@ -130,10 +130,9 @@ class LeafSystem : public System {
   void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s, int group,
                                      void (S::*update)(const Context&, Eigen::Ref<Eigen::VectorXd>) const) {
     const S* self = static_cast<const S*>(this);
-    DeclarePeriodicDiscreteUpdate(period_s, offset_s, group,
-                                  [self, update](const Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-                                    (self->*update)(context, next);
-                                  });
+    DeclarePeriodicDiscreteUpdate(
+        period_s, offset_s, group,
+        [self, update](const Context& context, Eigen::Ref<Eigen::VectorXd> next) { (self->*update)(context, next); });
   }
   // Updates abstract state `index` (of type T) at offset_s + k * period_s, with the discrete
   // updates' simultaneous semantics. The new value is written (and what depends on it
@@ -155,7 +154,7 @@ class LeafSystem : public System {
 
  private:
   const OutputPort& DeclareAbstractOutputPortValue(std::string name, std::shared_ptr<const AbstractValue> model,
-                                                  AbstractOutputCalc calc, Prerequisites prerequisites);
+                                                   AbstractOutputCalc calc, Prerequisites prerequisites);
   void CheckPeriod(double period_s, double offset_s, const char* caller) const;
   [[noreturn]] void ThrowNoCalc(const std::string& port_name) const;
   [[noreturn]] void ThrowNoUpdate(const char* caller) const;
@@ -166,7 +165,7 @@ class LeafSystem : public System {
   std::vector<std::unique_ptr<AbstractValue>> abstract_parameter_models_;
   std::vector<std::unique_ptr<AbstractValue>> abstract_state_models_;
   std::vector<std::unique_ptr<AbstractValue>> scratch_models_;
-  std::vector<OutputCalc> output_calcs_;                 // empty for abstract ports
+  std::vector<OutputCalc> output_calcs_;                   // empty for abstract ports
   std::vector<AbstractOutputCalc> abstract_output_calcs_;  // empty for vector ports
   std::vector<Prerequisites> output_prerequisites_;
   std::vector<PeriodicDiscreteUpdate> discrete_updates_;

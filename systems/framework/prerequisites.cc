@@ -38,8 +38,7 @@ Prerequisites Prerequisites::Parameters() {
 
 Prerequisites Prerequisites::Input(int port) {
   if (port < 0) {
-    throw std::invalid_argument("Prerequisites::Input: port index must be >= 0, got " +
-                                std::to_string(port));
+    throw std::invalid_argument("Prerequisites::Input: port index must be >= 0, got " + std::to_string(port));
   }
   Prerequisites p;
   p.inputs_.push_back(port);
@@ -52,9 +51,7 @@ Prerequisites Prerequisites::AllInputs() {
   return p;
 }
 
-Prerequisites Prerequisites::Everything() {
-  return Time() | State() | Parameters() | AllInputs();
-}
+Prerequisites Prerequisites::Everything() { return Time() | State() | Parameters() | AllInputs(); }
 
 Prerequisites Prerequisites::operator|(const Prerequisites& other) const {
   Prerequisites p = *this;

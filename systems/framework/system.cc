@@ -55,10 +55,9 @@ void System::SetDefaultContext(Context* context) const {
 void System::CalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const {
   ValidateContext(context, "System::CalcTimeDerivatives");
   if (derivatives.size() != context.num_continuous_states()) {
-    throw std::invalid_argument("System::CalcTimeDerivatives: system '" + name_ + "' has " +
-                                std::to_string(context.num_continuous_states()) +
-                                " continuous states, got a derivative vector of size " +
-                                std::to_string(derivatives.size()));
+    throw std::invalid_argument(
+        "System::CalcTimeDerivatives: system '" + name_ + "' has " + std::to_string(context.num_continuous_states()) +
+        " continuous states, got a derivative vector of size " + std::to_string(derivatives.size()));
   }
   for (const Context* leaf : context.leaves_with_continuous_state_) {
     leaf->leaf_->DoCalcTimeDerivatives(
@@ -77,8 +76,8 @@ SubsystemInputSource System::GetSubsystemInputSource(int subsystem, int /*port*/
 }
 
 SubsystemOutputRef System::GetExportedOutputSource(int output) const {
-  throw std::logic_error("System::GetExportedOutputSource: system '" + name_ +
-                         "' is not a diagram, asked for output " + std::to_string(output));
+  throw std::logic_error("System::GetExportedOutputSource: system '" + name_ + "' is not a diagram, asked for output " +
+                         std::to_string(output));
 }
 
 void System::ThrowWrongContext(const Context& context, const char* caller) const {
@@ -99,7 +98,8 @@ void System::AppendGraphviz(const std::string& id, std::string* out) const {
   }
   std::string outputs;
   for (int i = 0; i < num_output_ports(); ++i) {
-    outputs += (i ? "|<y" : "<y") + std::to_string(i) + "> " + internal::EscapeRecordField(output_ports_[i]->get_name());
+    outputs +=
+        (i ? "|<y" : "<y") + std::to_string(i) + "> " + internal::EscapeRecordField(output_ports_[i]->get_name());
   }
   *out += "  " + id + " [label=\"{{" + inputs + "}|" + internal::EscapeRecordField(name_) + "|{" + outputs + "}}\"];\n";
 }
@@ -116,15 +116,19 @@ template <class Port>
 const Port& System::AddPort(std::vector<std::unique_ptr<Port>>* ports, const char* caller, const char* kind,
                             std::string name, int size, bool abstract, std::shared_ptr<const AbstractValue> model) {
   const std::string port = std::string(kind) + " port '" + name + "' of system '" + name_ + "'";
-  if (size < 0) throw std::invalid_argument(std::string(caller) + ": " + port + " must have size >= 0, got " + std::to_string(size));
-  if (abstract && model == nullptr) throw std::invalid_argument(std::string(caller) + ": " + port + " needs a model value");
+  if (size < 0)
+    throw std::invalid_argument(std::string(caller) + ": " + port + " must have size >= 0, got " +
+                                std::to_string(size));
+  if (abstract && model == nullptr)
+    throw std::invalid_argument(std::string(caller) + ": " + port + " needs a model value");
   for (const auto& existing : *ports) {
     if (existing->get_name() == name) {
       throw std::invalid_argument("System::Add" + std::string(kind[0] == 'i' ? "Input" : "Output") + "Port: system '" +
                                   name_ + "' already has an " + kind + " port '" + name + "'");
     }
   }
-  ports->push_back(std::make_unique<Port>(this, static_cast<int>(ports->size()), std::move(name), size, std::move(model)));
+  ports->push_back(
+      std::make_unique<Port>(this, static_cast<int>(ports->size()), std::move(name), size, std::move(model)));
   return *ports->back();
 }
 

@@ -104,8 +104,8 @@ class System {
   // >= 0, an abstract port's model, a name not yet taken. `caller` and `kind` ("input", "output")
   // name the call in errors.
   template <class Port>
-  const Port& AddPort(std::vector<std::unique_ptr<Port>>* ports, const char* caller, const char* kind,
-                      std::string name, int size, bool abstract, std::shared_ptr<const AbstractValue> model);
+  const Port& AddPort(std::vector<std::unique_ptr<Port>>* ports, const char* caller, const char* kind, std::string name,
+                      int size, bool abstract, std::shared_ptr<const AbstractValue> model);
   [[noreturn]] void ThrowBadPortIndex(const char* caller, const char* kind, int index) const;
   [[noreturn]] void ThrowWrongContext(const Context& context, const char* caller) const;
 

@@ -1,9 +1,9 @@
 #include "systems/framework/type_name.h"
 
+#include <cxxabi.h>
+
 #include <cstdlib>
 #include <memory>
-
-#include <cxxabi.h>
 
 namespace rcdpr::systems {
 

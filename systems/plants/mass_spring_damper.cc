@@ -12,8 +12,8 @@ MassSpringDamper::MassSpringDamper(double mass_kg, double stiffness_n_per_m, dou
       damping_n_s_per_m_(damping_n_s_per_m) {
   if (!(mass_kg > 0.0) || !(stiffness_n_per_m >= 0.0) || !(damping_n_s_per_m >= 0.0)) {
     std::ostringstream message;
-    message << "MassSpringDamper: needs mass > 0 kg, stiffness >= 0 N/m and damping >= 0 N s/m; got " << mass_kg
-            << ", " << stiffness_n_per_m << ", " << damping_n_s_per_m;
+    message << "MassSpringDamper: needs mass > 0 kg, stiffness >= 0 N/m and damping >= 0 N s/m; got " << mass_kg << ", "
+            << stiffness_n_per_m << ", " << damping_n_s_per_m;
     throw std::invalid_argument(message.str());
   }
   DeclareVectorInputPort("force", 1);

@@ -17,8 +17,7 @@ SequenceSource::SequenceSource(const std::string& output_name, std::vector<Eigen
   for (std::size_t k = 0; k < values_.size(); ++k) {
     if (values_[k].size() != size_) {
       std::ostringstream message;
-      message << "SequenceSource: value " << k << " has size " << values_[k].size() << ", the initial value "
-              << size_;
+      message << "SequenceSource: value " << k << " has size " << values_[k].size() << ", the initial value " << size_;
       throw std::invalid_argument(message.str());
     }
   }
@@ -37,8 +36,8 @@ void SequenceSource::Advance(const Context& context, Eigen::Ref<Eigen::VectorXd>
   const auto index = static_cast<std::size_t>(next[size_]);
   if (index >= values_.size()) {
     std::ostringstream message;
-    message << "SequenceSource '" << get_name() << "': its " << values_.size() << " values end before the event at t = "
-            << context.get_time() << " s (period " << period_s_ << " s)";
+    message << "SequenceSource '" << get_name() << "': its " << values_.size()
+            << " values end before the event at t = " << context.get_time() << " s (period " << period_s_ << " s)";
     throw std::runtime_error(message.str());
   }
   next.head(size_) = values_[index];

@@ -1,10 +1,10 @@
 #include "systems/analysis/linear_quadratic_regulator.h"
 
-#include <cmath>
-#include <random>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
 
 #include <Eigen/Dense>
 
@@ -113,14 +113,20 @@ TEST(Lqr, RejectsMalformedProblems) {
 
 TEST(Lqr, RejectsUnstabilisablePairs) {
   // The first mode is unstable (continuous: eigenvalue 1; discrete: 2) and B does not reach it.
-  EXPECT_THAT([&] { ContinuousLqr(Eigen::Vector2d(1.0, -1.0).asDiagonal().toDenseMatrix(), Eigen::Vector2d(0.0, 1.0),
-                                  Eigen::Matrix2d::Identity(), Scalar(1.0)); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(
-                  "ContinuousLqr: the pair (A, B) is not stabilisable: the mode of A at eigenvalue 1+0i")));
-  EXPECT_THAT([&] { DiscreteLqr(Eigen::Vector2d(2.0, 0.5).asDiagonal().toDenseMatrix(), Eigen::Vector2d(0.0, 1.0),
-                                Eigen::Matrix2d::Identity(), Scalar(1.0)); },
-              ThrowsMessage<std::runtime_error>(
-                  HasSubstr("DiscreteLqr: the pair (A, B) is not stabilisable: the mode of A at eigenvalue 2+0i")));
+  EXPECT_THAT(
+      [&] {
+        ContinuousLqr(Eigen::Vector2d(1.0, -1.0).asDiagonal().toDenseMatrix(), Eigen::Vector2d(0.0, 1.0),
+                      Eigen::Matrix2d::Identity(), Scalar(1.0));
+      },
+      ThrowsMessage<std::runtime_error>(
+          HasSubstr("ContinuousLqr: the pair (A, B) is not stabilisable: the mode of A at eigenvalue 1+0i")));
+  EXPECT_THAT(
+      [&] {
+        DiscreteLqr(Eigen::Vector2d(2.0, 0.5).asDiagonal().toDenseMatrix(), Eigen::Vector2d(0.0, 1.0),
+                    Eigen::Matrix2d::Identity(), Scalar(1.0));
+      },
+      ThrowsMessage<std::runtime_error>(
+          HasSubstr("DiscreteLqr: the pair (A, B) is not stabilisable: the mode of A at eigenvalue 2+0i")));
 }
 
 TEST(Lqr, RejectsAModeUnobservableOnTheStabilityBoundary) {

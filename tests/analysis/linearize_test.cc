@@ -1,9 +1,9 @@
 #include "systems/analysis/linearize.h"
 
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "diagrams/diagram_builder.h"
 #include "systems/framework/leaf_system.h"
@@ -34,7 +34,8 @@ class TorquedPendulum final : public LeafSystem {
   void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> d) const override {
     const auto x = context.get_continuous_state();
     const double inertia = kMassKg * kLengthM * kLengthM;
-    d << x[1], -kGravity / kLengthM * std::sin(x[0]) + (get_input_port(0).Eval(context)[0] - kDampingNmsPerRad * x[1]) / inertia;
+    d << x[1], -kGravity / kLengthM * std::sin(x[0]) +
+                   (get_input_port(0).Eval(context)[0] - kDampingNmsPerRad * x[1]) / inertia;
   }
 };
 
@@ -95,8 +96,8 @@ TEST(Linearize, NamesWhatIsWrong) {
   MassSpringDamper plant(1.0, 4.0, 0.0);
   auto unfixed = plant.CreateDefaultContext();
   EXPECT_THAT([&] { Linearize(plant, *unfixed, Ports(0, -1)); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(
-                  "input port 'force' of system 'mass_spring_damper' has no value in the operating point")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("input port 'force' of system 'mass_spring_damper' has no value in the operating point")));
   plant.get_input_port(0).FixValue(unfixed.get(), Eigen::VectorXd::Zero(1));
   EXPECT_THAT([&] { Linearize(plant, *unfixed, Ports(1, -1)); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("input port index 1 out of range")));

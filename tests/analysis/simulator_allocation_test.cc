@@ -1,9 +1,9 @@
 // Steady-state stepping allocates nothing, as Drake's simulator_limit_malloc_test checks.
 #include <gtest/gtest.h>
 
+#include "cdpr/blocks/input_replay.h"
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "cdpr/blocks/input_replay.h"
 #include "systems/plants/mass_spring_damper.h"
 #include "systems/primitives/adder.h"
 #include "systems/primitives/demultiplexer.h"

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "cdpr/closed_loop/closed_loop.h"
-#include "systems/analysis/simulator.h"
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "systems/analysis/simulator.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/default_config.h"
 

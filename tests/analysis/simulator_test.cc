@@ -1,9 +1,9 @@
 #include "systems/analysis/simulator.h"
 
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "diagrams/diagram_builder.h"
 #include "systems/plants/mass_spring_damper.h"
@@ -99,7 +99,9 @@ TEST_P(CvodeAccuracy, MassSpringDamperErrorFollowsTheTolerance) {
 INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeAccuracy,
                          ::testing::Values(CvodeCase{IntegratorType::kCvodeBdf, 300.0},
                                            CvodeCase{IntegratorType::kCvodeAdams, 30.0}),
-                         [](const auto& info) { return info.param.type == IntegratorType::kCvodeBdf ? "Bdf" : "Adams"; });
+                         [](const auto& info) {
+                           return info.param.type == IntegratorType::kCvodeBdf ? "Bdf" : "Adams";
+                         });
 
 TEST(Simulator, RungeKutta4ErrorIsFourthOrderInTheStep) {
   IntegratorConfig config;
@@ -224,10 +226,9 @@ TEST(Simulator, SimultaneousUpdatesReadThePreUpdateStateInAnyDeclarationOrder) {
 TEST(Simulator, ResetsTheIntegratorOnlyWhenWhatTheDerivativesSeeChanged) {
   auto run = [](bool random_force) {
     DiagramBuilder builder;
-    const System* source = random_force
-                               ? static_cast<const System*>(builder.AddSystem<RandomSource>(
-                                     RandomSource::Distribution::kGaussian, 1, 0.01))
-                               : builder.AddSystem<ConstantVectorSource>(Eigen::VectorXd::Constant(1, kForce));
+    const System* source = random_force ? static_cast<const System*>(builder.AddSystem<RandomSource>(
+                                              RandomSource::Distribution::kGaussian, 1, 0.01))
+                                        : builder.AddSystem<ConstantVectorSource>(Eigen::VectorXd::Constant(1, kForce));
     auto* hold = builder.AddSystem<ZeroOrderHold>(0.001, 1);
     auto* plant = builder.AddSystem<MassSpringDamper>(kMass, kStiffness, kDamping);
     builder.AddSystem<Counter>(0.001);  // changes every update, seen by no derivative
@@ -249,10 +250,10 @@ TEST(Simulator, CvodeFailureNamesTheFlagAndTime) {
   IntegratorConfig config;
   config.max_steps_per_interval = 5;
   Simulator simulator(*forced.diagram, nullptr, config);
-  EXPECT_THAT([&] { simulator.AdvanceTo(100.0); },
-              ThrowsMessage<std::runtime_error>(
-                  AllOf(HasSubstr("CVode failed with CV_TOO_MUCH_WORK"), HasSubstr("at t = "),
-                        HasSubstr("while integrating system 'forced'"))));
+  EXPECT_THAT(
+      [&] { simulator.AdvanceTo(100.0); },
+      ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("CVode failed with CV_TOO_MUCH_WORK"), HasSubstr("at t = "),
+                                              HasSubstr("while integrating system 'forced'"))));
 }
 
 TEST(Simulator, NonFiniteDerivativeStopsTheRunWithItsTime) {
@@ -262,8 +263,8 @@ TEST(Simulator, NonFiniteDerivativeStopsTheRunWithItsTime) {
     config.type = type;
     Simulator simulator(growth, nullptr, config);
     EXPECT_THAT([&] { simulator.AdvanceTo(1.0); },
-                ThrowsMessage<std::runtime_error>(HasSubstr(
-                    "the time derivative of continuous state 0 of system 'exponential' is nan at t = 0 s")));
+                ThrowsMessage<std::runtime_error>(
+                    HasSubstr("the time derivative of continuous state 0 of system 'exponential' is nan at t = 0 s")));
   }
 }
 

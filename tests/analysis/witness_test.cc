@@ -1,17 +1,16 @@
 // Witness functions (zero-crossing events) against closed forms, with each integrator.
-#include "systems/framework/witness_function.h"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
+#include "cdpr/blocks/input_replay.h"
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "cdpr/blocks/input_replay.h"
 #include "systems/framework/leaf_system.h"
+#include "systems/framework/witness_function.h"
 #include "systems/primitives/zero_order_hold.h"
 #include "tests/test_utilities/counting_system.h"
 
@@ -141,9 +140,7 @@ IntegratorConfig AccurateConfig(IntegratorType type) {
 // How far a crossing found with `type` may be from the closed form: CVODE's solution error at its
 // tolerances, or RK4's bisection bracket (RK4 is exact for the projectile's quadratic; the
 // thermostat's exponential adds an error of order h^4 that is far smaller).
-double CrossingTimeBound(IntegratorType type) {
-  return type == IntegratorType::kRungeKutta4 ? 1e-10 + 1e-14 : 1e-8;
-}
+double CrossingTimeBound(IntegratorType type) { return type == IntegratorType::kRungeKutta4 ? 1e-10 + 1e-14 : 1e-8; }
 
 class WitnessWithEachIntegrator : public ::testing::TestWithParam<IntegratorCase> {};
 
@@ -228,8 +225,7 @@ TEST_P(WitnessWithEachIntegrator, AdvancingInPiecesMatchesAdvancingAtOnce) {
   for (double t : {0.05, expected[0], expected[0] + 1e-7, 0.3, expected[1], 0.9, 1.3333, 2.0}) in_pieces.AdvanceTo(t);
   EXPECT_EQ(in_pieces.get_statistics().witness_events, at_once.get_statistics().witness_events);
   EXPECT_EQ(in_pieces.get_context().get_discrete_state(0), at_once.get_context().get_discrete_state(0));
-  EXPECT_NEAR(in_pieces.get_context().get_continuous_state()[0], at_once.get_context().get_continuous_state()[0],
-              1e-8);
+  EXPECT_NEAR(in_pieces.get_context().get_continuous_state()[0], at_once.get_context().get_continuous_state()[0], 1e-8);
   const std::vector<double>& pieces = Thermostat::SwitchTimes(in_pieces.get_context());
   const std::vector<double>& once = Thermostat::SwitchTimes(at_once.get_context());
   ASSERT_EQ(pieces.size(), once.size());
@@ -251,7 +247,9 @@ TEST_P(WitnessWithEachIntegrator, ADiscreteJumpOverZeroIsNoCrossing) {
       });
       DeclareWitnessFunction(
           "above", WitnessDirection::kPositiveGoing,
-          [this](const Context& context) { return get_input_port(0).Eval(context)[0] - context.get_discrete_state(0)[0]; },
+          [this](const Context& context) {
+            return get_input_port(0).Eval(context)[0] - context.get_discrete_state(0)[0];
+          },
           [](const Context& context) {
             context.get_mutable_scratch<std::vector<double>>(0).push_back(context.get_time());
           });
@@ -389,14 +387,14 @@ TEST(WitnessFunction, ReportsANonFiniteValueWithItsName) {
     Broken() : LeafSystem("broken") {
       DeclareWitnessFunction(
           "nan_after_start", WitnessDirection::kCrossesZero,
-          [](const Context& context) { return context.get_time() > 0.0 ? std::nan("") : 1.0; },
-          [](const Context&) {});
+          [](const Context& context) { return context.get_time() > 0.0 ? std::nan("") : 1.0; }, [](const Context&) {});
     }
   };
   const Broken broken;
   Simulator simulator(broken);
-  EXPECT_THAT([&] { simulator.AdvanceTo(1.0); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("witness 'nan_after_start' of system 'broken' is nan at t = 1 s")));
+  EXPECT_THAT(
+      [&] { simulator.AdvanceTo(1.0); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("witness 'nan_after_start' of system 'broken' is nan at t = 1 s")));
 }
 
 // Exposes the declarations to the test.

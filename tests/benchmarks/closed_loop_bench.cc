@@ -2,15 +2,14 @@
 // through the ClosedLoop diagram and as a hand-written loop of the same math, with CVODE (BDF) and
 // with RK4 at 1 ms. Reported as simulated seconds per wall second (items/s: 1 item = 1 simulated s).
 #include <benchmark/benchmark.h>
-
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "cdpr/closed_loop/closed_loop.h"
-#include "systems/analysis/simulator.h"
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "systems/analysis/simulator.h"
 #include "systems/primitives/constant_vector_source.h"
 
 namespace rcdpr {
@@ -29,8 +28,8 @@ void SimulateDiagram(benchmark::State& state, systems::IntegratorType type) {
   const cdpr::CdprConfig& config = Config();
   cdpr::ControllerBlocks blocks;
   blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(cdpr::CdprModel(config.robot),
-                                                                       config.controller, config.simulation.control_period_s);
+  blocks.tension = std::make_unique<cdpr::ComputedTorqueController>(cdpr::CdprModel(config.robot), config.controller,
+                                                                    config.simulation.control_period_s);
   cdpr::ClosedLoopOptions options;
   options.measurement_noise = false;
   options.log = false;

@@ -2,16 +2,16 @@
 // interior-point method and by Ipopt alone, side by side), cold
 // (global stage, multistart, Ipopt), and the brute-force grid the tests compare against, each as
 // median and 95th percentile of single solves (counters median_ms and p95_ms).
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <random>
 #include <vector>
 
-#include <benchmark/benchmark.h>
-
-#include "optim/slider_prior_solver.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
 #include "cdpr/config/cdpr_config.h"
+#include "optim/slider_prior_solver.h"
 
 namespace rcdpr {
 namespace {

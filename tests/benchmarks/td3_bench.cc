@@ -11,16 +11,17 @@
 //   plus the single-sample exploration forward of the actor per environment step.
 // Counters: "MFLOP/step", "GFLOP/s" (wall clock) and "peak_share" = that rate over the best sgemm
 // rate measured first (PeakFlopsPerSecond).
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
 
-#include <benchmark/benchmark.h>
 #include <Eigen/Core>
 
-#include "learning/networks/actor_policy.h"
 #include "learning/environments/pendulum_env.h"
+#include "learning/networks/actor_policy.h"
 #include "learning/replay/replay_buffer.h"
 #include "learning/td3/td3_agent.h"
 #include "learning/td3/td3_config.h"
@@ -106,7 +107,12 @@ void BM_Sgemm(benchmark::State& state) {
   }
   SetFlopCounters(state, timer, 2.0 * m * k * n);
 }
-BENCHMARK(BM_Sgemm)->Args({512, 512, 512})->Args({768, 768, 768})->Args({64, 64, 100})->Args({64, 64, 256})->Args({64, 100, 64});
+BENCHMARK(BM_Sgemm)
+    ->Args({512, 512, 512})
+    ->Args({768, 768, 768})
+    ->Args({64, 64, 100})
+    ->Args({64, 64, 256})
+    ->Args({64, 100, 64});
 
 // One environment step (exploration action, Pendulum step, replay insert) plus one TD3 update.
 void BM_Td3PendulumStep(benchmark::State& state) {
@@ -176,7 +182,12 @@ void BM_Td3UpdateRcdpr(benchmark::State& state) {
   state.counters["MFLOP/step"] = flops * 1e-6;
   SetFlopCounters(state, timer, flops);
 }
-BENCHMARK(BM_Td3UpdateRcdpr)->Args({4, 512})->Args({4, 1024})->Args({4, 2048})->Args({8, 2048})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Td3UpdateRcdpr)
+    ->Args({4, 512})
+    ->Args({4, 1024})
+    ->Args({4, 2048})
+    ->Args({8, 2048})
+    ->Unit(benchmark::kMicrosecond);
 
 // The deployed policy: one observation in, one action out.
 void BM_ActorInference(benchmark::State& state) {

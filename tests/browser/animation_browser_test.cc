@@ -3,6 +3,8 @@
 // (AnimationPage's probe); the positions are computed here from the logs, the robot's geometry
 // (cdpr::CdprModel) and the view transform that animation_page.h documents. Skipped, with a
 // message, where Chromium is not installed.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -13,14 +15,11 @@
 #include <regex>
 #include <sstream>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include "cdpr/closed_loop/closed_loop.h"
-#include "experiments/animation/animation_page.h"
-#include "experiments/reporting/closed_loop_log.h"
-#include "experiments/config/experiment_config.h"
 #include "cdpr/model/cdpr_model.h"
+#include "experiments/animation/animation_page.h"
+#include "experiments/config/experiment_config.h"
+#include "experiments/reporting/closed_loop_log.h"
 #include "tests/test_utilities/synthetic_closed_loop_log.h"
 
 namespace rcdpr {
@@ -63,13 +62,13 @@ std::string DumpDom(const std::string& page, const std::string& fragment, int vi
   char profile[] = "/tmp/rcdpr-chromium-XXXXXX";
   if (mkdtemp(profile) == nullptr) return "";
   const std::string log = std::string(profile) + ".stderr";
-  const Output output = RunShell(
-      "timeout 60 " + Quote(Chromium()) +
-      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
-      " --disable-component-update --disable-sync --force-device-scale-factor=1 --window-size=1400,1000"
-      " --user-data-dir=" + Quote(profile) + " --virtual-time-budget=" + std::to_string(virtual_ms) +
-      " --dump-dom " + Quote("file://" + std::filesystem::absolute(page).string() + "#" + fragment) + " 2>" +
-      Quote(log));
+  const Output output =
+      RunShell("timeout 60 " + Quote(Chromium()) +
+               " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
+               " --disable-component-update --disable-sync --force-device-scale-factor=1 --window-size=1400,1000"
+               " --user-data-dir=" +
+               Quote(profile) + " --virtual-time-budget=" + std::to_string(virtual_ms) + " --dump-dom " +
+               Quote("file://" + std::filesystem::absolute(page).string() + "#" + fragment) + " 2>" + Quote(log));
   std::ifstream errors(log);
   const std::string stderr_text((std::istreambuf_iterator<char>(errors)), std::istreambuf_iterator<char>());
   EXPECT_EQ(output.status, 0) << "chromium failed; its messages:\n" << stderr_text;
@@ -120,8 +119,8 @@ class AnimationInBrowser : public ::testing::Test {
       GTEST_SKIP() << "Chromium not found ('" << RCDPR_CHROMIUM
                    << "'): the browser test needs Debian's chromium (.ci/install-deps installs it; re-configure)";
     }
-    folder_ = ::testing::TempDir() + "animation_browser_" +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    folder_ =
+        ::testing::TempDir() + "animation_browser_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
   }
@@ -253,8 +252,8 @@ TEST(AnimateTool, AMalformedLogIsAnErrorNotABrokenPage) {
   std::getline(source, second);
   std::ofstream(bad) << header << "\n" << second << "\n" << first << "\n";
   const std::string page = folder + "/view.html";
-  const Output output = RunShell(Quote(RCDPR_TOOL) + " animate " + Quote(good) + " " + Quote(bad) + " --out " +
-                            Quote(page) + " 2>&1");
+  const Output output =
+      RunShell(Quote(RCDPR_TOOL) + " animate " + Quote(good) + " " + Quote(bad) + " --out " + Quote(page) + " 2>&1");
   EXPECT_EQ(output.status, 1);
   EXPECT_THAT(output.text, HasSubstr("rcdpr animate: error: " + bad +
                                      ":3: time 0 s does not come after 0.01 s of line 2 (times must increase)"));

@@ -53,7 +53,8 @@ TEST(BezierTrajectory, PeakSpeedEqualsTheLimit) {
   for (double limit : {0.05, 0.1, 0.3}) {
     const auto trajectory = BezierTrajectory::ThroughWaypoints(kWaypoints, limit);
     double peak = 0.0;
-    for (double t = 0.0; t <= trajectory.duration_s(); t += 1e-4) peak = std::max(peak, trajectory.Evaluate(t).velocity.norm());
+    for (double t = 0.0; t <= trajectory.duration_s(); t += 1e-4)
+      peak = std::max(peak, trajectory.Evaluate(t).velocity.norm());
     EXPECT_NEAR(peak, limit, 1e-6 * limit);
     EXPECT_LE(peak, limit * (1.0 + 1e-9));
   }
@@ -64,8 +65,11 @@ TEST(BezierTrajectory, RoundTripsThroughFlatDataAndRejectsGarbage) {
   const auto copy = BezierTrajectory::FromFlatData(trajectory.flat_data());
   EXPECT_EQ(copy.Evaluate(1.0).pose, trajectory.Evaluate(1.0).pose);
   EXPECT_THROW(BezierTrajectory::FromFlatData(Eigen::VectorXd::Zero(3)), std::invalid_argument);
-  EXPECT_THAT([] { BezierTrajectory::ThroughWaypoints({{0.1, 0.1}, {0.1, 0.1}}, 0.1); },
-              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("waypoints 0 and 1 coincide")));
+  EXPECT_THAT(
+      [] {
+        BezierTrajectory::ThroughWaypoints({{0.1, 0.1}, {0.1, 0.1}}, 0.1);
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("waypoints 0 and 1 coincide")));
 }
 
 TEST(BezierTrajectorySource, DrawsAdmissibleReproducibleTrajectories) {

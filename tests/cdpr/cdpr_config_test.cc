@@ -1,10 +1,10 @@
 #include "cdpr/config/cdpr_config.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "tests/test_utilities/default_config.h"
 
@@ -84,8 +84,8 @@ TEST(CdprConfig, RejectsAnEmptySliderRange) {
 }
 
 TEST(CdprConfig, RejectsCoincidentAnchors) {
-  const std::string text = Edited("rail_origin_m: [0.86, 0.145], rail_angle_deg: 90.0",
-                                  "rail_origin_m: [0.145, 0.0], rail_angle_deg: 0.0");
+  const std::string text =
+      Edited("rail_origin_m: [0.86, 0.145], rail_angle_deg: 90.0", "rail_origin_m: [0.145, 0.0], rail_angle_deg: 0.0");
   EXPECT_THAT(ErrorOf(text), HasSubstr("field 'robot.cables': expected anchors that never coincide, but the rails of "
                                        "cables 0 and 1 meet"));
 }
@@ -103,8 +103,8 @@ TEST(CdprConfig, RejectsAKappaMarginWhereThePlatformCannotBeHeld) {
 TEST(CdprConfig, RejectsMissingUnknownAndMistypedFields) {
   EXPECT_THAT(ErrorOf(Edited("  mass_kg: 0.1\n", "")), HasSubstr("missing field 'robot.mass_kg' (a number)"));
   const std::string unknown = Edited("  mass_kg: 0.1\n", "  mass_kg: 0.1\n  mass_lb: 0.2\n");
-  EXPECT_THAT(ErrorOf(unknown),
-              HasSubstr("robot.yaml:" + std::to_string(LineOf(unknown, "mass_lb")) + ": unknown field 'robot.mass_lb'"));
+  EXPECT_THAT(ErrorOf(unknown), HasSubstr("robot.yaml:" + std::to_string(LineOf(unknown, "mass_lb")) +
+                                          ": unknown field 'robot.mass_lb'"));
   EXPECT_THAT(ErrorOf(Edited("waypoints: 4", "waypoints: four")),
               HasSubstr("field 'trajectory.waypoints': expected an integer in [2, 100], got 'four'"));
   EXPECT_THAT(ErrorOf(Edited("slider_travel_m: [0.0, 0.57]", "slider_travel_m: [0.0]")),
@@ -118,23 +118,24 @@ TEST(CdprConfig, RejectsMissingUnknownAndMistypedFields) {
 TEST(CdprConfig, RejectsDuplicateFieldsAndSections) {
   const std::string field = Edited("  mass_kg: 0.1\n", "  mass_kg: 0.1\n  mass_kg: 5.0\n");
   const int line = LineOf(field, "mass_kg");
-  EXPECT_THAT(ErrorOf(field), HasSubstr("robot.yaml:" + std::to_string(line + 1) + ": duplicate field 'robot.mass_kg' "
-                                        "(first at line " + std::to_string(line) + ", again at line " +
-                                        std::to_string(line + 1) + ")"));
+  EXPECT_THAT(ErrorOf(field), HasSubstr("robot.yaml:" + std::to_string(line + 1) +
+                                        ": duplicate field 'robot.mass_kg' "
+                                        "(first at line " +
+                                        std::to_string(line) + ", again at line " + std::to_string(line + 1) + ")"));
   const std::string text = DefaultText();
   const std::string section = text + "robot:\n  mass_kg: 5.0\n";
-  EXPECT_THAT(ErrorOf(section), HasSubstr("duplicate section 'robot' (first at line " +
-                                          std::to_string(LineOf(text, "robot:")) + ", again at line " +
-                                          std::to_string(1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'))) +
-                                          ")"));
+  EXPECT_THAT(ErrorOf(section),
+              HasSubstr("duplicate section 'robot' (first at line " + std::to_string(LineOf(text, "robot:")) +
+                        ", again at line " +
+                        std::to_string(1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'))) + ")"));
 }
 
 // Integer fields: a clear error instead of a wrapped or truncated value.
 TEST(CdprConfig, IntegerFieldsAreRangeChecked) {
   for (const char* value : {"4294967297", "2147483649", "1e3", "3.5", "-0", "100000", "1"}) {
-    EXPECT_THAT(ErrorOf(Edited("waypoints: 4", std::string("waypoints: ") + value)),
-                HasSubstr("field 'trajectory.waypoints': expected an integer in [2, 100], got '" + std::string(value) +
-                          "'"));
+    EXPECT_THAT(
+        ErrorOf(Edited("waypoints: 4", std::string("waypoints: ") + value)),
+        HasSubstr("field 'trajectory.waypoints': expected an integer in [2, 100], got '" + std::string(value) + "'"));
   }
   EXPECT_THAT(ErrorOf(Edited("max_attempts: 1000", "max_attempts: 4294968296")),
               HasSubstr("field 'trajectory.max_attempts': expected an integer in [1, 10000], got '4294968296'"));
@@ -151,19 +152,18 @@ TEST(CdprConfig, TrajectoryFieldsHaveLimits) {
   for (const char* spacing : {"[0.0001, 0.15]", "[0.08, 2.0]", "[0.15, 0.08]", "[0.0, 0.1]"}) {
     EXPECT_THAT(ErrorOf(Edited("waypoint_spacing_m: [0.08, 0.15]", std::string("waypoint_spacing_m: ") + spacing)),
                 HasSubstr("field 'trajectory.waypoint_spacing_m': expected [min, max] with 0.001 <= min <= max <= "
-                          "robot.frame_side_m (m)")) << spacing;
+                          "robot.frame_side_m (m)"))
+        << spacing;
   }
   // The longest reference these could draw: 5 * 99 * 0.5 / 0.01 = 24750 s.
-  const std::string long_text =
-      Edited("waypoints: 4\n  waypoint_spacing_m: [0.08, 0.15]\n  peak_speed_m_per_s: 0.1",
-             "waypoints: 100\n  waypoint_spacing_m: [0.08, 0.5]\n  peak_speed_m_per_s: 0.01");
+  const std::string long_text = Edited("waypoints: 4\n  waypoint_spacing_m: [0.08, 0.15]\n  peak_speed_m_per_s: 0.1",
+                                       "waypoints: 100\n  waypoint_spacing_m: [0.08, 0.5]\n  peak_speed_m_per_s: 0.01");
   EXPECT_THAT(ErrorOf(long_text),
               HasSubstr("field 'trajectory.peak_speed_m_per_s': expected a speed at which no reference lasts more than "
                         "600 s, but 5 * (waypoints - 1) * waypoint_spacing_m[1] / peak_speed_m_per_s = 24750 s"));
   // The shortest: 1 * 0.02 / 1 = 0.02 s, less than the control period of 0.05 s.
-  const std::string short_text =
-      Edited("waypoints: 4\n  waypoint_spacing_m: [0.08, 0.15]\n  peak_speed_m_per_s: 0.1",
-             "waypoints: 2\n  waypoint_spacing_m: [0.02, 0.15]\n  peak_speed_m_per_s: 1.0");
+  const std::string short_text = Edited("waypoints: 4\n  waypoint_spacing_m: [0.08, 0.15]\n  peak_speed_m_per_s: 0.1",
+                                        "waypoints: 2\n  waypoint_spacing_m: [0.02, 0.15]\n  peak_speed_m_per_s: 1.0");
   EXPECT_THAT(ErrorOf(short_text),
               HasSubstr("field 'trajectory.peak_speed_m_per_s': expected a speed at which every reference lasts one "
                         "control and one log period (0.05 s), but (waypoints - 1) * waypoint_spacing_m[0] / "

@@ -32,7 +32,8 @@ CdprEnvironmentSpec Spec(Agent agent, const CdprConfig& config) {
     // Sliders at 0: the fixed robot, on which every reference keeps kappa above trajectory.kappa_margin.
     spec.prior_block = std::make_unique<ConstantPrior>(Eigen::Vector4d::Zero());
   }
-  if (agent == Agent::kTension) spec.slider_block = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
+  if (agent == Agent::kTension)
+    spec.slider_block = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
   return spec;
 }
 

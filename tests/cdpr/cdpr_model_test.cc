@@ -1,12 +1,13 @@
 #include "cdpr/model/cdpr_model.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "tests/test_utilities/default_config.h"
 

@@ -1,16 +1,16 @@
 #include "cdpr/blocks/cdpr_plant.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "cdpr/controllers/tension_distribution.h"
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
-#include "cdpr/controllers/tension_distribution.h"
-#include "systems/primitives/constant_vector_source.h"
-#include "systems/primitives/random_source.h"
-#include "systems/primitives/gain.h"
 #include "systems/primitives/adder.h"
+#include "systems/primitives/constant_vector_source.h"
+#include "systems/primitives/gain.h"
+#include "systems/primitives/random_source.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::cdpr {
@@ -30,10 +30,12 @@ TEST(CdprPlant, StaysPutUnderConstantBalancedTensions) {
   const CdprModel model(test::DefaultConfig().robot);
   const Eigen::Vector3d pose(0.43, 0.45, 0.0);
   const Eigen::Vector4d sliders(0.2, 0.1, 0.15, 0.05);  // kappa 0.68 here
-  const TensionSolution balance = TensionDistribution(model).Solve(model.CalcPullingMap(pose, sliders), Eigen::Vector3d::Zero());
+  const TensionSolution balance =
+      TensionDistribution(model).Solve(model.CalcPullingMap(pose, sliders), Eigen::Vector3d::Zero());
   ASSERT_TRUE(balance.feasible);
   diagrams::DiagramBuilder builder;
-  auto* tensions = builder.AddNamedSystem("tensions", std::make_unique<systems::ConstantVectorSource>(balance.tensions_n));
+  auto* tensions =
+      builder.AddNamedSystem("tensions", std::make_unique<systems::ConstantVectorSource>(balance.tensions_n));
   auto* positions = builder.AddNamedSystem("sliders", std::make_unique<systems::ConstantVectorSource>(sliders));
   auto* plant = builder.AddSystem<CdprPlant>(model);
   builder.Connect(tensions->get_output_port(0), plant->GetInputPort("tensions"));
@@ -80,9 +82,11 @@ TEST(CdprPlant, KineticEnergyChangeEqualsCableWorkMinusDampingLosses) {
   // Random tensions around a balanced set, redrawn every 50 ms; sliders fixed.
   auto* noise = builder.AddSystem<systems::RandomSource>(systems::RandomSource::Distribution::kUniform, 4, 0.05);
   auto* scale = builder.AddSystem<systems::Gain>(0.3, 4);
-  auto* base = builder.AddNamedSystem("base", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Constant(0.6)));
+  auto* base =
+      builder.AddNamedSystem("base", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Constant(0.6)));
   auto* sum = builder.AddSystem<systems::Adder>(2, 4);
-  auto* sliders = builder.AddNamedSystem("sliders", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d(0.1, 0.3, 0.2, 0.0)));
+  auto* sliders = builder.AddNamedSystem(
+      "sliders", std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d(0.1, 0.3, 0.2, 0.0)));
   auto* plant = builder.AddSystem<CdprPlant>(model);
   auto* meter = builder.AddSystem<PowerMeter>(model);
   builder.Connect(*noise, *scale);

@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "systems/analysis/simulator.h"
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "systems/analysis/simulator.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/pass_through.h"
 #include "tests/test_utilities/default_config.h"
@@ -28,14 +28,15 @@ class ParkedSliders final : public systems::LeafSystem {
 ControllerBlocks ComputedTorqueWithFixedSliders(const CdprConfig& config) {
   ControllerBlocks blocks;
   blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
-  blocks.tension = std::make_unique<ComputedTorqueController>(
-      CdprModel(config.robot), config.controller, config.simulation.control_period_s);
+  blocks.tension = std::make_unique<ComputedTorqueController>(CdprModel(config.robot), config.controller,
+                                                              config.simulation.control_period_s);
   return blocks;
 }
 
 double PositionRmseMm(const systems::VectorLog& log) {
   const Eigen::Map<const Eigen::MatrixXd> data = log.data();
-  const Eigen::MatrixXd error = data.middleRows(ClosedLoop::LogRow("x_d"), 2) - data.middleRows(ClosedLoop::LogRow("x"), 2);
+  const Eigen::MatrixXd error =
+      data.middleRows(ClosedLoop::LogRow("x_d"), 2) - data.middleRows(ClosedLoop::LogRow("x"), 2);
   return 1e3 * std::sqrt(error.colwise().squaredNorm().mean());
 }
 
@@ -105,9 +106,9 @@ TEST(ClosedLoop, SwappingABlockWithWrongSizesGivesTheBuildersError) {
   ControllerBlocks blocks = ComputedTorqueWithFixedSliders(config);
   blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector3d::Zero());
   EXPECT_THAT([&] { ClosedLoop loop(config, std::move(blocks)); },
-              ThrowsMessage<std::logic_error>(HasSubstr(
-                  "mismatched sizes connecting output port 'y' (size 3) of system 'constant' to input port "
-                  "'commanded' (size 4) of system 'slider_clamp'")));
+              ThrowsMessage<std::logic_error>(
+                  HasSubstr("mismatched sizes connecting output port 'y' (size 3) of system 'constant' to input port "
+                            "'commanded' (size 4) of system 'slider_clamp'")));
 }
 
 TEST(ClosedLoop, RejectsBlocksWithUnknownInputsOrMissingOutputs) {
@@ -126,7 +127,8 @@ TEST(ClosedLoop, RejectsBlocksWithUnknownInputsOrMissingOutputs) {
         combined.combined = std::make_unique<ParkedSliders>();
         ClosedLoop loop(config, std::move(combined));
       },
-      ThrowsMessage<std::invalid_argument>(HasSubstr("the combined block 'parked' has no output port 'tension_command'")));
+      ThrowsMessage<std::invalid_argument>(
+          HasSubstr("the combined block 'parked' has no output port 'tension_command'")));
   EXPECT_THAT(
       [&] {
         ControllerBlocks both = ComputedTorqueWithFixedSliders(config);

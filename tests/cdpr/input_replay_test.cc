@@ -79,7 +79,8 @@ TEST(InputReplay, SwitchesOffTheStepGridAtTheFileTimes) {
     Eigen::Vector2d exact = Eigen::Vector2d::Zero();
     for (int k = 0; k < 4; ++k) {
       const double until = k + 1 < 4 ? times[k + 1] : kEnd;
-      exact = test::MassSpringDamperSolution(kMass, kDamping, kStiffness, forces[k], exact[0], exact[1], until - times[k]);
+      exact =
+          test::MassSpringDamperSolution(kMass, kDamping, kStiffness, forces[k], exact[0], exact[1], until - times[k]);
     }
     const auto simulated = diagram->GetSubsystemContext(*plant, simulator.get_context()).get_continuous_state();
     // RK4's error at 1 ms steps is of order h^4; a switch off by the 1e-10 s tolerance moves the
@@ -121,9 +122,12 @@ TEST(RecordedInputs, ReadsTheColumnsByNameWithTheirLines) {
 }
 
 TEST(RecordedInputs, NamesTheFileLineOfEachProblem) {
-  EXPECT_THAT([] { ParseRecordedInputs(kHeader + "\n0,1,1,1,1,0,0,0,0\n0.1,1,1,1,1,0,0,0,0\n\n0.1,1,1,1,1,0,0,0,0\n", "a.csv"); },
-              ThrowsMessage<std::runtime_error>(
-                  HasSubstr("a.csv:5: t = 0.1 s does not come after t = 0.1 s of line 3 (times must increase)")));
+  EXPECT_THAT(
+      [] {
+        ParseRecordedInputs(kHeader + "\n0,1,1,1,1,0,0,0,0\n0.1,1,1,1,1,0,0,0,0\n\n0.1,1,1,1,1,0,0,0,0\n", "a.csv");
+      },
+      ThrowsMessage<std::runtime_error>(
+          HasSubstr("a.csv:5: t = 0.1 s does not come after t = 0.1 s of line 3 (times must increase)")));
   EXPECT_THAT([] { ParseRecordedInputs(kHeader + "\n0,1,1,1,1,0,0,0,0\n600.5,1,1,1,1,0,0,0,0\n", "b.csv"); },
               ThrowsMessage<std::runtime_error>(HasSubstr("b.csv:3: t = 600.5 s is beyond the longest replay, 600 s")));
   EXPECT_THAT([] { ParseRecordedInputs(kHeader + "\n0,1,1,1,1,0,0,0,0\n", "c.csv"); },

@@ -5,10 +5,10 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "cdpr/blocks/cdpr_plant.h"
 #include "systems/analysis/linear_quadratic_regulator.h"
 #include "systems/analysis/linearize.h"
 #include "systems/analysis/simulator.h"
-#include "cdpr/blocks/cdpr_plant.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::cdpr {
@@ -29,7 +29,10 @@ class LqrTracking : public ::testing::Test {
   }
   Eigen::MatrixXd BrysonR() const {
     const double force = config_.robot.tension_max_n - config_.robot.tension_min_n;
-    return Eigen::Vector3d(force, force, force * config_.robot.platform_width_m / 2).cwiseInverse().cwiseAbs2().asDiagonal();
+    return Eigen::Vector3d(force, force, force * config_.robot.platform_width_m / 2)
+        .cwiseInverse()
+        .cwiseAbs2()
+        .asDiagonal();
   }
 
   CdprConfig config_;
@@ -81,7 +84,7 @@ TEST_F(LqrTracking, FastSamplingApproachesTheContinuousLqr) {
   const systems::LqrSolution continuous = systems::ContinuousLqr(linear.A, linear.B, BrysonQ(), BrysonR());
   const LqrTrackingController controller(model_, {}, 1e-5);
   EXPECT_LT((controller.gain() - continuous.K).norm(), 1e-2 * continuous.K.norm()) << controller.gain() << "\n"
-                                                                                      << continuous.K;
+                                                                                   << continuous.K;
 }
 
 // One control step with fixed inputs: the tensions produce w = M x_d'' + D x_d' - K e.

@@ -23,13 +23,13 @@ TEST(Observation, FollowsEquationSevenAndItsScaling) {
   CalcObservation(model, scaling, in, o);
   const PoseQuality q = model.CalcPoseQuality(in.measured_pose, in.realized_sliders);
   Eigen::VectorXd expected(kObservationSize);
-  expected << (0.53 - 0.43) / 0.43, (0.33 - 0.43) / 0.43, 0.02 / 0.1,  // pose
-      0.05 / 0.1, -0.02 / 0.1, 0.5 / 1.0,                            // velocity
-      0.005 / 0.01, -0.01 / 0.01, -0.02 / 0.1,                       // e_x = x_d - x_e
-      0.01 / 0.05, 0.01 / 0.05, -0.5 / 1.0,                          // its rate
-      q.kappa, q.lambda,                                             // at the measured pose
-      -1.0, 0.0, 1.0, -0.5,                                          // tensions over [0.5, 2] N
-      -1.0, 0.0, 1.0, -0.5;                                          // sliders over [0, 0.57] m
+  expected << (0.53 - 0.43) / 0.43, (0.33 - 0.43) / 0.43, 0.02 / 0.1,      // pose
+      0.05 / 0.1, -0.02 / 0.1, 0.5 / 1.0,                                  // velocity
+      0.005 / 0.01, -0.01 / 0.01, -0.02 / 0.1,                             // e_x = x_d - x_e
+      0.01 / 0.05, 0.01 / 0.05, -0.5 / 1.0,                                // its rate
+      q.kappa, q.lambda,                                                   // at the measured pose
+      -1.0, 0.0, 1.0, -0.5,                                                // tensions over [0.5, 2] N
+      -1.0, 0.0, 1.0, -0.5;                                                // sliders over [0, 0.57] m
   EXPECT_LT((o - expected).cwiseAbs().maxCoeff(), 1e-6) << o.transpose();  // the scaling is float-rounded
 }
 
@@ -37,8 +37,8 @@ TEST(Reward, EquationsEightToElevenByHand) {
   RewardWeights w{1.0, 0.5, 0.25, 0.2, 0.1};
   RewardScales s;  // 10 mm, 50 mm/s, 1.5 N, 0.57 m
   RewardInputs in;
-  in.position_error_m << 0.003, 0.004;       // 5 mm: 0.5 scaled
-  in.velocity_error_m_per_s << 0.0, 0.025;   // 0.5 scaled
+  in.position_error_m << 0.003, 0.004;           // 5 mm: 0.5 scaled
+  in.velocity_error_m_per_s << 0.0, 0.025;       // 0.5 scaled
   in.realized_tensions_n << 0.5, 0.5, 2.0, 0.5;  // (1.5 / 1.5)^2 = 1
   in.tension_min_n = 0.5;
   in.kappa = 0.6;

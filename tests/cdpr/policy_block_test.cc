@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "cdpr/closed_loop/closed_loop.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "cdpr/learning/cdpr_environment.h"
 #include "systems/analysis/simulator.h"
-#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/allocation_counter.h"
 #include "tests/test_utilities/default_config.h"
@@ -17,7 +17,8 @@ namespace {
 // shrunk so that its tensions stay near the middle of their range and the platform near the
 // reference for a while.
 learning::ActorPolicy TensionPolicy(const CdprConfig& config) {
-  learning::Mlp actor({kObservationSize, 16, 16, 4}, {learning::Activation::kRelu, learning::Activation::kRelu, learning::Activation::kTanh}, 42);
+  learning::Mlp actor({kObservationSize, 16, 16, 4},
+                      {learning::Activation::kRelu, learning::Activation::kRelu, learning::Activation::kTanh}, 42);
   actor.mutable_parameters() *= 0.3f;
   learning::ActionBounds bounds(Eigen::VectorXf::Constant(4, 0.5f), Eigen::VectorXf::Constant(4, 2.0f));
   learning::CheckpointMetadata metadata;
@@ -50,11 +51,13 @@ TEST(PolicyBlock, DeployedPolicyReproducesItsTrainingEnvironmentRollout) {
   const CdprConfig config = test::DefaultConfig();
   const CdprModel model(config.robot);
   const double period = config.simulation.control_period_s;
-  learning::Mlp actor({kObservationSize, 16, 16, 4}, {learning::Activation::kRelu, learning::Activation::kRelu, learning::Activation::kTanh}, 7);
+  learning::Mlp actor({kObservationSize, 16, 16, 4},
+                      {learning::Activation::kRelu, learning::Activation::kRelu, learning::Activation::kTanh}, 7);
   learning::CheckpointMetadata metadata;
   PolicyBlock::StoreScaling(MakeObservationScaling(config.robot, config.trajectory.peak_speed_m_per_s, {}), &metadata);
-  learning::ActorPolicy policy(std::move(actor), learning::ActionBounds(Eigen::VectorXf::Zero(4), Eigen::VectorXf::Constant(4, 0.57f)),
-                     metadata);
+  learning::ActorPolicy policy(std::move(actor),
+                               learning::ActionBounds(Eigen::VectorXf::Zero(4), Eigen::VectorXf::Constant(4, 0.57f)),
+                               metadata);
   // The rollout in the training environment of dA_ls.
   CdprEnvironmentSpec spec;
   spec.agent = Agent::kSlider;
@@ -79,8 +82,8 @@ TEST(PolicyBlock, DeployedPolicyReproducesItsTrainingEnvironmentRollout) {
   // integrator at the same instants (a log's publish events in one run only, or one long AdvanceTo,
   // would make bit equality rest on how event times happen to coincide).
   ControllerBlocks blocks;
-  blocks.slider = std::make_unique<PolicyBlock>(policy, model, std::vector<PolicyBlock::ActionOutput>{{"slider_command", 0, 4}},
-                                                period);
+  blocks.slider = std::make_unique<PolicyBlock>(
+      policy, model, std::vector<PolicyBlock::ActionOutput>{{"slider_command", 0, 4}}, period);
   blocks.tension = std::make_unique<ComputedTorqueController>(model, config.controller, period);
   ClosedLoopOptions options;
   options.log = false;

@@ -1,9 +1,9 @@
 #include "cdpr/blocks/slider_clamp.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "systems/analysis/simulator.h"
 

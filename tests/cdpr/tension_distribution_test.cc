@@ -1,8 +1,8 @@
 #include "cdpr/controllers/tension_distribution.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "tests/test_utilities/default_config.h"
 
@@ -69,9 +69,8 @@ TEST(TensionDistribution, MatchesBruteForceOnRandomWrenchesAndPoses) {
 
 TEST(TensionDistribution, HoldsThePlatformAtTheCentreWithMinimumTensions) {
   const CdprModel model(test::DefaultConfig().robot);
-  const TensionSolution solution =
-      TensionDistribution(model).Solve(model.CalcPullingMap({0.43, 0.43, 0.0}, Eigen::Vector4d::Zero()),
-                                       Eigen::Vector3d::Zero());
+  const TensionSolution solution = TensionDistribution(model).Solve(
+      model.CalcPullingMap({0.43, 0.43, 0.0}, Eigen::Vector4d::Zero()), Eigen::Vector3d::Zero());
   ASSERT_TRUE(solution.feasible);
   EXPECT_NEAR(solution.tensions_n.minCoeff(), model.parameters().tension_min_n, 1e-12);
   // The default robot: balanced tensions near the centre are 0.5-0.9 N.

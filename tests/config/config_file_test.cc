@@ -1,13 +1,12 @@
 #include "systems/config/config_file.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 namespace rcdpr::systems {
 namespace {
@@ -32,8 +31,7 @@ TEST(ConfigFile, DuplicateFieldsNameThePathAndBothLines) {
             "c.yaml:4: duplicate field 'robot.mass_kg' (first at line 2, again at line 4)");
   EXPECT_EQ(ErrorOf("robot:\n  mass_kg: 0.1\nnoise: {}\nrobot:\n  mass_kg: 5.0\n"),
             "c.yaml:4: duplicate section 'robot' (first at line 1, again at line 4)");
-  const std::string nested =
-      "learning:\n  agents:\n    tau:\n      td3: {discount: 0.9,\n            discount: 0.5}\n";
+  const std::string nested = "learning:\n  agents:\n    tau:\n      td3: {discount: 0.9,\n            discount: 0.5}\n";
   EXPECT_EQ(ErrorOf(nested),
             "c.yaml:5: duplicate field 'learning.agents.tau.td3.discount' (first at line 4, again at line 5)");
   EXPECT_EQ(ErrorOf("robot:\n  cables:\n    - {a: 1}\n    - {a: 2,\n       a: 3}\n"),
@@ -53,10 +51,11 @@ TEST(ConfigFile, RejectsASecondDocumentAndKeysThatAreNotNames) {
 }
 
 TEST(ConfigFile, IntegersAreDecimalAndInRange) {
-  for (const char* text : {"4294967297", "2147483649", "-2147483649", "99999999999999999999", "1e3", "3.5", "-0",
-                           "007", "+5", "0x10", "1_000", "five", "''", "[1]", "{a: 1}", "101", "-1"}) {
+  for (const char* text : {"4294967297", "2147483649", "-2147483649", "99999999999999999999", "1e3", "3.5", "-0", "007",
+                           "+5", "0x10", "1_000", "five", "''", "[1]", "{a: 1}", "101", "-1"}) {
     EXPECT_THAT(ErrorOf(std::string("s:\n  n: ") + text + "\n", "n", 0, 100),
-                HasSubstr("c.yaml:2: field 's.n': expected an integer in [0, 100], got ")) << text;
+                HasSubstr("c.yaml:2: field 's.n': expected an integer in [0, 100], got "))
+        << text;
   }
   EXPECT_THAT(ErrorOf("s:\n  n: 4294967297\n", "n", 0, 100), HasSubstr("got '4294967297'"));
   EXPECT_THAT(ErrorOf("s:\n  n: [1]\n", "n", 0, 100), HasSubstr("got a list"));
@@ -86,16 +85,17 @@ TEST_F(ConfigFileLoad, NamesThePathAndWhyItCannotBeRead) {
               ThrowsMessage<ConfigError>(
                   HasSubstr(directory_.string() + ": cannot read the configuration file: it is a directory")));
   EXPECT_THAT([] { ConfigFile::Load("/nonexistent/robot.yaml"); },
-              ThrowsMessage<ConfigError>(
-                  HasSubstr("/nonexistent/robot.yaml: cannot open the configuration file (No such file or directory)")));
+              ThrowsMessage<ConfigError>(HasSubstr(
+                  "/nonexistent/robot.yaml: cannot open the configuration file (No such file or directory)")));
   // Opens, but every read fails (also for root, who may open anything).
-  EXPECT_THAT([] { ConfigFile::Load("/proc/self/mem"); },
-              ThrowsMessage<ConfigError>(
-                  HasSubstr("/proc/self/mem: cannot read the configuration file (Input/output error)")));
+  EXPECT_THAT(
+      [] { ConfigFile::Load("/proc/self/mem"); },
+      ThrowsMessage<ConfigError>(HasSubstr("/proc/self/mem: cannot read the configuration file (Input/output error)")));
   const std::string large = (directory_ / "large.yaml").string();
   std::ofstream(large) << "a: '" << std::string(1 << 20, 'x') << "'\n";
-  EXPECT_THAT([&] { ConfigFile::Load(large); },
-              ThrowsMessage<ConfigError>(HasSubstr(large + ": cannot read the configuration file: it is larger than 1 MiB")));
+  EXPECT_THAT(
+      [&] { ConfigFile::Load(large); },
+      ThrowsMessage<ConfigError>(HasSubstr(large + ": cannot read the configuration file: it is larger than 1 MiB")));
   const std::string duplicate = (directory_ / "duplicate.yaml").string();
   std::ofstream(duplicate) << "robot:\n  mass_kg: 0.1\n  mass_kg: 5.0\n";
   EXPECT_THAT([&] { ConfigFile::Load(duplicate); },

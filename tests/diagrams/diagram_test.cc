@@ -12,11 +12,11 @@
 namespace rcdpr::diagrams {
 namespace {
 
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using systems::Adder;
 using systems::Gain;
 using test::CountingPassThrough;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // inner: y = 2 * counting(u) (counting adds time), exported as input "u", output "y".
 std::unique_ptr<Diagram> MakeInner(CountingPassThrough** counting) {
@@ -108,7 +108,8 @@ TEST(Diagram, RefusesToFixAConnectedOrExportedSubsystemInput) {
   auto context = outer.diagram->CreateDefaultContext();
   systems::Context& counting_context = outer.diagram->GetMutableSubsystemContext(*outer.counting, context.get());
   EXPECT_THAT([&] { outer.counting->get_input_port(0).FixValue(&counting_context, Eigen::Vector2d::Zero()); },
-              ThrowsMessage<std::logic_error>(HasSubstr("it is exported as input port 'u' of system 'inner'; fix that port instead")));
+              ThrowsMessage<std::logic_error>(
+                  HasSubstr("it is exported as input port 'u' of system 'inner'; fix that port instead")));
   const auto& adder = outer.diagram->GetSubsystemByName("adder");
   systems::Context& adder_context = outer.diagram->GetMutableSubsystemContext(adder, context.get());
   EXPECT_THAT([&] { adder.get_input_port(0).FixValue(&adder_context, Eigen::Vector2d::Zero()); },

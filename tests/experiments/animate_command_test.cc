@@ -1,14 +1,14 @@
 #include "experiments/commands/animate_command.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/commands/experiment_main.h"
 #include "experiments/controllers/built_in_controllers.h"
 #include "experiments/reporting/closed_loop_log.h"
-#include "experiments/commands/experiment_main.h"
 #include "tests/test_utilities/synthetic_closed_loop_log.h"
 
 namespace rcdpr::experiments {

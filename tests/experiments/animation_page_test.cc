@@ -1,10 +1,10 @@
 #include "experiments/animation/animation_page.h"
 
-#include <charconv>
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
 
 #include "cdpr/closed_loop/closed_loop.h"
 #include "tests/experiments/experiment_fixtures.h"
@@ -62,8 +62,8 @@ TEST(AnimationPage, EmbedsTheLogsExactly) {
       const std::vector<double> values = ArrayAfter(data, column, from);
       ASSERT_EQ(static_cast<int>(values.size()), log->num_samples()) << column;
       for (int k = 0; k < log->num_samples(); ++k) {
-        const double expected = column == "time" ? log->sample_times()[k]
-                                                 : log->data()(cdpr::ClosedLoop::LogRow(column), k);
+        const double expected =
+            column == "time" ? log->sample_times()[k] : log->data()(cdpr::ClosedLoop::LogRow(column), k);
         ASSERT_EQ(values[k], expected) << column << " at sample " << k;
       }
     }
@@ -126,7 +126,7 @@ TEST(AnimationPage, IsSelfContained) {
   EXPECT_THAT(html, Not(HasSubstr("@RCDPR_")));
   EXPECT_THAT(html, HasSubstr("<title>a &lt;title&gt; &amp; &quot;more&quot;</title>"));
   EXPECT_THAT(html, HasSubstr("'use strict';"));
-  EXPECT_THAT(html, HasSubstr("function DrawRun("));        // animation_frame_view.js
+  EXPECT_THAT(html, HasSubstr("function DrawRun("));         // animation_frame_view.js
   EXPECT_THAT(html, HasSubstr("function BuildTimelines("));  // animation_timelines.js
   EXPECT_THAT(html, HasSubstr("function Probe("));           // animation_page.js
   EXPECT_THAT(html, HasSubstr("figure.view {"));

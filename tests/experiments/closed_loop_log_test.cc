@@ -1,9 +1,9 @@
 #include "experiments/reporting/closed_loop_log.h"
 
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "systems/io/csv_file.h"
 #include "tests/experiments/experiment_fixtures.h"
@@ -65,9 +65,9 @@ TEST(ClosedLoopLog, NamesTheFileAndLineOfMalformedLogs) {
               ThrowsMessage<std::runtime_error>(HasSubstr("closed_loop_log_empty.csv: no header and data rows")));
   const std::string first_row = rows.substr(0, rows.find('\n') + 1);
   EXPECT_THAT([&] { ReadLog(WriteText("repeated", header + "\n" + rows + "\n" + first_row)); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(
-                  "closed_loop_log_repeated.csv:8: time 0 s does not come after 0.04 s of line 6 "
-                  "(times must increase)")));
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("closed_loop_log_repeated.csv:8: time 0 s does not come after 0.04 s of line 6 "
+                            "(times must increase)")));
   EXPECT_THAT([&] { ReadLog(WriteText("blank", "")); },
               ThrowsMessage<std::runtime_error>(HasSubstr("closed_loop_log_blank.csv: no header and data rows")));
   EXPECT_THAT([&] { ReadLog(::testing::TempDir() + "closed_loop_log_nowhere.csv"); },
@@ -97,9 +97,9 @@ TEST(ClosedLoopLog, RejectsALogOfAnotherRobot) {
   const std::string tension_path = ::testing::TempDir() + "closed_loop_log_strong_tension.csv";
   WriteClosedLoopLog(tension_path, strong_tension);
   EXPECT_THAT([&] { ReadLog(tension_path); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(
-                  "closed_loop_log_strong_tension.csv:3: column 'tau2': 2.5 N is outside the tension limits "
-                  "[0.5, 2] N")));
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("closed_loop_log_strong_tension.csv:3: column 'tau2': 2.5 N is outside the tension limits "
+                            "[0.5, 2] N")));
 }
 
 }  // namespace

@@ -104,10 +104,16 @@ TEST(CommandLine, CollectsOperandsWhereTheCommandTakesThem) {
   EXPECT_EQ(line.Get("out"), "v.html");
   EXPECT_THAT(make().Usage(), HasSubstr("usage: rcdpr view LOG.csv [LOG.csv ...] --out FILE"));
   EXPECT_THAT(make().Usage(), HasSubstr("operands:\n  LOG.csv ...                  closed-loop logs\n\nflags:"));
-  EXPECT_THAT([&] { make().Parse({"--out", "v.html"}); },
-              ThrowsMessage<UsageError>(HasSubstr("rcdpr view: needs at least 1 LOG.csv (got 0)")));
-  EXPECT_THAT([] { Make().Parse({"--out", "x", "a.csv"}); },
-              ThrowsMessage<UsageError>(HasSubstr("rcdpr demo: unexpected argument 'a.csv'")));
+  EXPECT_THAT(
+      [&] {
+        make().Parse({"--out", "v.html"});
+      },
+      ThrowsMessage<UsageError>(HasSubstr("rcdpr view: needs at least 1 LOG.csv (got 0)")));
+  EXPECT_THAT(
+      [] {
+        Make().Parse({"--out", "x", "a.csv"});
+      },
+      ThrowsMessage<UsageError>(HasSubstr("rcdpr demo: unexpected argument 'a.csv'")));
 }
 
 }  // namespace

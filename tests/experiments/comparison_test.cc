@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "experiments/controllers/built_in_controllers.h"
 #include "experiments/comparison/comparison_report.h"
+#include "experiments/controllers/built_in_controllers.h"
 #include "experiments/controllers/controller_resources.h"
 #include "tests/experiments/experiment_fixtures.h"
 

@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "experiments/controllers/built_in_controllers.h"
 #include "experiments/commands/command_line.h"
+#include "experiments/controllers/built_in_controllers.h"
 
 namespace rcdpr::experiments {
 namespace {

@@ -1,12 +1,12 @@
 #include "experiments/config/learning_config.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "tests/test_utilities/default_config.h"
 
@@ -38,9 +38,9 @@ TEST(LearningConfig, ResolvesTableIThenTheCommonThenTheAgentOverrides) {
   const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
   const Td3Config& tau = config.agents.at(Agent::kTau).td3;
   const learning::OffPolicyConfig& tau_loop = config.agents.at(Agent::kTau).loop;
-  EXPECT_EQ(tau_loop.episodes, 500);                 // Table I
-  EXPECT_EQ(tau_loop.batch_size, 512);               // Table I
-  EXPECT_EQ(tau_loop.warmup_steps, 500);             // learning.td3
+  EXPECT_EQ(tau_loop.episodes, 500);                // Table I
+  EXPECT_EQ(tau_loop.batch_size, 512);              // Table I
+  EXPECT_EQ(tau_loop.warmup_steps, 500);            // learning.td3
   EXPECT_DOUBLE_EQ(tau.actor_learning_rate, 1e-4);  // learning.agents.tau.td3
   EXPECT_DOUBLE_EQ(tau.discount, 0.9);
   EXPECT_EQ(tau_loop.evaluation_seeds.size(), 10u);
@@ -81,12 +81,12 @@ TEST(LearningConfig, TheTensionAgentOnThePriorsTakesItsOwnOverridesOnTop) {
   const AgentTrainingConfig& on_priors = config.For(Agent::kTension, true);
   EXPECT_DOUBLE_EQ(on_slider_policy.td3.actor_learning_rate, 1e-4);  // learning.agents.tension.td3
   EXPECT_EQ(on_slider_policy.loop.updates_per_step, 2);
-  EXPECT_EQ(on_slider_policy.loop.episodes, 1500);  // learning.agents.tension.td3 (Table I: 1000)
+  EXPECT_EQ(on_slider_policy.loop.episodes, 1500);            // learning.agents.tension.td3 (Table I: 1000)
   EXPECT_DOUBLE_EQ(on_priors.td3.actor_learning_rate, 2e-4);  // on_priors.td3
   EXPECT_EQ(on_priors.loop.episodes, 2000);
   EXPECT_EQ(on_priors.loop.updates_per_step, 2);  // from learning.agents.tension.td3, beneath
-  EXPECT_EQ(on_priors.loop.batch_size, 2048);  // Table I, shared
-  EXPECT_EQ(on_priors.loop.warmup_steps, 500);  // learning.td3, shared
+  EXPECT_EQ(on_priors.loop.batch_size, 2048);     // Table I, shared
+  EXPECT_EQ(on_priors.loop.warmup_steps, 500);    // learning.td3, shared
   EXPECT_DOUBLE_EQ(on_priors.weights.w2, on_slider_policy.weights.w2);
   EXPECT_EQ(on_priors.loop.evaluation_seeds, on_slider_policy.loop.evaluation_seeds);
   // Other agents ignore the flag.
@@ -116,10 +116,10 @@ TEST(LearningConfig, AnAgentOrPi3sSettingMayHaveAPoseTermOfItsOwn) {
   // pi3's tension agent has its own, tighter one.
   EXPECT_DOUBLE_EQ(shipped.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.03);
   EXPECT_DOUBLE_EQ(shipped.For(Agent::kTension, true).pose_error.angular_velocity_error_rad_per_s, 0.15);
-  const LearningConfig tighter = ReadLearningConfig(systems::ConfigFile::Parse(
-      WithOnPriors("      on_priors:\n        pose_error: {orientation_scale_rad: 0.02, "
-                   "angular_velocity_scale_rad_per_s: 0.1}\n"),
-      "pi3.yaml"));
+  const LearningConfig tighter = ReadLearningConfig(
+      systems::ConfigFile::Parse(WithOnPriors("      on_priors:\n        pose_error: {orientation_scale_rad: 0.02, "
+                                              "angular_velocity_scale_rad_per_s: 0.1}\n"),
+                                 "pi3.yaml"));
   EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.orientation_error_rad, 0.02);
   EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, true).pose_error.angular_velocity_error_rad_per_s, 0.1);
   EXPECT_DOUBLE_EQ(tighter.For(Agent::kTension, false).pose_error.orientation_error_rad, 0.05);  // pi4's
@@ -178,14 +178,17 @@ std::string Edited(const std::string& from, const std::string& to) {
 }
 
 TEST(LearningConfig, IntegerFieldsAreRangeChecked) {
-  EXPECT_THAT(ErrorOf(Edited("evaluation_trajectories: 10", "evaluation_trajectories: 1e3")),
-              testing::HasSubstr("field 'learning.evaluation_trajectories': expected an integer in [1, 1000], got '1e3'"));
+  EXPECT_THAT(
+      ErrorOf(Edited("evaluation_trajectories: 10", "evaluation_trajectories: 1e3")),
+      testing::HasSubstr("field 'learning.evaluation_trajectories': expected an integer in [1, 1000], got '1e3'"));
   EXPECT_THAT(ErrorOf(Edited("evaluation_trajectories: 10", "evaluation_trajectories: 4294967297")),
               testing::HasSubstr("expected an integer in [1, 1000], got '4294967297'"));
-  EXPECT_THAT(ErrorOf(Edited("first_evaluation_seed: 1000000", "first_evaluation_seed: -0")),
-              testing::HasSubstr("field 'learning.first_evaluation_seed': expected an integer in [0, 2147483647], got '-0'"));
-  EXPECT_THAT(ErrorOf(Edited("checkpoint_every_episodes: 50", "checkpoint_every_episodes: 3.5")),
-              testing::HasSubstr("field 'learning.checkpoint_every_episodes': expected an integer in [1, 1000000], got '3.5'"));
+  EXPECT_THAT(
+      ErrorOf(Edited("first_evaluation_seed: 1000000", "first_evaluation_seed: -0")),
+      testing::HasSubstr("field 'learning.first_evaluation_seed': expected an integer in [0, 2147483647], got '-0'"));
+  EXPECT_THAT(
+      ErrorOf(Edited("checkpoint_every_episodes: 50", "checkpoint_every_episodes: 3.5")),
+      testing::HasSubstr("field 'learning.checkpoint_every_episodes': expected an integer in [1, 1000000], got '3.5'"));
   EXPECT_THAT(ErrorOf(Edited("warmup_steps: 500", "warmup_steps: 1e3")),
               testing::HasSubstr("field 'learning.td3.warmup_steps'"));
   EXPECT_THAT(ErrorOf(Edited("td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}",
@@ -197,10 +200,12 @@ TEST(LearningConfig, IntegerFieldsAreRangeChecked) {
 TEST(LearningConfig, DuplicateTd3OverridesNameBothLines) {
   const std::string from = "td3: {actor_learning_rate: 0.0001, discount: 0.9, updates_per_step: 2}";
   const std::string text = Edited(from, "td3: {actor_learning_rate: 0.0001, discount: 0.9, discount: 0.5}");
-  const std::string line = std::to_string(
-      1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("discount: 0.5")), '\n'));
-  EXPECT_THAT(ErrorOf(text), testing::HasSubstr("bad.yaml:" + line + ": duplicate field 'learning.agents.tau.td3.discount' "
-                                                "(first at line " + line + ", again at line " + line + ")"));
+  const std::string line =
+      std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("discount: 0.5")), '\n'));
+  EXPECT_THAT(ErrorOf(text), testing::HasSubstr("bad.yaml:" + line +
+                                                ": duplicate field 'learning.agents.tau.td3.discount' "
+                                                "(first at line " +
+                                                line + ", again at line " + line + ")"));
 }
 
 }  // namespace

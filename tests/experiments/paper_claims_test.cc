@@ -1,12 +1,12 @@
 #include "experiments/comparison/paper_claims.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "cdpr/closed_loop/episode_metrics.h"
 #include "experiments/comparison/comparison_report.h"

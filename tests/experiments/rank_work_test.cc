@@ -1,12 +1,13 @@
 // RunWorkOnRanks and RunJobsOnRanks against a scripted group: this process is one rank, and what
 // the other ranks send to rank 0 is given (the real MPI runs are the mpirun tests of tests/tool).
-#include <cstring>
+#include "experiments/parallel/rank_work.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "experiments/parallel/rank_jobs.h"
-#include "experiments/parallel/rank_work.h"
 
 namespace rcdpr::experiments {
 namespace {
@@ -65,8 +66,8 @@ TEST(RankWork, RankZeroReceivesEveryRanksRecordsInRankOrder) {
         emit(std::string("a\0b", 3));
       },
       [&](int rank, const std::string& record) { received.emplace_back(rank, record); });
-  EXPECT_THAT(received, ElementsAre(Pair(0, "a1"), Pair(0, std::string("a\0b", 3)), Pair(1, "b1"), Pair(1, ""),
-                                    Pair(2, "c1")));
+  EXPECT_THAT(received,
+              ElementsAre(Pair(0, "a1"), Pair(0, std::string("a\0b", 3)), Pair(1, "b1"), Pair(1, ""), Pair(2, "c1")));
 }
 
 TEST(RankWork, AFailingRankStillTakesPartAndRankZeroNamesIt) {
@@ -74,16 +75,20 @@ TEST(RankWork, AFailingRankStillTakesPartAndRankZeroNamesIt) {
   std::vector<std::string> received;
   EXPECT_THAT(
       [&] {
-        RunWorkOnRanks(root, [](int, const EmitRecord& emit) { emit("a1"); },
-                       [&](int, const std::string& record) { received.push_back(record); });
+        RunWorkOnRanks(
+            root, [](int, const EmitRecord& emit) { emit("a1"); },
+            [&](int, const std::string& record) { received.push_back(record); });
       },
       ThrowsMessage<std::runtime_error>("rank 2: reference 7 diverged"));
   EXPECT_THAT(received, ElementsAre("a1", "b1", "c1"));  // what came before the failure
   // The failing rank sent its message (the collective completed) and throws too.
   ScriptedGroup rank1(1, 2);
-  EXPECT_THAT([&] { RunWorkOnRanks(rank1, [](int, const EmitRecord&) { throw std::runtime_error("no"); },
-                                   [](int, const std::string&) {}); },
-              ThrowsMessage<std::runtime_error>("rank 1: no"));
+  EXPECT_THAT(
+      [&] {
+        RunWorkOnRanks(
+            rank1, [](int, const EmitRecord&) { throw std::runtime_error("no"); }, [](int, const std::string&) {});
+      },
+      ThrowsMessage<std::runtime_error>("rank 1: no"));
   EXPECT_EQ(rank1.sent().size(), 1u);
 }
 
@@ -91,8 +96,12 @@ TEST(RankWork, ACutMessageIsAnError) {
   std::string cut = Message({"record"});
   cut.pop_back();
   ScriptedGroup root(0, 2, {cut});
-  EXPECT_THAT([&] { RunWorkOnRanks(root, [](int, const EmitRecord&) {}, [](int, const std::string&) {}); },
-              ThrowsMessage<std::runtime_error>("rank 1 sent a cut frame"));
+  EXPECT_THAT(
+      [&] {
+        RunWorkOnRanks(
+            root, [](int, const EmitRecord&) {}, [](int, const std::string&) {});
+      },
+      ThrowsMessage<std::runtime_error>("rank 1 sent a cut frame"));
 }
 
 TEST(RankJobs, DependentJobsShareARankAndGroupsGoRoundRobin) {
@@ -111,7 +120,9 @@ TEST(RankJobs, EachRankRunsItsOwnJobsAndRankZeroCountsEveryFailure) {
   std::vector<std::pair<int, bool>> ended;
   const auto done = [&](int job, bool succeeded, double) { ended.emplace_back(job, succeeded); };
   ScriptedGroup root(0, 2, {count(2)});
-  EXPECT_EQ(RunJobsOnRanks(root, after, [](int job) { return job == 3 ? 1 : 0; }, done), 3);
+  EXPECT_EQ(RunJobsOnRanks(
+                root, after, [](int job) { return job == 3 ? 1 : 0; }, done),
+            3);
   EXPECT_THAT(ended, ElementsAre(Pair(0, true), Pair(3, false)));
   // Rank 1: job 1 throws, so job 2, which waits for it, fails without running.
   ended.clear();

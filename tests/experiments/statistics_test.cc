@@ -1,8 +1,8 @@
 #include "experiments/reporting/statistics.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace rcdpr::experiments {
 namespace {

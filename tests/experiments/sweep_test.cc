@@ -1,13 +1,13 @@
 #include "experiments/training/sweep.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "experiments/parallel/job_processes.h"
 #include "experiments/training/sweep_eta.h"
@@ -41,8 +41,8 @@ TEST(Sweep, RejectsWhatItCannotTrain) {
   std::filesystem::remove_all(spec.out_dir);
   spec.trainings = {"tau", "pi3"};
   EXPECT_THAT([&] { PlanSweep(spec); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
-                                             "no training 'pi3' (known: tau, end-to-end, slider, tension-priors, "
-                                             "tension-slider)")));
+                                            "no training 'pi3' (known: tau, end-to-end, slider, tension-priors, "
+                                            "tension-slider)")));
   spec.trainings = {"tension-slider"};
   EXPECT_THAT([&] { PlanSweep(spec); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("tension-slider trains on the seed's slider agent")));
@@ -101,7 +101,9 @@ TEST(JobProcesses, RunsJobsAfterWhatTheyNeedAndSkipsThoseWhoseNeedsFailed) {
   EXPECT_LT(position(1), position(2));
   EXPECT_FALSE(ended[position(2)].second);
   // A job that throws fails without taking the parent down.
-  EXPECT_EQ(RunJobsInProcesses(1, 1, {{}}, [](int) -> int { throw std::runtime_error("no"); }, [](int, bool, double) {}), 1);
+  EXPECT_EQ(RunJobsInProcesses(
+                1, 1, {{}}, [](int) -> int { throw std::runtime_error("no"); }, [](int, bool, double) {}),
+            1);
 }
 
 }  // namespace

@@ -17,10 +17,10 @@ TEST(TableI, ThePapersRowsOnTheReferenceDefaults) {
     int buffer;
     int batch;
   };
-  for (const Expected& row : {Expected{Agent::kTau, 500, 1e-3, 1e-3, 10000, 512},
-                              Expected{Agent::kEndToEnd, 5000, 1e-3, 1e-3, 100000, 2048},
-                              Expected{Agent::kSlider, 500, 1e-3, 1e-5, 50000, 1024},
-                              Expected{Agent::kTension, 1000, 1e-3, 1e-5, 50000, 2048}}) {
+  for (const Expected& row :
+       {Expected{Agent::kTau, 500, 1e-3, 1e-3, 10000, 512}, Expected{Agent::kEndToEnd, 5000, 1e-3, 1e-3, 100000, 2048},
+        Expected{Agent::kSlider, 500, 1e-3, 1e-5, 50000, 1024},
+        Expected{Agent::kTension, 1000, 1e-3, 1e-5, 50000, 2048}}) {
     SCOPED_TRACE(cdpr::AgentName(row.agent));
     learning::Td3Config td3;
     learning::OffPolicyConfig loop;

@@ -33,8 +33,8 @@ TEST(TrainedActors, AFolderOfTrainingSeedsGivesItsLowestSeed) {
   const std::string shipped = test::ShippedPolicies();  // seed-0, seed-1, ...
   const TrainedActors actors = TrainedActors::Load(shipped, {&registry.Get("pi1")}, test::ShippedExperimentConfig());
   EXPECT_EQ(actors.directory(), shipped + "/seed-0");
-  const TrainedActors direct = TrainedActors::Load(shipped + "/xy-only", {&registry.Get("pi1")},
-                                                   test::ShippedExperimentConfig());
+  const TrainedActors direct =
+      TrainedActors::Load(shipped + "/xy-only", {&registry.Get("pi1")}, test::ShippedExperimentConfig());
   EXPECT_EQ(direct.directory(), shipped + "/xy-only");
   // Two trainings: the actors differ.
   learning::ActorPolicy seed_0 = actors.Get("tau.policy");

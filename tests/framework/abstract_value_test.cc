@@ -1,8 +1,8 @@
-#include <string>
-#include <vector>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
@@ -99,8 +99,9 @@ TEST(AbstractPorts, CarryAValueFromOutputToInputAndCacheIt) {
 TEST(AbstractPorts, FixedAbstractInputsInvalidateWhatReadsThem) {
   MessageReader reader;
   auto context = reader.CreateDefaultContext();
-  EXPECT_THAT([&] { reader.get_output_port(0).Eval(*context); },
-              ThrowsMessage<std::logic_error>(HasSubstr("input port 'message' of system 'reader' is neither connected")));
+  EXPECT_THAT(
+      [&] { reader.get_output_port(0).Eval(*context); },
+      ThrowsMessage<std::logic_error>(HasSubstr("input port 'message' of system 'reader' is neither connected")));
   reader.get_input_port(0).FixAbstractValue(context.get(), Value<Message>(Message{"abc", {4}}));
   EXPECT_EQ(reader.get_output_port(0).Eval(*context)[0], 7.0);
   reader.get_input_port(0).FixAbstractValue(context.get(), Value<Message>(Message{"", {}}));
@@ -134,15 +135,14 @@ TEST(AbstractPorts, BuildNamesBothPortsAndBothTypesOfAMismatch) {
   builder.Connect(source->get_output_port(0), mixed->get_input_port(1));
   builder.Connect(source->get_output_port(0), mixed->get_input_port(0));
   builder.Connect(reader->get_output_port(0), reader->get_input_port(0));
-  EXPECT_THAT(
-      [&] { builder.Build(); },
-      ThrowsMessage<std::logic_error>(AllOf(
-          HasSubstr("mismatched types connecting output port 'message' of system 'source' (an abstract "
-                    "rcdpr::systems::(anonymous namespace)::Message) to input port 'd' of system 'mixed' (an "
-                    "abstract double)"),
-          HasSubstr("to input port 'u' of system 'mixed' (a vector of size 1)"),
-          HasSubstr("output port 'length' of system 'reader' (a vector of size 1) to input port 'message' of "
-                    "system 'reader' (an abstract"))));
+  EXPECT_THAT([&] { builder.Build(); },
+              ThrowsMessage<std::logic_error>(AllOf(
+                  HasSubstr("mismatched types connecting output port 'message' of system 'source' (an abstract "
+                            "rcdpr::systems::(anonymous namespace)::Message) to input port 'd' of system 'mixed' (an "
+                            "abstract double)"),
+                  HasSubstr("to input port 'u' of system 'mixed' (a vector of size 1)"),
+                  HasSubstr("output port 'length' of system 'reader' (a vector of size 1) to input port 'message' of "
+                            "system 'reader' (an abstract"))));
 }
 
 TEST(AbstractPorts, OneExportedInputMayNotFeedTwoTypes) {
@@ -187,8 +187,9 @@ TEST(AbstractParametersAndState, CloneCopiesThemAndScratch) {
   source.SetDefaultContext(context.get());
   EXPECT_EQ(context->get_abstract_parameter<std::string>(0), "hello");
   EXPECT_EQ(source.get_output_port(0).Eval<Message>(*context).numbers, (std::vector<int>{1, 2}));
-  EXPECT_THAT([&] { context->get_abstract_parameter<std::string>(1); },
-              ThrowsMessage<std::out_of_range>(HasSubstr("system 'source' has 1 abstract parameters, asked for index 1")));
+  EXPECT_THAT(
+      [&] { context->get_abstract_parameter<std::string>(1); },
+      ThrowsMessage<std::out_of_range>(HasSubstr("system 'source' has 1 abstract parameters, asked for index 1")));
 }
 
 // A counter in abstract state, advanced every 0.1 s up to `limit` and then held; output "count"

@@ -91,9 +91,9 @@ TEST(Context, InputChangesInvalidateFeedthroughOutputs) {
 TEST(Context, UnfixedInputThrowsNamingThePort) {
   test::CountingPassThrough system(2);
   auto context = system.CreateDefaultContext();
-  EXPECT_THAT([&] { system.get_output_port(0).Eval(*context); },
-              ThrowsMessage<std::logic_error>(
-                  HasSubstr("input port 'u' of system 'counting' is neither connected nor fixed")));
+  EXPECT_THAT(
+      [&] { system.get_output_port(0).Eval(*context); },
+      ThrowsMessage<std::logic_error>(HasSubstr("input port 'u' of system 'counting' is neither connected nor fixed")));
 }
 
 TEST(Context, RejectsWrongSizesAndIndices) {
@@ -109,9 +109,9 @@ TEST(Context, RejectsWrongSizesAndIndices) {
   EXPECT_THAT([&] { context->get_abstract_state<double>(0); },
               ThrowsMessage<std::logic_error>(HasSubstr(", not a double")));
   test::CountingPassThrough other(2);
-  EXPECT_THAT([&] { other.get_input_port(0).FixValue(context.get(), Eigen::Vector2d::Zero()); },
-              ThrowsMessage<std::logic_error>(
-                  HasSubstr("system 'counting' was given a context of system 'everything'")));
+  EXPECT_THAT(
+      [&] { other.get_input_port(0).FixValue(context.get(), Eigen::Vector2d::Zero()); },
+      ThrowsMessage<std::logic_error>(HasSubstr("system 'counting' was given a context of system 'everything'")));
 }
 
 TEST(Context, SetDefaultContextRestoresEverythingButFixedInputs) {

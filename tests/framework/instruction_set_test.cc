@@ -1,9 +1,9 @@
 #include "systems/framework/instruction_set.h"
 
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace rcdpr::systems {
 namespace {

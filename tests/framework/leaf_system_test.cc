@@ -35,16 +35,12 @@ class BadDeclarations final : public LeafSystem {
         DeclareVectorInputPort("u", 1);
         DeclareVectorInputPort("u", 2);
         break;
-      case Mistake::kZeroPeriod:
-        DeclarePeriodicDiscreteUpdate(0.0, 0.0, group, noop);
-        break;
+      case Mistake::kZeroPeriod: DeclarePeriodicDiscreteUpdate(0.0, 0.0, group, noop); break;
       case Mistake::kTwoUpdatesOnOneGroup:
         DeclarePeriodicDiscreteUpdate(0.1, 0.0, group, noop);
         DeclarePeriodicDiscreteUpdate(0.2, 0.0, group, noop);
         break;
-      case Mistake::kNoDerivatives:
-        DeclareContinuousState(1);
-        break;
+      case Mistake::kNoDerivatives: DeclareContinuousState(1); break;
     }
   }
 };

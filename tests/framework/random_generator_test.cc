@@ -1,11 +1,11 @@
 #include "systems/framework/random_generator.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 namespace rcdpr::systems {
 namespace {
@@ -109,7 +109,8 @@ TEST(RandomGenerator, DistributionsHaveTheirMoments) {
   EXPECT_NEAR(sum_squares / kSamples, 1.0, 0.016);
   EXPECT_NEAR(uniform_sum / kSamples, 0.5, 0.004);
   for (int count : counts) EXPECT_NEAR(count, kSamples / 10, 700);
-  EXPECT_THAT([&] { generator.UniformIndex(0); }, ThrowsMessage<std::invalid_argument>(HasSubstr("n must be positive")));
+  EXPECT_THAT([&] { generator.UniformIndex(0); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("n must be positive")));
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // One const System simulated in many Contexts at once, from different threads.
+#include <gtest/gtest.h>
+
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"

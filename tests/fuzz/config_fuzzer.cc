@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "experiments/config/learning_config.h"
 #include "cdpr/config/cdpr_config.h"
+#include "experiments/config/learning_config.h"
 #include "systems/config/config_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "systems/analysis/simulator.h"
 #include "cdpr/blocks/input_replay.h"
+#include "systems/analysis/simulator.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -3,23 +3,23 @@
 // itself and the libraries listed before it; inside a library, a room (sub-folder) may include
 // itself and the rooms listed before it. An include of a folder the table does not know fails too,
 // so that a new room is placed in the order when it is made.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 namespace rcdpr::test {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::ElementsAre;
-using ::testing::UnorderedElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
+using ::testing::UnorderedElementsAre;
 
 struct Library {
   std::string folder;
@@ -115,8 +115,9 @@ void WriteFile(const fs::path& path, const std::string& text) {
 class IncludeLayers : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("rcdpr_include_layers_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ = fs::temp_directory_path() /
+            ("rcdpr_include_layers_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     WriteFile(root_ / "systems/framework/system.h", "#pragma once\n#include <vector>\n");
     WriteFile(root_ / "cdpr/model/cdpr_model.h", "#pragma once\n#include \"systems/framework/system.h\"\n");
@@ -129,7 +130,9 @@ TEST(IncludeLayersOfTheProject, EveryIncludeGoesDownward) {
   EXPECT_THAT(FindWrongIncludes(RCDPR_SOURCE_DIR, ProjectLayers()), IsEmpty());
 }
 
-TEST_F(IncludeLayers, AcceptsATreeWhoseIncludesGoDown) { EXPECT_THAT(FindWrongIncludes(root_, ProjectLayers()), IsEmpty()); }
+TEST_F(IncludeLayers, AcceptsATreeWhoseIncludesGoDown) {
+  EXPECT_THAT(FindWrongIncludes(root_, ProjectLayers()), IsEmpty());
+}
 
 TEST_F(IncludeLayers, AFrameworkFileIncludingARobotHeaderFails) {
   WriteFile(root_ / "systems/framework/context.h", "#pragma once\n\n#include \"cdpr/model/cdpr_model.h\"\n");
@@ -149,10 +152,11 @@ TEST_F(IncludeLayers, ARoomIncludingAHigherRoomOfItsLibraryFails) {
 TEST_F(IncludeLayers, AFolderOutsideTheTableFails) {
   WriteFile(root_ / "learning/sac/sac_agent.h", "#pragma once\n");
   WriteFile(root_ / "experiments/training/agent_training.cc", "#include \"learning/sac/sac_agent.h\"\n");
-  EXPECT_THAT(FindWrongIncludes(root_, ProjectLayers()),
-              UnorderedElementsAre("experiments/training/agent_training.cc:1: includes learning/sac/sac_agent.h (the header's "
-                          "folder is not in the layer table)",
-                          "learning/sac/sac_agent.h: its folder is not in the layer table"));
+  EXPECT_THAT(
+      FindWrongIncludes(root_, ProjectLayers()),
+      UnorderedElementsAre("experiments/training/agent_training.cc:1: includes learning/sac/sac_agent.h (the header's "
+                           "folder is not in the layer table)",
+                           "learning/sac/sac_agent.h: its folder is not in the layer table"));
 }
 
 }  // namespace

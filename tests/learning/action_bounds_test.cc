@@ -1,10 +1,10 @@
 #include "learning/common/action_bounds.h"
 
-#include <limits>
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
 
 namespace rcdpr::learning {
 namespace {

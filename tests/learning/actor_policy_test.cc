@@ -1,10 +1,10 @@
 #include "learning/networks/actor_policy.h"
 
-#include <memory>
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <stdexcept>
 
 #include "tests/test_utilities/allocation_counter.h"
 #include "tests/test_utilities/reference_mlp.h"
@@ -48,9 +48,10 @@ TEST(ActorPolicy, RejectsMismatchedActorsAndSizes) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("actor must end in a tanh layer of 2 outputs")));
   ActorPolicy policy = MakePolicy();
   Eigen::VectorXf action(2);
-  EXPECT_THAT([&] { policy.CalcAction(Eigen::VectorXf::Zero(4), action); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("expected an observation of size 3 and an action of size 2 "
-                                                             "(got 4 and 2)")));
+  EXPECT_THAT(
+      [&] { policy.CalcAction(Eigen::VectorXf::Zero(4), action); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("expected an observation of size 3 and an action of size 2 "
+                                                     "(got 4 and 2)")));
 }
 
 // The counter itself sees both kinds of allocation it must catch.

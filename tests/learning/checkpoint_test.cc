@@ -1,5 +1,7 @@
 #include "learning/common/checkpoint.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,16 +12,12 @@
 #include <string>
 #include <vector>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
-#include "tests/test_utilities/td3_training.h"
-
-#include "learning/networks/actor_policy.h"
 #include "learning/common/binary_writer.h"
 #include "learning/environments/pendulum_env.h"
+#include "learning/networks/actor_policy.h"
 #include "learning/off_policy/off_policy_trainer.h"
 #include "systems/io/atomic_file.h"
+#include "tests/test_utilities/td3_training.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -35,8 +33,8 @@ class CheckpointTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() /
-                 ("rcdpr_checkpoint_test_" + std::to_string(::getpid()) + "_" + info->name());
+    directory_ =
+        fs::temp_directory_path() / ("rcdpr_checkpoint_test_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(directory_);
     fs::create_directories(directory_);
   }
@@ -127,8 +125,8 @@ TEST_F(CheckpointTest, TruncatedFilesAreRejected) {
     SCOPED_TRACE(length);
     WriteBytes(Path("cut.bin"), bytes.substr(0, length));
     EXPECT_THAT([&] { ActorPolicy::Load(Path("cut.bin")); },
-                ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("ActorPolicy::Load: file '" + Path("cut.bin") + "'"),
-                                                        HasSubstr("is truncated"))));
+                ThrowsMessage<std::runtime_error>(
+                    AllOf(HasSubstr("ActorPolicy::Load: file '" + Path("cut.bin") + "'"), HasSubstr("is truncated"))));
   }
 }
 
@@ -140,8 +138,9 @@ TEST_F(CheckpointTest, FlippedByteIsACheckSumMismatch) {
     std::string damaged = bytes;
     damaged[offset] = static_cast<char>(damaged[offset] ^ 0x10);
     WriteBytes(Path("damaged.bin"), damaged);
-    EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
-                ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(Path("damaged.bin")), HasSubstr("checksum mismatch"))));
+    EXPECT_THAT(
+        [&] { ActorPolicy::Load(Path("damaged.bin")); },
+        ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(Path("damaged.bin")), HasSubstr("checksum mismatch"))));
   }
 }
 
@@ -188,25 +187,28 @@ TEST_F(CheckpointTest, EveryFlippedHeaderByteIsACorruptFile) {
   std::string damaged = bytes;
   damaged[20] = static_cast<char>(damaged[20] ^ 0x40);
   WriteBytes(Path("damaged.bin"), damaged);
-  EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(
-                  "is truncated or corrupt: its header gives a payload of " +
-                  std::to_string(bytes.size() - 32 + (uint64_t{0x40} << 32)) + " bytes, but the file has " +
-                  payload_bytes + " bytes between header and checksum (file size " + std::to_string(bytes.size()) +
-                  ")")));
+  EXPECT_THAT(
+      [&] { ActorPolicy::Load(Path("damaged.bin")); },
+      ThrowsMessage<std::runtime_error>(HasSubstr(
+          "is truncated or corrupt: its header gives a payload of " +
+          std::to_string(bytes.size() - 32 + (uint64_t{0x40} << 32)) + " bytes, but the file has " + payload_bytes +
+          " bytes between header and checksum (file size " + std::to_string(bytes.size()) + ")")));
   damaged = bytes;
   damaged[16] = static_cast<char>(damaged[16] ^ 0x01);
   WriteBytes(Path("damaged.bin"), damaged);
   const bool odd = (bytes.size() - 32) % 2 == 1;
-  EXPECT_THAT([&] { ActorPolicy::Load(Path("damaged.bin")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(odd ? "(trailing bytes, file size" : "is truncated or corrupt")));
+  EXPECT_THAT(
+      [&] { ActorPolicy::Load(Path("damaged.bin")); },
+      ThrowsMessage<std::runtime_error>(HasSubstr(odd ? "(trailing bytes, file size" : "is truncated or corrupt")));
 }
 
 TEST_F(CheckpointTest, DirectoriesAreNotCheckpoints) {
   EXPECT_THAT([&] { ActorPolicy::Load(directory_.string()); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("file '" + directory_.string() + "' is a directory, not a checkpoint")));
-  EXPECT_THAT([&] { ReadCheckpointFile("/dev/null", CheckpointKind::kPolicy, "Test"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("Test: file '/dev/null' is not a regular file, not a checkpoint")));
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("file '" + directory_.string() + "' is a directory, not a checkpoint")));
+  EXPECT_THAT(
+      [&] { ReadCheckpointFile("/dev/null", CheckpointKind::kPolicy, "Test"); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("Test: file '/dev/null' is not a regular file, not a checkpoint")));
 }
 
 // A well-formed file whose network claims 2^40 parameters: rejected against the bytes left before
@@ -245,8 +247,9 @@ TEST_F(CheckpointTest, WrongMagicVersionAndKindAreNamed) {
   EXPECT_THAT([&] { trainer.LoadCheckpoint(Path("policy.bin")); },
               ThrowsMessage<std::runtime_error>(
                   HasSubstr("has the wrong kind (expected a training checkpoint, got a policy file)")));
-  EXPECT_THAT([&] { ActorPolicy::Load(Path("missing.bin")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("missing.bin' cannot be opened (No such file or directory)")));
+  EXPECT_THAT(
+      [&] { ActorPolicy::Load(Path("missing.bin")); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("missing.bin' cannot be opened (No such file or directory)")));
 }
 
 TEST_F(CheckpointTest, WrongShapeIsNamed) {
@@ -258,9 +261,9 @@ TEST_F(CheckpointTest, WrongShapeIsNamed) {
   OffPolicyTrainer wide = test::MakeTd3Trainer(&env, wider);
   const Eigen::VectorXf before = test::Td3Of(wide).actor().parameters();
   EXPECT_THAT([&] { wide.LoadCheckpoint(Path("small.ckpt")); },
-              ThrowsMessage<std::runtime_error>(AllOf(
-                  HasSubstr("OffPolicyTrainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
-                  HasSubstr("actor [3, 8, 1] relu-tanh"), HasSubstr("expected 3, actor [3, 16, 1] relu-tanh"))));
+              ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("OffPolicyTrainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
+                        HasSubstr("actor [3, 8, 1] relu-tanh"), HasSubstr("expected 3, actor [3, 16, 1] relu-tanh"))));
   EXPECT_EQ(test::Td3Of(wide).actor().parameters(), before);
 
   SmallPolicy().Save(Path("policy.bin"));
@@ -278,9 +281,9 @@ TEST_F(CheckpointTest, DifferentConfigurationIsNamedButRunLengthMayChange) {
   other.discount = 0.98;
   OffPolicyTrainer mismatched = test::MakeTd3Trainer(&env, other);
   EXPECT_THAT([&] { mismatched.LoadCheckpoint(Path("run.ckpt")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr(
-                  "configuration differs from the trainer's: discount (expected 0.97999999999999998, got "
-                  "0.98999999999999999), batch_size (expected 32, got 16)")));
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("configuration differs from the trainer's: discount (expected 0.97999999999999998, got "
+                            "0.98999999999999999), batch_size (expected 32, got 16)")));
   test::Td3Training longer = SmallConfig();
   longer.episodes = 10;
   longer.max_env_steps = 5000;
@@ -297,13 +300,15 @@ TEST_F(CheckpointTest, WritesAreAtomic) {
   // A failed write (here: the temporary cannot be created) leaves the previous file intact.
   const std::string before = ReadBytes(Path("policy.bin"));
   fs::create_directory(systems::TemporaryPathFor(Path("policy.bin")));
-  EXPECT_THAT([&] { policy.Save(Path("policy.bin")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("ActorPolicy::Save: cannot open '" + systems::TemporaryPathFor(Path("policy.bin")) +
-                                                          "' for writing")));
+  EXPECT_THAT(
+      [&] { policy.Save(Path("policy.bin")); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("ActorPolicy::Save: cannot open '" +
+                                                  systems::TemporaryPathFor(Path("policy.bin")) + "' for writing")));
   EXPECT_EQ(ReadBytes(Path("policy.bin")), before);
   EXPECT_NO_THROW(ActorPolicy::Load(Path("policy.bin")));
   // Nothing at all is created when the directory does not exist.
-  EXPECT_THAT([&] { policy.Save(Path("no_such_dir/policy.bin")); }, ThrowsMessage<std::runtime_error>(HasSubstr("cannot open")));
+  EXPECT_THAT([&] { policy.Save(Path("no_such_dir/policy.bin")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("cannot open")));
   EXPECT_FALSE(fs::exists(Path("no_such_dir")));
 }
 

@@ -87,7 +87,8 @@ TEST(DiagramEnv, RejectsDiagramsWithoutTheMdpPorts) {
   builder.ExportOutput(pass->get_output_port(0), "observation");
   EXPECT_THAT(
       [&] {
-        DiagramEnv env(builder.Build("no_reward"), 0.1, {}, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), Hooks(1));
+        DiagramEnv env(builder.Build("no_reward"), 0.1, {}, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2),
+                       Hooks(1));
       },
       ThrowsMessage<std::invalid_argument>(HasSubstr("system 'no_reward' has no output port 'reward'")));
 }

@@ -1,9 +1,9 @@
 #include "learning/environments/environment.h"
 
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 namespace rcdpr::learning {
 namespace {
@@ -25,8 +25,10 @@ class CountingEnv final : public Environment {
   }
   void DoStep(const Eigen::Ref<const Eigen::VectorXd>& action, StepResult* result) override {
     ++step_;
-    if (resize_observation) result->observation.resize(5);
-    else result->observation << seed_, static_cast<double>(step_);
+    if (resize_observation)
+      result->observation.resize(5);
+    else
+      result->observation << seed_, static_cast<double>(step_);
     result->reward = action[0];
     result->terminated = step_ == 3;
   }

@@ -1,13 +1,13 @@
 #include "learning/networks/mlp.h"
 
-#include <cmath>
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "learning/networks/adam.h"
+#include <cmath>
+#include <stdexcept>
+
 #include "learning/common/random_generator.h"
+#include "learning/networks/adam.h"
 #include "systems/math/constants.h"
 #include "tests/test_utilities/reference_mlp.h"
 
@@ -167,11 +167,18 @@ TEST(Mlp, FitsSineWithAdam) {
 }
 
 TEST(Mlp, RejectsInvalidShapesAndMisuse) {
-  EXPECT_THAT([] { Mlp({3}, {}, 0); }, ThrowsMessage<std::invalid_argument>(HasSubstr("at least an input and an output")));
-  EXPECT_THAT([] { Mlp({3, 0, 1}, {Activation::kRelu, Activation::kRelu}, 0); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("layer sizes must be positive (got [3, 0, 1])")));
-  EXPECT_THAT([] { Mlp({3, 2}, {Activation::kRelu, Activation::kRelu}, 0); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("one activation per layer (expected 1, got 2)")));
+  EXPECT_THAT([] { Mlp({3}, {}, 0); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("at least an input and an output")));
+  EXPECT_THAT(
+      [] {
+        Mlp({3, 0, 1}, {Activation::kRelu, Activation::kRelu}, 0);
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("layer sizes must be positive (got [3, 0, 1])")));
+  EXPECT_THAT(
+      [] {
+        Mlp({3, 2}, {Activation::kRelu, Activation::kRelu}, 0);
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("one activation per layer (expected 1, got 2)")));
   Mlp mlp({3, 4, 2}, {Activation::kRelu, Activation::kIdentity}, 0);
   Mlp::Workspace workspace(mlp, 5);
   EXPECT_THAT([&] { mlp.Backward(Eigen::MatrixXf::Zero(2, 5), &workspace); },
@@ -184,10 +191,12 @@ TEST(Mlp, RejectsInvalidShapesAndMisuse) {
   const Mlp other({3, 7, 2}, {Activation::kRelu, Activation::kIdentity}, 0);
   Mlp::Workspace other_workspace(other, 5);
   EXPECT_THAT([&] { mlp.Forward(Eigen::MatrixXf::Zero(3, 5), &other_workspace); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("workspace was made for layer sizes [3, 7, 2] (expected [3, 4, 2])")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("workspace was made for layer sizes [3, 7, 2] (expected [3, 4, 2])")));
   EXPECT_THAT([&] { mlp.weight(2); }, ThrowsMessage<std::out_of_range>(HasSubstr("layer index 2 out of range")));
   EXPECT_THAT([] { ParseActivation("sigmoid"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("unknown activation 'sigmoid' (expected one of identity, relu, tanh)")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("unknown activation 'sigmoid' (expected one of identity, relu, tanh)")));
 }
 
 }  // namespace

@@ -3,6 +3,10 @@
 // the loop can be checked against a count or a closed form: the warm-up's random actions, the
 // updates per step, the evaluations and the best actor, checkpoints of the algorithm's own state,
 // and the refusal of another algorithm's checkpoint.
+#include "learning/off_policy/off_policy_algorithm.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,11 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include "learning/common/random_generator.h"
-#include "learning/off_policy/off_policy_algorithm.h"
 #include "learning/off_policy/off_policy_trainer.h"
 #include "tests/test_utilities/line_environment.h"
 #include "tests/test_utilities/td3_training.h"
@@ -49,9 +49,7 @@ class RewardDriftAlgorithm final : public OffPolicyAlgorithm {
   int observation_size() const override { return actor_.input_size(); }
   const ActionBounds& action_bounds() const override { return bounds_; }
   double discount() const override { return 0.5; }
-  ConfigFields HyperparameterFields() const override {
-    return {{"step_size", internal::FormatField(step_size_)}};
-  }
+  ConfigFields HyperparameterFields() const override { return {{"step_size", internal::FormatField(step_size_)}}; }
 
   void CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action) override {
     bounds_.ScaleFromUnit(actor_.Forward(observation, &workspace_), action);
@@ -144,8 +142,8 @@ TEST(OffPolicyAlgorithm, EvaluationsUseTheAlgorithmsActorAndDiscount) {
   OffPolicyTrainer trainer(&env, RewardDriftAlgorithm::Factory(0.01), loop);
   const EvaluationReport report = trainer.Evaluate();
   // By hand: the deterministic actor's rollout on the line, rewards -x^2, discount 0.5.
-  RewardDriftAlgorithm algorithm(2, ActionBounds(Eigen::VectorXf::Constant(1, -1.0f), Eigen::VectorXf::Constant(1, 1.0f)),
-                                 0.01, loop.seed);
+  RewardDriftAlgorithm algorithm(
+      2, ActionBounds(Eigen::VectorXf::Constant(1, -1.0f), Eigen::VectorXf::Constant(1, 1.0f)), 0.01, loop.seed);
   double x = 0.0, undiscounted = 0.0, discounted = 0.0, weight = 1.0;
   Eigen::VectorXf observation(2), action(1);
   for (int step = 0; step < 4; ++step) {
@@ -185,7 +183,8 @@ TEST(OffPolicyAlgorithm, ACheckpointResumesTheAlgorithmsOwnStateExactly) {
   // Another algorithm's trainer (TD3's settings, or another step size) refuses the file by name.
   OffPolicyTrainer other(&second_env, RewardDriftAlgorithm::Factory(0.02), Loop());
   EXPECT_THAT([&] { other.LoadCheckpoint(path); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("configuration differs from the trainer's: step_size (expected 0.02, got 0.01)")));
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("configuration differs from the trainer's: step_size (expected 0.02, got 0.01)")));
   fs::remove_all(directory);
 }
 
@@ -193,9 +192,9 @@ TEST(OffPolicyAlgorithm, ANonFiniteLossOfAnyAlgorithmStopsTrainingNamingTheUpdat
   LineEnv env(4);
   OffPolicyTrainer trainer(&env, RewardDriftAlgorithm::Factory(0.01), Loop());
   const_cast<RewardDriftAlgorithm&>(Drift(trainer)).poison_loss_at_update = 7;
-  EXPECT_THAT([&] { trainer.Train(); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("non-finite loss at environment step 13 (episode 3, update 7: "
-                                                          "critic loss nan")));
+  EXPECT_THAT([&] { trainer.Train(); }, ThrowsMessage<std::runtime_error>(
+                                            HasSubstr("non-finite loss at environment step 13 (episode 3, update 7: "
+                                                      "critic loss nan")));
 }
 
 TEST(OffPolicyAlgorithm, AFactoryOfTheWrongSizesIsRejected) {
@@ -203,8 +202,9 @@ TEST(OffPolicyAlgorithm, AFactoryOfTheWrongSizesIsRejected) {
   const OffPolicyAlgorithmFactory wrong = [](int, const ActionBounds& bounds, const OffPolicyConfig& loop) {
     return std::make_unique<RewardDriftAlgorithm>(5, bounds, 0.01, loop.seed);
   };
-  EXPECT_THAT([&] { OffPolicyTrainer trainer(&env, wrong, Loop()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("made no algorithm of the environment's observation size")));
+  EXPECT_THAT(
+      [&] { OffPolicyTrainer trainer(&env, wrong, Loop()); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("made no algorithm of the environment's observation size")));
   EXPECT_THAT([&] { OffPolicyTrainer trainer(&env, nullptr, Loop()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("no algorithm factory")));
 }

@@ -1,10 +1,10 @@
 #include "learning/off_policy/off_policy_config.h"
 
-#include <functional>
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
 
 namespace rcdpr::learning {
 namespace {
@@ -50,8 +50,9 @@ TEST(OffPolicyConfig, FromFieldsRejectsBadInput) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("unknown field 'tau'")));
   auto negative_seed = fields;
   negative_seed.back().second = "-1";
-  EXPECT_THAT([&] { OffPolicyConfig::FromFields(negative_seed); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("field 'seed' is malformed (expected an unsigned integer")));
+  EXPECT_THAT(
+      [&] { OffPolicyConfig::FromFields(negative_seed); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("field 'seed' is malformed (expected an unsigned integer")));
 }
 
 // Integer fields parse only decimal integers in their type's range: no wrapped or truncated value.

@@ -1,5 +1,7 @@
 #include "learning/off_policy/off_policy_trainer.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -8,9 +10,6 @@
 #include <set>
 #include <stdexcept>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "learning/environments/pendulum_env.h"
 #include "tests/test_utilities/allocation_counter.h"
@@ -42,7 +41,6 @@ test::Td3Training SmallConfig() {
   return config;
 }
 
-
 TEST(OffPolicyTrainer, WarmupThenOneUpdatePerStep) {
   PendulumEnv env;
   test::Td3Training config = SmallConfig();
@@ -50,7 +48,11 @@ TEST(OffPolicyTrainer, WarmupThenOneUpdatePerStep) {
   config.warmup_steps = 400;
   OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   std::vector<EpisodeReport> episodes;
-  trainer.Train({[&](const EpisodeReport& report) { episodes.push_back(report); return true; }, nullptr});
+  trainer.Train({[&](const EpisodeReport& report) {
+                   episodes.push_back(report);
+                   return true;
+                 },
+                 nullptr});
   EXPECT_EQ(trainer.env_steps(), 400);
   EXPECT_EQ(test::Td3Of(trainer).num_critic_updates(), 0);
   ASSERT_EQ(episodes.size(), 2u);
@@ -74,7 +76,11 @@ TEST(OffPolicyTrainer, EpisodesUseDerivedSeedsAndReportProgress) {
   config.evaluation_period_steps = 0;
   OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   std::vector<EpisodeReport> episodes;
-  trainer.Train({[&](const EpisodeReport& report) { episodes.push_back(report); return true; }, nullptr});
+  trainer.Train({[&](const EpisodeReport& report) {
+                   episodes.push_back(report);
+                   return true;
+                 },
+                 nullptr});
   ASSERT_EQ(env.seeds.size(), 5u);
   std::set<uint64_t> distinct(env.seeds.begin(), env.seeds.end());
   EXPECT_EQ(distinct.size(), 5u);
@@ -127,7 +133,8 @@ TEST(OffPolicyTrainer, StopsAtTheStepLimitAndOnCallbackRequest) {
   EXPECT_FALSE(summary.stopped_by_callback);
 
   OffPolicyTrainer stopped = test::MakeTd3Trainer(&env, SmallConfig());
-  const TrainingSummary early = stopped.Train({[](const EpisodeReport& report) { return report.episode < 1; }, nullptr});
+  const TrainingSummary early =
+      stopped.Train({[](const EpisodeReport& report) { return report.episode < 1; }, nullptr});
   EXPECT_TRUE(early.stopped_by_callback);
   EXPECT_EQ(early.episodes_completed, 2);
 }
@@ -186,8 +193,8 @@ TEST(OffPolicyTrainer, EvaluationsReportTheDiscountedReturnToo) {
   OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
   const EvaluationReport report = trainer.Evaluate();
   ASSERT_EQ(report.discounted_returns.size(), 2u);
-  EXPECT_EQ(report.returns[0], 6.0);                       // 1 + 2 + 3
-  EXPECT_EQ(report.discounted_returns[0], 2.75);           // 1 + 0.5 * 2 + 0.25 * 3
+  EXPECT_EQ(report.returns[0], 6.0);              // 1 + 2 + 3
+  EXPECT_EQ(report.discounted_returns[0], 2.75);  // 1 + 0.5 * 2 + 0.25 * 3
   EXPECT_EQ(report.mean_discounted_return, 2.75);
 }
 
@@ -263,8 +270,8 @@ TEST(OffPolicyTrainer, NonFiniteValuesStopTrainingNamingStepAndQuantity) {
     env.poison_value = std::numeric_limits<double>::infinity();
     OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, config);
     EXPECT_THAT([&] { trainer.Train(); },
-                ThrowsMessage<std::runtime_error>(HasSubstr(
-                    "non-finite observation at environment step 13 (episode 1, entry 1 is inf)")));
+                ThrowsMessage<std::runtime_error>(
+                    HasSubstr("non-finite observation at environment step 13 (episode 1, entry 1 is inf)")));
   }
   {
     // Finite in float, but its square overflows: the critic loss becomes infinite.

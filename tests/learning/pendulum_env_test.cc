@@ -1,8 +1,8 @@
 #include "learning/environments/pendulum_env.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "systems/math/constants.h"
 

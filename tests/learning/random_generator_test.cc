@@ -1,9 +1,9 @@
 #include "learning/common/random_generator.h"
 
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 namespace rcdpr::learning {
 namespace {

@@ -1,10 +1,10 @@
 #include "learning/replay/replay_buffer.h"
 
-#include <set>
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
 
 namespace rcdpr::learning {
 namespace {
@@ -91,13 +91,15 @@ TEST(ReplayBuffer, RejectsMisuse) {
   ReplayBuffer buffer(2, 1, 4, 0);
   ReplayBatch batch(2, 1, 3);
   EXPECT_THAT([&] { buffer.Sample(&batch); }, ThrowsMessage<std::logic_error>(HasSubstr("the buffer is empty")));
-  EXPECT_THAT([&] { buffer.Add(Eigen::VectorXf::Zero(3), Eigen::VectorXf::Zero(1), 0.0f, Eigen::VectorXf::Zero(2), false); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("expected observations of size 2 and an action of size 1 "
-                                                             "(got 3, 2 and 1)")));
+  EXPECT_THAT(
+      [&] { buffer.Add(Eigen::VectorXf::Zero(3), Eigen::VectorXf::Zero(1), 0.0f, Eigen::VectorXf::Zero(2), false); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("expected observations of size 2 and an action of size 1 "
+                                                     "(got 3, 2 and 1)")));
   AddTransition(&buffer, 1);
   ReplayBatch wrong(3, 1, 3);
   EXPECT_THAT([&] { buffer.Sample(&wrong); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("batch has observation size 3 and action size 1 (expected 2 and 1)")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("batch has observation size 3 and action size 1 (expected 2 and 1)")));
   EXPECT_THAT([] { ReplayBuffer(2, 1, 0, 0); }, ThrowsMessage<std::invalid_argument>(HasSubstr("capacity 0")));
 }
 

@@ -1,11 +1,11 @@
 #include "learning/td3/td3_agent.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "learning/common/random_generator.h"
 #include "tests/test_utilities/allocation_counter.h"
@@ -230,8 +230,7 @@ TEST(Td3Agent, PolyakUpdateOfAllThreeTargets) {
   const Mlp* online[3] = {&agent.actor(), &agent.critic1(), &agent.critic2()};
   const Mlp* target[3] = {&agent.target_actor(), &agent.target_critic1(), &agent.target_critic2()};
   for (int k = 0; k < 3; ++k) {
-    const Eigen::VectorXd expected =
-        0.25 * online[k]->parameters().cast<double>() + 0.75 * targets[k].cast<double>();
+    const Eigen::VectorXd expected = 0.25 * online[k]->parameters().cast<double>() + 0.75 * targets[k].cast<double>();
     EXPECT_LT((target[k]->parameters().cast<double>() - expected).cwiseAbs().maxCoeff(), 1e-6) << "network " << k;
   }
 }
@@ -318,14 +317,16 @@ TEST(Td3Agent, RandomActionsAreUniformOnTheBounds) {
 TEST(Td3Agent, RejectsMisuse) {
   test::Td3Training config = TinyConfig();
   config.noise_clip = -1.0;
-  EXPECT_THAT([&] { MakeAgent(2, Bounds(), config); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("noise_clip is invalid (expected a finite value >= 0, got -1)")));
+  EXPECT_THAT(
+      [&] { MakeAgent(2, Bounds(), config); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("noise_clip is invalid (expected a finite value >= 0, got -1)")));
   EXPECT_THAT([] { MakeAgent(0, Bounds(), TinyConfig()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("observation size must be positive (got 0)")));
   Td3Agent agent = MakeAgent(2, Bounds(), TinyConfig());
-  EXPECT_THAT([&] { agent.Update(RandomBatch(5, 1)); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("batch has 5 transitions of observation size 2 and action size 1 "
-                                                             "(expected 4, 2, 1)")));
+  EXPECT_THAT(
+      [&] { agent.Update(RandomBatch(5, 1)); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("batch has 5 transitions of observation size 2 and action size 1 "
+                                                     "(expected 4, 2, 1)")));
   Eigen::VectorXf action(2);
   EXPECT_THAT([&] { agent.CalcAction(Eigen::VectorXf::Zero(2), action); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("an action of size 1 (got 2 and 2)")));
@@ -335,7 +336,8 @@ TEST(Td3Agent, RejectsMisuse) {
 TEST(Td3Agent, ActingAndUpdatingAllocateNothing) {
   test::Td3Training config;
   config.batch_size = 32;
-  Td3Agent agent = MakeAgent(3, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)), config);
+  Td3Agent agent =
+      MakeAgent(3, ActionBounds(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f)), config);
   ReplayBatch batch(3, 1, 32);
   batch.observation.setRandom();
   batch.next_observation.setRandom();

@@ -1,10 +1,10 @@
 #include "learning/td3/td3_config.h"
 
-#include <functional>
-#include <stdexcept>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
 
 namespace rcdpr::learning {
 namespace {
@@ -46,10 +46,9 @@ TEST(Td3Config, FieldsInTheCheckpointsOrder) {
   std::vector<std::string> names;
   for (const auto& [name, value] : Td3Config().ToFields()) names.push_back(name);
   EXPECT_EQ(names, (std::vector<std::string>{"actor_hidden_sizes", "critic_hidden_sizes", "actor_hidden_activation",
-                                              "critic_hidden_activation", "discount", "tau", "policy_noise",
-                                              "noise_clip", "policy_delay", "exploration_noise",
-                                              "actor_learning_rate", "critic_learning_rate", "adam_beta1",
-                                              "adam_beta2", "adam_epsilon"}));
+                                             "critic_hidden_activation", "discount", "tau", "policy_noise",
+                                             "noise_clip", "policy_delay", "exploration_noise", "actor_learning_rate",
+                                             "critic_learning_rate", "adam_beta1", "adam_beta2", "adam_epsilon"}));
   EXPECT_TRUE(Td3Config::HasField("tau"));
   EXPECT_FALSE(Td3Config::HasField("batch_size"));
 }
@@ -94,9 +93,13 @@ TEST(Td3Config, ValidateNamesTheField) {
             "policy_delay: Td3Config::Validate: policy_delay is invalid (expected an integer in [1, 1000], got 0)");
   EXPECT_THAT(error_of([](Td3Config* c) { c->policy_delay = 1001; }), HasSubstr("policy_delay: "));
   EXPECT_THAT(error_of([](Td3Config* c) { c->tau = 1.5; }), HasSubstr("tau is invalid"));
-  EXPECT_THAT(error_of([](Td3Config* c) { c->critic_hidden_sizes = {64, -1}; }),
+  EXPECT_THAT(error_of([](Td3Config* c) {
+                c->critic_hidden_sizes = {64, -1};
+              }),
               HasSubstr("critic_hidden_sizes is invalid (expected at most 8 sizes in [1, 4096], got 64,-1)"));
-  EXPECT_THAT(error_of([](Td3Config* c) { c->actor_hidden_sizes = {64, 100000}; }),
+  EXPECT_THAT(error_of([](Td3Config* c) {
+                c->actor_hidden_sizes = {64, 100000};
+              }),
               HasSubstr("actor_hidden_sizes is invalid (expected at most 8 sizes in [1, 4096], got 64,100000)"));
   EXPECT_THAT(error_of([](Td3Config* c) { c->actor_hidden_sizes = std::vector<int>(9, 8); }),
               HasSubstr("actor_hidden_sizes: "));

@@ -1,10 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "tests/test_utilities/td3_training.h"
-
 #include "learning/environments/pendulum_env.h"
-#include "learning/td3/td3_config.h"
 #include "learning/off_policy/off_policy_trainer.h"
+#include "learning/td3/td3_config.h"
+#include "tests/test_utilities/td3_training.h"
 
 namespace rcdpr::learning {
 namespace {

@@ -28,11 +28,13 @@ TEST(PriorConfig, ReadsEveryField) {
 }
 
 TEST(PriorConfig, IntegerFieldsHaveRanges) {
-  EXPECT_THAT([] { Read(Section("global_evaluations: 4000", "global_evaluations: 4294967297")); },
-              ThrowsMessage<systems::ConfigError>(HasSubstr(
-                  "p.yaml:4: field 'prior.global_evaluations': expected an integer in [10, 1000000], got '4294967297'")));
-  EXPECT_THAT([] { Read(Section("global_starts: 4", "global_starts: 0")); },
-              ThrowsMessage<systems::ConfigError>(HasSubstr("field 'prior.global_starts': expected an integer in [1, 100]")));
+  EXPECT_THAT(
+      [] { Read(Section("global_evaluations: 4000", "global_evaluations: 4294967297")); },
+      ThrowsMessage<systems::ConfigError>(HasSubstr(
+          "p.yaml:4: field 'prior.global_evaluations': expected an integer in [10, 1000000], got '4294967297'")));
+  EXPECT_THAT(
+      [] { Read(Section("global_starts: 4", "global_starts: 0")); },
+      ThrowsMessage<systems::ConfigError>(HasSubstr("field 'prior.global_starts': expected an integer in [1, 100]")));
   EXPECT_THAT([] { Read(Section("ipopt_max_iterations: 200", "ipopt_max_iterations: 2.5")); },
               ThrowsMessage<systems::ConfigError>(
                   HasSubstr("field 'prior.ipopt_max_iterations': expected an integer in [1, 100000], got '2.5'")));

@@ -1,8 +1,8 @@
 #include "optim/slider_prior_block.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "systems/analysis/simulator.h"
 #include "tests/test_utilities/default_config.h"

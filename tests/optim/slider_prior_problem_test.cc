@@ -1,11 +1,12 @@
 #include "optim/slider_prior_problem.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include <IpIpoptApplication.hpp>
+
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::optim {
@@ -16,15 +17,16 @@ using Constraints = Eigen::Matrix<double, SliderPriorProblem::kNumConstraints, 1
 
 Constraints G(SliderPriorProblem& problem, const Variables& x) {
   Constraints g;
-  EXPECT_TRUE(problem.eval_g(SliderPriorProblem::kNumVariables, x.data(), true, SliderPriorProblem::kNumConstraints, g.data()));
+  EXPECT_TRUE(
+      problem.eval_g(SliderPriorProblem::kNumVariables, x.data(), true, SliderPriorProblem::kNumConstraints, g.data()));
   return g;
 }
 
 Variables RandomVariables(std::mt19937_64& engine) {
   std::uniform_real_distribution<double> slider(0.05, 0.5), unit(0.1, 0.9);
   Variables x;
-  x << slider(engine), slider(engine), slider(engine), slider(engine), unit(engine) - 0.5, unit(engine), unit(engine) - 0.5,
-      unit(engine);
+  x << slider(engine), slider(engine), slider(engine), slider(engine), unit(engine) - 0.5, unit(engine),
+      unit(engine) - 0.5, unit(engine);
   return x;
 }
 
@@ -35,7 +37,8 @@ TEST(SliderPriorProblem, ConstraintJacobianMatchesFiniteDifferences) {
     const SliderQuality quality(model, Eigen::Vector3d(0.4 + 0.01 * trial, 0.45, 0.0), {});
     const Variables x = RandomVariables(engine);
     SliderPriorProblem problem(quality, x.head<4>(), -1.0);
-    Eigen::Matrix<double, SliderPriorProblem::kNumConstraints, SliderPriorProblem::kNumVariables, Eigen::RowMajor> jacobian;
+    Eigen::Matrix<double, SliderPriorProblem::kNumConstraints, SliderPriorProblem::kNumVariables, Eigen::RowMajor>
+        jacobian;
     ASSERT_TRUE(problem.eval_jac_g(8, x.data(), true, 10, 80, nullptr, nullptr, jacobian.data()));
     constexpr double h = 1e-6;
     for (int j = 0; j < SliderPriorProblem::kNumVariables; ++j) {
@@ -72,7 +75,8 @@ TEST(SliderPriorProblem, LagrangianHessianMatchesFiniteDifferencesOfTheJacobian)
     for (int j = 0; j < 8; ++j) {
       const Variables step = h * Variables::Unit(j);
       const Variables column = (gradient(x + step) - gradient(x - step)) / (2 * h);
-      EXPECT_LT((hessian.col(j) - column).norm(), 1e-6 * std::max(1.0, column.norm())) << "trial " << trial << ", " << j;
+      EXPECT_LT((hessian.col(j) - column).norm(), 1e-6 * std::max(1.0, column.norm()))
+          << "trial " << trial << ", " << j;
     }
   }
 }
@@ -84,7 +88,8 @@ TEST(SliderPriorProblem, ReformulationIsExactAtTheOptimum) {
   application->Options()->SetIntegerValue("print_level", 0);
   application->Options()->SetNumericValue("tol", 1e-10);
   ASSERT_EQ(application->Initialize(), Ipopt::Solve_Succeeded);
-  for (const Eigen::Vector3d& pose : {Eigen::Vector3d(0.3, 0.4, 0.0), Eigen::Vector3d(0.55, 0.6, 0.1), Eigen::Vector3d(0.2, 0.6, 0.0)}) {
+  for (const Eigen::Vector3d& pose :
+       {Eigen::Vector3d(0.3, 0.4, 0.0), Eigen::Vector3d(0.55, 0.6, 0.1), Eigen::Vector3d(0.2, 0.6, 0.0)}) {
     const SliderQuality quality(model, pose, {});
     Ipopt::SmartPtr<SliderPriorProblem> problem = new SliderPriorProblem(quality, Eigen::Vector4d::Constant(0.2), 0.0);
     ASSERT_EQ(application->OptimizeTNLP(GetRawPtr(problem)), Ipopt::Solve_Succeeded);

@@ -1,13 +1,13 @@
 #include "optim/slider_prior_schedule.h"
 
-#include <optional>
-
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "cdpr/closed_loop/closed_loop.h"
+#include "cdpr/controllers/computed_torque_controller.h"
 #include "optim/prior_episode.h"
 #include "systems/analysis/simulator.h"
-#include "cdpr/controllers/computed_torque_controller.h"
 #include "systems/primitives/sequence_source.h"
 #include "tests/test_utilities/default_config.h"
 

@@ -1,10 +1,10 @@
 #include "optim/slider_prior_solver.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "cdpr/blocks/bezier_trajectory_source.h"
 #include "tests/test_utilities/default_config.h"
@@ -15,8 +15,7 @@ namespace {
 TEST(SliderPriorSolver, WarmSolvesAreContinuousAlongATrajectoryWhereTheOptimumIsUnique) {
   const cdpr::CdprConfig config = test::DefaultConfig();
   const cdpr::CdprModel model(config.robot);
-  const cdpr::BezierTrajectory trajectory =
-      cdpr::BezierTrajectorySource(model, config.trajectory).DrawTrajectory(5);
+  const cdpr::BezierTrajectory trajectory = cdpr::BezierTrajectorySource(model, config.trajectory).DrawTrajectory(5);
   SliderPriorSolver solver(model, PriorConfig{});
   Eigen::Vector3d previous_pose = trajectory.Evaluate(0.0).pose;
   SliderPrior previous = solver.SolveCold(previous_pose);
@@ -32,7 +31,8 @@ TEST(SliderPriorSolver, WarmSolvesAreContinuousAlongATrajectoryWhereTheOptimumIs
       // sliders is no better than the new one.
       const SliderPrior near_old = SliderPriorSolver(model, PriorConfig{}).Polish(pose, previous.sliders_m);
       EXPECT_LE(near_old.objective, prior.objective + 1e-6) << "t = " << t;
-      EXPECT_GE(near_old.objective, prior.objective - 0.05) << "t = " << t << ": a jump although the optimum was unique";
+      EXPECT_GE(near_old.objective, prior.objective - 0.05)
+          << "t = " << t << ": a jump although the optimum was unique";
       ++switches;
     }
     previous = prior;

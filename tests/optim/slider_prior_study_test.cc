@@ -1,10 +1,10 @@
 // The slider priors' two studies: optimality against a brute-force grid on 200 poses, and what the
 // priors buy in closed loop. Minutes under AddressSanitizer (Ipopt's allocations go through its
 // allocator), so this binary is labelled "slow" and the sanitizer preset skips it.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "cdpr/closed_loop/episode_metrics.h"
 #include "optim/prior_episode.h"
@@ -95,10 +95,11 @@ TEST(SliderPriorBlock, PriorsRaiseManipulabilityAndTheWorstKappaInClosedLoop) {
     fixed.feasible_share += f.feasible_share / kTrajectories;
     priors.feasible_share += p.feasible_share / kTrajectories;
   }
-  std::printf("over %d trajectories, fixed vs priors: mean kappa %.3f vs %.3f, min kappa %.3f vs %.3f, mean lambda "
-              "%.3f vs %.3f, feasible share %.3f vs %.3f\n",
-              kTrajectories, fixed.mean_kappa, priors.mean_kappa, fixed.min_kappa, priors.min_kappa, fixed.mean_lambda,
-              priors.mean_lambda, fixed.feasible_share, priors.feasible_share);
+  std::printf(
+      "over %d trajectories, fixed vs priors: mean kappa %.3f vs %.3f, min kappa %.3f vs %.3f, mean lambda "
+      "%.3f vs %.3f, feasible share %.3f vs %.3f\n",
+      kTrajectories, fixed.mean_kappa, priors.mean_kappa, fixed.min_kappa, priors.min_kappa, fixed.mean_lambda,
+      priors.mean_lambda, fixed.feasible_share, priors.feasible_share);
   // With equal weights the sliders buy mostly manipulability, and lift the worst kappa, while mean
   // kappa stays where the fixed robot has it (over 100 trajectories: 0.522 vs 0.524, see
   // examples/slider_prior_study). Wrench feasibility must not suffer.

@@ -1,8 +1,8 @@
 #include "optim/slider_quality.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "tests/test_utilities/default_config.h"
 
@@ -59,7 +59,8 @@ TEST_F(SliderQualityTest, SecondDerivativesMatchDifferencesOfTheFirst) {
       const Eigen::Vector4d det_column = (plus.gram_determinant_gradient - minus.gram_determinant_gradient) / (2 * h);
       EXPECT_LT((e.gram_determinant_hessian.col(i) - det_column).norm(), 1e-6);
     }
-    for (int j = 0; j < 4; ++j) EXPECT_LT((e.null_vector_hessians[j] - e.null_vector_hessians[j].transpose()).norm(), 1e-9);
+    for (int j = 0; j < 4; ++j)
+      EXPECT_LT((e.null_vector_hessians[j] - e.null_vector_hessians[j].transpose()).norm(), 1e-9);
   }
 }
 

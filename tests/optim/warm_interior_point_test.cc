@@ -1,14 +1,14 @@
 #include "optim/warm_interior_point.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "optim/slider_prior_solver.h"
 #include "cdpr/blocks/bezier_trajectory_source.h"
+#include "optim/slider_prior_solver.h"
 #include "tests/test_utilities/default_config.h"
 
 namespace rcdpr::optim {
@@ -63,10 +63,11 @@ TEST(WarmInteriorPoint, FindsIpoptsOptimaOrBetterAlongReferences) {
   EXPECT_LT(largest_same_objective_difference_m, 1e-5);
   EXPECT_LE(better, 3);
   std::sort(iterations.begin(), iterations.end());
-  std::printf("%d warm solves, %d by the interior-point method (iterations: median %d, most %d), %d better than "
-              "Ipopt's; equal objectives with sliders within %.3g m\n",
-              solves, by_interior_point, iterations[iterations.size() / 2], iterations.back(), better,
-              largest_same_objective_difference_m);
+  std::printf(
+      "%d warm solves, %d by the interior-point method (iterations: median %d, most %d), %d better than "
+      "Ipopt's; equal objectives with sliders within %.3g m\n",
+      solves, by_interior_point, iterations[iterations.size() / 2], iterations.back(), better,
+      largest_same_objective_difference_m);
 }
 
 }  // namespace

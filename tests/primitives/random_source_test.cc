@@ -1,12 +1,12 @@
 #include "systems/primitives/random_source.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "diagrams/diagram_builder.h"
 #include "systems/analysis/simulator.h"
 #include "systems/primitives/vector_log_sink.h"
-#include "diagrams/diagram_builder.h"
 
 namespace rcdpr::systems {
 namespace {

@@ -32,7 +32,8 @@ class ExponentialGrowth final : public systems::LeafSystem {
   explicit ExponentialGrowth(double rate_per_s) : LeafSystem("exponential"), rate_per_s_(rate_per_s) {
     DeclareContinuousState(Eigen::VectorXd::Ones(1));
     DeclareVectorOutputPort(
-        "x", 1, [](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_continuous_state(); },
+        "x", 1,
+        [](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_continuous_state(); },
         systems::Prerequisites::ContinuousState());
   }
   void DoCalcTimeDerivatives(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override {

@@ -15,13 +15,14 @@ namespace rcdpr::test {
 // |x| > 5, truncated after `length` steps; records the reset seeds. Observation [x, step].
 class LineEnv final : public learning::Environment {
  public:
-  explicit LineEnv(int length) : Environment(2, Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)), length_(length) {}
+  explicit LineEnv(int length)
+      : Environment(2, Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)), length_(length) {}
 
   std::vector<uint64_t> seeds;
   int poison_step = -1;  // global step whose reward (or observation) is poisoned
   bool poison_observation = false;
   double poison_value = std::numeric_limits<double>::quiet_NaN();
-  double drift = 0.0;    // added to x each step
+  double drift = 0.0;  // added to x each step
 
  private:
   void DoReset(uint64_t seed, Eigen::Ref<Eigen::VectorXd> observation) override {
@@ -37,8 +38,10 @@ class LineEnv final : public learning::Environment {
     result->observation << x_, static_cast<double>(step_);
     result->reward = -x_ * x_;
     if (global_step_ == poison_step) {
-      if (poison_observation) result->observation[1] = poison_value;
-      else result->reward = poison_value;
+      if (poison_observation)
+        result->observation[1] = poison_value;
+      else
+        result->reward = poison_value;
     }
     result->terminated = std::abs(x_) > 5.0;
     result->truncated = step_ >= length_;

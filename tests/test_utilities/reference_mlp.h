@@ -24,15 +24,9 @@ inline Eigen::MatrixXd ReferenceForward(const learning::Mlp& mlp, const Eigen::V
         double z = parameters[offset + out * in + r];
         for (int c = 0; c < in; ++c) z += parameters[offset + c * out + r] * y(c, j);
         switch (mlp.activations()[l]) {
-          case learning::Activation::kIdentity:
-            next(r, j) = z;
-            break;
-          case learning::Activation::kRelu:
-            next(r, j) = z > 0.0 ? z : 0.0;
-            break;
-          case learning::Activation::kTanh:
-            next(r, j) = std::tanh(z);
-            break;
+          case learning::Activation::kIdentity: next(r, j) = z; break;
+          case learning::Activation::kRelu: next(r, j) = z > 0.0 ? z : 0.0; break;
+          case learning::Activation::kTanh: next(r, j) = std::tanh(z); break;
         }
       }
     }

@@ -14,7 +14,8 @@ PdTensionController::PdTensionController(const rcdpr::cdpr::CdprModel& model, do
   DeclareVectorInputPort("realized_sliders", 4);
   const int tensions = DeclareDiscreteState(Eigen::VectorXd::Constant(4, model.parameters().tension_min_n));
   DeclareVectorOutputPort(
-      "tension_command", 4, [](const Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0); },
+      "tension_command", 4,
+      [](const Context& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.get_discrete_state(0); },
       rcdpr::systems::Prerequisites::DiscreteState());
   DeclarePeriodicDiscreteUpdate(control_period_s, 0.0, tensions, &PdTensionController::Update);
 }

@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 
-#include "cdpr/model/cdpr_model.h"
 #include "cdpr/controllers/tension_distribution.h"
+#include "cdpr/model/cdpr_model.h"
 #include "systems/framework/leaf_system.h"
 
 // A controller of one's own, as a user of the installed rcdpr package writes it: a PD law on the
