@@ -127,4 +127,6 @@ add_custom_command(OUTPUT ${page_header}
   COMMENT "Embedding the animation page's template, styles and scripts"
   VERBATIM)
 target_sources(rcdpr_experiments PRIVATE ${page_header})
+# The header alone, for tools that read the sources without building them (.ci/check-lint).
+add_custom_target(rcdpr_animation_page_assets DEPENDS ${page_header})
 target_include_directories(rcdpr_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -77,7 +77,7 @@ BezierTrajectory BezierTrajectorySource::DrawTrajectory(std::uint64_t seed) cons
       if (!placed) waypoints.clear();
     }
     if (waypoints.empty()) continue;
-    const BezierTrajectory trajectory = BezierTrajectory::ThroughWaypoints(waypoints, config_.peak_speed_m_per_s);
+    BezierTrajectory trajectory = BezierTrajectory::ThroughWaypoints(waypoints, config_.peak_speed_m_per_s);
     const double step_s = kPathCheckSpacingM / config_.peak_speed_m_per_s;
     bool admissible = true;
     for (double t = 0.0; t <= trajectory.duration_s() + step_s && admissible; t += step_s) {

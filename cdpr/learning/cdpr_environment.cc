@@ -128,8 +128,9 @@ void AddActionInput(Agent agent, double control_period_s, const Eigen::VectorXd&
 // platform outside the frame, the position error above the bound, a non-finite pose), truncation
 // when the reference ends, the termination reward, and the tracking statistics after each step.
 learning::DiagramEnv::Hooks MakeEpisodeHooks(const CdprConfig& config, const CdprEnvironmentSpec& spec,
-                                             std::shared_ptr<ClosedLoop> loop, const diagrams::Diagram* closed_loop,
-                                             std::shared_ptr<EpisodeTracking> tracking) {
+                                             const std::shared_ptr<ClosedLoop>& loop,
+                                             const diagrams::Diagram* closed_loop,
+                                             const std::shared_ptr<EpisodeTracking>& tracking) {
   const double period_s = config.simulation.control_period_s;
   const double side_m = config.robot.frame_side_m;
   const double max_error_m = spec.max_position_error_m;

@@ -25,8 +25,8 @@ void PolicyBlock::StoreScaling(const ObservationScaling& scaling, learning::Chec
   metadata->vectors["observation_scale"] = scaling.scale.cast<float>();
 }
 
-PolicyBlock::PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model, std::vector<ActionOutput> outputs,
-                         double control_period_s, std::string name)
+PolicyBlock::PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model,
+                         const std::vector<ActionOutput>& outputs, double control_period_s, std::string name)
     : ObservationInputBlock(std::move(name)), model_(model), scaling_(ScalingOf(policy)) {
   if (policy.observation_size() != kObservationSize) {
     throw std::invalid_argument("PolicyBlock: the policy expects " + std::to_string(policy.observation_size()) +

@@ -29,7 +29,7 @@ class PolicyBlock final : public ObservationInputBlock {
 
   // Throws std::invalid_argument when the outputs do not tile the action or the policy's
   // observation size or scaling metadata do not fit eq. (7).
-  PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model, std::vector<ActionOutput> outputs,
+  PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model, const std::vector<ActionOutput>& outputs,
               double control_period_s, std::string name = "policy");
 
   // The observation scaling a policy file carries (metadata vectors "observation_offset" and

@@ -15,10 +15,10 @@ namespace rcdpr::experiments {
 
 std::string LabelOfLog(const std::string& log_csv) {
   const std::filesystem::path path(log_csv);
-  const std::string stem = path.stem().string();
+  std::string stem = path.stem().string();
   const std::string prefix = "trajectory_";
   if (stem.size() > prefix.size() && stem.compare(0, prefix.size(), prefix) == 0) return stem.substr(prefix.size());
-  const std::string folder = path.parent_path().filename().string();
+  std::string folder = path.parent_path().filename().string();
   if (stem == "log" && !folder.empty() && folder != "." && folder != "..") return folder;
   return stem;
 }

@@ -52,7 +52,7 @@ class TrainingProgress {
         rate > 0.0 ? StringPrintf("%.0f s", (episodes_ - done) * (reference_steps_sum_ / references_) / rate)
                    : std::string("unknown (warm-up)");
     const double shown_rate = shown_seconds_ > 0.0 ? shown_steps_ / shown_seconds_ : 0.0;
-    const std::string line =
+    std::string line =
         StringPrintf("rcdpr train %s: episode %d/%d, return %.2f, rmse %.2f mm (mean of last %d), %.0f steps/s, ETA %s",
                      agent_name_.c_str(), done, episodes_, episode.episode_return, rmse_sum_ / rmse_count_, rmse_count_,
                      shown_rate, eta.c_str());
@@ -230,7 +230,7 @@ std::string AgentTrainingRun::Run(const std::function<void(const std::string& li
   callbacks.on_evaluation(trainer_.EvaluateAndKeepBest());
   Save(elapsed_s());
   if (!std::filesystem::exists(Path("best.policy"))) trainer_.MakeBestPolicy(metadata_).Save(Path("best.policy"));
-  const std::string text = Summary(summary);
+  std::string text = Summary(summary);
   systems::WriteFileAtomically(Path("training.txt"), text, "TrainAgent");
   if (GnuplotAvailable()) {
     PlotLearningCurve(spec_.out_dir, "rcdpr train: " + agent_name_);

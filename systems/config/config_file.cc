@@ -186,8 +186,8 @@ bool ParseDecimalInteger(const std::string& text, std::int64_t* value) {
 
 }  // namespace
 
-ConfigFile::ConfigFile(YAML::Node root, std::string path)
-    : root_(std::move(root)),
+ConfigFile::ConfigFile(const YAML::Node& root, std::string path)
+    : root_(root),
       path_(std::make_shared<const std::string>(std::move(path))),
       read_sections_(std::make_shared<std::set<std::string>>()) {
   if (!root_.IsMap()) throw ConfigError(*path_ + ": expected a YAML mapping of sections at the top level");
@@ -233,8 +233,8 @@ void ConfigFile::RejectUnreadSections() const {
   if (!unknown.empty()) throw ConfigError(*path_ + ": unknown section(s): " + unknown);
 }
 
-ConfigNode::ConfigNode(YAML::Node node, std::string prefix, std::shared_ptr<const std::string> path)
-    : node_(std::move(node)),
+ConfigNode::ConfigNode(const YAML::Node& node, std::string prefix, std::shared_ptr<const std::string> path)
+    : node_(node),
       prefix_(std::move(prefix)),
       path_(std::move(path)),
       read_keys_(std::make_shared<std::set<std::string>>()) {}

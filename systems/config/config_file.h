@@ -40,7 +40,7 @@ class ConfigFile {
   void RejectUnreadSections() const;
 
  private:
-  ConfigFile(YAML::Node root, std::string path);
+  ConfigFile(const YAML::Node& root, std::string path);
 
   YAML::Node root_;
   std::shared_ptr<const std::string> path_;
@@ -81,7 +81,7 @@ class ConfigNode {
 
  private:
   friend class ConfigFile;
-  ConfigNode(YAML::Node node, std::string prefix, std::shared_ptr<const std::string> path);
+  ConfigNode(const YAML::Node& node, std::string prefix, std::shared_ptr<const std::string> path);
 
   YAML::Node Find(const std::string& key, const char* kind) const;
   std::string Where(const YAML::Node& node) const;

@@ -78,21 +78,22 @@ class LeafSystem : public System {
 
   // An input port carrying values of type T; `model` is the value a fixed input starts from.
   template <class T>
-  const InputPort& DeclareAbstractInputPort(std::string name, T model) {
-    return AddAbstractInputPort(std::move(name), std::make_shared<const Value<T>>(std::move(model)));
+  const InputPort& DeclareAbstractInputPort(const std::string& name, T model) {
+    return AddAbstractInputPort(name, std::make_shared<const Value<T>>(std::move(model)));
   }
   // An output port carrying values of type T: each Context caches one, starting as a copy of
   // `model`, which `calc` overwrites (so a T that holds storage keeps it between evaluations).
   template <class T>
-  const OutputPort& DeclareAbstractOutputPort(std::string name, T model, std::function<void(const Context&, T*)> calc,
-                                              Prerequisites prerequisites = Prerequisites::Everything()) {
+  const OutputPort& DeclareAbstractOutputPort(const std::string& name, T model,
+                                              std::function<void(const Context&, T*)> calc,
+                                              const Prerequisites& prerequisites = Prerequisites::Everything()) {
     if (!calc) ThrowNoCalc(name);
     return DeclareAbstractOutputPortValue(
-        std::move(name), std::make_shared<const Value<T>>(std::move(model)),
+        name, std::make_shared<const Value<T>>(std::move(model)),
         [calc = std::move(calc)](const Context& context, AbstractValue* value) {
           calc(context, &value->get_mutable_value<T>());
         },
-        std::move(prerequisites));
+        prerequisites);
   }
 
   void DeclareContinuousState(int size);

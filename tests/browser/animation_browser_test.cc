@@ -133,7 +133,7 @@ class AnimationInBrowser : public ::testing::Test {
       experiments::WriteClosedLoopLog(path, log);
       command += " " + Quote(path);
     }
-    const std::string page = folder_ + "/view.html";
+    std::string page = folder_ + "/view.html";
     const Output output = RunShell(command + " --out " + Quote(page) + " 2>&1");
     EXPECT_EQ(output.status, 0) << output.text;
     EXPECT_THAT(output.text, HasSubstr("wrote " + page));

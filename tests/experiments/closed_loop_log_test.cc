@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 std::string WriteText(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "closed_loop_log_" + name + ".csv";
+  std::string path = ::testing::TempDir() + "closed_loop_log_" + name + ".csv";
   std::ofstream(path) << text;
   return path;
 }

@@ -13,7 +13,7 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 std::string Folder(const std::string& name) {
-  const std::string path = ::testing::TempDir() + "training_folder_" + name;
+  std::string path = ::testing::TempDir() + "training_folder_" + name;
   std::filesystem::remove_all(path);
   return path;
 }

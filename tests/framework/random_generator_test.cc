@@ -108,7 +108,7 @@ TEST(RandomGenerator, DistributionsHaveTheirMoments) {
   EXPECT_NEAR(sum / kSamples, 0.0, 0.012);
   EXPECT_NEAR(sum_squares / kSamples, 1.0, 0.016);
   EXPECT_NEAR(uniform_sum / kSamples, 0.5, 0.004);
-  for (int count : counts) EXPECT_NEAR(count, kSamples / 10, 700);
+  for (int count : counts) EXPECT_NEAR(count, kSamples / 10.0, 700);
   EXPECT_THAT([&] { generator.UniformIndex(0); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("n must be positive")));
 }

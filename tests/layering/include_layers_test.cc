@@ -88,10 +88,9 @@ std::vector<std::string> FindWrongIncludes(const fs::path& root, const std::vect
         if (!std::regex_search(line, match, kInclude)) continue;
         const std::string header = match[1];
         const Place to = PlaceOf(header, layers);
+        if (to.library < 0) continue;  // not a library header (generated, python/, tests/)
         std::string reason;
-        if (to.library < 0) {
-          continue;  // not a library header (generated, python/, tests/)
-        } else if (!to.known) {
+        if (!to.known) {
           reason = "the header's folder is not in the layer table";
         } else if (to.library > from.library) {
           reason = "library " + layers[to.library].folder + " is above " + layers[from.library].folder;
