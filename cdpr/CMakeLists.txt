@@ -12,6 +12,7 @@ rcdpr_add_library(cdpr
     closed_loop/episode_metrics.cc
     config/cdpr_config.cc
     controllers/computed_torque_controller.cc
+    controllers/integral_computed_torque_controller.cc
     controllers/lqr_tracking_controller.cc
     controllers/tension_distribution.cc
     controllers/wrench_tension_controller.cc
@@ -36,6 +37,7 @@ rcdpr_add_library(cdpr
     closed_loop/episode_metrics.h
     config/cdpr_config.h
     controllers/computed_torque_controller.h
+    controllers/integral_computed_torque_controller.h
     controllers/lqr_tracking_controller.h
     controllers/tension_distribution.h
     controllers/wrench_tension_controller.h

@@ -29,11 +29,14 @@ rcdpr_add_library(systems
     plants/mass_spring_damper.cc
     primitives/adder.cc
     primitives/constant_vector_source.cc
+    primitives/delay_line.cc
     primitives/demultiplexer.cc
+    primitives/first_order_lag.cc
     primitives/gain.cc
     primitives/multiplexer.cc
     primitives/pass_through.cc
     primitives/random_source.cc
+    primitives/rate_limiter.cc
     primitives/saturation.cc
     primitives/sequence_source.cc
     primitives/vector_log.cc
@@ -73,11 +76,14 @@ rcdpr_add_library(systems
     plants/mass_spring_damper.h
     primitives/adder.h
     primitives/constant_vector_source.h
+    primitives/delay_line.h
     primitives/demultiplexer.h
+    primitives/first_order_lag.h
     primitives/gain.h
     primitives/multiplexer.h
     primitives/pass_through.h
     primitives/random_source.h
+    primitives/rate_limiter.h
     primitives/saturation.h
     primitives/sequence_source.h
     primitives/vector_log.h

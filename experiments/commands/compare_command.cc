@@ -115,7 +115,7 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
     }
     caption = "mean over " + std::to_string(per_seed.size()) + " training seeds and 95% interval";
   }
-  const std::vector<ClaimVerdict> verdicts = EvaluateClaims(per_seed, PaperClaims());
+  const std::vector<ClaimVerdict> verdicts = EvaluateClaims(per_seed, ComparisonClaims());
   std::fputs(FormatClaimVerdicts(verdicts).c_str(), stdout);
   std::filesystem::create_directories(directory);
   const std::string summary = (directory / "summary.csv").string();

@@ -76,6 +76,24 @@ const std::vector<Claim>& PaperClaims() {
   return claims;
 }
 
+const std::vector<Claim>& BaselineClaims() {
+  static const std::vector<Claim> claims = {{"pi1 tracks better than computed torque", "rmse_mm", "pi1",
+                                             Kind::kLowerThan, "computed-torque", 0.0, Claim::Source::kBaselines},
+                                            {"pi1 holds phi better than computed torque", "phi_rms_deg", "pi1",
+                                             Kind::kLowerThan, "computed-torque", 0.0, Claim::Source::kBaselines},
+                                            {"pi4 tracks better than ct-slider-agent", "rmse_mm", "pi4",
+                                             Kind::kLowerThan, "ct-slider-agent", 0.0, Claim::Source::kBaselines},
+                                            {"pi4 holds phi better than ct-slider-agent", "phi_rms_deg", "pi4",
+                                             Kind::kLowerThan, "ct-slider-agent", 0.0, Claim::Source::kBaselines}};
+  return claims;
+}
+
+std::vector<Claim> ComparisonClaims() {
+  std::vector<Claim> claims = PaperClaims();
+  claims.insert(claims.end(), BaselineClaims().begin(), BaselineClaims().end());
+  return claims;
+}
+
 std::vector<ClaimVerdict> EvaluateClaims(const std::vector<ComparisonResult>& per_seed,
                                          const std::vector<Claim>& claims) {
   std::vector<ClaimVerdict> verdicts;
@@ -101,9 +119,14 @@ std::vector<ClaimVerdict> EvaluateClaims(const std::vector<ComparisonResult>& pe
 
 std::string FormatClaimVerdicts(const std::vector<ClaimVerdict>& verdicts) {
   std::string text;
-  if (verdicts.empty()) return text;
-  text += "the paper's findings (95% intervals):\n";
+  const Claim::Source* heading = nullptr;
   for (const ClaimVerdict& v : verdicts) {
+    if (heading == nullptr || *heading != v.claim.source) {
+      heading = &v.claim.source;
+      text += v.claim.source == Claim::Source::kPaper
+                  ? "the paper's findings (95% intervals):\n"
+                  : "learned tensions against computed torque on the same sliders (95% intervals):\n";
+    }
     const std::string what =
         Paired(v.claim) ? v.claim.column + " " + v.claim.a + " - " + v.claim.b : v.claim.column + " " + v.claim.a;
     text += StringPrintf("  %-42s %-38s %9.4g [%9.4g, %9.4g]  %-19s (%s)\n", v.claim.finding.c_str(), what.c_str(),

@@ -14,12 +14,15 @@ namespace rcdpr::experiments {
 //  - a bound: controller `a`'s column is below (or above) `bound`.
 struct Claim {
   enum class Kind { kLowerThan, kHigherThan, kBelow, kAbove };
+  // The heading the claim is printed under: the paper's findings, or ours.
+  enum class Source { kPaper, kBaselines };
   std::string finding;  // in words, e.g. "pi3 tracks better than pi2"
   std::string column;   // of RunColumns()
   std::string a;
   Kind kind;
   std::string b;       // paired claims
   double bound = 0.0;  // bounds
+  Source source = Source::kPaper;
 };
 
 // The paper's findings that a comparison of pi0-pi4 can test (Section VI; examples/RESULTS.md):
@@ -28,6 +31,14 @@ struct Claim {
 // pi1's; every learned policy tracks below 5 mm; and issue 13's bar for the orientation, which
 // the paper's eq. (2) makes part of the pose: every learned policy holds phi below 1 deg RMS.
 const std::vector<Claim>& PaperClaims();
+
+// Each learned tension policy against the model-based controller of the same cost on the same
+// sliders (what a user choosing a controller asks first): pi1 against computed torque with the
+// sliders fixed at 0, pi4 against computed torque on pi4's slider agent, in position and in
+// orientation. Stated as learning's claim: "holds" means the policy tracks better.
+const std::vector<Claim>& BaselineClaims();
+// PaperClaims, then BaselineClaims: what compare tests.
+std::vector<Claim> ComparisonClaims();
 
 // A claim tested on a comparison. With several training seeds the statistic is, per seed, the
 // mean over the references (of a - b for a paired claim), and the interval is a 95% t interval

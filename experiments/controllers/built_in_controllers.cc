@@ -55,17 +55,36 @@ ControllerRegistry BuiltInControllers() {
                        blocks.tension = r.MakePolicyBlock("tension-slider.policy", "tension_policy");
                        return blocks;
                      }});
-  ControllerDefinition computed_torque{"computed-torque",
-                                       "computed torque with the sliders fixed at 0",
-                                       {{}, false, SliderStart::kZero},
-                                       [](const ControllerResources& r) {
-                                         cdpr::ControllerBlocks blocks;
-                                         blocks.slider = r.MakeFixedSliders();
-                                         blocks.tension = r.MakeComputedTorque();
-                                         return blocks;
-                                       }};
-  computed_torque.compared_by_default = false;
-  registry.Register(std::move(computed_torque));
+  // The model-based controllers of pi1's and pi4's cost: pi0's tension law where those policies put
+  // their learned tensions, on the same sliders.
+  registry.Register({"computed-torque",
+                     "computed torque with the sliders fixed at 0 (pi1's sliders)",
+                     {{}, false, SliderStart::kZero},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakeFixedSliders();
+                       blocks.tension = r.MakeComputedTorque();
+                       return blocks;
+                     }});
+  // Built for a robot unlike its model: computed torque with integral action, at pi1's sliders.
+  registry.Register({"ct-integral",
+                     "computed torque with integral action, sliders fixed at 0",
+                     {{}, false, SliderStart::kZero},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakeFixedSliders();
+                       blocks.tension = r.MakeIntegralComputedTorque();
+                       return blocks;
+                     }});
+  registry.Register({"ct-slider-agent",
+                     "computed torque on the slider agent dA_ls (pi4's sliders)",
+                     {{{"slider.policy", Agent::kSlider}}, false, SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakePolicyBlock("slider.policy", "slider_policy");
+                       blocks.tension = r.MakeComputedTorque();
+                       return blocks;
+                     }});
   // pi0 with its computed torque swapped for the tracking LQR: same sliders, same distribution.
   ControllerDefinition lqr{"lqr",
                            "Ipopt priors + tracking LQR (sampled-data gain, Bryson weights)",

@@ -11,9 +11,13 @@ namespace rcdpr::experiments {
 //   pi2  pi_{ls,tau}: A_{ls,tau} (end-to-end.policy) as one block          initial point
 //   pi3  dpi_tau o dpi*_ls: dA_tau (tension-priors.policy) on the priors   initial point
 //   pi4  dpi_tau o dpi_ls: dA_tau (tension-slider.policy) on dA_ls (slider.policy)   initial point
-// and two more model-based controllers, not in the default comparison: "computed-torque", pi0's
-// tension law with the sliders fixed at 0 (simulate's default), and "lqr", the discrete LQR
-// tracking controller on the wrench model with the tension distribution after it, on pi0's priors
+// the model-based baselines of pi1's and pi4's cost, pi0's tension law on their sliders,
+//   computed-torque   computed torque with the sliders fixed at 0 (simulate's default)   sliders at 0
+//   ct-integral       the same with integral action on the pose error (built for a robot
+//                     unlike its model: cdpr/controllers/integral_computed_torque_controller.h)
+//   ct-slider-agent   computed torque on dA_ls (slider.policy)                           initial point
+// and "lqr", not in the default comparison: the discrete LQR tracking controller on the wrench
+// model with the tension distribution after it, on pi0's priors
 // (cdpr/controllers/lqr_tracking_controller.h). Add your own with Register; the registry's
 // order is the comparison's.
 ControllerRegistry BuiltInControllers();

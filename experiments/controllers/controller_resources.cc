@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cdpr/controllers/computed_torque_controller.h"
+#include "cdpr/controllers/integral_computed_torque_controller.h"
 #include "optim/slider_prior_block.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/sequence_source.h"
@@ -51,6 +52,10 @@ std::unique_ptr<systems::System> ControllerResources::MakeFixedSliders(const Eig
 
 std::unique_ptr<systems::System> ControllerResources::MakeComputedTorque() const {
   return std::make_unique<cdpr::ComputedTorqueController>(model_, config_.cdpr.controller, control_period_s());
+}
+
+std::unique_ptr<systems::System> ControllerResources::MakeIntegralComputedTorque() const {
+  return std::make_unique<cdpr::IntegralComputedTorqueController>(model_, config_.cdpr.controller, control_period_s());
 }
 
 }  // namespace rcdpr::experiments

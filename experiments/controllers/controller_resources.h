@@ -46,6 +46,9 @@ class ControllerResources {
   // The model-based tension block of pi0: computed torque on eq. (2) with the configuration's gains
   // and minimum-norm tensions (cdpr::ComputedTorqueController).
   std::unique_ptr<systems::System> MakeComputedTorque() const;
+  // The same with integral action on the pose error (cdpr::IntegralComputedTorqueController, its
+  // default integral gain): the model-based controller built for a robot unlike its model.
+  std::unique_ptr<systems::System> MakeIntegralComputedTorque() const;
 
   // Whether MakeSliderPriors played back the shared solve (whose CPU time the run is charged).
   bool played_back_priors() const { return played_back_priors_; }

@@ -22,8 +22,11 @@ cdpr::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resources
 
 TEST(ControllerRegistry, HoldsThePaperPoliciesWithWhatTheyNeed) {
   const ControllerRegistry registry = BuiltInControllers();
-  EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque", "lqr"}));
-  EXPECT_EQ(registry.DefaultComparison(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4"}));
+  EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque",
+                                                        "ct-integral", "ct-slider-agent", "lqr"}));
+  EXPECT_EQ(registry.DefaultComparison(),
+            (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque", "ct-integral",
+                                      "ct-slider-agent"}));
   const ControllerNeeds& pi0 = registry.Get("pi0").needs;
   EXPECT_TRUE(pi0.slider_priors);
   EXPECT_TRUE(pi0.actors.empty());
@@ -39,6 +42,17 @@ TEST(ControllerRegistry, HoldsThePaperPoliciesWithWhatTheyNeed) {
   EXPECT_EQ(pi4.actors[1].file, "tension-slider.policy");
   EXPECT_FALSE(pi4.slider_priors);
   EXPECT_TRUE(registry.Get("pi3").needs.slider_priors);
+  // The baselines of pi1's and pi4's cost run on their sliders.
+  const ControllerNeeds& ct = registry.Get("computed-torque").needs;
+  EXPECT_TRUE(ct.actors.empty());
+  EXPECT_FALSE(ct.slider_priors);
+  EXPECT_EQ(ct.slider_start, pi1.slider_start);
+  const ControllerNeeds& ct_slider = registry.Get("ct-slider-agent").needs;
+  ASSERT_EQ(ct_slider.actors.size(), 1u);
+  EXPECT_EQ(ct_slider.actors[0].file, pi4.actors[0].file);
+  EXPECT_EQ(ct_slider.actors[0].agent, Agent::kSlider);
+  EXPECT_EQ(ct_slider.slider_start, pi4.slider_start);
+  EXPECT_FALSE(registry.Get("lqr").compared_by_default);
 }
 
 TEST(ControllerRegistry, AUserControllerJoinsAfterThePapers) {
@@ -64,13 +78,14 @@ TEST(ControllerRegistry, RejectsBadRegistrations) {
   rejects({"mine", "two\nlines", {}, ComputedTorqueBlocks}, "needs a one-line description");
   rejects({"mine", "x", {}, nullptr}, "needs a factory");
   rejects({"mine", "x", {{{"", Agent::kTau}}}, ComputedTorqueBlocks}, "an actor without a file name");
-  EXPECT_EQ(registry.Names().size(), 7u);
+  EXPECT_EQ(registry.Names().size(), BuiltInControllers().Names().size());
 }
 
 TEST(ControllerRegistry, NamesTheRegisteredControllersForAnUnknownOne) {
-  EXPECT_THAT([] { BuiltInControllers().Get("pi9"); },
-              ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, computed-torque, lqr)")));
+  EXPECT_THAT(
+      [] { BuiltInControllers().Get("pi9"); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, "
+                                                     "computed-torque, ct-integral, ct-slider-agent, lqr)")));
 }
 
 }  // namespace

@@ -35,6 +35,31 @@ ComparisonResult Result(const std::string& label, const std::vector<double>& a, 
 const Claim kPi3BetterThanPi2{"pi3 tracks better than pi2", "rmse_mm", "pi3", Claim::Kind::kLowerThan, "pi2"};
 const Claim kPi3Below5{"pi3 tracks below 5 mm", "rmse_mm", "pi3", Claim::Kind::kBelow, "", 5.0};
 
+// The baselines' claims name registered controllers and compare on the same sliders; they are
+// printed under their own heading, after the paper's.
+TEST(PaperClaims, TheBaselinesClaimsFollowThePapersUnderTheirOwnHeading) {
+  const std::vector<Claim> all = ComparisonClaims();
+  ASSERT_EQ(all.size(), PaperClaims().size() + BaselineClaims().size());
+  for (const Claim& claim : BaselineClaims()) {
+    EXPECT_EQ(claim.source, Claim::Source::kBaselines);
+    EXPECT_EQ(claim.kind, Claim::Kind::kLowerThan);
+    EXPECT_TRUE((claim.a == "pi1" && claim.b == "computed-torque") ||
+                (claim.a == "pi4" && claim.b == "ct-slider-agent"))
+        << claim.finding;
+  }
+  Claim baseline = kPi3BetterThanPi2;
+  baseline.finding = "pi3 beats pi2 on the same sliders";
+  baseline.source = Claim::Source::kBaselines;
+  const auto verdicts = EvaluateClaims({Result("policies", {1, 2, 3}, {2, 4, 6})}, {kPi3BetterThanPi2, baseline});
+  const std::string text = FormatClaimVerdicts(verdicts);
+  const auto paper = text.find("the paper's findings"), ours = text.find("learned tensions against computed torque");
+  ASSERT_NE(paper, std::string::npos);
+  ASSERT_NE(ours, std::string::npos);
+  EXPECT_LT(paper, text.find("pi3 tracks better than pi2"));
+  EXPECT_LT(text.find("pi3 tracks better than pi2"), ours);
+  EXPECT_LT(ours, text.find("pi3 beats pi2 on the same sliders"));
+}
+
 TEST(PaperClaims, OneSeedIsPairedOverTheReferences) {
   // Differences -1, -2, -3: mean -2, SD 1, half-width t(2) / sqrt(3).
   const auto verdicts = EvaluateClaims({Result("policies", {1, 2, 3}, {2, 4, 6})}, {kPi3BetterThanPi2});
@@ -88,7 +113,7 @@ TEST(PaperClaims, EveryClaimIsOfAnEpisodeMetric) {
   std::vector<std::string> metrics;
   for (const cdpr::EpisodeMetricInfo& metric : cdpr::EpisodeMetricList()) metrics.push_back(metric.name);
   int orientation_bars = 0;
-  for (const Claim& claim : PaperClaims()) {
+  for (const Claim& claim : ComparisonClaims()) {
     EXPECT_NE(std::find(metrics.begin(), metrics.end(), claim.column), metrics.end()) << claim.finding;
     if (claim.column == "phi_rms_deg" && claim.kind == Claim::Kind::kBelow && claim.bound == 1.0) ++orientation_bars;
   }

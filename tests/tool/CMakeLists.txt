@@ -94,10 +94,21 @@ rcdpr_add_command_test(NAME tool_compare
           --out ${out}/compare --no-plot)
 set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
-  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=15
+  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=24
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step,policy_seed"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
+# The shipped comparison pinned for its first reference: every controller on the five shipped
+# training seeds, every column but the CPU time. A change that changes any result fails here; a
+# change meant to change results regenerates tests/tool/data/compare_first_reference.csv (rcdpr
+# compare --trajectories 1 --no-plot) and says so in the CHANGELOG.
+rcdpr_add_command_test(NAME tool_compare_first_reference MATCH "wrote [^\n]*compare_first/summary.csv"
+  CLEAN ${out}/compare_first COMMAND rcdpr compare --trajectories 1 --no-plot --out ${out}/compare_first)
+set_tests_properties(tool_compare_first_reference PROPERTIES FIXTURES_SETUP compared_first)
+add_test(NAME tool_compare_first_reference_is_pinned
+  COMMAND ${CMAKE_COMMAND} -DA=${CMAKE_CURRENT_SOURCE_DIR}/data/compare_first_reference.csv
+          -DB=${out}/compare_first/summary.csv -DIGNORE=compute_us_per_step -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_but.cmake)
+set_tests_properties(tool_compare_first_reference_is_pinned PROPERTIES FIXTURES_REQUIRED compared_first)
 # The results do not depend on how the references are spread over worker processes (all columns
 # but the CPU time, to the last bit: summary.csv holds every double exactly).
 rcdpr_add_command_test(NAME tool_compare_with_three_workers
