@@ -26,6 +26,7 @@ rcdpr_add_library(cdpr
     model/bezier_trajectory.cc
     model/cdpr_model.cc
     model/cdpr_parameters.cc
+    model/robot_deviations.cc
     model/pose_quality.cc
   HEADERS
     blocks/bezier_trajectory_source.h
@@ -51,5 +52,6 @@ rcdpr_add_library(cdpr
     model/bezier_trajectory.h
     model/cdpr_model.h
     model/cdpr_parameters.h
+    model/robot_deviations.h
     model/pose_quality.h
   DEPENDS rcdpr::learning rcdpr::diagrams rcdpr::systems)

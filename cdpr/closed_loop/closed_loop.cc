@@ -5,8 +5,10 @@
 #include <stdexcept>
 
 #include "diagrams/diagram_builder.h"
+#include "systems/primitives/first_order_lag.h"
 #include "systems/primitives/multiplexer.h"
 #include "systems/primitives/pass_through.h"
+#include "systems/primitives/rate_limiter.h"
 #include "systems/primitives/saturation.h"
 
 namespace rcdpr::cdpr {
@@ -50,17 +52,52 @@ struct RobotBlocks {
   SliderClamp* clamp = nullptr;
   System* limits = nullptr;
   MeasurementNoise* noise = nullptr;
+  // The tensions the cables apply: the limits' output, or the tension actuators'.
+  const OutputPort* applied_tensions = nullptr;
+  // The sensing delay's registers (null without one).
+  const systems::DelayLine* pose_delay = nullptr;
+  const systems::DelayLine* velocity_delay = nullptr;
 };
 
+// The tension actuators of a true robot unlike its model (RobotDeviations): a delay, a rate limit
+// and a first-order lag after the limits, each only when it is set; their output, the applied
+// tensions. They start at tension_min, as the model-based controllers' commands do.
+const OutputPort& AddTensionActuators(const CdprConfig& config, const OutputPort& commanded,
+                                      diagrams::DiagramBuilder* builder) {
+  const RobotDeviations& d = config.true_robot;
+  const double period_s = config.simulation.dynamics_period_s;
+  const Eigen::VectorXd initial = Eigen::VectorXd::Constant(kCables, config.robot.tension_min_n);
+  const OutputPort* signal = &commanded;
+  const auto chain = [&](const std::string& name, std::unique_ptr<System> block) {
+    System* added = builder->AddNamedSystem(name, std::move(block));
+    builder->Connect(*signal, added->get_input_port(0));
+    signal = &added->get_output_port(0);
+  };
+  if (d.actuator_delay_s > 0.0) {
+    chain("actuator_delay",
+          std::make_unique<systems::DelayLine>(period_s, DelaySteps(d.actuator_delay_s, period_s), initial));
+  }
+  if (d.actuator_rate_limit_n_per_s > 0.0) {
+    chain("actuator_rate_limit",
+          std::make_unique<systems::RateLimiter>(period_s, d.actuator_rate_limit_n_per_s, initial));
+  }
+  if (d.actuator_time_constant_s > 0.0) {
+    chain("actuator_lag", std::make_unique<systems::FirstOrderLag>(d.actuator_time_constant_s, initial));
+  }
+  return *signal;
+}
+
 // The reference, the plant, the slider clamp, the tension limits and the measurement noise, wired
-// to each other.
+// to each other; the reference is drawn on the nominal robot (what the controllers know), the
+// plant and the clamp are the true robot's, and between them stand the true robot's actuators
+// and sensing delay when config.true_robot has them.
 RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams::DiagramBuilder* builder) {
   const CdprModel model(config.robot);
-  const CdprParameters& robot = config.robot;
+  const CdprParameters robot = TrueParameters(config.robot, config.true_robot);
   const SimulationConfig& simulation = config.simulation;
   RobotBlocks blocks;
   blocks.trajectory = builder->AddSystem<BezierTrajectorySource>(model, config.trajectory);
-  blocks.plant = builder->AddSystem<CdprPlant>(model);
+  blocks.plant = builder->AddSystem<CdprPlant>(CdprModel(robot));
   blocks.clamp =
       builder->AddSystem<SliderClamp>(simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
                                       robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
@@ -70,10 +107,28 @@ RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams:
   const Eigen::Matrix<double, 6, 1> sigmas =
       measurement_noise ? config.noise.sigmas : Eigen::Matrix<double, 6, 1>::Zero();
   blocks.noise = builder->AddSystem<MeasurementNoise>(sigmas, simulation.control_period_s);
-  builder->Connect(blocks.plant->GetOutputPort("pose"), blocks.noise->GetInputPort("pose"));
-  builder->Connect(blocks.plant->GetOutputPort("velocity"), blocks.noise->GetInputPort("velocity"));
+  blocks.applied_tensions = &AddTensionActuators(config, blocks.limits->get_output_port(0), builder);
+  const OutputPort* pose = &blocks.plant->GetOutputPort("pose");
+  const OutputPort* velocity = &blocks.plant->GetOutputPort("velocity");
+  if (config.true_robot.HasMeasurementDelay()) {
+    const int steps = DelaySteps(config.true_robot.measurement_delay_s, simulation.dynamics_period_s);
+    const auto* pose_delay = builder->AddNamedSystem(
+        "pose_delay",
+        std::make_unique<systems::DelayLine>(simulation.dynamics_period_s, steps, Eigen::Vector3d::Zero()));
+    const auto* velocity_delay = builder->AddNamedSystem(
+        "velocity_delay",
+        std::make_unique<systems::DelayLine>(simulation.dynamics_period_s, steps, Eigen::Vector3d::Zero()));
+    builder->Connect(*pose, pose_delay->get_input_port(0));
+    builder->Connect(*velocity, velocity_delay->get_input_port(0));
+    pose = &pose_delay->get_output_port(0);
+    velocity = &velocity_delay->get_output_port(0);
+    blocks.pose_delay = pose_delay;
+    blocks.velocity_delay = velocity_delay;
+  }
+  builder->Connect(*pose, blocks.noise->GetInputPort("pose"));
+  builder->Connect(*velocity, blocks.noise->GetInputPort("velocity"));
   builder->Connect(blocks.clamp->get_output_port(0), blocks.plant->GetInputPort("sliders"));
-  builder->Connect(blocks.limits->get_output_port(0), blocks.plant->GetInputPort("tensions"));
+  builder->Connect(*blocks.applied_tensions, blocks.plant->GetInputPort("tensions"));
   return blocks;
 }
 
@@ -85,7 +140,7 @@ diagrams::DiagramBuilder::Signals ControllerSignals(const RobotBlocks& robot) {
           {"measured_pose", &robot.noise->GetOutputPort("measured_pose")},
           {"measured_velocity", &robot.noise->GetOutputPort("measured_velocity")},
           {"realized_sliders", &robot.clamp->get_output_port(0)},
-          {"realized_tensions", &robot.limits->get_output_port(0)}};
+          {"realized_tensions", robot.applied_tensions}};
 }
 
 // The controller slots: their blocks (null for a slot left to a diagram input; one block in both
@@ -180,11 +235,13 @@ int ClosedLoop::LogRow(const std::string& column) {
 }
 
 ClosedLoop::ClosedLoop(const CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options)
-    : config_(config) {
+    : config_(config), model_(config.robot) {
   diagrams::DiagramBuilder builder;
   const RobotBlocks robot = AddRobot(config, options.measurement_noise, &builder);
   trajectory_ = robot.trajectory;
   plant_ = robot.plant;
+  pose_delay_ = robot.pose_delay;
+  velocity_delay_ = robot.velocity_delay;
   clamp_ = robot.clamp;
   tension_limits_ = robot.limits;
   diagrams::DiagramBuilder::Signals signals = ControllerSignals(robot);
@@ -213,6 +270,11 @@ void ClosedLoop::PrepareEpisode(Context* context, std::uint64_t seed, const Eige
   const Eigen::Vector3d start = trajectory_->GetTrajectory(Find(*trajectory_, *context)).Evaluate(0.0).pose;
   plant_->SetPose(&diagram_view_->GetMutableSubsystemContext(*plant_, context), start, Eigen::Vector3d::Zero());
   clamp_->SetPositions(&diagram_view_->GetMutableSubsystemContext(*clamp_, context), initial_sliders_m);
+  if (pose_delay_ != nullptr) {
+    pose_delay_->SetRegister(&diagram_view_->GetMutableSubsystemContext(*pose_delay_, context), start);
+    velocity_delay_->SetRegister(&diagram_view_->GetMutableSubsystemContext(*velocity_delay_, context),
+                                 Eigen::Vector3d::Zero());
+  }
   if (log_ != nullptr) log_->GetMutableLog(Find(*log_, *context)).Clear();
 }
 

@@ -13,6 +13,7 @@
 #include "cdpr/blocks/slider_clamp.h"
 #include "cdpr/config/cdpr_config.h"
 #include "diagrams/diagram.h"
+#include "systems/primitives/delay_line.h"
 #include "systems/primitives/vector_log_sink.h"
 
 namespace rcdpr::cdpr {
@@ -54,6 +55,13 @@ struct ClosedLoopOptions {
 // environment). Swapping a block is one argument. Subsystem names: "trajectory", "plant",
 // "slider_clamp", "tension_limits", "measurement_noise", the blocks' own names, "log_signals" and
 // "log".
+//
+// The simulated robot may differ from the one the controllers believe (config.true_robot,
+// RobotDeviations): the reference is drawn on the nominal robot (config.robot, model()), the plant
+// and the clamp are the true robot's, "actuator_delay", "actuator_rate_limit" and "actuator_lag"
+// stand between the limits and the plant (the applied tensions are then "realized_tensions", as a
+// load cell measures them), and "pose_delay" and "velocity_delay" between the plant and the noise.
+// A nominal true robot adds none of them: the diagram is the one above.
 class ClosedLoop {
  public:
   ClosedLoop(const CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options = {});
@@ -76,7 +84,9 @@ class ClosedLoop {
   static int LogRow(const std::string& column);
 
   const CdprConfig& config() const { return config_; }
-  const CdprModel& model() const { return plant_->model(); }
+  // The nominal robot's model, which the controllers believe; the plant's (the true robot's, which
+  // differs by config.true_robot) is plant().model().
+  const CdprModel& model() const { return model_; }
   const CdprPlant& plant() const { return *plant_; }
   const BezierTrajectorySource& trajectory() const { return *trajectory_; }
   const SliderClamp& slider_clamp() const { return *clamp_; }
@@ -89,11 +99,14 @@ class ClosedLoop {
   const systems::Context& Find(const systems::System& subsystem, const systems::Context& context) const;
 
   CdprConfig config_;
+  CdprModel model_;
   std::unique_ptr<diagrams::Diagram> diagram_;
   const diagrams::Diagram* diagram_view_ = nullptr;
   const CdprPlant* plant_ = nullptr;
   const BezierTrajectorySource* trajectory_ = nullptr;
   const SliderClamp* clamp_ = nullptr;
+  const systems::DelayLine* pose_delay_ = nullptr;
+  const systems::DelayLine* velocity_delay_ = nullptr;
   const systems::System* tension_limits_ = nullptr;
   const systems::VectorLogSink* log_ = nullptr;
   const systems::System* slider_block_ = nullptr;

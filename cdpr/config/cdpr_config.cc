@@ -212,6 +212,41 @@ ComputedTorqueGains ReadController(const systems::ConfigNode& node) {
   return g;
 }
 
+// The optional fields of "true_robot" into `d` (each keeps its default when absent).
+void ReadOptional(const systems::ConfigNode& node, const std::string& key, double* value) {
+  if (node.Has(key)) *value = node.GetDouble(key);
+}
+
+RobotDeviations ReadTrueRobot(const systems::ConfigNode& node, const CdprParameters& robot,
+                              const SimulationConfig& simulation) {
+  RobotDeviations d;
+  ReadOptional(node, "mass_scale", &d.mass_scale);
+  ReadOptional(node, "inertia_scale", &d.inertia_scale);
+  ReadOptional(node, "linear_damping_scale", &d.linear_damping_scale);
+  ReadOptional(node, "angular_damping_scale", &d.angular_damping_scale);
+  ReadOptional(node, "slider_speed_scale", &d.slider_speed_scale);
+  if (node.Has("cables")) {
+    const auto cables = node.GetMaps("cables");
+    if (cables.size() != kNumCables) node.Fail("cables", "a list of 4 cables, in the order of robot.cables");
+    for (int i = 0; i < kNumCables; ++i) {
+      if (cables[i].Has("rail_offset_m")) d.rail_offsets_m[i] = ReadPoint(cables[i], "rail_offset_m");
+      if (cables[i].Has("attachment_offset_m")) d.attachment_offsets_m[i] = ReadPoint(cables[i], "attachment_offset_m");
+      cables[i].RejectUnreadFields();
+    }
+  }
+  ReadOptional(node, "actuator_delay_s", &d.actuator_delay_s);
+  ReadOptional(node, "actuator_rate_limit_n_per_s", &d.actuator_rate_limit_n_per_s);
+  ReadOptional(node, "actuator_time_constant_s", &d.actuator_time_constant_s);
+  ReadOptional(node, "cable_axial_stiffness_n", &d.cable_axial_stiffness_n);
+  ReadOptional(node, "cable_damping_n_s_per_m", &d.cable_damping_n_s_per_m);
+  ReadOptional(node, "winch_time_constant_s", &d.winch_time_constant_s);
+  ReadOptional(node, "measurement_delay_s", &d.measurement_delay_s);
+  node.RejectUnreadFields();
+  const auto problems = FindDeviationProblems(robot, d, simulation.dynamics_period_s);
+  if (!problems.empty()) node.Fail(problems.front().field, problems.front().expectation);
+  return d;
+}
+
 }  // namespace
 
 CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
@@ -222,6 +257,9 @@ CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
   config.noise = ReadNoise(file.Section("noise"));
   config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot, config.simulation);
   config.controller = ReadController(file.Section("controller"));
+  if (file.HasSection("true_robot")) {
+    config.true_robot = ReadTrueRobot(file.Section("true_robot"), config.robot, config.simulation);
+  }
   return config;
 }
 

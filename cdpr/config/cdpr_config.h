@@ -7,6 +7,7 @@
 #include "cdpr/blocks/bezier_trajectory_source.h"
 #include "cdpr/controllers/computed_torque_controller.h"
 #include "cdpr/model/cdpr_parameters.h"
+#include "cdpr/model/robot_deviations.h"
 #include "systems/analysis/integrator_config.h"
 #include "systems/config/config_file.h"
 
@@ -34,12 +35,17 @@ struct CdprConfig {
   NoiseConfig noise;
   TrajectoryConfig trajectory;
   ComputedTorqueGains controller;
+  // How the simulated robot differs from `robot` (the optional section "true_robot"; absent: not
+  // at all).
+  RobotDeviations true_robot;
 };
 
-// Reads the sections "robot", "simulation", "noise", "trajectory" and "controller". Every field is
-// required; unknown fields, wrong types and invalid values (see FindParameterProblems; also a
-// control or log period that is not a whole multiple of the dynamics period) throw ConfigError
-// naming file, line and field.
+// Reads the sections "robot", "simulation", "noise", "trajectory" and "controller", and the
+// optional "true_robot". Every field of the first five is required, every field of "true_robot"
+// optional (its defaults: no deviation; see RobotDeviations for the fields); unknown fields, wrong
+// types and invalid values (see FindParameterProblems and FindDeviationProblems; also a control or
+// log period that is not a whole multiple of the dynamics period) throw ConfigError naming file,
+// line and field.
 CdprConfig ReadCdprConfig(const systems::ConfigFile& file);
 // Loads `path` and reads it as above. Other sections belong to other modules (the slider priors,
 // learning) and are not checked here; a tool that reads the whole file calls RejectUnreadSections

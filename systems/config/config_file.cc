@@ -258,8 +258,12 @@ YAML::Node ConfigNode::Find(const std::string& key, const char* kind) const {
 
 void ConfigNode::Fail(const std::string& key, const std::string& expectation) const {
   const YAML::Node value = node_[key];
-  const YAML::Node& at = value ? value : node_;
-  throw ConfigError(Where(at) + ": field '" + FieldPath(key) + "': expected " + expectation + ", got " + Show(value));
+  // A field that is absent (an optional one whose value another implies) is reported at its
+  // mapping; yaml-cpp's node for a missing key must not be asked anything else.
+  if (!value)
+    throw ConfigError(Where(node_) + ": field '" + FieldPath(key) + "': expected " + expectation + ", got nothing");
+  throw ConfigError(Where(value) + ": field '" + FieldPath(key) + "': expected " + expectation + ", got " +
+                    Show(value));
 }
 
 double ConfigNode::GetDouble(const std::string& key) const {

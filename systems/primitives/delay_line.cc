@@ -38,6 +38,16 @@ DelayLine::DelayLine(double period_s, int delay_steps, const Eigen::VectorXd& in
   DeclarePeriodicDiscreteUpdate(period_s, 0.0, group, &DelayLine::Shift);
 }
 
+void DelayLine::SetRegister(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const {
+  if (context == nullptr) throw std::invalid_argument("DelayLine::SetRegister: context is null");
+  ValidateContext(*context, "DelayLine::SetRegister");
+  if (value.size() != size_) {
+    throw std::invalid_argument("DelayLine::SetRegister: system '" + get_name() + "' delays signals of size " +
+                                std::to_string(size_) + ", got a value of size " + std::to_string(value.size()));
+  }
+  context->SetDiscreteState(0, value.replicate(delay_steps_, 1));
+}
+
 void DelayLine::Shift(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
   const Eigen::Map<const Eigen::VectorXd> current = context.get_discrete_state(0);
   const Eigen::Index kept = static_cast<Eigen::Index>(delay_steps_ - 1) * size_;

@@ -21,6 +21,10 @@ class DelayLine final : public LeafSystem {
   int delay_steps() const { return delay_steps_; }
   double delay_s() const { return delay_steps_ * period_s_; }
 
+  // Fills every slot of the register in `context` with `value`: the signal as if it had been
+  // `value` for the whole delay (e.g. a platform at rest at the start of an episode).
+  void SetRegister(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const;
+
  private:
   void Shift(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const;
 

@@ -50,6 +50,16 @@ TEST(ConfigFile, RejectsASecondDocumentAndKeysThatAreNotNames) {
   EXPECT_THAT(ErrorOf("s: [1, 2"), HasSubstr("c.yaml:1: invalid YAML"));
 }
 
+// A reader may fail at an optional field that is absent (its value is implied by another): the
+// error names the field at its mapping's line, and says it was not given.
+TEST(ConfigFile, FailingAtAnAbsentFieldNamesItAtItsMapping) {
+  const ConfigFile file = ConfigFile::Parse("a: 1\ns:\n  present: 2\n", "c.yaml");
+  const ConfigNode section = file.Section("s");
+  EXPECT_THAT(
+      [&] { section.Fail("absent", "a time constant > 0 s"); },
+      ThrowsMessage<ConfigError>(HasSubstr("c.yaml:3: field 's.absent': expected a time constant > 0 s, got nothing")));
+}
+
 TEST(ConfigFile, IntegersAreDecimalAndInRange) {
   for (const char* text : {"4294967297", "2147483649", "-2147483649", "99999999999999999999", "1e3", "3.5", "-0", "007",
                            "+5", "0x10", "1_000", "five", "''", "[1]", "{a: 1}", "101", "-1"}) {
