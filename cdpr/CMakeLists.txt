@@ -26,6 +26,7 @@ rcdpr_add_library(cdpr
     model/bezier_trajectory.cc
     model/cdpr_model.cc
     model/cdpr_parameters.cc
+    model/elastic_cable.cc
     model/robot_deviations.cc
     model/pose_quality.cc
   HEADERS
@@ -52,6 +53,7 @@ rcdpr_add_library(cdpr
     model/bezier_trajectory.h
     model/cdpr_model.h
     model/cdpr_parameters.h
+    model/elastic_cable.h
     model/robot_deviations.h
     model/pose_quality.h
   DEPENDS rcdpr::learning rcdpr::diagrams rcdpr::systems)

@@ -97,7 +97,9 @@ RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams:
   const SimulationConfig& simulation = config.simulation;
   RobotBlocks blocks;
   blocks.trajectory = builder->AddSystem<BezierTrajectorySource>(model, config.trajectory);
-  blocks.plant = builder->AddSystem<CdprPlant>(CdprModel(robot));
+  blocks.plant = config.true_robot.HasElasticCables()
+                     ? builder->AddSystem<CdprPlant>(CdprModel(robot), config.true_robot.cables)
+                     : builder->AddSystem<CdprPlant>(CdprModel(robot));
   blocks.clamp =
       builder->AddSystem<SliderClamp>(simulation.dynamics_period_s, -robot.slider_speed_limit_m_per_s,
                                       robot.slider_speed_limit_m_per_s, robot.slider_min_m, robot.slider_max_m);
@@ -107,7 +109,8 @@ RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams:
   const Eigen::Matrix<double, 6, 1> sigmas =
       measurement_noise ? config.noise.sigmas : Eigen::Matrix<double, 6, 1>::Zero();
   blocks.noise = builder->AddSystem<MeasurementNoise>(sigmas, simulation.control_period_s);
-  blocks.applied_tensions = &AddTensionActuators(config, blocks.limits->get_output_port(0), builder);
+  const OutputPort& actuated = AddTensionActuators(config, blocks.limits->get_output_port(0), builder);
+  blocks.applied_tensions = blocks.plant->elastic() ? &blocks.plant->GetOutputPort("cable_tensions") : &actuated;
   const OutputPort* pose = &blocks.plant->GetOutputPort("pose");
   const OutputPort* velocity = &blocks.plant->GetOutputPort("velocity");
   if (config.true_robot.HasMeasurementDelay()) {
@@ -128,7 +131,7 @@ RobotBlocks AddRobot(const CdprConfig& config, bool measurement_noise, diagrams:
   builder->Connect(*pose, blocks.noise->GetInputPort("pose"));
   builder->Connect(*velocity, blocks.noise->GetInputPort("velocity"));
   builder->Connect(blocks.clamp->get_output_port(0), blocks.plant->GetInputPort("sliders"));
-  builder->Connect(*blocks.applied_tensions, blocks.plant->GetInputPort("tensions"));
+  builder->Connect(actuated, blocks.plant->GetInputPort("tensions"));
   return blocks;
 }
 
@@ -236,6 +239,9 @@ int ClosedLoop::LogRow(const std::string& column) {
 
 ClosedLoop::ClosedLoop(const CdprConfig& config, ControllerBlocks blocks, const ClosedLoopOptions& options)
     : config_(config), model_(config.robot) {
+  if (const std::string problem = FindIntegratorProblem(config); !problem.empty()) {
+    throw std::invalid_argument("ClosedLoop: " + problem);
+  }
   diagrams::DiagramBuilder builder;
   const RobotBlocks robot = AddRobot(config, options.measurement_noise, &builder);
   trajectory_ = robot.trajectory;
@@ -270,6 +276,11 @@ void ClosedLoop::PrepareEpisode(Context* context, std::uint64_t seed, const Eige
   const Eigen::Vector3d start = trajectory_->GetTrajectory(Find(*trajectory_, *context)).Evaluate(0.0).pose;
   plant_->SetPose(&diagram_view_->GetMutableSubsystemContext(*plant_, context), start, Eigen::Vector3d::Zero());
   clamp_->SetPositions(&diagram_view_->GetMutableSubsystemContext(*clamp_, context), initial_sliders_m);
+  // Elastic cables start at rest pulling tension_min, where the controllers' commands start.
+  if (plant_->elastic()) {
+    plant_->SetCablesAtRest(&diagram_view_->GetMutableSubsystemContext(*plant_, context), initial_sliders_m,
+                            model_.parameters().tension_min_n);
+  }
   if (pose_delay_ != nullptr) {
     pose_delay_->SetRegister(&diagram_view_->GetMutableSubsystemContext(*pose_delay_, context), start);
     velocity_delay_->SetRegister(&diagram_view_->GetMutableSubsystemContext(*velocity_delay_, context),

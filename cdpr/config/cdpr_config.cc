@@ -237,9 +237,10 @@ RobotDeviations ReadTrueRobot(const systems::ConfigNode& node, const CdprParamet
   ReadOptional(node, "actuator_delay_s", &d.actuator_delay_s);
   ReadOptional(node, "actuator_rate_limit_n_per_s", &d.actuator_rate_limit_n_per_s);
   ReadOptional(node, "actuator_time_constant_s", &d.actuator_time_constant_s);
-  ReadOptional(node, "cable_axial_stiffness_n", &d.cable_axial_stiffness_n);
-  ReadOptional(node, "cable_damping_n_s_per_m", &d.cable_damping_n_s_per_m);
-  ReadOptional(node, "winch_time_constant_s", &d.winch_time_constant_s);
+  ReadOptional(node, "cable_axial_stiffness_n", &d.cables.axial_stiffness_n);
+  ReadOptional(node, "cable_damping_n_s_per_m", &d.cables.damping_n_s_per_m);
+  ReadOptional(node, "winch_mass_kg", &d.cables.winch_mass_kg);
+  ReadOptional(node, "winch_damping_n_s_per_m", &d.cables.winch_damping_n_s_per_m);
   ReadOptional(node, "measurement_delay_s", &d.measurement_delay_s);
   node.RejectUnreadFields();
   const auto problems = FindDeviationProblems(robot, d, simulation.dynamics_period_s);
@@ -258,9 +259,25 @@ CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
   config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot, config.simulation);
   config.controller = ReadController(file.Section("controller"));
   if (file.HasSection("true_robot")) {
-    config.true_robot = ReadTrueRobot(file.Section("true_robot"), config.robot, config.simulation);
+    const systems::ConfigNode section = file.Section("true_robot");
+    config.true_robot = ReadTrueRobot(section, config.robot, config.simulation);
+    const std::string problem = FindIntegratorProblem(config);
+    if (!problem.empty()) section.Fail("cable_axial_stiffness_n", problem);
   }
   return config;
+}
+
+std::string FindIntegratorProblem(const CdprConfig& config) {
+  const systems::IntegratorConfig& integrator = config.simulation.integrator;
+  if (!config.true_robot.HasElasticCables() || integrator.type != systems::IntegratorType::kRungeKutta4) return "";
+  const CdprParameters truth = TrueParameters(config.robot, config.true_robot);
+  const double omega = FastestCableFrequency(config.true_robot.cables, truth.mass_kg, 0.1 * truth.frame_side_m);
+  if (omega * integrator.fixed_step_s <= 2.5) return "";
+  std::ostringstream text;
+  text << "elastic cables whose fastest mode is at " << omega << " rad/s need simulation.integrator cvode-bdf (rk4 at "
+       << integrator.fixed_step_s << " s is stable below " << 2.78 / integrator.fixed_step_s
+       << " rad/s), or softer cables or heavier winches";
+  return text.str();
 }
 
 CdprConfig LoadCdprConfig(const std::string& path) { return ReadCdprConfig(systems::ConfigFile::Load(path)); }

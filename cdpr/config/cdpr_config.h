@@ -47,6 +47,13 @@ struct CdprConfig {
 // log period that is not a whole multiple of the dynamics period) throw ConfigError naming file,
 // line and field.
 CdprConfig ReadCdprConfig(const systems::ConfigFile& file);
+// Elastic cables make the simulation stiff: their fastest mode (FastestCableFrequency, for a cable
+// a tenth of the frame long) is far above the platform's. CVODE's BDF resolves it on its own; RK4
+// with step h is stable only below 2.78 / h rad/s (its stability interval on the imaginary axis),
+// 2.8 krad/s at 1 ms. The problem of `config`'s integrator with its true robot, or an empty string:
+// RK4 with elastic cables whose mode is above 2.5 / h.
+std::string FindIntegratorProblem(const CdprConfig& config);
+
 // Loads `path` and reads it as above. Other sections belong to other modules (the slider priors,
 // learning) and are not checked here; a tool that reads the whole file calls RejectUnreadSections
 // on the ConfigFile after every module read its part.

@@ -87,12 +87,15 @@ std::vector<ParameterProblem> FindDeviationProblems(const CdprParameters& nomina
           "actuator_rate_limit_n_per_s", "a rate >= 0 N/s (0: none)");
   require(d.actuator_time_constant_s >= 0.0 && d.actuator_time_constant_s <= kMaxDelayS, "actuator_time_constant_s",
           "a time constant in [0, 10] s (0: none)");
-  require(d.cable_axial_stiffness_n >= 0.0 && std::isfinite(d.cable_axial_stiffness_n), "cable_axial_stiffness_n",
+  const ElasticCables& c = d.cables;
+  require(c.axial_stiffness_n >= 0.0 && std::isfinite(c.axial_stiffness_n), "cable_axial_stiffness_n",
           "an axial stiffness EA >= 0 N (0: rigid cables)");
-  require(d.cable_damping_n_s_per_m >= 0.0 && std::isfinite(d.cable_damping_n_s_per_m), "cable_damping_n_s_per_m",
+  require(c.damping_n_s_per_m >= 0.0 && std::isfinite(c.damping_n_s_per_m), "cable_damping_n_s_per_m",
           "a damping >= 0 N s/m");
-  require(!d.HasElasticCables() || (d.winch_time_constant_s > 0.0 && d.winch_time_constant_s <= kMaxDelayS),
-          "winch_time_constant_s", "a time constant in (0, 10] s for elastic cables");
+  require(!d.HasElasticCables() || (c.winch_mass_kg > 0.0 && std::isfinite(c.winch_mass_kg)), "winch_mass_kg",
+          "a winch mass > 0 kg for elastic cables (the drum's inertia over its radius squared)");
+  require(c.winch_damping_n_s_per_m >= 0.0 && std::isfinite(c.winch_damping_n_s_per_m), "winch_damping_n_s_per_m",
+          "a damping >= 0 N s/m");
   // The scales above keep the true robot's mass, inertia, damping and speed valid; what is left
   // for the offsets to break is the geometry.
   for (const ParameterProblem& problem : FindParameterProblems(TrueParameters(nominal, d))) {

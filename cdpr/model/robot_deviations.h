@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "cdpr/model/cdpr_parameters.h"
+#include "cdpr/model/elastic_cable.h"
 
 namespace rcdpr::cdpr {
 
@@ -20,8 +21,8 @@ namespace rcdpr::cdpr {
 //   Tension actuators, between the commanded tensions (after the limits) and the cables: a pure
 //     delay (a whole number of dynamics periods), a rate limit, a first-order lag, in this order.
 //   Elastic cables: each an axial spring-damper of stiffness EA / L0 and damping c, its rest length
-//     L0 reeled by a winch that follows the commanded tension with a time constant (ElasticCables
-//     in cdpr/blocks), so that the commanded tension is no longer applied exactly.
+//     L0 reeled by a winch of effective mass m_w and friction b_w under the commanded tension
+//     (ElasticCables), so that the commanded tension is no longer applied exactly.
 //   Sensing: a pure delay of the measured pose and velocity.
 struct RobotDeviations {
   double mass_scale = 1.0;
@@ -36,9 +37,7 @@ struct RobotDeviations {
   double actuator_rate_limit_n_per_s = 0.0;  // 0: no limit
   double actuator_time_constant_s = 0.0;     // 0: no lag
 
-  double cable_axial_stiffness_n = 0.0;  // EA; 0: rigid cables
-  double cable_damping_n_s_per_m = 0.0;
-  double winch_time_constant_s = 0.0;
+  ElasticCables cables;  // axial_stiffness_n (EA) 0: rigid cables
 
   double measurement_delay_s = 0.0;
 
@@ -46,7 +45,7 @@ struct RobotDeviations {
 
   bool ChangesParameters() const;
   bool HasActuatorDynamics() const;
-  bool HasElasticCables() const { return cable_axial_stiffness_n > 0.0; }
+  bool HasElasticCables() const { return cables.axial_stiffness_n > 0.0; }
   bool HasMeasurementDelay() const { return measurement_delay_s > 0.0; }
   bool IsNominal() const;
 };
@@ -56,7 +55,7 @@ CdprParameters TrueParameters(const CdprParameters& nominal, const RobotDeviatio
 
 // Every problem of `deviations` for a robot simulated every `dynamics_period_s`: scales and
 // offsets that are not finite or not positive, delays that are not whole multiples of the period,
-// elastic cables without a winch time constant, and offsets that make the true robot invalid
+// elastic cables without a winch mass, and offsets that make the true robot invalid
 // (FindParameterProblems, reported at "cables"). Fields as named in the configuration's
 // "true_robot" section.
 std::vector<ParameterProblem> FindDeviationProblems(const CdprParameters& nominal, const RobotDeviations& deviations,

@@ -1,5 +1,5 @@
 rcdpr_add_test(cdpr_test
-  "bezier_trajectory_test.cc;cdpr_config_test.cc;cdpr_model_test.cc;cdpr_plant_test.cc;closed_loop_test.cc;integral_computed_torque_controller_test.cc;measurement_noise_test.cc;robot_deviations_test.cc;input_replay_test.cc;lqr_tracking_controller_test.cc;slider_clamp_test.cc;tension_distribution_test.cc"
+  "bezier_trajectory_test.cc;cdpr_config_test.cc;cdpr_model_test.cc;cdpr_plant_test.cc;closed_loop_test.cc;elastic_cable_test.cc;integral_computed_torque_controller_test.cc;measurement_noise_test.cc;robot_deviations_test.cc;input_replay_test.cc;lqr_tracking_controller_test.cc;slider_clamp_test.cc;tension_distribution_test.cc"
   rcdpr::cdpr rcdpr_test_systems)
 
 # The robot's learning environment over the closed-loop diagram.

@@ -68,7 +68,7 @@ TEST(RobotDeviations, ErrorsNameTheField) {
               HasSubstr("field 'true_robot.actuator_delay_s': expected a delay in [0, 10] s that is a whole multiple "
                         "of simulation.dynamics_period_s"));
   EXPECT_THAT(TrueRobotErrorOf("  cable_axial_stiffness_n: 1000\n"),
-              HasSubstr("field 'true_robot.winch_time_constant_s': expected a time constant in (0, 10] s"));
+              HasSubstr("field 'true_robot.winch_mass_kg': expected a winch mass > 0 kg for elastic cables"));
   EXPECT_THAT(TrueRobotErrorOf("  masss_scale: 1\n"), HasSubstr("masss_scale"));
   EXPECT_THAT(TrueRobotErrorOf("  cables: [{}]\n"), HasSubstr("a list of 4 cables, in the order of robot.cables"));
   EXPECT_THAT(TrueRobotErrorOf("  cables:\n    - {rail_offset_m: [0.2, 0]}\n    - {}\n    - {}\n    - {}\n"),
