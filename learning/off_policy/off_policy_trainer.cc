@@ -295,10 +295,13 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
   const std::string critic_shape = reader.ReadString("critic shape");
   const OffPolicyAlgorithm& own = *algorithm_;
   if (observation_size != static_cast<uint64_t>(own.observation_size()) || low.size() != own.action_size() ||
-      actor_shape != own.actor().DescribeShape() || critic_shape != own.DescribeCriticShape()) {
-    reader.Fail("wrong shape: the checkpoint has observation size " + std::to_string(observation_size) + ", actor " +
-                actor_shape + ", critics " + critic_shape + " (expected " + std::to_string(own.observation_size()) +
-                ", actor " + own.actor().DescribeShape() + ", critics " + own.DescribeCriticShape() + ")");
+      high.size() != own.action_size() || actor_shape != own.actor().DescribeShape() ||
+      critic_shape != own.DescribeCriticShape()) {
+    reader.Fail("wrong shape: the checkpoint has observation size " + std::to_string(observation_size) +
+                ", action bounds of sizes " + std::to_string(low.size()) + " and " + std::to_string(high.size()) +
+                ", actor " + actor_shape + ", critics " + critic_shape + " (expected " +
+                std::to_string(own.observation_size()) + ", " + std::to_string(own.action_size()) + ", actor " +
+                own.actor().DescribeShape() + ", critics " + own.DescribeCriticShape() + ")");
   }
   if (low != own.action_bounds().low() || high != own.action_bounds().high()) {
     reader.Fail("the checkpoint's action bounds differ from the environment's");

@@ -261,15 +261,34 @@ TEST_F(CheckpointTest, WrongShapeIsNamed) {
   OffPolicyTrainer wide = test::MakeTd3Trainer(&env, wider);
   const Eigen::VectorXf before = test::Td3Of(wide).actor().parameters();
   EXPECT_THAT([&] { wide.LoadCheckpoint(Path("small.ckpt")); },
-              ThrowsMessage<std::runtime_error>(
-                  AllOf(HasSubstr("OffPolicyTrainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
-                        HasSubstr("actor [3, 8, 1] relu-tanh"), HasSubstr("expected 3, actor [3, 16, 1] relu-tanh"))));
+              ThrowsMessage<std::runtime_error>(AllOf(
+                  HasSubstr("OffPolicyTrainer::LoadCheckpoint: file '" + Path("small.ckpt") + "': wrong shape"),
+                  HasSubstr("actor [3, 8, 1] relu-tanh"), HasSubstr("expected 3, 1, actor [3, 16, 1] relu-tanh"))));
   EXPECT_EQ(test::Td3Of(wide).actor().parameters(), before);
 
   SmallPolicy().Save(Path("policy.bin"));
   EXPECT_THAT([&] { ActorPolicy::Load(Path("policy.bin"), 5, 2); },
               ThrowsMessage<std::runtime_error>(
                   HasSubstr("wrong shape: the policy maps 3 observations to 1 actions (expected 5 and 2)")));
+}
+
+// A training checkpoint whose upper action bound is longer than its lower one (found by checkpoint_fuzzer: the
+// bounds were compared element-wise before their sizes were).
+TEST_F(CheckpointTest, BoundsOfUnequalSizesAreAWrongShape) {
+  PendulumEnv env;
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
+  BinaryWriter writer;
+  writer.WriteU64(3);
+  const float low[] = {-2.0f};
+  const float high[] = {2.0f, 2.0f};
+  writer.WriteFloats(low, 1);
+  writer.WriteFloats(high, 2);
+  writer.WriteString(test::Td3Of(trainer).actor().DescribeShape());
+  writer.WriteString(test::Td3Of(trainer).DescribeCriticShape());
+  WriteCheckpointFile(Path("uneven.ckpt"), CheckpointKind::kTraining, writer.bytes(), "test");
+  EXPECT_THAT([&] { trainer.LoadCheckpoint(Path("uneven.ckpt")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("wrong shape: the checkpoint has observation size 3, "
+                                                          "action bounds of sizes 1 and 2")));
 }
 
 TEST_F(CheckpointTest, DifferentConfigurationIsNamedButRunLengthMayChange) {
