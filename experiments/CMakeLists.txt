@@ -6,7 +6,7 @@ if(RCDPR_WITH_MPI)
   set(experiments_mpi MPI::MPI_CXX)
 endif()
 # Experiments: the controller registry (pi0-pi4 and users' own), runs on seeded references, the
-# comparison and its report, the animation page, simulate/graph/compare/animate as commands of any
+# comparison and its report, the robustness study, the animation page, simulate/graph/compare/animate as commands of any
 # program, agent training.
 rcdpr_add_library(experiments
   SOURCES
@@ -19,6 +19,7 @@ rcdpr_add_library(experiments
     commands/experiment_main.cc
     commands/graph_command.cc
     commands/prior_command.cc
+    commands/robustness_command.cc
     commands/simulate_command.cc
     commands/sweep_command.cc
     commands/train_command.cc
@@ -48,6 +49,10 @@ rcdpr_add_library(experiments
     reporting/statistics.cc
     reporting/text_format.cc
     reporting/trajectory_figure.cc
+    robustness/robustness.cc
+    robustness/robustness_report.cc
+    robustness/robustness_study.cc
+    robustness/robustness_verdicts.cc
     training/agent_environment.cc
     training/agent_training.cc
     training/sweep.cc
@@ -66,6 +71,7 @@ rcdpr_add_library(experiments
     commands/experiment_main.h
     commands/graph_command.h
     commands/prior_command.h
+    commands/robustness_command.h
     commands/simulate_command.h
     commands/sweep_command.h
     commands/train_command.h
@@ -95,6 +101,10 @@ rcdpr_add_library(experiments
     reporting/statistics.h
     reporting/text_format.h
     reporting/trajectory_figure.h
+    robustness/robustness.h
+    robustness/robustness_report.h
+    robustness/robustness_study.h
+    robustness/robustness_verdicts.h
     training/agent_environment.h
     training/agent_training.h
     training/sweep.h

@@ -212,19 +212,14 @@ ComputedTorqueGains ReadController(const systems::ConfigNode& node) {
   return g;
 }
 
-// The optional fields of "true_robot" into `d` (each keeps its default when absent).
-void ReadOptional(const systems::ConfigNode& node, const std::string& key, double* value) {
-  if (node.Has(key)) *value = node.GetDouble(key);
-}
+}  // namespace
 
-RobotDeviations ReadTrueRobot(const systems::ConfigNode& node, const CdprParameters& robot,
-                              const SimulationConfig& simulation) {
-  RobotDeviations d;
-  ReadOptional(node, "mass_scale", &d.mass_scale);
-  ReadOptional(node, "inertia_scale", &d.inertia_scale);
-  ReadOptional(node, "linear_damping_scale", &d.linear_damping_scale);
-  ReadOptional(node, "angular_damping_scale", &d.angular_damping_scale);
-  ReadOptional(node, "slider_speed_scale", &d.slider_speed_scale);
+RobotDeviations ReadRobotDeviations(const systems::ConfigNode& node, const CdprParameters& robot,
+                                    const SimulationConfig& simulation, const RobotDeviations& start) {
+  RobotDeviations d = start;
+  for (const DeviationField& field : DeviationFields()) {
+    if (node.Has(field.name)) *field.of(&d) = node.GetDouble(field.name);
+  }
   if (node.Has("cables")) {
     const auto cables = node.GetMaps("cables");
     if (cables.size() != kNumCables) node.Fail("cables", "a list of 4 cables, in the order of robot.cables");
@@ -234,21 +229,11 @@ RobotDeviations ReadTrueRobot(const systems::ConfigNode& node, const CdprParamet
       cables[i].RejectUnreadFields();
     }
   }
-  ReadOptional(node, "actuator_delay_s", &d.actuator_delay_s);
-  ReadOptional(node, "actuator_rate_limit_n_per_s", &d.actuator_rate_limit_n_per_s);
-  ReadOptional(node, "actuator_time_constant_s", &d.actuator_time_constant_s);
-  ReadOptional(node, "cable_axial_stiffness_n", &d.cables.axial_stiffness_n);
-  ReadOptional(node, "cable_damping_n_s_per_m", &d.cables.damping_n_s_per_m);
-  ReadOptional(node, "winch_mass_kg", &d.cables.winch_mass_kg);
-  ReadOptional(node, "winch_damping_n_s_per_m", &d.cables.winch_damping_n_s_per_m);
-  ReadOptional(node, "measurement_delay_s", &d.measurement_delay_s);
   node.RejectUnreadFields();
   const auto problems = FindDeviationProblems(robot, d, simulation.dynamics_period_s);
   if (!problems.empty()) node.Fail(problems.front().field, problems.front().expectation);
   return d;
 }
-
-}  // namespace
 
 CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
   CdprConfig config;
@@ -260,7 +245,7 @@ CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
   config.controller = ReadController(file.Section("controller"));
   if (file.HasSection("true_robot")) {
     const systems::ConfigNode section = file.Section("true_robot");
-    config.true_robot = ReadTrueRobot(section, config.robot, config.simulation);
+    config.true_robot = ReadRobotDeviations(section, config.robot, config.simulation);
     const std::string problem = FindIntegratorProblem(config);
     if (!problem.empty()) section.Fail("cable_axial_stiffness_n", problem);
   }

@@ -47,6 +47,11 @@ struct CdprConfig {
 // log period that is not a whole multiple of the dynamics period) throw ConfigError naming file,
 // line and field.
 CdprConfig ReadCdprConfig(const systems::ConfigFile& file);
+// A "true_robot" section (`node`) for `robot` simulated with `simulation`: every field optional
+// (absent: its value in `start`), unknown fields and FindDeviationProblems' problems throw
+// ConfigError naming the field.
+RobotDeviations ReadRobotDeviations(const systems::ConfigNode& node, const CdprParameters& robot,
+                                    const SimulationConfig& simulation, const RobotDeviations& start = {});
 // Elastic cables make the simulation stiff: their fastest mode (FastestCableFrequency, for a cable
 // a tenth of the frame long) is far above the platform's. CVODE's BDF resolves it on its own; RK4
 // with step h is stable only below 2.78 / h rad/s (its stability interval on the imaginary axis),

@@ -41,6 +41,31 @@ bool RobotDeviations::IsNominal() const {
   return !ChangesParameters() && !HasActuatorDynamics() && !HasElasticCables() && !HasMeasurementDelay();
 }
 
+const std::vector<DeviationField>& DeviationFields() {
+  static const std::vector<DeviationField> fields = {
+      {"mass_scale", [](RobotDeviations* d) { return &d->mass_scale; }},
+      {"inertia_scale", [](RobotDeviations* d) { return &d->inertia_scale; }},
+      {"linear_damping_scale", [](RobotDeviations* d) { return &d->linear_damping_scale; }},
+      {"angular_damping_scale", [](RobotDeviations* d) { return &d->angular_damping_scale; }},
+      {"slider_speed_scale", [](RobotDeviations* d) { return &d->slider_speed_scale; }},
+      {"actuator_delay_s", [](RobotDeviations* d) { return &d->actuator_delay_s; }},
+      {"actuator_rate_limit_n_per_s", [](RobotDeviations* d) { return &d->actuator_rate_limit_n_per_s; }},
+      {"actuator_time_constant_s", [](RobotDeviations* d) { return &d->actuator_time_constant_s; }},
+      {"cable_axial_stiffness_n", [](RobotDeviations* d) { return &d->cables.axial_stiffness_n; }},
+      {"cable_damping_n_s_per_m", [](RobotDeviations* d) { return &d->cables.damping_n_s_per_m; }},
+      {"winch_mass_kg", [](RobotDeviations* d) { return &d->cables.winch_mass_kg; }},
+      {"winch_damping_n_s_per_m", [](RobotDeviations* d) { return &d->cables.winch_damping_n_s_per_m; }},
+      {"measurement_delay_s", [](RobotDeviations* d) { return &d->measurement_delay_s; }}};
+  return fields;
+}
+
+double* FindDeviationField(RobotDeviations* deviations, const std::string& name) {
+  for (const DeviationField& field : DeviationFields()) {
+    if (name == field.name) return field.of(deviations);
+  }
+  return nullptr;
+}
+
 CdprParameters TrueParameters(const CdprParameters& nominal, const RobotDeviations& d) {
   CdprParameters p = nominal;
   p.mass_kg *= d.mass_scale;

@@ -50,6 +50,16 @@ struct RobotDeviations {
   bool IsNominal() const;
 };
 
+// A scalar field of RobotDeviations by its name in the configuration's "true_robot" section (every
+// field but the per-cable offsets): what a robustness study varies.
+struct DeviationField {
+  const char* name;
+  double* (*of)(RobotDeviations* deviations);
+};
+const std::vector<DeviationField>& DeviationFields();
+// The field named `name` of `deviations`, or nullptr when no scalar field has that name.
+double* FindDeviationField(RobotDeviations* deviations, const std::string& name);
+
 // The true robot's parameters: `nominal` with the parameter errors of `deviations` applied.
 CdprParameters TrueParameters(const CdprParameters& nominal, const RobotDeviations& deviations);
 

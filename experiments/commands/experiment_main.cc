@@ -9,6 +9,7 @@
 #include "experiments/commands/convert_policy_command.h"
 #include "experiments/commands/graph_command.h"
 #include "experiments/commands/prior_command.h"
+#include "experiments/commands/robustness_command.h"
 #include "experiments/commands/simulate_command.h"
 #include "experiments/commands/sweep_command.h"
 #include "experiments/commands/train_command.h"
@@ -44,6 +45,10 @@ std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry
       {"compare", "controllers on the same random references: table, CSV, Fig. 8",
        [controllers](const std::string& program, const std::vector<std::string>& arguments) {
          return RunCompareCommand(program, *controllers, arguments);
+       }},
+      {"robustness", "controllers on a robot unlike their model: levels, verdicts",
+       [controllers](const std::string& program, const std::vector<std::string>& arguments) {
+         return RunRobustnessCommand(program, *controllers, arguments);
        }},
       {"animate", "an animated, interactive HTML page of closed-loop logs (offline)", RunAnimateCommand},
   };
