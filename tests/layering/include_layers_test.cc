@@ -35,7 +35,7 @@ const std::vector<Library>& ProjectLayers() {
       {"cdpr", {"model", "blocks", "controllers", "config", "closed_loop", "learning"}},
       {"optim", {}},
       {"experiments",
-       {"reporting", "parallel", "config", "training", "controllers", "comparison", "animation", "commands"}},
+       {"reporting", "parallel", "config", "training", "controllers", "comparison", "robustness", "animation", "commands"}},
   };
   return layers;
 }
