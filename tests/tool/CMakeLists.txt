@@ -284,6 +284,25 @@ rcdpr_add_command_test(NAME tool_sweep_checks_its_seeds EXIT_CODE 2
   MATCH "'--seeds' expects a range a-b or a list a,b,c of seeds, got '3-1'"
   COMMAND rcdpr sweep --seeds 3-1 --out ${out}/never)
 
+# The robustness study, small: one axis and one scenario on two references with two of the shipped
+# training seeds (a folder of seed-0 and seed-1 links); its run under MPI is compared below.
+set(small_study ${CMAKE_CURRENT_SOURCE_DIR}/data/robustness_small.yaml)
+file(MAKE_DIRECTORY ${out}/two_seeds)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/examples/policies/seed-0 ${out}/two_seeds/seed-0 SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/examples/policies/seed-1 ${out}/two_seeds/seed-1 SYMBOLIC)
+set(small_robustness robustness --study ${small_study} --policies ${out}/two_seeds --trajectories 2
+                     --only computed-torque,ct-integral,pi1,pi4,ct-slider-agent)
+rcdpr_add_command_test(NAME tool_robustness
+  MATCH "2 references \\(seeds 3000000..3000001\\), 2 sets of trained actors.*axis actuator_time_constant_s:.*scenario heavy.*does learning pay\\?.*actuator_time_constant_s +rmse_mm +(holds|reversed|not distinguishable) at"
+  CLEAN ${out}/robustness COMMAND rcdpr ${small_robustness} --out ${out}/robustness)
+set_tests_properties(tool_robustness PROPERTIES FIXTURES_SETUP studied)
+rcdpr_add_command_test(NAME tool_robustness_names_a_bad_study EXIT_CODE 1
+  MATCH "bad_study.yaml:[0-9]+: field 'robustness.axes\\[0\\].field': expected a field of true_robot"
+  COMMAND rcdpr robustness --study ${out}/bad_study.yaml --out ${out}/never)
+file(WRITE ${out}/bad_study.yaml "robustness:\n  axes:\n    - {field: colour, levels: [1]}\n")
+rcdpr_add_command_test(NAME tool_robustness_rejects_unknown_controllers EXIT_CODE 2
+  MATCH "--only: no controller 'pi9'" COMMAND rcdpr robustness --only pi9 --out ${out}/never)
+
 # On the ranks of an MPI job (mpirun -n 2; as root, and two ranks on two cores, need the flags and
 # variables below): compare and a small sweep give what the local runs above give.
 if(RCDPR_WITH_MPI)
@@ -309,6 +328,16 @@ if(RCDPR_WITH_MPI)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
   set_tests_properties(tool_compare_on_mpi_ranks_matches_the_local_run PROPERTIES
     FIXTURES_REQUIRED "compared;compared_on_ranks")
+  rcdpr_add_command_test(NAME tool_robustness_on_mpi_ranks MATCH "2 references .*2 MPI ranks"
+    CLEAN ${out}/robustness_mpi COMMAND ${mpirun} $<TARGET_FILE:rcdpr> ${small_robustness} --out ${out}/robustness_mpi)
+  set_tests_properties(tool_robustness_on_mpi_ranks PROPERTIES FIXTURES_SETUP studied_on_ranks
+    ENVIRONMENT "${mpi_environment}")
+  # Every column but the CPU time (the last) of every run, and every verdict.
+  add_test(NAME tool_robustness_on_mpi_ranks_matches_the_local_run
+    COMMAND ${CMAKE_COMMAND} -DA=${out}/robustness/robustness.csv -DB=${out}/robustness_mpi/robustness.csv
+            -DCOLUMNS=18 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_columns.cmake)
+  set_tests_properties(tool_robustness_on_mpi_ranks_matches_the_local_run PROPERTIES
+    FIXTURES_REQUIRED "studied;studied_on_ranks")
   rcdpr_add_command_test(NAME tool_compare_on_mpi_ranks_rejects_workers EXIT_CODE 2
     MATCH "'--workers' does not apply under MPI: each of the 2 ranks is one worker"
     COMMAND ${mpirun} $<TARGET_FILE:rcdpr> compare --workers 2 --out ${out}/x)
