@@ -19,7 +19,8 @@ pybind11_add_module(rcdpr_python MODULE NO_EXTRAS
   src/learning_py.cc
   src/log_columns.cc
   src/controller_episode.cc
-  src/experiments_py.cc)
+  src/experiments_py.cc
+  src/robustness_py.cc)
 target_include_directories(rcdpr_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rcdpr_python PRIVATE rcdpr::experiments rcdpr_compile_options)
 # NO_EXTRAS: no link-time optimisation (the libraries are not built for it, and it slows the link).

@@ -17,5 +17,6 @@ void BindCdprClosedLoop(pybind11::module_& cdpr);      // ClosedLoop, EpisodeMet
 void BindCdprLearning(pybind11::module_& cdpr);        // agents, an agent's environment (cdpr_learning_py.cc)
 void BindOptim(pybind11::module_& optim);              // slider priors (optim_py.cc)
 void BindExperiments(pybind11::module_& experiments);  // registry, runs (experiments_py.cc)
+void BindRobustness(pybind11::module_& experiments);   // robustness studies (robustness_py.cc)
 
 }  // namespace rcdpr::python

@@ -35,6 +35,7 @@ PYBIND11_MODULE(_rcdpr, m) {
   rcdpr::python::BindCdprLearning(cdpr);
   rcdpr::python::BindOptim(optim);
   rcdpr::python::BindExperiments(experiments);
+  rcdpr::python::BindRobustness(experiments);
   AliasFromCdpr(cdpr, systems,
                 {"CableMount", "CdprParameters", "SimulationConfig", "NoiseConfig", "TrajectoryConfig",
                  "ComputedTorqueGains", "CdprConfig", "LoadCdprConfig", "PoseQuality", "CdprModel", "TensionSolution",

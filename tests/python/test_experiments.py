@@ -76,3 +76,37 @@ def test_slider_prior_solves_as_rcdpr_prior(experiment_config, rcdpr_tool):
     assert model.CalcPoseQuality(pose, prior.sliders_m).kappa == pytest.approx(prior.kappa, abs=1e-12)
     assert prior.kappa > model.CalcPoseQuality(pose, np.zeros(4)).kappa
     assert model.SlidersWithinTravel(prior.sliders_m)
+
+
+def test_robustness_study_reproduces_rcdpr_robustness(experiment_config, rcdpr_tool, tmp_path):
+    """A small study run from Python gives the tool's robustness.csv, run for run (CPU time aside)."""
+    study_path = tmp_path / "study.yaml"
+    study_path.write_text("robustness:\n  axes:\n    - {field: mass_scale, levels: [1.0, 1.3]}\n"
+                          "  scenarios:\n    - {name: late, true_robot: {measurement_delay_s: 0.005}}\n")
+    registry = experiments.BuiltInControllers()
+    spec = experiments.RobustnessSpec()
+    spec.controllers = ["computed-torque", "pi1"]
+    spec.study = experiments.ReadRobustnessStudy(str(study_path), experiment_config)
+    spec.references = 2
+    spec.first_seed = 3000000
+    policies = experiments.ShippedPath("policies")
+    result = experiments.RunRobustness(registry, experiment_config, spec, policies)
+    assert [axis.name for axis in result.study.axes] == ["mass_scale", "late"]
+    assert result.learned == [False, True] and result.SetsOf(0) == 1 and result.SetsOf(1) == 5
+    metrics, compute_us, outcome = result.Run(0, 1, 1, 4, 1)
+    assert outcome == "completed" and compute_us > 0 and metrics.rmse_mm > 0
+    with pytest.raises(IndexError):
+        result.Run(0, 0, 0, 1, 0)  # computed torque has one set
+    verdicts = experiments.EvaluateRobustness(result)
+    assert len(verdicts) == 2 * 2 * 2
+    assert {v.verdict for v in verdicts} <= {"holds", "reversed", "not distinguishable", "untestable"}
+    assert "axis mass_scale:" in experiments.FormatRobustnessReport(result, verdicts)
+
+    experiments.WriteRobustnessCsv(result, str(tmp_path / "python.csv"))
+    subprocess.run([rcdpr_tool, "robustness", "--study", str(study_path), "--only", "computed-torque,pi1",
+                    "--trajectories", "2", "--out", str(tmp_path / "tool"), "--no-plot"], check=True,
+                   capture_output=True)
+    ours = [line.rsplit(",", 1)[0] for line in (tmp_path / "python.csv").read_text().splitlines()]
+    tools = [line.rsplit(",", 1)[0] for line in (tmp_path / "tool" / "robustness.csv").read_text().splitlines()]
+    assert len(ours) == 1 + 4 * 2 * (1 + 5)  # (2 + 2 levels) x 2 references x (1 + 5 sets)
+    assert ours == tools

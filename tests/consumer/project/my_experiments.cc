@@ -1,5 +1,5 @@
 // An experiment program of one's own: the paper's controllers and a PD controller of this project,
-// with rcdpr's commands (compare, simulate, graph) and their flags, table, CSV and figures.
+// with rcdpr's commands (compare, robustness, simulate, graph) and their flags, table, CSV and figures.
 #include "experiments/commands/experiment_main.h"
 #include "experiments/controllers/built_in_controllers.h"
 #include "experiments/controllers/controller_resources.h"
