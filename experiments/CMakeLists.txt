@@ -26,6 +26,7 @@ rcdpr_add_library(experiments
     comparison/comparison.cc
     comparison/comparison_report.cc
     comparison/paper_claims.cc
+    config/domain_randomization.cc
     config/experiment_config.cc
     config/learning_config.cc
     config/shipped_files.cc
@@ -55,6 +56,7 @@ rcdpr_add_library(experiments
     robustness/robustness_verdicts.cc
     training/agent_environment.cc
     training/agent_training.cc
+    training/randomized_environment.cc
     training/sweep.cc
     training/sweep_eta.cc
     training/sweep_figure.cc
@@ -78,6 +80,7 @@ rcdpr_add_library(experiments
     comparison/comparison.h
     comparison/comparison_report.h
     comparison/paper_claims.h
+    config/domain_randomization.h
     config/experiment_config.h
     config/learning_config.h
     config/shipped_files.h
@@ -107,6 +110,7 @@ rcdpr_add_library(experiments
     robustness/robustness_verdicts.h
     training/agent_environment.h
     training/agent_training.h
+    training/randomized_environment.h
     training/sweep.h
     training/sweep_eta.h
     training/sweep_figure.h

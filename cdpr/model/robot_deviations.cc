@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "systems/math/constants.h"
+
 namespace rcdpr::cdpr {
 namespace {
 
@@ -64,6 +66,15 @@ double* FindDeviationField(RobotDeviations* deviations, const std::string& name)
     if (name == field.name) return field.of(deviations);
   }
   return nullptr;
+}
+
+std::array<Eigen::Vector2d, kNumCables> DrawCableDirections(systems::RandomGenerator* generator) {
+  std::array<Eigen::Vector2d, kNumCables> directions;
+  for (Eigen::Vector2d& direction : directions) {
+    const double angle = 2.0 * systems::kPi * generator->Uniform();
+    direction = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  }
+  return directions;
 }
 
 CdprParameters TrueParameters(const CdprParameters& nominal, const RobotDeviations& d) {

@@ -8,6 +8,7 @@
 
 #include "cdpr/model/cdpr_parameters.h"
 #include "cdpr/model/elastic_cable.h"
+#include "systems/framework/random_generator.h"
 
 namespace rcdpr::cdpr {
 
@@ -59,6 +60,10 @@ struct DeviationField {
 const std::vector<DeviationField>& DeviationFields();
 // The field named `name` of `deviations`, or nullptr when no scalar field has that name.
 double* FindDeviationField(RobotDeviations* deviations, const std::string& name);
+
+// A unit direction per cable, uniform in angle (one Uniform() draw of `generator` each): where an
+// offset of a drawn or given size points.
+std::array<Eigen::Vector2d, kNumCables> DrawCableDirections(systems::RandomGenerator* generator);
 
 // The true robot's parameters: `nominal` with the parameter errors of `deviations` applied.
 CdprParameters TrueParameters(const CdprParameters& nominal, const RobotDeviations& deviations);

@@ -9,6 +9,10 @@ ExperimentConfig LoadExperimentConfig(const std::string& path) {
   config.prior = optim::ReadPriorConfig(file);
   config.learning = experiments::ReadLearningConfig(file);
   file.RejectUnreadSections();
+  const std::string problem = FindRandomizationProblem(config.cdpr, config.learning.domain_randomization);
+  if (!problem.empty()) {
+    throw systems::ConfigError(path + ": field 'learning.domain_randomization': expected " + problem);
+  }
   return config;
 }
 

@@ -129,6 +129,7 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.first_evaluation_seed =
       static_cast<std::uint64_t>(node.GetInt("first_evaluation_seed", 0, std::numeric_limits<int>::max()));
   config.checkpoint_every_episodes = node.GetInt("checkpoint_every_episodes", 1, 1000000);
+  config.domain_randomization = ReadDomainRandomization(node);
   const ConfigNode common = node.GetMap("td3");
   const ConfigNode agents = node.GetMap("agents");
   std::vector<std::uint64_t> evaluation_seeds;

@@ -5,6 +5,7 @@
 #include "cdpr/learning/cdpr_environment.h"
 #include "cdpr/learning/observation.h"
 #include "cdpr/learning/reward.h"
+#include "experiments/config/domain_randomization.h"
 #include "learning/off_policy/off_policy_config.h"
 #include "learning/td3/td3_config.h"
 #include "systems/config/config_file.h"
@@ -33,6 +34,9 @@ struct LearningConfig {
   int evaluation_trajectories = 10;
   std::uint64_t first_evaluation_seed = 1000000;
   int checkpoint_every_episodes = 50;
+  // The optional subsection "domain_randomization": the simulated robot drawn anew per episode
+  // (training and held-out evaluation alike); empty: the configuration's robot throughout.
+  DomainRandomization domain_randomization;
   std::map<cdpr::Agent, AgentTrainingConfig> agents;
   // The tension agent trains in two settings: agents[kTension] is the one on a slider policy (pi4),
   // this the one on the Ipopt priors (pi3): agents[kTension] with the "pose_error" and "td3" of the

@@ -138,12 +138,7 @@ std::array<Eigen::Vector2d, cdpr::kNumCables> OffsetDirections(std::uint64_t ref
                                                                const std::string& axis_name) {
   systems::RandomGenerator generator(
       systems::RandomGenerator::DeriveSeed(reference_seed, learning::Fnv1a64(axis_name.data(), axis_name.size())));
-  std::array<Eigen::Vector2d, cdpr::kNumCables> directions;
-  for (Eigen::Vector2d& direction : directions) {
-    const double angle = 2.0 * M_PI * generator.Uniform();
-    direction = Eigen::Vector2d(std::cos(angle), std::sin(angle));
-  }
-  return directions;
+  return cdpr::DrawCableDirections(&generator);
 }
 
 ExperimentConfig ConfigAtLevel(const ExperimentConfig& config, const RobustnessAxis& axis, std::size_t level,

@@ -9,7 +9,7 @@
 
 #include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/text_format.h"
-#include "experiments/training/agent_environment.h"
+#include "experiments/training/randomized_environment.h"
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
 #include "experiments/training/training_setting.h"
@@ -102,8 +102,8 @@ class AgentTrainingRun {
         spec_(spec),
         agent_name_(cdpr::AgentName(spec.agent)),
         loop_(LoopOf(config, spec)),
-        training_(MakeAgentEnvironment(config, spec.agent, spec.slider_policy)),
-        evaluation_(MakeAgentEnvironment(config, spec.agent, spec.slider_policy)),
+        training_(MakeTrainingEnvironment(config, spec.agent, spec.slider_policy)),
+        evaluation_(MakeTrainingEnvironment(config, spec.agent, spec.slider_policy)),
         trainer_(training_.env.get(),
                  learning::Td3Agent::Factory(config.learning.For(spec.agent, spec.slider_policy.empty()).td3), loop_,
                  evaluation_.env.get()),
@@ -132,8 +132,8 @@ class AgentTrainingRun {
   const AgentTrainingSpec& spec_;
   std::string agent_name_;
   learning::OffPolicyConfig loop_;
-  cdpr::CdprEnvironment training_;
-  cdpr::CdprEnvironment evaluation_;
+  AgentEnvironment training_;
+  AgentEnvironment evaluation_;
   learning::OffPolicyTrainer trainer_;
   std::string setting_;
   TrainingRecord record_;
@@ -167,6 +167,9 @@ learning::CheckpointMetadata AgentTrainingRun::PolicyMetadata() const {
   metadata.strings["seed"] = std::to_string(spec_.seed);
   metadata.strings["slider_policy"] = spec_.slider_policy;
   RecordDeploymentFields(config_, &metadata);
+  if (config_.learning.domain_randomization.Enabled()) {
+    metadata.strings["domain_randomization"] = FormatDomainRandomization(config_.learning.domain_randomization);
+  }
   cdpr::PolicyBlock::StoreScaling(
       cdpr::MakeObservationScaling(config_.cdpr.robot, config_.cdpr.trajectory.peak_speed_m_per_s,
                                    config_.learning.scales),

@@ -90,6 +90,9 @@ SettingFields TrainingFields(const ExperimentConfig& config, cdpr::Agent agent, 
   for (const auto& [name, value] : numbers) fields.emplace_back(name, Value(value));
   AddVector(&fields, "controller.position_gain_per_s2", config.cdpr.controller.position_gain_per_s2);
   AddVector(&fields, "controller.velocity_gain_per_s", config.cdpr.controller.velocity_gain_per_s);
+  for (const DeviationRange& range : learning.domain_randomization.ranges) {
+    fields.emplace_back("learning.domain_randomization." + range.field, Value(range.low) + "," + Value(range.high));
+  }
   return fields;
 }
 
