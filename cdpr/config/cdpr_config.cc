@@ -246,13 +246,17 @@ CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
   if (file.HasSection("true_robot")) {
     const systems::ConfigNode section = file.Section("true_robot");
     config.true_robot = ReadRobotDeviations(section, config.robot, config.simulation);
-    const std::string problem = FindIntegratorProblem(config);
-    if (!problem.empty()) section.Fail("cable_axial_stiffness_n", problem);
+    if (const std::string lag = FindActuatorLagProblem(config); !lag.empty()) {
+      section.Fail("actuator_time_constant_s", lag);
+    }
+    if (const std::string cables = FindCableIntegrationProblem(config); !cables.empty()) {
+      section.Fail("cable_axial_stiffness_n", cables);
+    }
   }
   return config;
 }
 
-std::string FindIntegratorProblem(const CdprConfig& config) {
+std::string FindCableIntegrationProblem(const CdprConfig& config) {
   const systems::IntegratorConfig& integrator = config.simulation.integrator;
   if (!config.true_robot.HasElasticCables() || integrator.type != systems::IntegratorType::kRungeKutta4) return "";
   const CdprParameters truth = TrueParameters(config.robot, config.true_robot);
@@ -263,6 +267,23 @@ std::string FindIntegratorProblem(const CdprConfig& config) {
        << integrator.fixed_step_s << " s is stable below " << 2.78 / integrator.fixed_step_s
        << " rad/s), or softer cables or heavier winches";
   return text.str();
+}
+
+std::string FindActuatorLagProblem(const CdprConfig& config) {
+  const systems::IntegratorConfig& integrator = config.simulation.integrator;
+  const double time_constant_s = config.true_robot.actuator_time_constant_s;
+  if (!(time_constant_s > 0.0) || integrator.type != systems::IntegratorType::kRungeKutta4) return "";
+  if (integrator.fixed_step_s <= 2.5 * time_constant_s) return "";
+  std::ostringstream text;
+  text << "an actuator lag of " << time_constant_s << " s needs simulation.integrator cvode-bdf (rk4 at "
+       << integrator.fixed_step_s << " s is stable for time constants above " << integrator.fixed_step_s / 2.78
+       << " s), or a time constant of at least " << integrator.fixed_step_s / 2.5 << " s, or none";
+  return text.str();
+}
+
+std::string FindIntegratorProblem(const CdprConfig& config) {
+  const std::string lag = FindActuatorLagProblem(config);
+  return lag.empty() ? FindCableIntegrationProblem(config) : lag;
 }
 
 CdprConfig LoadCdprConfig(const std::string& path) { return ReadCdprConfig(systems::ConfigFile::Load(path)); }

@@ -55,8 +55,14 @@ RobotDeviations ReadRobotDeviations(const systems::ConfigNode& node, const CdprP
 // Elastic cables make the simulation stiff: their fastest mode (FastestCableFrequency, for a cable
 // a tenth of the frame long) is far above the platform's. CVODE's BDF resolves it on its own; RK4
 // with step h is stable only below 2.78 / h rad/s (its stability interval on the imaginary axis),
-// 2.8 krad/s at 1 ms. The problem of `config`'s integrator with its true robot, or an empty string:
-// RK4 with elastic cables whose mode is above 2.5 / h.
+// 2.8 krad/s at 1 ms. The problem of `config`'s integrator with its true robot's cables, or an
+// empty string: RK4 with elastic cables whose mode is above 2.5 / h.
+std::string FindCableIntegrationProblem(const CdprConfig& config);
+// The tension actuators' first-order lag is continuous state with the eigenvalue -1 / T: RK4 with
+// step h is stable only for h / T below 2.78 (its stability interval on the real axis), so it
+// needs T >= h / 2.5 (0.4 ms at 1 ms), where CVODE's BDF takes any T. The problem, or an empty string.
+std::string FindActuatorLagProblem(const CdprConfig& config);
+// The first of the two problems above, or an empty string.
 std::string FindIntegratorProblem(const CdprConfig& config);
 
 // Loads `path` and reads it as above. Other sections belong to other modules (the slider priors,

@@ -89,7 +89,7 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
   domain_randomization:
     mass_scale: [0.7, 1.3]
     linear_damping_scale: [0.0, 10.0]
-    actuator_time_constant_s: [0.0, 0.05]
+    actuator_time_constant_s: [0.001, 0.05]  # RK4 at 1 ms needs a lag of at least 0.4 ms, or none
     actuator_delay_s: [0.0, 0.02]
     rail_offset_m: [0.0, 0.01]
     measurement_delay_s: [0.0, 0.01]

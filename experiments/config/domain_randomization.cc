@@ -88,6 +88,17 @@ std::string FindRandomizationProblem(const cdpr::CdprConfig& config, const Domai
                               : "true_robot." + problems.front().field + ": " + problems.front().expectation;
     if (!problem.empty()) return "ranges whose every draw is a valid true robot, but at " + where + ": " + problem;
   }
+  // A range from 0 draws values as small as one likes: the lag's time constant has a lower bound
+  // under RK4 (FindActuatorLagProblem) that no corner shows.
+  for (const DeviationRange& range : randomization.ranges) {
+    if (range.field != "actuator_time_constant_s" || range.low > 0.0 || !(range.high > 0.0)) continue;
+    cdpr::CdprConfig truth = config;
+    truth.true_robot.actuator_time_constant_s = 1e-12;
+    if (const std::string problem = cdpr::FindActuatorLagProblem(truth); !problem.empty()) {
+      return "ranges whose every draw is a valid true robot, but actuator_time_constant_s draws from " +
+             systems::FormatShortest(range.low) + " up: " + problem;
+    }
+  }
   return "";
 }
 

@@ -154,6 +154,28 @@ TEST(RobotDeviations, AnActuatorLagFollowsTheExponential) {
 // A 20 ms measurement delay, noise off: the measured pose is the true pose of 20 ms ago, exactly
 // (the log samples every 10 ms, so both are logged; the noise block passes a channel without
 // noise through).
+// RK4 on y' = -y / T multiplies y by R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 per step, z = -h / T:
+// |R| < 1 up to h / T = 2.785. A lag faster than h / 2.5 is refused for RK4, naming the field and
+// the way out; CVODE's BDF takes it.
+TEST(RobotDeviations, RungeKuttaIsRefusedForLagsBeyondItsStabilityLimit) {
+  const auto amplification = [](double z) { return 1 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24; };
+  EXPECT_LT(std::abs(amplification(-2.5)), 1.0);
+  EXPECT_LT(std::abs(amplification(-2.78)), 1.0);
+  EXPECT_GT(std::abs(amplification(-2.8)), 1.0);
+  CdprConfig config = test::DefaultConfig();
+  config.true_robot.actuator_time_constant_s = 0.0004;  // h / T = 2.5
+  EXPECT_EQ(FindIntegratorProblem(config), "");
+  config.true_robot.actuator_time_constant_s = 0.00039;
+  EXPECT_THAT(
+      FindIntegratorProblem(config),
+      HasSubstr("an actuator lag of 0.00039 s needs simulation.integrator cvode-bdf (rk4 at 0.001 s is "
+                "stable for time constants above 0.000359712 s), or a time constant of at least 0.0004 s, or none"));
+  EXPECT_THAT(TrueRobotErrorOf("  actuator_time_constant_s: 0.0001\n"),
+              HasSubstr("field 'true_robot.actuator_time_constant_s': expected an actuator lag of 0.0001 s needs"));
+  config.simulation.integrator.type = systems::IntegratorType::kCvodeBdf;
+  EXPECT_EQ(FindIntegratorProblem(config), "");
+}
+
 TEST(RobotDeviations, AMeasurementDelayShowsThePoseOfItsDelayAgo) {
   CdprConfig config = test::DefaultConfig();
   config.true_robot.measurement_delay_s = 0.02;
