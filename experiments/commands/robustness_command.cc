@@ -37,7 +37,7 @@ CommandLine MakeRobustnessCommandLine(const std::string& command, const Controll
        {"seed", "N", "seed of the first reference (then +1, +2, ...)", "3000000"},
        {"out", "DIR", "output directory (created if needed)", "out/robustness"},
        {"workers", "N", "worker processes (0: one per core)", "0"},
-       {"only", "LIST", "comma-separated controllers", Join(registry.DefaultComparison(), ",")},
+       {"only", "LIST", "comma-separated controllers (default: every registered one)", Join(registry.Names(), ",")},
        {"no-plot", "", "do not write the figures", ""}});
 }
 

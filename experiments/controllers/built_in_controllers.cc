@@ -85,6 +85,32 @@ ControllerRegistry BuiltInControllers() {
                        blocks.tension = r.MakeComputedTorque();
                        return blocks;
                      }});
+  // pi1 and pi4 with tension agents trained on randomised robots (examples/config/randomized.yaml):
+  // their own controllers, in robustness studies by default, not in compare's table.
+  ControllerDefinition pi1_dr{"pi1-dr",
+                              "pi_tau trained on randomised robots, sliders fixed at 0",
+                              {{{"tau-dr.policy", Agent::kTau}}, false, SliderStart::kZero},
+                              [](const ControllerResources& r) {
+                                cdpr::ControllerBlocks blocks;
+                                blocks.slider = r.MakeFixedSliders();
+                                blocks.tension = r.MakePolicyBlock("tau-dr.policy", "tau_policy");
+                                return blocks;
+                              }};
+  pi1_dr.compared_by_default = false;
+  registry.Register(std::move(pi1_dr));
+  ControllerDefinition pi4_dr{"pi4-dr",
+                              "dpi_tau trained on randomised robots, on the slider agent",
+                              {{{"slider.policy", Agent::kSlider}, {"tension-slider-dr.policy", Agent::kTension}},
+                               false,
+                               SliderStart::kInitialPoint},
+                              [](const ControllerResources& r) {
+                                cdpr::ControllerBlocks blocks;
+                                blocks.slider = r.MakePolicyBlock("slider.policy", "slider_policy");
+                                blocks.tension = r.MakePolicyBlock("tension-slider-dr.policy", "tension_policy");
+                                return blocks;
+                              }};
+  pi4_dr.compared_by_default = false;
+  registry.Register(std::move(pi4_dr));
   // pi0 with its computed torque swapped for the tracking LQR: same sliders, same distribution.
   ControllerDefinition lqr{"lqr",
                            "Ipopt priors + tracking LQR (sampled-data gain, Bryson weights)",

@@ -16,6 +16,10 @@ namespace rcdpr::experiments {
 //   ct-integral       the same with integral action on the pose error (built for a robot
 //                     unlike its model: cdpr/controllers/integral_computed_torque_controller.h)
 //   ct-slider-agent   computed torque on dA_ls (slider.policy)                           initial point
+// the learned tensions of pi1 and pi4 trained on randomised robots (domain randomisation,
+// examples/config/randomized.yaml), not in the default comparison,
+//   pi1-dr   A_tau (tau-dr.policy) with the sliders fixed at 0                      sliders at 0
+//   pi4-dr   dA_tau (tension-slider-dr.policy) on dA_ls (slider.policy)              initial point
 // and "lqr", not in the default comparison: the discrete LQR tracking controller on the wrench
 // model with the tension distribution after it, on pi0's priors
 // (cdpr/controllers/lqr_tracking_controller.h). Add your own with Register; the registry's

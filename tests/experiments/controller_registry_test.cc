@@ -23,10 +23,14 @@ cdpr::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resources
 TEST(ControllerRegistry, HoldsThePaperPoliciesWithWhatTheyNeed) {
   const ControllerRegistry registry = BuiltInControllers();
   EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque",
-                                                        "ct-integral", "ct-slider-agent", "lqr"}));
+                                                        "ct-integral", "ct-slider-agent", "pi1-dr", "pi4-dr", "lqr"}));
   EXPECT_EQ(registry.DefaultComparison(),
             (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque", "ct-integral",
                                       "ct-slider-agent"}));
+  // The domain-randomised agents run their own files, on the same sliders as pi1 and pi4.
+  EXPECT_EQ(registry.Get("pi1-dr").needs.actors.front().file, "tau-dr.policy");
+  EXPECT_EQ(registry.Get("pi4-dr").needs.actors.back().file, "tension-slider-dr.policy");
+  EXPECT_EQ(registry.Get("pi4-dr").needs.actors.front().file, "slider.policy");
   const ControllerNeeds& pi0 = registry.Get("pi0").needs;
   EXPECT_TRUE(pi0.slider_priors);
   EXPECT_TRUE(pi0.actors.empty());

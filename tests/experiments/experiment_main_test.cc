@@ -39,7 +39,7 @@ TEST(ExperimentMain, MapsErrorsToExitStatuses) {
 TEST(ExperimentMain, OffersEveryCommandOfTheToolOverARegistry) {
   const ControllerRegistry registry = BuiltInControllers();
   const std::vector<Subcommand> subcommands = ExperimentSubcommands(registry);
-  ASSERT_EQ(subcommands.size(), 8u);
+  ASSERT_EQ(subcommands.size(), 9u);
   EXPECT_EQ(subcommands[0].name, "simulate");
   EXPECT_EQ(subcommands[1].name, "graph");
   EXPECT_EQ(subcommands[2].name, "prior");
@@ -47,9 +47,11 @@ TEST(ExperimentMain, OffersEveryCommandOfTheToolOverARegistry) {
   EXPECT_EQ(subcommands[4].name, "sweep");
   EXPECT_EQ(subcommands[5].name, "convert-policy");
   EXPECT_EQ(subcommands[6].name, "compare");
-  EXPECT_EQ(subcommands[7].name, "animate");
+  EXPECT_EQ(subcommands[7].name, "robustness");
+  EXPECT_EQ(subcommands[8].name, "animate");
   EXPECT_EQ(RunProgram({"my_program", "sweep", "--seeds", "3-1", "--out", ::testing::TempDir()}, subcommands), 2);
   EXPECT_EQ(RunProgram({"my_program", "compare", "--help"}, subcommands), 0);
+  EXPECT_EQ(RunProgram({"my_program", "robustness", "--help"}, subcommands), 0);
   EXPECT_EQ(RunProgram({"my_program", "compare", "--only", "pi0,mine", "--out", ::testing::TempDir()}, subcommands), 2);
   EXPECT_EQ(RunProgram({"my_program", "simulate", "--controller", "mine", "--out", ::testing::TempDir()}, subcommands),
             2);
