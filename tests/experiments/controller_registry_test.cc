@@ -86,9 +86,10 @@ TEST(ControllerRegistry, RejectsBadRegistrations) {
 }
 
 TEST(ControllerRegistry, NamesTheRegisteredControllersForAnUnknownOne) {
-  EXPECT_THAT([] { BuiltInControllers().Get("pi9"); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
-                                                           "no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, "
-                                                           "computed-torque, ct-integral, ct-slider-agent, lqr)")));
+  EXPECT_THAT([] { BuiltInControllers().Get("pi9"); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, "
+                            "computed-torque, ct-integral, ct-slider-agent, pi1-dr, pi4-dr, lqr)")));
 }
 
 }  // namespace
