@@ -55,15 +55,11 @@ void PairedDifference(const RobustnessResult& result, RobustnessVerdict* verdict
     verdict->difference = CalcMeanInterval(per_reference);
     verdict->basis = StringPrintf("1 training seed: %d references", verdict->difference.n);
   }
-  if (verdict->difference.n < 2) {
-    verdict->verdict = "not distinguishable";
-  } else if (verdict->difference.high() < 0.0) {
-    verdict->verdict = "holds";
-  } else if (verdict->difference.low() > 0.0) {
-    verdict->verdict = "reversed";
-  } else {
-    verdict->verdict = "not distinguishable";
-  }
+  // One sample has no interval: it can show neither side.
+  const bool interval = verdict->difference.n >= 2;
+  verdict->verdict = interval && verdict->difference.high() < 0.0  ? "holds"
+                     : interval && verdict->difference.low() > 0.0 ? "reversed"
+                                                                   : "not distinguishable";
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ TEST(DomainRandomization, DrawsAreUniformInTheirRangesAndOfTheSeedAlone) {
   }
   // Uniform on [0.7, 1.3]: mean 1, SD of the mean 0.6 / sqrt(12 * 4000) = 0.0027.
   EXPECT_NEAR(mass_sum / draws, 1.0, 0.011);
-  EXPECT_NEAR(low_half, draws / 2, 130);  // binomial SD 32
+  EXPECT_NEAR(low_half, draws / 2.0, 130);  // binomial SD 32
   const cdpr::RobotDeviations a = DrawDeviations(d, {}, dt, 17), b = DrawDeviations(d, {}, dt, 17);
   EXPECT_EQ(a.mass_scale, b.mass_scale);
   EXPECT_EQ(a.rail_offsets_m[3], b.rail_offsets_m[3]);

@@ -22,9 +22,9 @@ std::string ShippedStudy() { return std::string(RCDPR_SOURCE_DIR) + "/examples/c
 // `text` as a study file in the temporary directory.
 std::string WriteStudyFile(const std::string& text) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("rcdpr_study_" + std::to_string(::getpid()) + "_" + info->name() + ".yaml"))
-                               .string();
+  std::string path = (std::filesystem::temp_directory_path() /
+                      ("rcdpr_study_" + std::to_string(::getpid()) + "_" + info->name() + ".yaml"))
+                         .string();
   std::ofstream(path) << text;
   return path;
 }
