@@ -134,7 +134,8 @@ void WriteRobustnessVerdictsCsv(const RobustnessResult& result, const std::vecto
 void PlotRobustnessAxis(const RobustnessResult& result, std::size_t axis, const std::string& directory) {
   const RobustnessAxis& a = result.study.axes[axis];
   // One data block per column and controller: level index, level, mean, low, high (the levels at
-  // equal spacing, in the study's order: a stiffness axis runs from rigid, 0, down to soft).
+  // equal spacing, in the study's order: a stiffness axis runs from rigid, 0, down to soft). The
+  // palette has 8 colours: the ninth controller on is dashed, each with a point type of its own.
   std::ostringstream data;
   for (const std::string& column : RobustnessColumns()) {
     for (std::size_t c = 0; c < result.controllers.size(); ++c) {
@@ -167,8 +168,8 @@ void PlotRobustnessAxis(const RobustnessResult& result, std::size_t axis, const 
       const std::size_t block = k * count + c;
       script << (c == 0 ? "" : ", ") << GnuplotQuote(data_path) << " index " << block
              << " using 1:4:5 with filledcurves lc " << c + 1 << " notitle, '' index " << block
-             << " using 1:3:xtic(2) with linespoints lc " << c + 1 << " lw 2 title "
-             << GnuplotQuote(result.controllers[c] + (result.learned[c] ? " (learned)" : ""));
+             << " using 1:3:xtic(2) with linespoints lc " << c + 1 << " pt " << c + 1 << " dt " << c / 8 + 1
+             << " lw 2 title " << GnuplotQuote(result.controllers[c] + (result.learned[c] ? " (learned)" : ""));
     }
     script << "\n";
   }
