@@ -1,6 +1,6 @@
 # libFuzzer targets (RCDPR_FUZZ=ON with clang; .ci/fuzz builds and runs them). Each links only the
 # libraries it reads with, so that the fuzz build compiles systems, diagrams, learning and cdpr
-# alone: the configuration fuzzer takes the two files of experiments/config that read the
+# alone: the configuration fuzzer takes the three files of experiments/config that read the
 # "learning" section rather than the whole experiments library (and with it Ipopt's optim).
 function(rcdpr_add_fuzzer name)
   add_executable(${name} ${name}.cc)
@@ -10,7 +10,8 @@ endfunction()
 
 rcdpr_add_fuzzer(config_fuzzer rcdpr::cdpr)
 target_sources(config_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/config/learning_config.cc
-                                     ${PROJECT_SOURCE_DIR}/experiments/config/table_i.cc)
+                                     ${PROJECT_SOURCE_DIR}/experiments/config/table_i.cc
+                                     ${PROJECT_SOURCE_DIR}/experiments/config/domain_randomization.cc)
 rcdpr_add_fuzzer(policy_fuzzer rcdpr::learning)
 rcdpr_add_fuzzer(checkpoint_fuzzer rcdpr::learning)
 rcdpr_add_fuzzer(inputs_fuzzer rcdpr::cdpr)

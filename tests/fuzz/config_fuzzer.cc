@@ -1,7 +1,7 @@
 // libFuzzer target: the YAML configuration reader, ConfigFile::Parse and the readers of the
-// systems and learning sections (the rcdpr tool also reads "prior", which needs Ipopt and is left
-// out). Every problem must be a ConfigError naming the file; any other exception, a crash, a hang
-// or a sanitizer report is a finding.
+// robot and learning sections, and the domain randomisation's check (the rcdpr tool also reads "prior", which needs
+// Ipopt and is left out). Every problem must be a ConfigError naming the file; any other exception, a crash, a hang or
+// a sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -15,13 +15,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const rcdpr::systems::ConfigFile file = rcdpr::systems::ConfigFile::Parse(text, "fuzz.yaml");
-    // Each reader on its own, so that an error in one section does not hide the others.
+    // Each reader on its own, so that an error in one section does not hide the others; the
+    // domain randomisation's ranges checked against the robot when both were read.
+    rcdpr::cdpr::CdprConfig robot;
+    bool robot_read = false;
     try {
-      rcdpr::cdpr::ReadCdprConfig(file);
+      robot = rcdpr::cdpr::ReadCdprConfig(file);
+      robot_read = true;
     } catch (const ConfigError&) {
     }
     try {
-      rcdpr::experiments::ReadLearningConfig(file);
+      const rcdpr::experiments::LearningConfig learning = rcdpr::experiments::ReadLearningConfig(file);
+      if (robot_read) rcdpr::experiments::FindRandomizationProblem(robot, learning.domain_randomization);
     } catch (const ConfigError&) {
     }
     file.RejectUnreadSections();
