@@ -20,6 +20,7 @@ rcdpr_add_library(experiments
     commands/graph_command.cc
     commands/prior_command.cc
     commands/robustness_command.cc
+    commands/run_flags.cc
     commands/simulate_command.cc
     commands/sweep_command.cc
     commands/train_command.cc
@@ -74,6 +75,7 @@ rcdpr_add_library(experiments
     commands/graph_command.h
     commands/prior_command.h
     commands/robustness_command.h
+    commands/run_flags.h
     commands/simulate_command.h
     commands/sweep_command.h
     commands/train_command.h

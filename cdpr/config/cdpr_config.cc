@@ -286,6 +286,12 @@ std::string FindIntegratorProblem(const CdprConfig& config) {
   return lag.empty() ? FindCableIntegrationProblem(config) : lag;
 }
 
+std::string FindTrueRobotProblem(const CdprConfig& config) {
+  const auto problems = FindDeviationProblems(config.robot, config.true_robot, config.simulation.dynamics_period_s);
+  if (!problems.empty()) return "true_robot." + problems.front().field + ": " + problems.front().expectation;
+  return FindIntegratorProblem(config);
+}
+
 CdprConfig LoadCdprConfig(const std::string& path) { return ReadCdprConfig(systems::ConfigFile::Load(path)); }
 
 }  // namespace rcdpr::cdpr

@@ -65,6 +65,10 @@ std::string FindActuatorLagProblem(const CdprConfig& config);
 // The first of the two problems above, or an empty string.
 std::string FindIntegratorProblem(const CdprConfig& config);
 
+// The first problem of config.true_robot, or an empty string: FindDeviationProblems' first
+// ("true_robot.<field>: <expectation>"), else FindIntegratorProblem's.
+std::string FindTrueRobotProblem(const CdprConfig& config);
+
 // Loads `path` and reads it as above. Other sections belong to other modules (the slider priors,
 // learning) and are not checked here; a tool that reads the whole file calls RejectUnreadSections
 // on the ConfigFile after every module read its part.

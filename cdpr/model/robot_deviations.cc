@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "systems/math/constants.h"
 
@@ -66,6 +67,31 @@ double* FindDeviationField(RobotDeviations* deviations, const std::string& name)
     if (name == field.name) return field.of(deviations);
   }
   return nullptr;
+}
+
+bool IsOffsetSize(const std::string& name) { return name == "rail_offset_m" || name == "attachment_offset_m"; }
+
+bool IsVariedDeviation(const std::string& name) {
+  RobotDeviations probe;
+  return IsOffsetSize(name) || FindDeviationField(&probe, name) != nullptr;
+}
+
+std::string VariedDeviationNames() {
+  std::string names = "rail_offset_m, attachment_offset_m";
+  for (const DeviationField& field : DeviationFields()) names += std::string(", ") + field.name;
+  return names;
+}
+
+void SetVariedDeviation(RobotDeviations* deviations, const std::string& name, double value,
+                        const std::array<Eigen::Vector2d, kNumCables>& directions) {
+  if (IsOffsetSize(name)) {
+    auto& offsets = name == "rail_offset_m" ? deviations->rail_offsets_m : deviations->attachment_offsets_m;
+    for (int i = 0; i < kNumCables; ++i) offsets[i] += value * directions[i];
+    return;
+  }
+  double* field = FindDeviationField(deviations, name);
+  if (field == nullptr) throw std::invalid_argument("SetVariedDeviation: no varied deviation '" + name + "'");
+  *field = value;
 }
 
 std::array<Eigen::Vector2d, kNumCables> DrawCableDirections(systems::RandomGenerator* generator) {

@@ -61,6 +61,19 @@ const std::vector<DeviationField>& DeviationFields();
 // The field named `name` of `deviations`, or nullptr when no scalar field has that name.
 double* FindDeviationField(RobotDeviations* deviations, const std::string& name);
 
+// What a robustness study or a training's randomisation varies, by name: every scalar field
+// (DeviationFields) and the sizes of the per-cable offsets, "rail_offset_m" and
+// "attachment_offset_m" (every cable's rail origin, or attachment point, moved by the size along a
+// direction of its own).
+bool IsOffsetSize(const std::string& name);
+bool IsVariedDeviation(const std::string& name);
+// Their names, comma-separated (offset sizes first), for error messages.
+std::string VariedDeviationNames();
+// Sets the varied deviation `name` (IsVariedDeviation) of `deviations` to `value`: a scalar field,
+// or an offset size added to each cable's offset along `directions`.
+void SetVariedDeviation(RobotDeviations* deviations, const std::string& name, double value,
+                        const std::array<Eigen::Vector2d, kNumCables>& directions);
+
 // A unit direction per cable, uniform in angle (one Uniform() draw of `generator` each): where an
 // offset of a drawn or given size points.
 std::array<Eigen::Vector2d, kNumCables> DrawCableDirections(systems::RandomGenerator* generator);

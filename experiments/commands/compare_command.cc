@@ -6,6 +6,7 @@
 
 #include "experiments/animation/animation_page.h"
 #include "experiments/commands/command_line.h"
+#include "experiments/commands/run_flags.h"
 #include "experiments/comparison/comparison.h"
 #include "experiments/comparison/comparison_report.h"
 #include "experiments/comparison/paper_claims.h"
@@ -66,20 +67,10 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   spec.references = static_cast<long>(line.GetInt("trajectories", 1, 1000000));
   spec.workers = static_cast<int>(line.GetInt("workers", 0, 4096));
   spec.first_seed = line.GetUnsigned("seed", UINT64_MAX - 1000000);
-  for (const std::string& name : line.GetList("only")) {
-    if (!registry.Has(name)) {
-      throw UsageError(command + ": --only: no controller '" + name + "' (registered: " + Join(registry.Names(), ",") +
-                       ")");
-    }
-    spec.controllers.push_back(name);
-  }
+  spec.controllers = ControllersOfOnly(line, registry);
   spec.policies_dir = line.Get("policies");
   spec.figure_title_prefix = command;
-  spec.ranks = LaunchedProcessGroup();
-  if (spec.ranks != nullptr && line.Given("workers")) {
-    throw UsageError(command + ": '--workers' does not apply under MPI: each of the " +
-                     std::to_string(spec.ranks->Size()) + " ranks is one worker");
-  }
+  spec.ranks = RanksUnlessWorkers(line);
   const bool root = spec.ranks == nullptr || spec.ranks->IsRoot();
   const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
   const std::filesystem::path directory = line.Get("out");

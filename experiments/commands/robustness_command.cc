@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "experiments/commands/command_line.h"
+#include "experiments/commands/run_flags.h"
 #include "experiments/config/shipped_files.h"
 #include "experiments/controllers/policy_sets.h"
 #include "experiments/parallel/process_group.h"
@@ -50,23 +51,12 @@ int RunRobustnessCommand(const std::string& program, const ControllerRegistry& r
     std::cout << line.Usage();
     return 0;
   }
-  const std::string& command = line.command();
   RobustnessSpec spec;
   spec.references = static_cast<long>(line.GetInt("trajectories", 1, 1000000));
   spec.workers = static_cast<int>(line.GetInt("workers", 0, 4096));
   spec.first_seed = line.GetUnsigned("seed", UINT64_MAX - 1000000);
-  for (const std::string& name : line.GetList("only")) {
-    if (!registry.Has(name)) {
-      throw UsageError(command + ": --only: no controller '" + name + "' (registered: " + Join(registry.Names(), ",") +
-                       ")");
-    }
-    spec.controllers.push_back(name);
-  }
-  spec.ranks = LaunchedProcessGroup();
-  if (spec.ranks != nullptr && line.Given("workers")) {
-    throw UsageError(command + ": '--workers' does not apply under MPI: each of the " +
-                     std::to_string(spec.ranks->Size()) + " ranks is one worker");
-  }
+  spec.controllers = ControllersOfOnly(line, registry);
+  spec.ranks = RanksUnlessWorkers(line);
   const bool root = spec.ranks == nullptr || spec.ranks->IsRoot();
   const ExperimentConfig config = LoadExperimentConfig(line.Get("config"));
   spec.study = ReadRobustnessStudy(line.Get("study"), config);

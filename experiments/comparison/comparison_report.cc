@@ -186,13 +186,7 @@ void PlotFigure8(const std::vector<std::string>& controllers, const std::vector<
            << " using 1:3:4 with yerrorbars lc 'black' pt 0\n";
   }
   script << "unset multiplot\n";
-  try {
-    RenderWithGnuplot(script.str(), png + ".tmp", png);
-  } catch (...) {
-    std::filesystem::remove(data_path);
-    throw;
-  }
-  std::filesystem::remove(data_path);
+  RenderWithGnuplotData(script.str(), data_path, png + ".tmp", png);
 }
 
 }  // namespace rcdpr::experiments

@@ -9,25 +9,16 @@
 namespace rcdpr::experiments {
 namespace {
 
-constexpr const char* kRailOffsetField = "rail_offset_m";
-constexpr const char* kAttachmentOffsetField = "attachment_offset_m";
 // The stream of the draws: apart from the reference's and the noise's of the same episode seed.
 constexpr std::uint64_t kDrawStream = 0x726f626f74647261ULL;  // "robotdra"
-
-bool IsOffsetField(const std::string& field) { return field == kRailOffsetField || field == kAttachmentOffsetField; }
 
 bool IsDelayField(const std::string& field) { return field == "actuator_delay_s" || field == "measurement_delay_s"; }
 
 // `value` set on field `field` of `d` (offset sizes along `directions`), delays rounded to periods.
 void SetField(cdpr::RobotDeviations* d, const std::string& field, double value, double dynamics_period_s,
               const std::array<Eigen::Vector2d, cdpr::kNumCables>& directions) {
-  if (IsOffsetField(field)) {
-    auto& offsets = field == kRailOffsetField ? d->rail_offsets_m : d->attachment_offsets_m;
-    for (int i = 0; i < cdpr::kNumCables; ++i) offsets[i] += value * directions[i];
-    return;
-  }
   if (IsDelayField(field)) value = dynamics_period_s * std::round(value / dynamics_period_s);
-  *cdpr::FindDeviationField(d, field) = value;
+  cdpr::SetVariedDeviation(d, field, value, directions);
 }
 
 }  // namespace
@@ -37,11 +28,8 @@ DomainRandomization ReadDomainRandomization(const systems::ConfigNode& learning)
   if (!learning.Has("domain_randomization")) return randomization;
   const systems::ConfigNode node = learning.GetMap("domain_randomization");
   for (const std::string& field : node.Keys()) {
-    cdpr::RobotDeviations probe;
-    if (!IsOffsetField(field) && cdpr::FindDeviationField(&probe, field) == nullptr) {
-      std::string names = std::string(kRailOffsetField) + ", " + kAttachmentOffsetField;
-      for (const cdpr::DeviationField& known : cdpr::DeviationFields()) names += std::string(", ") + known.name;
-      node.Fail(field, "a field of true_robot (" + names + ") with its range [low, high]");
+    if (!cdpr::IsVariedDeviation(field)) {
+      node.Fail(field, "a field of true_robot (" + cdpr::VariedDeviationNames() + ") with its range [low, high]");
     }
     const std::vector<double> range = node.GetDoubles(field, 2);
     if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] <= range[1])) {
@@ -59,8 +47,8 @@ cdpr::RobotDeviations DrawDeviations(const DomainRandomization& randomization, c
   cdpr::RobotDeviations d = base;
   for (const DeviationRange& range : randomization.ranges) {
     const double value = generator.Uniform(range.low, range.high);
-    const auto directions = IsOffsetField(range.field) ? cdpr::DrawCableDirections(&generator)
-                                                       : std::array<Eigen::Vector2d, cdpr::kNumCables>{};
+    const auto directions = cdpr::IsOffsetSize(range.field) ? cdpr::DrawCableDirections(&generator)
+                                                            : std::array<Eigen::Vector2d, cdpr::kNumCables>{};
     SetField(&d, range.field, value, dynamics_period_s, directions);
   }
   return d;
@@ -81,22 +69,17 @@ std::string FindRandomizationProblem(const cdpr::CdprConfig& config, const Domai
       SetField(&truth.true_robot, range.field, value, config.simulation.dynamics_period_s, diagonal);
       where += (where.empty() ? "" : ", ") + range.field + " = " + systems::FormatShortest(value);
     }
-    const auto problems =
-        cdpr::FindDeviationProblems(config.robot, truth.true_robot, config.simulation.dynamics_period_s);
-    std::string problem = problems.empty()
-                              ? cdpr::FindIntegratorProblem(truth)
-                              : "true_robot." + problems.front().field + ": " + problems.front().expectation;
+    const std::string problem = cdpr::FindTrueRobotProblem(truth);
     if (!problem.empty()) return "ranges whose every draw is a valid true robot, but at " + where + ": " + problem;
   }
-  // A range from 0 draws values as small as one likes: the lag's time constant has a lower bound
-  // under RK4 (FindActuatorLagProblem) that no corner shows.
+  // A range from 0 also draws values as small as one likes, where a field can have a bound no
+  // corner shows (an actuator lag under RK4: FindActuatorLagProblem).
   for (const DeviationRange& range : randomization.ranges) {
-    if (range.field != "actuator_time_constant_s" || range.low > 0.0 || !(range.high > 0.0)) continue;
+    if (range.low != 0.0 || !(range.high > 0.0)) continue;
     cdpr::CdprConfig truth = config;
-    truth.true_robot.actuator_time_constant_s = 1e-12;
-    if (const std::string problem = cdpr::FindActuatorLagProblem(truth); !problem.empty()) {
-      return "ranges whose every draw is a valid true robot, but actuator_time_constant_s draws from " +
-             systems::FormatShortest(range.low) + " up: " + problem;
+    SetField(&truth.true_robot, range.field, 1e-12, config.simulation.dynamics_period_s, diagonal);
+    if (const std::string problem = cdpr::FindTrueRobotProblem(truth); !problem.empty()) {
+      return "ranges whose every draw is a valid true robot, but " + range.field + " draws from 0 up: " + problem;
     }
   }
   return "";

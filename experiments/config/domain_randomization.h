@@ -39,8 +39,8 @@ cdpr::RobotDeviations DrawDeviations(const DomainRandomization& randomization, c
 // The first problem of `randomization` for the robot of `config` (empty: none): every corner of
 // the ranges' box (each field at its low or its high) must be a valid true robot that the
 // configured integrator can simulate (cdpr::FindDeviationProblems, cdpr::FindIntegratorProblem),
-// and so, since the problems are bounds on single fields, every draw inside it; and a lag range
-// from 0 must suit the integrator at any small time constant (cdpr::FindActuatorLagProblem).
+// and so, since the problems are bounds on single fields, every draw inside it; and every range
+// from 0 at a vanishing value too (a lag under RK4 has a bound above 0: cdpr::FindActuatorLagProblem).
 std::string FindRandomizationProblem(const cdpr::CdprConfig& config, const DomainRandomization& randomization);
 
 // "field=low,high" lines: what policy files and training records keep of the ranges.

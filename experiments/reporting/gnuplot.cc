@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -33,6 +34,17 @@ void RenderWithGnuplot(const std::string& script, const std::string& temporary_p
     throw std::runtime_error("gnuplot failed (status " + std::to_string(status) + ") drawing " + png + ":\n" + text);
   }
   systems::ReplaceAtomically(temporary_png, png, "gnuplot");
+}
+
+void RenderWithGnuplotData(const std::string& script, const std::string& data_path, const std::string& temporary_png,
+                           const std::string& png) {
+  try {
+    RenderWithGnuplot(script, temporary_png, png);
+  } catch (...) {
+    std::filesystem::remove(data_path);
+    throw;
+  }
+  std::filesystem::remove(data_path);
 }
 
 }  // namespace rcdpr::experiments

@@ -174,13 +174,7 @@ void PlotRobustnessAxis(const RobustnessResult& result, std::size_t axis, const 
     script << "\n";
   }
   script << "unset multiplot\n";
-  try {
-    RenderWithGnuplot(script.str(), png + ".tmp", png);
-  } catch (...) {
-    std::filesystem::remove(data_path);
-    throw;
-  }
-  std::filesystem::remove(data_path);
+  RenderWithGnuplotData(script.str(), data_path, png + ".tmp", png);
 }
 
 }  // namespace rcdpr::experiments

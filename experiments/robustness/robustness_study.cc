@@ -14,8 +14,6 @@
 namespace rcdpr::experiments {
 namespace {
 
-bool IsOffsetAxis(const std::string& field) { return field == kRailOffsetAxis || field == kAttachmentOffsetAxis; }
-
 // The true robot of `axis` at `level` with the offsets in `directions`; a scenario's level 0 is
 // `own`, the configuration's true robot.
 cdpr::RobotDeviations DeviationsAt(const RobustnessAxis& axis, double level,
@@ -23,29 +21,15 @@ cdpr::RobotDeviations DeviationsAt(const RobustnessAxis& axis, double level,
                                    const cdpr::RobotDeviations& own) {
   cdpr::RobotDeviations d = axis.base;
   if (axis.IsScenario()) return level == 0.0 ? own : d;
-  if (IsOffsetAxis(axis.field)) {
-    auto& offsets = axis.field == kRailOffsetAxis ? d.rail_offsets_m : d.attachment_offsets_m;
-    for (int i = 0; i < cdpr::kNumCables; ++i) offsets[i] += level * directions[i];
-  } else {
-    *cdpr::FindDeviationField(&d, axis.field) = level;
-  }
+  cdpr::SetVariedDeviation(&d, axis.field, level, directions);
   return d;
 }
 
 // The first problem (empty: none) of `deviations` for `config`'s robot and integrator.
 std::string ProblemOf(const ExperimentConfig& config, const cdpr::RobotDeviations& deviations) {
-  const auto problems =
-      cdpr::FindDeviationProblems(config.cdpr.robot, deviations, config.cdpr.simulation.dynamics_period_s);
-  if (!problems.empty()) return "true_robot." + problems.front().field + ": " + problems.front().expectation;
   cdpr::CdprConfig truth = config.cdpr;
   truth.true_robot = deviations;
-  return cdpr::FindIntegratorProblem(truth);
-}
-
-std::string FieldNames() {
-  std::string names = std::string(kRailOffsetAxis) + ", " + kAttachmentOffsetAxis;
-  for (const cdpr::DeviationField& field : cdpr::DeviationFields()) names += std::string(", ") + field.name;
-  return names;
+  return cdpr::FindTrueRobotProblem(truth);
 }
 
 // Reads the axis's or scenario's own "true_robot" fields on top of `start` (checked as a whole: a
@@ -60,9 +44,8 @@ RobustnessAxis ReadFieldAxis(const systems::ConfigNode& node, const ExperimentCo
   RobustnessAxis axis;
   axis.field = node.GetString("field");
   axis.name = axis.field;
-  cdpr::RobotDeviations probe;
-  if (!IsOffsetAxis(axis.field) && cdpr::FindDeviationField(&probe, axis.field) == nullptr) {
-    node.Fail("field", "a field of true_robot (" + FieldNames() + ")");
+  if (!cdpr::IsVariedDeviation(axis.field)) {
+    node.Fail("field", "a field of true_robot (" + cdpr::VariedDeviationNames() + ")");
   }
   axis.levels = node.GetDoubles("levels");
   std::vector<double> sorted = axis.levels;
@@ -71,7 +54,7 @@ RobustnessAxis ReadFieldAxis(const systems::ConfigNode& node, const ExperimentCo
     node.Fail("levels", "a non-empty list of distinct levels");
   }
   cdpr::RobotDeviations start = config.cdpr.true_robot;
-  if (!IsOffsetAxis(axis.field)) *cdpr::FindDeviationField(&start, axis.field) = axis.levels.front();
+  if (!cdpr::IsOffsetSize(axis.field)) *cdpr::FindDeviationField(&start, axis.field) = axis.levels.front();
   if (node.Has("true_robot") && node.GetMap("true_robot").Has(axis.field)) {
     node.Fail("true_robot", "the robot the axis varies " + axis.field + " of, without " + axis.field + " itself");
   }

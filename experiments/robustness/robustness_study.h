@@ -32,10 +32,6 @@ struct RobustnessStudy {
   std::vector<RobustnessAxis> axes;
 };
 
-// The per-cable offset fields a field axis may vary by size.
-inline constexpr const char* kRailOffsetAxis = "rail_offset_m";
-inline constexpr const char* kAttachmentOffsetAxis = "attachment_offset_m";
-
 // Reads a study file: "axes", a list of {field, levels, true_robot (optional)}, and "scenarios",
 // a list of {name, true_robot}; at least one of the two. Every level of every axis must give a valid
 // true robot for `config` (cdpr::FindDeviationProblems, and an integrator that can simulate it:

@@ -1,0 +1,28 @@
+#include "experiments/commands/run_flags.h"
+
+#include "experiments/reporting/text_format.h"
+
+namespace rcdpr::experiments {
+
+std::vector<std::string> ControllersOfOnly(const CommandLine& line, const ControllerRegistry& registry) {
+  std::vector<std::string> controllers;
+  for (const std::string& name : line.GetList("only")) {
+    if (!registry.Has(name)) {
+      throw UsageError(line.command() + ": --only: no controller '" + name +
+                       "' (registered: " + Join(registry.Names(), ",") + ")");
+    }
+    controllers.push_back(name);
+  }
+  return controllers;
+}
+
+const ProcessGroup* RanksUnlessWorkers(const CommandLine& line) {
+  const ProcessGroup* ranks = LaunchedProcessGroup();
+  if (ranks != nullptr && line.Given("workers")) {
+    throw UsageError(line.command() + ": '--workers' does not apply under MPI: each of the " +
+                     std::to_string(ranks->Size()) + " ranks is one worker");
+  }
+  return ranks;
+}
+
+}  // namespace rcdpr::experiments
