@@ -23,6 +23,7 @@ rcdpr_add_library(cdpr
     learning/policy_block.cc
     learning/reward.cc
     learning/reward_block.cc
+    learning/wrench_space_loss.cc
     model/bezier_trajectory.cc
     model/cdpr_model.cc
     model/cdpr_parameters.cc
@@ -50,6 +51,7 @@ rcdpr_add_library(cdpr
     learning/policy_block.h
     learning/reward.h
     learning/reward_block.h
+    learning/wrench_space_loss.h
     model/bezier_trajectory.h
     model/cdpr_model.h
     model/cdpr_parameters.h

@@ -57,6 +57,8 @@ rcdpr_add_library(experiments
     robustness/robustness_verdicts.cc
     training/agent_environment.cc
     training/agent_training.cc
+    training/evaluation_tracking.cc
+    training/imitation_training.cc
     training/randomized_environment.cc
     training/sweep.cc
     training/sweep_eta.cc
@@ -112,6 +114,8 @@ rcdpr_add_library(experiments
     robustness/robustness_verdicts.h
     training/agent_environment.h
     training/agent_training.h
+    training/evaluation_tracking.h
+    training/imitation_training.h
     training/randomized_environment.h
     training/sweep.h
     training/sweep_eta.h

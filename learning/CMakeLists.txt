@@ -1,5 +1,6 @@
-# Generic learning: networks, replay, environments (any diagram as an MDP), the off-policy loop and
-# TD3. Nothing here knows the rCDPR (cdpr/learning holds its environment, observation and rewards).
+# Generic learning: networks, replay, environments (any diagram as an MDP), the off-policy loop,
+# TD3 and imitation (DAgger). Nothing here knows the rCDPR (cdpr/learning holds its environment,
+# observation and rewards).
 rcdpr_add_library(learning
   SOURCES
     common/action_bounds.cc
@@ -7,10 +8,16 @@ rcdpr_add_library(learning
     common/binary_writer.cc
     common/checkpoint.cc
     common/random_generator.cc
+    config/checkpoint_fields.cc
     config/config_fields.cc
     environments/diagram_env.cc
     environments/environment.cc
     environments/pendulum_env.cc
+    imitation/dagger_config.cc
+    imitation/dagger_trainer.cc
+    imitation/imitation_dataset.cc
+    imitation/imitation_environment.cc
+    imitation/imitation_loss.cc
     networks/actor_policy.cc
     networks/adam.cc
     networks/dense_kernel.cc
@@ -27,10 +34,17 @@ rcdpr_add_library(learning
     common/checkpoint.h
     common/random_generator.h
     common/scoped_flush_denormals.h
+    common/training_reports.h
+    config/checkpoint_fields.h
     config/config_fields.h
     environments/diagram_env.h
     environments/environment.h
     environments/pendulum_env.h
+    imitation/dagger_config.h
+    imitation/dagger_trainer.h
+    imitation/imitation_dataset.h
+    imitation/imitation_environment.h
+    imitation/imitation_loss.h
     networks/actor_policy.h
     networks/adam.h
     networks/dense_kernel.h

@@ -35,6 +35,7 @@ rcdpr_add_library(systems
     primitives/gain.cc
     primitives/multiplexer.cc
     primitives/pass_through.cc
+    primitives/port_switch.cc
     primitives/random_source.cc
     primitives/rate_limiter.cc
     primitives/saturation.cc
@@ -82,6 +83,7 @@ rcdpr_add_library(systems
     primitives/gain.h
     primitives/multiplexer.h
     primitives/pass_through.h
+    primitives/port_switch.h
     primitives/random_source.h
     primitives/rate_limiter.h
     primitives/saturation.h

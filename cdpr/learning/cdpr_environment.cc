@@ -8,6 +8,7 @@
 #include "diagrams/diagram_builder.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/demultiplexer.h"
+#include "systems/primitives/port_switch.h"
 #include "systems/primitives/zero_order_hold.h"
 
 namespace rcdpr::cdpr {
@@ -106,22 +107,44 @@ void CalcActionBounds(Agent agent, const CdprParameters& robot, Eigen::VectorXd*
 // The input "action" and its path to the agent's slots of the closed loop. It reaches them through
 // a hold sampled at each control instant, exactly as a periodic controller block's output does:
 // updates due at the same instant (the slider clamp) still see the previous action, so a trained
-// policy deployed as a PolicyBlock reproduces its training rollouts bit for bit.
+// policy deployed as a PolicyBlock reproduces its training rollouts bit for bit. With a teacher, a
+// switch between the held action and the teacher's command feeds the slot, its selection held like
+// the action, so that at each control instant the signals still show what drove the last step.
 void AddActionInput(Agent agent, double control_period_s, const Eigen::VectorXd& initial_action,
-                    const diagrams::Diagram& closed_loop, diagrams::DiagramBuilder* builder) {
+                    const diagrams::Diagram& closed_loop, std::unique_ptr<System> teacher,
+                    diagrams::DiagramBuilder* builder) {
   auto* hold = builder->AddNamedSystem("action_hold",
                                        std::make_unique<systems::ZeroOrderHold>(control_period_s, initial_action));
   builder->ExportInput(hold->get_input_port(0), "action");
   if (LearnsSliders(agent) && LearnsTensions(agent)) {
+    if (teacher != nullptr) throw std::invalid_argument("MakeCdprEnvironment: agent 'end-to-end' takes no teacher");
     auto* split =
         builder->AddNamedSystem("action_split", std::make_unique<systems::Demultiplexer>(std::vector<int>{4, 4}));
     builder->Connect(*hold, *split);
     builder->Connect(split->get_output_port(0), closed_loop.GetInputPort("slider_command"));
     builder->Connect(split->get_output_port(1), closed_loop.GetInputPort("tension_command"));
-  } else {
-    builder->Connect(hold->get_output_port(0),
-                     closed_loop.GetInputPort(LearnsSliders(agent) ? "slider_command" : "tension_command"));
+    return;
   }
+  const systems::InputPort& slot = closed_loop.GetInputPort(LearnsSliders(agent) ? "slider_command" : "tension_command");
+  if (teacher == nullptr) {
+    builder->Connect(hold->get_output_port(0), slot);
+    return;
+  }
+  if (teacher->num_output_ports() < 1 || teacher->get_output_port(0).size() != 4) {
+    throw std::invalid_argument("MakeCdprEnvironment: the teacher '" + teacher->get_name() +
+                                "' must have a 4-vector first output, the slot's command");
+  }
+  System* teacher_block = builder->AddSystem(std::move(teacher));
+  ConnectByName(closed_loop, *teacher_block, builder);
+  auto* select = builder->AddNamedSystem("use_teacher_hold",
+                                         std::make_unique<systems::ZeroOrderHold>(control_period_s, 1));
+  builder->ExportInput(select->get_input_port(0), "use_teacher");
+  auto* mix = builder->AddNamedSystem("teacher_switch", std::make_unique<systems::PortSwitch>(4));
+  builder->Connect(hold->get_output_port(0), mix->GetInputPort("u0"));
+  builder->Connect(teacher_block->get_output_port(0), mix->GetInputPort("u1"));
+  builder->Connect(select->get_output_port(0), mix->GetInputPort("select"));
+  builder->Connect(mix->get_output_port(0), slot);
+  builder->ExportOutput(teacher_block->get_output_port(0), "teacher_action");
 }
 
 // The episode's hooks: reset (the reference of the seed, the initial sliders), termination (the
@@ -198,7 +221,8 @@ CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpe
   diagrams::DiagramBuilder builder;
   const diagrams::Diagram* closed_loop = builder.AddSystem(loop->ReleaseDiagram());
   auto* observation = builder.AddSystem<ObservationBlock>(
-      loop->model(), MakeObservationScaling(robot, config.trajectory.peak_speed_m_per_s, spec.scales));
+      loop->model(),
+      MakeObservationScaling(robot, config.trajectory.peak_speed_m_per_s, spec.scales, spec.observation));
   ConnectByName(*closed_loop, *observation, &builder);
   auto* reward = builder.AddSystem<RewardBlock>(
       RewardOf(spec.agent), spec.weights, MakeRewardScales(robot, spec.scales, spec.pose_error), robot.tension_min_n);
@@ -210,16 +234,18 @@ CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpe
   }
   Eigen::VectorXd low, high;
   CalcActionBounds(spec.agent, robot, &low, &high);
-  AddActionInput(spec.agent, config.simulation.control_period_s, 0.5 * (low + high), *closed_loop, &builder);
+  AddActionInput(spec.agent, config.simulation.control_period_s, 0.5 * (low + high), *closed_loop,
+                 std::move(spec.teacher_block), &builder);
   builder.ExportOutput(observation->get_output_port(0), "observation");
   builder.ExportOutput(reward->get_output_port(0), "reward");
   auto environment = builder.Build("environment_" + AgentName(spec.agent));
 
   auto tracking = std::make_shared<EpisodeTracking>();
   learning::DiagramEnv::Hooks hooks = MakeEpisodeHooks(config, spec, loop, closed_loop, tracking);
-  return {std::make_unique<learning::DiagramEnv>(std::move(environment), config.simulation.control_period_s,
-                                                 config.simulation.integrator, low, high, std::move(hooks)),
-          tracking};
+  auto env = std::make_unique<learning::DiagramEnv>(std::move(environment), config.simulation.control_period_s,
+                                                    config.simulation.integrator, low, high, std::move(hooks));
+  if (env->diagram().num_input_ports() > 1) env->FixInput("use_teacher", Eigen::VectorXd::Zero(1));
+  return {std::move(env), tracking};
 }
 
 }  // namespace rcdpr::cdpr

@@ -46,6 +46,7 @@ struct CdprEnvironmentSpec {
   // rewards are costs, and without it ending an episode early would be the best policy.
   double termination_reward_per_step = -10.0;
   bool measurement_noise = true;
+  ObservationVariant observation = ObservationVariant::kEq7;
   // The non-learned blocks: for kTension the slider block (priors or a slider policy); for kSlider
   // the tension block and the source of l_s* for eq. (10) (input "desired_pose", one 4-vector output).
   std::unique_ptr<systems::System> slider_block;
@@ -58,6 +59,13 @@ struct CdprEnvironmentSpec {
   // sliders.
   std::function<void(const diagrams::Diagram& environment, systems::Context* root, const Eigen::Vector4d& sliders)>
       on_reset;
+  // Optional, for imitation learning (agents other than end-to-end): a block with the learned slot's
+  // ports (its inputs connected by name to the closed loop, its first output the slot's 4 commands),
+  // run beside the learner. The environment then has a second input "use_teacher" (1; sampled with
+  // the action at each control instant): above 0.5 the teacher's command drives the slot for that
+  // step instead of the action. Its output "teacher_action" is the teacher's command for the state
+  // the last step started from (what it held during the step), the label of that observation.
+  std::unique_ptr<systems::System> teacher_block;
 };
 
 // How closely the current (or last) episode tracked: the true position and orientation errors

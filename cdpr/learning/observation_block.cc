@@ -3,8 +3,8 @@
 namespace rcdpr::cdpr {
 
 ObservationBlock::ObservationBlock(const CdprModel& model, const ObservationScaling& scaling)
-    : ObservationInputBlock("observation"), model_(model), scaling_(scaling) {
-  DeclareVectorOutputPort("observation", kObservationSize, &ObservationBlock::CalcOutput,
+    : ObservationInputBlock("observation", scaling.variant), model_(model), scaling_(scaling) {
+  DeclareVectorOutputPort("observation", ObservationSizeOf(scaling.variant), &ObservationBlock::CalcOutput,
                           systems::Prerequisites::AllInputs());
 }
 

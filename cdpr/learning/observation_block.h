@@ -6,8 +6,9 @@
 
 namespace rcdpr::cdpr {
 
-// The normalised eq. (7) state as a block: the observation of every rCDPR learning environment.
-// Ports: the six inputs of ObservationInputBlock; output "observation" (22, direct feedthrough).
+// The normalised observation (eq. (7), or with the feed-forward) as a block: the observation of every rCDPR learning
+// environment. Ports: the inputs of ObservationInputBlock for the scaling's variant; output "observation" (22 or 25,
+// direct feedthrough).
 class ObservationBlock final : public ObservationInputBlock {
  public:
   ObservationBlock(const CdprModel& model, const ObservationScaling& scaling);

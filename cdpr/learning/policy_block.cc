@@ -5,16 +5,25 @@
 namespace rcdpr::cdpr {
 
 ObservationScaling PolicyBlock::ScalingOf(const learning::ActorPolicy& policy) {
+  const auto& strings = policy.metadata().strings;
+  const auto named = strings.find("observation");
+  ObservationScaling scaling;
+  try {
+    scaling.variant = named == strings.end() ? ObservationVariant::kEq7 : ParseObservationVariant(named->second);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("PolicyBlock: the policy's metadata 'observation': ") + error.what());
+  }
+  const int size = ObservationSizeOf(scaling.variant);
   const auto& vectors = policy.metadata().vectors;
   const auto offset = vectors.find("observation_offset");
   const auto scale = vectors.find("observation_scale");
-  if (offset == vectors.end() || scale == vectors.end() || offset->second.size() != kObservationSize ||
-      scale->second.size() != kObservationSize) {
-    throw std::invalid_argument(
-        "PolicyBlock: the policy carries no eq. (7) observation scaling (metadata vectors "
-        "'observation_offset' and 'observation_scale' of size 22)");
+  if (offset == vectors.end() || scale == vectors.end() || offset->second.size() != size ||
+      scale->second.size() != size) {
+    throw std::invalid_argument("PolicyBlock: the policy carries no " + ObservationVariantName(scaling.variant) +
+                                " observation scaling (metadata vectors 'observation_offset' and "
+                                "'observation_scale' of size " +
+                                std::to_string(size) + ")");
   }
-  ObservationScaling scaling;
   scaling.offset = offset->second.cast<double>();
   scaling.scale = scale->second.cast<double>();
   return scaling;
@@ -23,14 +32,33 @@ ObservationScaling PolicyBlock::ScalingOf(const learning::ActorPolicy& policy) {
 void PolicyBlock::StoreScaling(const ObservationScaling& scaling, learning::CheckpointMetadata* metadata) {
   metadata->vectors["observation_offset"] = scaling.offset.cast<float>();
   metadata->vectors["observation_scale"] = scaling.scale.cast<float>();
+  // Eq. (7) policies keep the record they had before the variants existed (none).
+  if (scaling.variant == ObservationVariant::kEq7) {
+    metadata->strings.erase("observation");
+  } else {
+    metadata->strings["observation"] = ObservationVariantName(scaling.variant);
+  }
+}
+
+learning::ActorPolicy PolicyBlock::LoadPolicy(const std::string& path, int action_size) {
+  learning::ActorPolicy policy = learning::ActorPolicy::Load(path);
+  ObservationVariant variant = ObservationVariant::kEq7;
+  try {
+    variant = ScalingOf(policy).variant;
+  } catch (const std::invalid_argument& error) {
+    throw std::runtime_error("PolicyBlock::LoadPolicy: file '" + path + "': " + error.what());
+  }
+  return learning::ActorPolicy::Load(path, ObservationSizeOf(variant), action_size);
 }
 
 PolicyBlock::PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model,
                          const std::vector<ActionOutput>& outputs, double control_period_s, std::string name)
-    : ObservationInputBlock(std::move(name)), model_(model), scaling_(ScalingOf(policy)) {
-  if (policy.observation_size() != kObservationSize) {
+    : ObservationInputBlock(std::move(name), ScalingOf(policy).variant), model_(model), scaling_(ScalingOf(policy)) {
+  const int size = ObservationSizeOf(scaling_.variant);
+  if (policy.observation_size() != size) {
     throw std::invalid_argument("PolicyBlock: the policy expects " + std::to_string(policy.observation_size()) +
-                                " observations, eq. (7) has " + std::to_string(kObservationSize));
+                                " observations, its observation (" + ObservationVariantName(scaling_.variant) +
+                                ") has " + std::to_string(size));
   }
   int covered = 0;
   for (const ActionOutput& output : outputs) {
@@ -46,7 +74,7 @@ PolicyBlock::PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& m
   }
   const Eigen::VectorXd middle = policy.action_bounds().center().cast<double>();
   const int group = DeclareDiscreteState(middle);
-  DeclareScratch(Workspace{policy, Eigen::VectorXd::Zero(kObservationSize), middle});
+  DeclareScratch(Workspace{policy, Eigen::VectorXd::Zero(size), middle});
   for (const ActionOutput& output : outputs) {
     DeclareVectorOutputPort(
         output.name, output.size,

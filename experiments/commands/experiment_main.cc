@@ -39,7 +39,10 @@ std::vector<Subcommand> ExperimentSubcommands(const ControllerRegistry& registry
          return RunGraphCommand(program, *controllers, arguments);
        }},
       {"prior", "the optimal slider positions (Ipopt) of one desired pose", RunPriorCommand},
-      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension)", RunTrainCommand},
+      {"train", "train one TD3 agent of Table I (tau, end-to-end, slider, tension), or a student of a controller",
+       [controllers](const std::string& program, const std::vector<std::string>& arguments) {
+         return RunTrainCommand(program, *controllers, arguments);
+       }},
       {"sweep", "train several agents and seeds into one folder tree, resumably", RunSweepCommand},
       {"convert-policy", "record the robot an older policy file was trained with", RunConvertPolicyCommand},
       {"compare", "controllers on the same random references: table, CSV, Fig. 8",

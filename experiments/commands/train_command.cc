@@ -6,10 +6,64 @@
 #include "experiments/commands/command_line.h"
 #include "experiments/config/shipped_files.h"
 #include "experiments/training/agent_training.h"
+#include "experiments/training/imitation_training.h"
 
 namespace rcdpr::experiments {
 
-int RunTrainCommand(const std::string& program, const std::vector<std::string>& arguments) {
+namespace {
+
+// The imitation run of `line` (--teacher given).
+int RunImitation(const CommandLine& line, const ControllerRegistry& registry, const std::vector<std::string>& arguments) {
+  ImitationTrainingSpec spec;
+  try {
+    spec.agent = cdpr::ParseAgent(line.Get("agent"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(line.command() + ": --agent: " + e.what());
+  }
+  if (spec.agent != cdpr::Agent::kTau && spec.agent != cdpr::Agent::kTension) {
+    throw UsageError(line.command() + ": --teacher goes with --agent tau or tension (a student learns tensions)");
+  }
+  if (line.Given("episodes")) throw UsageError(line.command() + ": --episodes is TD3's; a student trains --rounds");
+  if (line.Has("slider-policy")) spec.slider_policy = line.Get("slider-policy");
+  if (!spec.slider_policy.empty() && spec.agent != cdpr::Agent::kTension) {
+    throw UsageError(line.command() + ": --slider-policy goes with --agent tension");
+  }
+  spec.teacher = line.Get("teacher");
+  if (!registry.Has(spec.teacher)) {
+    std::string names;
+    for (const std::string& name : registry.Names()) names += (names.empty() ? "" : ", ") + name;
+    throw UsageError(line.command() + ": --teacher: no controller '" + spec.teacher + "' (registered: " + names + ")");
+  }
+  spec.teacher_policies = line.Get("teacher-policies");
+  spec.loss = line.Get("loss");
+  if (spec.loss != "mse" && spec.loss != "wrench") {
+    throw UsageError(line.command() + ": --loss: expected mse or wrench, got '" + spec.loss + "'");
+  }
+  try {
+    spec.observation = cdpr::ParseObservationVariant(line.Get("observation"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(line.command() + ": --observation: " + e.what());
+  }
+  spec.seed = line.GetUnsigned("seed");
+  if (line.Has("rounds")) spec.rounds = static_cast<int>(line.GetInt("rounds", 1, 10000));
+  if (line.Has("resume")) spec.resume = line.Get("resume");
+  spec.out_dir = line.Get("out");
+  spec.overwrite = line.GetSwitch("force");
+  spec.config_path = line.Get("config");
+  spec.command = line.command();
+  for (const std::string& argument : arguments) spec.command += " " + argument;
+  const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
+  const std::string summary = TrainImitation(config, registry, spec, [](const std::string& text) {
+    std::fprintf(stderr, "%s\n", text.c_str());
+  });
+  std::cout << summary;
+  return 0;
+}
+
+}  // namespace
+
+int RunTrainCommand(const std::string& program, const ControllerRegistry& registry,
+                    const std::vector<std::string>& arguments) {
   CommandLine line(
       program + " train",
       "Trains one TD3 agent of Table I on random references (a new seeded trajectory every episode):\n"
@@ -23,7 +77,13 @@ int RunTrainCommand(const std::string& program, const std::vector<std::string>& 
       "checkpoint.ckpt (resumable), policy.policy (latest actor), best.policy (best on the held-out\n"
       "evaluation references), learning_curve.csv, evaluations.csv, learning_curve.png and\n"
       "training.txt; checkpoints every learning.checkpoint_every_episodes episodes and at the end,\n"
-      "atomically. Progress on stderr.",
+      "atomically. Progress on stderr.\n"
+      "With --teacher NAME, a student instead learns the tension block of the registered controller NAME by\n"
+      "DAgger (learning.imitation: rounds of episodes in which the teacher acts with a decaying share, every\n"
+      "visited state labelled with the teacher's tensions, the aggregated dataset fitted with Adam) in the slot\n"
+      "of --agent tau (sliders at 0) or tension (priors, or --slider-policy), with --loss wrench (tension errors\n"
+      "weighed by the pose error they cause) or mse, on --observation eq7 or feedforward (eq. (7) and the\n"
+      "desired acceleration). Same files; checkpoints after every round; evaluations.csv has a row per round.",
       {{"agent", "NAME", "tau, end-to-end, slider or tension", "", true},
        {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"out", "DIR", "output directory (created if needed)", "", true},
@@ -31,10 +91,20 @@ int RunTrainCommand(const std::string& program, const std::vector<std::string>& 
        {"episodes", "N", "episodes to train (default: Table I, or the configuration)", ""},
        {"resume", "CKPT", "continue from this checkpoint (same configuration)", ""},
        {"force", "", "replace the run DIR holds (else refused unless --resume continues it)", ""},
-       {"slider-policy", "FILE", "tension agent: sliders from this slider policy (pi4) instead of the priors", ""}});
+       {"slider-policy", "FILE", "tension agent: sliders from this slider policy (pi4) instead of the priors", ""},
+       {"teacher", "NAME", "train a student of this registered controller's tension block (DAgger)", ""},
+       {"teacher-policies", "DIR", "student: the folder of training seeds the teacher's own actors load from",
+        ShippedPath("policies")},
+       {"loss", "NAME", "student: wrench or mse", "wrench"},
+       {"observation", "NAME", "student: eq7 or feedforward", "eq7"},
+       {"rounds", "N", "student: DAgger rounds (default: the configuration's learning.imitation)", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
+  }
+  if (line.Has("teacher")) return RunImitation(line, registry, arguments);
+  for (const char* flag : {"rounds", "loss", "observation", "teacher-policies"}) {
+    if (line.Given(flag)) throw UsageError(line.command() + ": --" + std::string(flag) + " goes with --teacher");
   }
   AgentTrainingSpec spec;
   try {

@@ -26,8 +26,9 @@ double ReadPositive(const ConfigNode& node, const std::string& key) {
   return value;
 }
 
-// Replaces the fields of `fields` named in `overrides` by their text; unknown names are errors.
-void ApplyOverrides(const ConfigNode& overrides, ConfigFields* fields) {
+// Replaces the fields of `fields` named in `overrides` by their text; unknown names are errors
+// naming `what` the fields are ("a TD3 hyperparameter").
+void ApplyOverrides(const ConfigNode& overrides, ConfigFields* fields, const std::string& what = "a TD3 hyperparameter") {
   for (const std::string& key : overrides.Keys()) {
     bool known = false;
     for (auto& [name, value] : *fields) {
@@ -38,7 +39,7 @@ void ApplyOverrides(const ConfigNode& overrides, ConfigFields* fields) {
     if (!known) {
       std::string names;
       for (const auto& [name, value] : *fields) names += (names.empty() ? "" : ", ") + name;
-      overrides.Fail(key, "a TD3 hyperparameter (" + names + ")");
+      overrides.Fail(key, what + " (" + names + ")");
     }
   }
 }
@@ -107,6 +108,38 @@ PoseErrorScales ReadPoseError(const ConfigNode& node, const PoseErrorScales& oth
   return scales;
 }
 
+// The optional subsection "imitation": the wrench-space loss's null weight and "dagger" overrides
+// of DaggerConfig's fields (its evaluation seeds are the held-out references; its seed is the run's).
+ImitationConfig ReadImitation(const ConfigNode& node, const std::vector<std::uint64_t>& evaluation_seeds) {
+  ImitationConfig imitation;
+  imitation.dagger.evaluation_seeds = evaluation_seeds;
+  if (!node.Has("imitation")) return imitation;
+  const ConfigNode section = node.GetMap("imitation");
+  if (section.Has("null_weight_m_per_n")) {
+    imitation.null_weight_m_per_n = section.GetDouble("null_weight_m_per_n");
+    if (!(imitation.null_weight_m_per_n >= 0.0)) section.Fail("null_weight_m_per_n", "a weight >= 0 (m per N)");
+  }
+  if (section.Has("dagger")) {
+    const ConfigNode overrides = section.GetMap("dagger");
+    for (const char* fixed : {"evaluation_seeds", "seed"}) {
+      if (overrides.Has(fixed)) overrides.Fail(fixed, "no value here (the held-out references and the run's --seed)");
+    }
+    ConfigFields fields = imitation.dagger.ToFields();
+    ApplyOverrides(overrides, &fields, "a DAgger setting");
+    try {
+      imitation.dagger = learning::DaggerConfig::FromFields(fields);
+      imitation.dagger.Validate();
+    } catch (const FieldError& e) {
+      const std::vector<std::string> keys = overrides.Keys();
+      const bool named_here = std::find(keys.begin(), keys.end(), e.field()) != keys.end();
+      overrides.Fail(named_here ? e.field() : (keys.empty() ? "" : keys.front()),
+                     std::string("valid DAgger settings (") + e.what() + ")");
+    }
+  }
+  section.RejectUnreadFields();
+  return imitation;
+}
+
 }  // namespace
 
 LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
@@ -117,6 +150,14 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.scales.angular_velocity_scale_rad_per_s = ReadPositive(observation, "angular_velocity_scale_rad_per_s");
   config.scales.position_error_scale_m = ReadPositive(observation, "position_error_scale_m");
   config.scales.velocity_error_scale_m_per_s = ReadPositive(observation, "velocity_error_scale_m_per_s");
+  // The feed-forward observation's scales; optional, for the configurations written before it.
+  if (observation.Has("acceleration_scale_m_per_s2")) {
+    config.scales.acceleration_scale_m_per_s2 = ReadPositive(observation, "acceleration_scale_m_per_s2");
+  }
+  if (observation.Has("angular_acceleration_scale_rad_per_s2")) {
+    config.scales.angular_acceleration_scale_rad_per_s2 =
+        ReadPositive(observation, "angular_acceleration_scale_rad_per_s2");
+  }
   observation.RejectUnreadFields();
   config.pose_error = ReadPoseError(node, PoseErrorScales{});
   config.max_position_error_m = ReadPositive(node, "max_position_error_m");
@@ -160,6 +201,7 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
     config.agents[agent] = training;
   }
   agents.RejectUnreadFields();
+  config.imitation = ReadImitation(node, evaluation_seeds);
   node.RejectUnreadFields();
   return config;
 }

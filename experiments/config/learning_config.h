@@ -6,6 +6,7 @@
 #include "cdpr/learning/observation.h"
 #include "cdpr/learning/reward.h"
 #include "experiments/config/domain_randomization.h"
+#include "learning/imitation/dagger_config.h"
 #include "learning/off_policy/off_policy_config.h"
 #include "learning/td3/td3_config.h"
 #include "systems/config/config_file.h"
@@ -21,6 +22,13 @@ struct AgentTrainingConfig {
   cdpr::PoseErrorScales pose_error;
   learning::Td3Config td3;
   learning::OffPolicyConfig loop;
+};
+
+// How students learn from a teacher (rcdpr train --teacher): DAgger's settings and the
+// wrench-space loss's weight on the tension error along P's null space.
+struct ImitationConfig {
+  learning::DaggerConfig dagger;
+  double null_weight_m_per_n = 0.01;
 };
 
 // The configuration's "learning" section.
@@ -42,6 +50,8 @@ struct LearningConfig {
   // this the one on the Ipopt priors (pi3): agents[kTension] with the "pose_error" and "td3" of the
   // optional subsection "on_priors" on top.
   AgentTrainingConfig tension_on_priors;
+  // The optional subsection "imitation" (null_weight_m_per_n, "dagger": DaggerConfig overrides).
+  ImitationConfig imitation;
 
   // The training configuration of `agent`; `on_priors` selects tension_on_priors for kTension.
   const AgentTrainingConfig& For(cdpr::Agent agent, bool on_priors) const {

@@ -38,7 +38,7 @@ TrainedActors TrainedActors::Load(const std::string& directory,
                                "; make them with rcdpr train)");
     }
     auto policy = std::make_shared<const learning::ActorPolicy>(
-        learning::ActorPolicy::Load(path.string(), cdpr::kObservationSize, cdpr::ActionSizeOf(actor.agent)));
+        cdpr::PolicyBlock::LoadPolicy(path.string(), cdpr::ActionSizeOf(actor.agent)));
     CheckActorFits(*policy, path.string(), actor.agent, config);
     trained.actors_.emplace(actor.file, Entry{actor.agent, std::move(policy)});
   }

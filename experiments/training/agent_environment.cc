@@ -11,7 +11,7 @@ namespace rcdpr::experiments {
 using cdpr::Agent;
 
 cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent agent,
-                                           const std::string& slider_policy) {
+                                           const std::string& slider_policy, AgentEnvironmentOptions options) {
   const cdpr::CdprConfig& cdpr = config.cdpr;
   const cdpr::CdprModel model(cdpr.robot);
   const double period = cdpr.simulation.control_period_s;
@@ -23,6 +23,8 @@ cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent
   spec.pose_error = training.pose_error;
   spec.max_position_error_m = config.learning.max_position_error_m;
   spec.termination_reward_per_step = config.learning.termination_reward_per_step;
+  spec.observation = options.observation;
+  spec.teacher_block = std::move(options.teacher);
   if (agent != Agent::kTau) {
     auto optimizer = std::make_shared<optim::InitialPointOptimizer>(model, config.prior);
     spec.initial_sliders = [optimizer](const Eigen::Vector3d& start) { return optimizer->Solve(start).sliders_m; };
@@ -41,7 +43,7 @@ cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, Agent
       spec.slider_block = std::move(block);
     } else {
       const learning::ActorPolicy policy =
-          learning::ActorPolicy::Load(slider_policy, cdpr::kObservationSize, cdpr::ActionSizeOf(Agent::kSlider));
+          cdpr::PolicyBlock::LoadPolicy(slider_policy, cdpr::ActionSizeOf(Agent::kSlider));
       CheckActorFits(policy, slider_policy, Agent::kSlider, config);
       spec.slider_block = std::make_unique<cdpr::PolicyBlock>(policy, model, cdpr::ActionOutputsOf(Agent::kSlider),
                                                               period, "slider_policy");

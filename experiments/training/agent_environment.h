@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "cdpr/learning/cdpr_environment.h"
@@ -14,8 +15,14 @@ namespace rcdpr::experiments {
 //  - tension: sliders from the Ipopt priors (pi3), or from the slider policy at `slider_policy`
 //    (pi4) when it is not empty.
 // Every episode but tau's starts the sliders at the initial-point optimum of its first pose, and a
-// prior block starts warm from there. Rewards, scales and termination come from config.learning.
+// prior block starts warm from there. Rewards, scales and termination come from config.learning;
+// `options` choose the observation and may add a teacher beside the learned slot
+// (cdpr::CdprEnvironmentSpec::teacher_block).
+struct AgentEnvironmentOptions {
+  cdpr::ObservationVariant observation = cdpr::ObservationVariant::kEq7;
+  std::unique_ptr<systems::System> teacher;
+};
 cdpr::CdprEnvironment MakeAgentEnvironment(const ExperimentConfig& config, cdpr::Agent agent,
-                                           const std::string& slider_policy);
+                                           const std::string& slider_policy, AgentEnvironmentOptions options = {});
 
 }  // namespace rcdpr::experiments

@@ -9,6 +9,7 @@
 
 #include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/text_format.h"
+#include "experiments/training/evaluation_tracking.h"
 #include "experiments/training/randomized_environment.h"
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
@@ -70,28 +71,6 @@ class TrainingProgress {
   double reference_steps_sum_ = 0.0, recent_steps_ = 0.0, recent_seconds_ = 0.0, shown_steps_ = 0.0,
          shown_seconds_ = 0.0;
   int references_ = 0;
-};
-
-// The held-out tracking of one evaluation: what the evaluation environment's lifetime statistics
-// gained since the previous one.
-class EvaluationTracking {
- public:
-  explicit EvaluationTracking(const cdpr::EpisodeTracking& tracking) : tracking_(tracking), before_(tracking) {}
-
-  // RMSE (mm) and phi RMS (deg) over the steps since the last call.
-  std::pair<double, double> TakeRmseMmAndPhiRmsDeg() {
-    const double steps = static_cast<double>(tracking_.lifetime_steps - before_.lifetime_steps);
-    const double squared_m2 = tracking_.lifetime_squared_error_sum_m2 - before_.lifetime_squared_error_sum_m2;
-    const double squared_rad2 =
-        tracking_.lifetime_squared_orientation_error_sum_rad2 - before_.lifetime_squared_orientation_error_sum_rad2;
-    before_ = tracking_;
-    return {steps > 0 ? 1e3 * std::sqrt(squared_m2 / steps) : 0.0,
-            steps > 0 ? 180.0 / systems::kPi * std::sqrt(squared_rad2 / steps) : 0.0};
-  }
-
- private:
-  const cdpr::EpisodeTracking& tracking_;
-  cdpr::EpisodeTracking before_;
 };
 
 // One run of TrainAgent: its environments, trainer, record and folder.
@@ -161,20 +140,8 @@ void AgentTrainingRun::Resume() {
 }
 
 learning::CheckpointMetadata AgentTrainingRun::PolicyMetadata() const {
-  learning::CheckpointMetadata metadata;
-  metadata.strings["agent"] = agent_name_;
-  metadata.strings["config"] = spec_.config_path;
-  metadata.strings["seed"] = std::to_string(spec_.seed);
-  metadata.strings["slider_policy"] = spec_.slider_policy;
-  RecordDeploymentFields(config_, &metadata);
-  if (config_.learning.domain_randomization.Enabled()) {
-    metadata.strings["domain_randomization"] = FormatDomainRandomization(config_.learning.domain_randomization);
-  }
-  cdpr::PolicyBlock::StoreScaling(
-      cdpr::MakeObservationScaling(config_.cdpr.robot, config_.cdpr.trajectory.peak_speed_m_per_s,
-                                   config_.learning.scales),
-      &metadata);
-  return metadata;
+  return MakePolicyMetadata(config_, spec_.agent, spec_.slider_policy, spec_.config_path, spec_.seed,
+                            cdpr::ObservationVariant::kEq7);
 }
 
 void AgentTrainingRun::Save(double elapsed_s) const {

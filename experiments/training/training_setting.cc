@@ -46,6 +46,25 @@ SettingFields DeploymentFields(const ExperimentConfig& config) {
   return fields;
 }
 
+learning::CheckpointMetadata MakePolicyMetadata(const ExperimentConfig& config, cdpr::Agent agent,
+                                                const std::string& slider_policy, const std::string& config_path,
+                                                std::uint64_t seed, cdpr::ObservationVariant observation) {
+  learning::CheckpointMetadata metadata;
+  metadata.strings["agent"] = cdpr::AgentName(agent);
+  metadata.strings["config"] = config_path;
+  metadata.strings["seed"] = std::to_string(seed);
+  metadata.strings["slider_policy"] = slider_policy;
+  RecordDeploymentFields(config, &metadata);
+  if (config.learning.domain_randomization.Enabled()) {
+    metadata.strings["domain_randomization"] = FormatDomainRandomization(config.learning.domain_randomization);
+  }
+  cdpr::PolicyBlock::StoreScaling(cdpr::MakeObservationScaling(config.cdpr.robot,
+                                                               config.cdpr.trajectory.peak_speed_m_per_s,
+                                                               config.learning.scales, observation),
+                                  &metadata);
+  return metadata;
+}
+
 SettingFields TrainingFields(const ExperimentConfig& config, cdpr::Agent agent, const std::string& slider_policy) {
   SettingFields fields = DeploymentFields(config);
   const systems::IntegratorConfig& integrator = config.cdpr.simulation.integrator;

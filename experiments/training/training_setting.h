@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,13 @@ void CheckActorFits(const learning::ActorPolicy& policy, const std::string& path
 SettingFields TrainingFields(const ExperimentConfig& config, cdpr::Agent agent, const std::string& slider_policy);
 // The training-checkpoint metadata key of TrainingFields.
 inline constexpr const char* kTrainingSettingKey = "training_setting";
+
+// What every trained actor's policy file records (rcdpr train): "agent", "config" (the file's
+// path), "seed", "slider_policy", the DeploymentFields, the domain randomisation when there is one,
+// and the observation (variant and scaling, cdpr::PolicyBlock::StoreScaling).
+learning::CheckpointMetadata MakePolicyMetadata(const ExperimentConfig& config, cdpr::Agent agent,
+                                                const std::string& slider_policy, const std::string& config_path,
+                                                std::uint64_t seed, cdpr::ObservationVariant observation);
 
 // "name=value" lines, and back (throws std::runtime_error for a malformed line).
 std::string FormatSettingFields(const SettingFields& fields);

@@ -15,7 +15,12 @@ namespace rcdpr::learning {
 namespace {
 
 const char* KindName(CheckpointKind kind) {
-  return kind == CheckpointKind::kTraining ? "a training checkpoint" : "a policy file";
+  switch (kind) {
+    case CheckpointKind::kTraining: return "a training checkpoint";
+    case CheckpointKind::kPolicy: return "a policy file";
+    case CheckpointKind::kImitation: return "an imitation checkpoint";
+  }
+  return "an unknown kind";
 }
 
 std::string Hex(uint64_t value) {
@@ -141,9 +146,11 @@ std::string CheckpointPayload(const std::string& bytes, CheckpointKind kind, con
   }
   const auto stored_kind = Load<uint32_t>(bytes, 12);
   if (stored_kind != static_cast<uint32_t>(CheckpointKind::kTraining) &&
-      stored_kind != static_cast<uint32_t>(CheckpointKind::kPolicy)) {
+      stored_kind != static_cast<uint32_t>(CheckpointKind::kPolicy) &&
+      stored_kind != static_cast<uint32_t>(CheckpointKind::kImitation)) {
     throw std::runtime_error(where + " is corrupt: unknown kind " + std::to_string(stored_kind) +
-                             " in its header (expected 1, a training checkpoint, or 2, a policy file)");
+                             " in its header (expected 1, a training checkpoint, 2, a policy file, or 3, an "
+                             "imitation checkpoint)");
   }
   const auto payload_size = Load<uint64_t>(bytes, 16);
   const uint64_t available = bytes.size() - kMinimumBytes;

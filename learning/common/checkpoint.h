@@ -28,7 +28,8 @@
 // file is trusted before it is compared with the file's length).
 namespace rcdpr::learning {
 
-enum class CheckpointKind : uint32_t { kTraining = 1, kPolicy = 2 };
+// kTraining: OffPolicyTrainer; kPolicy: ActorPolicy; kImitation: DaggerTrainer.
+enum class CheckpointKind : uint32_t { kTraining = 1, kPolicy = 2, kImitation = 3 };
 
 inline constexpr uint32_t kCheckpointFormatVersion = 1;
 inline constexpr char kCheckpointMagic[8] = {'R', 'C', 'D', 'P', 'R', 'T', 'D', '3'};

@@ -37,6 +37,16 @@ DiagramEnv::DiagramEnv(std::unique_ptr<diagrams::Diagram> diagram, double step_p
   clipped_action_ = action_low;
 }
 
+void DiagramEnv::FixInput(const std::string& port, const Eigen::VectorXd& value) {
+  const systems::InputPort& input = diagram_->GetInputPort(port);
+  if (&input == action_port_) throw std::invalid_argument("DiagramEnv::FixInput: 'action' is set by Step");
+  if (input.size() != value.size()) {
+    throw std::invalid_argument("DiagramEnv::FixInput: input port '" + port + "' has size " +
+                                std::to_string(input.size()) + ", the value " + std::to_string(value.size()));
+  }
+  input.FixValue(&simulator_->get_mutable_context(), value);
+}
+
 void DiagramEnv::DoReset(uint64_t seed, Eigen::Ref<Eigen::VectorXd> observation) {
   systems::Context& context = simulator_->get_mutable_context();
   diagram_->SetDefaultContext(&context);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -49,6 +50,10 @@ class DiagramEnv final : public Environment {
              const Eigen::VectorXd& action_high, Hooks hooks);
 
   const diagrams::Diagram& diagram() const { return *diagram_; }
+  // Holds `value` on the diagram's input port `port` (not "action") from the next step on, across
+  // resets, e.g. a switch that an imitation learner sets per step. Throws std::invalid_argument
+  // naming the port when there is none of that name and size.
+  void FixInput(const std::string& port, const Eigen::VectorXd& value);
   const systems::Context& context() const { return simulator_->get_context(); }
   double step_period_s() const { return step_period_s_; }
 

@@ -5,7 +5,7 @@
 namespace rcdpr::learning {
 namespace {
 
-const FieldTable<OffPolicyConfig>& Table() {
+const FieldTable<OffPolicyConfig>& OffPolicyTable() {
   static const FieldTable<OffPolicyConfig> table =
       FieldTable<OffPolicyConfig>("OffPolicyConfig::FromFields")
           .Add("batch_size", &OffPolicyConfig::batch_size)
@@ -59,10 +59,10 @@ void OffPolicyConfig::Validate() const {
                "at least one seed when evaluation_period_steps > 0", "none");
 }
 
-ConfigFields OffPolicyConfig::ToFields() const { return Table().ToFields(*this); }
+ConfigFields OffPolicyConfig::ToFields() const { return OffPolicyTable().ToFields(*this); }
 
-OffPolicyConfig OffPolicyConfig::FromFields(const ConfigFields& fields) { return Table().FromFields(fields); }
+OffPolicyConfig OffPolicyConfig::FromFields(const ConfigFields& fields) { return OffPolicyTable().FromFields(fields); }
 
-bool OffPolicyConfig::HasField(const std::string& name) { return Table().Has(name); }
+bool OffPolicyConfig::HasField(const std::string& name) { return OffPolicyTable().Has(name); }
 
 }  // namespace rcdpr::learning

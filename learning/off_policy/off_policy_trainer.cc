@@ -10,6 +10,7 @@
 #include "learning/common/binary_reader.h"
 #include "learning/common/binary_writer.h"
 #include "learning/common/random_generator.h"
+#include "learning/config/checkpoint_fields.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -64,17 +65,6 @@ void WriteShapes(const OffPolicyAlgorithm& algorithm, BinaryWriter* writer) {
   writer->WriteFloats(algorithm.action_bounds().high().data(), algorithm.action_size());
   writer->WriteString(algorithm.actor().DescribeShape());
   writer->WriteString(algorithm.DescribeCriticShape());
-}
-
-ConfigFields ReadConfigFields(BinaryReader* reader) {
-  const uint64_t count = reader->ReadU64("configuration field count");
-  ConfigFields fields;
-  for (uint64_t i = 0; i < count; ++i) {
-    std::string name = reader->ReadString("configuration field name");
-    std::string value = reader->ReadString("configuration field value");
-    fields.emplace_back(std::move(name), std::move(value));
-  }
-  return fields;
 }
 
 void SkipShapes(BinaryReader* reader) {
@@ -259,12 +249,7 @@ EvaluationReport OffPolicyTrainer::Evaluate() {
 void OffPolicyTrainer::SaveCheckpoint(const std::string& path, const CheckpointMetadata& metadata) const {
   BinaryWriter writer;
   WriteShapes(*algorithm_, &writer);
-  const ConfigFields fields = SettingsFields();
-  writer.WriteU64(fields.size());
-  for (const auto& [name, value] : fields) {
-    writer.WriteString(name);
-    writer.WriteString(value);
-  }
+  WriteConfigFields(SettingsFields(), &writer);
   algorithm_->WriteTo(&writer);
   replay_buffer_.WriteTo(&writer);
   writer.WriteI64(env_steps_);
@@ -308,23 +293,7 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
   }
 
   const ConfigFields stored_fields = ReadConfigFields(&reader);
-  const ConfigFields own_fields = SettingsFields();
-  std::string differences;
-  for (const auto& [name, value] : own_fields) {
-    if (IsRunLengthField(name)) continue;
-    const auto stored = std::find_if(stored_fields.begin(), stored_fields.end(),
-                                     [&name = name](const auto& field) { return field.first == name; });
-    if (stored == stored_fields.end()) {
-      differences += (differences.empty() ? "" : ", ") + name + " (expected " + value + ", got none)";
-    } else if (stored->second != value) {
-      differences += (differences.empty() ? "" : ", ") + name + " (expected " + value + ", got " + stored->second + ")";
-    }
-  }
-  for (const auto& [name, value] : stored_fields) {
-    const bool known = std::any_of(own_fields.begin(), own_fields.end(),
-                                   [&name = name](const auto& field) { return field.first == name; });
-    if (!known) differences += (differences.empty() ? "" : ", ") + name + " (not a setting of this trainer)";
-  }
+  const std::string differences = DescribeFieldDifferences(stored_fields, SettingsFields(), IsRunLengthField);
   if (!differences.empty()) reader.Fail("configuration differs from the trainer's: " + differences);
 
   std::unique_ptr<OffPolicyAlgorithm> algorithm = make_algorithm_(own.observation_size(), own.action_bounds(), config_);

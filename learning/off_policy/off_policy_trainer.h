@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "learning/common/checkpoint.h"
+#include "learning/common/training_reports.h"
 #include "learning/environments/environment.h"
 #include "learning/networks/actor_policy.h"
 #include "learning/off_policy/off_policy_algorithm.h"
@@ -15,30 +16,6 @@
 #include "learning/replay/replay_buffer.h"
 
 namespace rcdpr::learning {
-
-// One finished training episode.
-struct EpisodeReport {
-  int episode = 0;        // 0-based index of the episode that just ended
-  int64_t env_steps = 0;  // environment steps since the start of training, this episode included
-  int episode_steps = 0;
-  double episode_return = 0.0;
-  bool warmup = false;            // every step of the episode was a warm-up step
-  double steps_per_second = 0.0;  // this episode, gradient updates included
-  double wall_time_s = 0.0;       // since the current Train call started
-};
-
-// One evaluation of the noise-free actor, one episode per evaluation seed: the undiscounted return
-// (the sum of the episode's rewards, what the best actor is chosen by) and the discounted return
-// sum_k discount^k r_k from the episode's first step (what the critics estimate).
-struct EvaluationReport {
-  int64_t env_steps = 0;
-  int episodes_completed = 0;
-  std::vector<double> returns;
-  std::vector<double> discounted_returns;
-  double mean_return = 0.0;
-  double mean_discounted_return = 0.0;
-  bool is_best = false;  // the best mean return so far (the best actor was just updated)
-};
 
 // Hooks called by OffPolicyTrainer::Train; each returns false to stop training after it. Both run
 // at an episode boundary, where SaveCheckpoint captures a state that resumes exactly.

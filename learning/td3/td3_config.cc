@@ -6,7 +6,7 @@
 namespace rcdpr::learning {
 namespace {
 
-const FieldTable<Td3Config>& Table() {
+const FieldTable<Td3Config>& Td3Table() {
   static const FieldTable<Td3Config> table = FieldTable<Td3Config>("Td3Config::FromFields")
                                                  .Add("actor_hidden_sizes", &Td3Config::actor_hidden_sizes)
                                                  .Add("critic_hidden_sizes", &Td3Config::critic_hidden_sizes)
@@ -70,10 +70,10 @@ void Td3Config::Validate() const {
   RequireField(finite_positive(adam_epsilon), caller, "adam_epsilon", "a finite value > 0", FormatField(adam_epsilon));
 }
 
-ConfigFields Td3Config::ToFields() const { return Table().ToFields(*this); }
+ConfigFields Td3Config::ToFields() const { return Td3Table().ToFields(*this); }
 
-Td3Config Td3Config::FromFields(const ConfigFields& fields) { return Table().FromFields(fields); }
+Td3Config Td3Config::FromFields(const ConfigFields& fields) { return Td3Table().FromFields(fields); }
 
-bool Td3Config::HasField(const std::string& name) { return Table().Has(name); }
+bool Td3Config::HasField(const std::string& name) { return Td3Table().Has(name); }
 
 }  // namespace rcdpr::learning

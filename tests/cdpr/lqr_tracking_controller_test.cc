@@ -101,7 +101,8 @@ TEST_F(LqrTracking, CommandsFeedForwardMinusGainTimesError) {
   controller.get_input_port(5).FixValue(&context, sliders);
   simulator.AdvanceTo(0.01);  // runs the update at t = 0
   Eigen::Matrix<double, 6, 1> error;
-  error << pose - desired_pose, velocity - desired_velocity;
+  error.head<3>() = pose - desired_pose;
+  error.tail<3>() = velocity - desired_velocity;
   const Eigen::Vector3d expected = model_.mass_matrix() * desired_acceleration +
                                    model_.damping_matrix() * desired_velocity - controller.gain() * error;
   const Eigen::Vector4d tensions = controller.get_output_port(0).Eval(simulator.get_context());

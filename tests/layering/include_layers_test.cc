@@ -31,7 +31,7 @@ const std::vector<Library>& ProjectLayers() {
   static const std::vector<Library> layers = {
       {"systems", {"math", "framework", "analysis", "primitives", "plants", "io", "config"}},
       {"diagrams", {}},
-      {"learning", {"common", "networks", "config", "replay", "environments", "off_policy", "td3"}},
+      {"learning", {"common", "networks", "config", "replay", "environments", "off_policy", "td3", "imitation"}},
       {"cdpr", {"model", "blocks", "controllers", "config", "closed_loop", "learning"}},
       {"optim", {}},
       {"experiments",

@@ -173,6 +173,10 @@ TEST_F(CheckpointTest, EveryFlippedHeaderByteIsACorruptFile) {
         expected = "is not an rcdpr checkpoint (wrong magic, expected \"RCDPRTD3\", got \"";
       } else if (offset < 12) {
         expected = "is corrupt or from another rcdpr: unsupported format version (expected 1, got ";
+      } else if (offset == 12 && mask == 0x01) {
+        // Kind 2 (a policy) becomes 3 (an imitation checkpoint), a known kind: the checksum,
+        // which covers the header, catches it.
+        expected = "is corrupt: checksum mismatch (stored 0x";
       } else if (offset < 16) {
         expected = "is corrupt: unknown kind ";
       } else if (offset < 24) {
