@@ -3,7 +3,7 @@ rcdpr_add_test(cdpr_test
   rcdpr::cdpr rcdpr_test_systems)
 
 # The robot's learning environment over the closed-loop diagram.
-rcdpr_add_test(cdpr_environment_test "cdpr_environment_test.cc;observation_reward_test.cc"
+rcdpr_add_test(cdpr_environment_test "cdpr_environment_test.cc;imitation_environment_test.cc;observation_reward_test.cc"
   rcdpr::cdpr rcdpr_test_systems)
 
 # Replaces operator new/delete and observes malloc, to count allocations.

@@ -1,5 +1,5 @@
 rcdpr_add_test(learning_test
-  "action_bounds_test.cc;adam_test.cc;checkpoint_test.cc;dense_kernel_test.cc;environment_test.cc;mlp_test.cc;off_policy_config_test.cc;pendulum_env_test.cc;random_generator_test.cc;replay_buffer_test.cc;td3_config_test.cc"
+  "action_bounds_test.cc;adam_test.cc;checkpoint_test.cc;dagger_trainer_test.cc;dense_kernel_test.cc;environment_test.cc;mlp_test.cc;off_policy_config_test.cc;pendulum_env_test.cc;random_generator_test.cc;replay_buffer_test.cc;td3_config_test.cc"
   rcdpr::learning)
 
 # These replace operator new/delete and observe malloc, to count allocations.
