@@ -40,6 +40,7 @@ rcdpr_add_library(experiments
     controllers/shared_reference.cc
     controllers/slider_swap.cc
     controllers/trained_actors.cc
+    imitation/imitation_training.cc
     parallel/job_processes.cc
     parallel/process_group.cc
     parallel/rank_jobs.cc
@@ -58,7 +59,6 @@ rcdpr_add_library(experiments
     training/agent_environment.cc
     training/agent_training.cc
     training/evaluation_tracking.cc
-    training/imitation_training.cc
     training/randomized_environment.cc
     training/sweep.cc
     training/sweep_eta.cc
@@ -97,6 +97,7 @@ rcdpr_add_library(experiments
     controllers/shared_reference.h
     controllers/slider_swap.h
     controllers/trained_actors.h
+    imitation/imitation_training.h
     parallel/job_processes.h
     parallel/process_group.h
     parallel/rank_jobs.h
@@ -115,7 +116,6 @@ rcdpr_add_library(experiments
     training/agent_environment.h
     training/agent_training.h
     training/evaluation_tracking.h
-    training/imitation_training.h
     training/randomized_environment.h
     training/sweep.h
     training/sweep_eta.h

@@ -125,7 +125,8 @@ void AddActionInput(Agent agent, double control_period_s, const Eigen::VectorXd&
     builder->Connect(split->get_output_port(1), closed_loop.GetInputPort("tension_command"));
     return;
   }
-  const systems::InputPort& slot = closed_loop.GetInputPort(LearnsSliders(agent) ? "slider_command" : "tension_command");
+  const systems::InputPort& slot =
+      closed_loop.GetInputPort(LearnsSliders(agent) ? "slider_command" : "tension_command");
   if (teacher == nullptr) {
     builder->Connect(hold->get_output_port(0), slot);
     return;
@@ -136,8 +137,8 @@ void AddActionInput(Agent agent, double control_period_s, const Eigen::VectorXd&
   }
   System* teacher_block = builder->AddSystem(std::move(teacher));
   ConnectByName(closed_loop, *teacher_block, builder);
-  auto* select = builder->AddNamedSystem("use_teacher_hold",
-                                         std::make_unique<systems::ZeroOrderHold>(control_period_s, 1));
+  auto* select =
+      builder->AddNamedSystem("use_teacher_hold", std::make_unique<systems::ZeroOrderHold>(control_period_s, 1));
   builder->ExportInput(select->get_input_port(0), "use_teacher");
   auto* mix = builder->AddNamedSystem("teacher_switch", std::make_unique<systems::PortSwitch>(4));
   builder->Connect(hold->get_output_port(0), mix->GetInputPort("u0"));

@@ -27,7 +27,8 @@ class WrenchSpaceLoss final : public learning::ImitationLoss {
                   double null_weight_m_per_n);
 
   std::string name() const override { return "wrench"; }
-  void CalcMetric(const Eigen::Ref<const Eigen::VectorXd>& observation, Eigen::Ref<Eigen::MatrixXd> metric) const override;
+  void CalcMetric(const Eigen::Ref<const Eigen::VectorXd>& observation,
+                  Eigen::Ref<Eigen::MatrixXd> metric) const override;
 
   const Eigen::Vector3d& compliance() const { return compliance_; }
 

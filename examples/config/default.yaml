@@ -111,3 +111,13 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # two within both 5 mm and 1 deg.
       on_priors:
         pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}
+  # Students of a controller's tension block (rcdpr train --teacher NAME, docs/imitation.md): DAgger
+  # rounds of 200 episodes, the teacher acting on a share of the steps that halves every round from
+  # 1 (cloning), each round fitting the aggregated dataset for 200 epochs. On the held-out references
+  # (pi1's slot, teacher computed-torque, wrench loss, seed 0, round 10): 64-64 with the eq. (7)
+  # observation 1.26 mm at 0.30 deg; with the feed-forward 1.10 mm at 0.29 deg; 128-128 with it
+  # 0.91 mm at 0.27 deg by round 7 (learning_rate_decay 0.7, which cost the 64-64 student 0.35 mm).
+  # Epochs matter as much: 100 instead of 200 left the 64-64 student at 1.79 mm after 6 rounds.
+  imitation:
+    null_weight_m_per_n: 0.01  # the wrench loss's weight on tension errors in P's null space
+    dagger: {rounds: 10, episodes_per_round: 200, epochs_per_round: 200, hidden_sizes: "128,128"}

@@ -5,15 +5,16 @@
 
 #include "experiments/commands/command_line.h"
 #include "experiments/config/shipped_files.h"
+#include "experiments/imitation/imitation_training.h"
 #include "experiments/training/agent_training.h"
-#include "experiments/training/imitation_training.h"
 
 namespace rcdpr::experiments {
 
 namespace {
 
 // The imitation run of `line` (--teacher given).
-int RunImitation(const CommandLine& line, const ControllerRegistry& registry, const std::vector<std::string>& arguments) {
+int RunImitation(const CommandLine& line, const ControllerRegistry& registry,
+                 const std::vector<std::string>& arguments) {
   ImitationTrainingSpec spec;
   try {
     spec.agent = cdpr::ParseAgent(line.Get("agent"));
@@ -53,9 +54,8 @@ int RunImitation(const CommandLine& line, const ControllerRegistry& registry, co
   spec.command = line.command();
   for (const std::string& argument : arguments) spec.command += " " + argument;
   const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
-  const std::string summary = TrainImitation(config, registry, spec, [](const std::string& text) {
-    std::fprintf(stderr, "%s\n", text.c_str());
-  });
+  const std::string summary = TrainImitation(
+      config, registry, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
   std::cout << summary;
   return 0;
 }

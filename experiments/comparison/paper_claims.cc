@@ -22,6 +22,11 @@ const char* Relation(Kind kind) {
   return "";
 }
 
+// A paired claim's other controller, with its factor when there is one: "pi1", "1.3*computed-torque".
+std::string ScaledB(const Claim& claim) {
+  return claim.factor == 1.0 ? claim.b : systems::FormatShortest(claim.factor) + "*" + claim.b;
+}
+
 int IndexOf(const ComparisonResult& result, const std::string& controller) {
   const auto found = std::find(result.controllers.begin(), result.controllers.end(), controller);
   return found == result.controllers.end() ? -1 : static_cast<int>(found - result.controllers.begin());
@@ -34,7 +39,7 @@ std::vector<double> PerReference(const ComparisonResult& result, const Claim& cl
   std::vector<double> values;
   for (std::size_t t = 0; t < result.seeds.size(); ++t) {
     const double value = column.value(result.runs[a][t]);
-    values.push_back(Paired(claim) ? value - column.value(result.runs[b][t]) : value);
+    values.push_back(Paired(claim) ? value - claim.factor * column.value(result.runs[b][t]) : value);
   }
   return values;
 }
@@ -88,9 +93,31 @@ const std::vector<Claim>& BaselineClaims() {
   return claims;
 }
 
+const std::vector<Claim>& ImitationClaims() {
+  const auto paired = [](const char* finding, const char* column, const char* a, const char* b, double factor = 1.0) {
+    return Claim{finding, column, a, Kind::kLowerThan, b, 0.0, Claim::Source::kImitation, factor};
+  };
+  const auto below = [](const char* finding, const char* column, const char* a, double bound) {
+    return Claim{finding, column, a, Kind::kBelow, "", bound, Claim::Source::kImitation};
+  };
+  static const std::vector<Claim> claims = {
+      paired("pi1-dagger tracks better than pi1", "rmse_mm", "pi1-dagger", "pi1"),
+      paired("pi1-dagger holds phi better than pi1", "phi_rms_deg", "pi1-dagger", "pi1"),
+      paired("pi1-dagger tracks within 1.3x of computed torque", "rmse_mm", "pi1-dagger", "computed-torque", 1.3),
+      paired("pi1-dagger tracks better than computed torque", "rmse_mm", "pi1-dagger", "computed-torque"),
+      paired("pi4-dagger tracks better than pi4", "rmse_mm", "pi4-dagger", "pi4"),
+      paired("pi4-dagger holds phi better than pi4", "phi_rms_deg", "pi4-dagger", "pi4"),
+      paired("pi4-dagger tracks within 1.3x of ct-slider-agent", "rmse_mm", "pi4-dagger", "ct-slider-agent", 1.3),
+      paired("pi4-dagger tracks better than ct-slider-agent", "rmse_mm", "pi4-dagger", "ct-slider-agent"),
+      below("pi4-dagger tracks below 0.8 mm", "rmse_mm", "pi4-dagger", 0.8),
+      below("pi4-dagger holds phi below 0.3 deg RMS", "phi_rms_deg", "pi4-dagger", 0.3)};
+  return claims;
+}
+
 std::vector<Claim> ComparisonClaims() {
   std::vector<Claim> claims = PaperClaims();
   claims.insert(claims.end(), BaselineClaims().begin(), BaselineClaims().end());
+  claims.insert(claims.end(), ImitationClaims().begin(), ImitationClaims().end());
   return claims;
 }
 
@@ -123,12 +150,13 @@ std::string FormatClaimVerdicts(const std::vector<ClaimVerdict>& verdicts) {
   for (const ClaimVerdict& v : verdicts) {
     if (heading == nullptr || *heading != v.claim.source) {
       heading = &v.claim.source;
-      text += v.claim.source == Claim::Source::kPaper
-                  ? "the paper's findings (95% intervals):\n"
-                  : "learned tensions against computed torque on the same sliders (95% intervals):\n";
+      text += v.claim.source == Claim::Source::kPaper ? "the paper's findings (95% intervals):\n"
+              : v.claim.source == Claim::Source::kBaselines
+                  ? "learned tensions against computed torque on the same sliders (95% intervals):\n"
+                  : "students (DAgger) against TD3's policies and their teachers (95% intervals):\n";
     }
-    const std::string what =
-        Paired(v.claim) ? v.claim.column + " " + v.claim.a + " - " + v.claim.b : v.claim.column + " " + v.claim.a;
+    const std::string what = Paired(v.claim) ? v.claim.column + " " + v.claim.a + " - " + ScaledB(v.claim)
+                                             : v.claim.column + " " + v.claim.a;
     text += StringPrintf("  %-42s %-38s %9.4g [%9.4g, %9.4g]  %-19s (%s)\n", v.claim.finding.c_str(), what.c_str(),
                          v.statistic.mean, v.statistic.low(), v.statistic.high(), v.verdict.c_str(), v.basis.c_str());
   }
@@ -139,7 +167,7 @@ void WriteClaimVerdictsCsv(const std::vector<ClaimVerdict>& verdicts, const std:
   systems::CsvWriter csv(
       {"finding", "column", "a", "relation", "b_or_bound", "mean", "ci_low", "ci_high", "n", "basis", "verdict"});
   for (const ClaimVerdict& v : verdicts) {
-    const std::string other = Paired(v.claim) ? v.claim.b : systems::FormatShortest(v.claim.bound);
+    const std::string other = Paired(v.claim) ? ScaledB(v.claim) : systems::FormatShortest(v.claim.bound);
     std::string finding = v.claim.finding, basis = v.basis;
     std::replace(finding.begin(), finding.end(), ',', ';');
     std::replace(basis.begin(), basis.end(), ',', ';');

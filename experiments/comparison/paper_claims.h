@@ -9,13 +9,14 @@
 namespace rcdpr::experiments {
 
 // One finding of the paper as a testable statement about a comparison column:
-//  - a paired claim: controller `a`'s column is lower (or higher) than controller `b`'s, tested on
-//    the difference a - b over the same references;
+//  - a paired claim: controller `a`'s column is lower (or higher) than controller `b`'s (times
+//    `factor`, 1 unless the claim is "within 1.3 times of"), tested on the difference a - factor b
+//    over the same references;
 //  - a bound: controller `a`'s column is below (or above) `bound`.
 struct Claim {
   enum class Kind { kLowerThan, kHigherThan, kBelow, kAbove };
   // The heading the claim is printed under: the paper's findings, or ours.
-  enum class Source { kPaper, kBaselines };
+  enum class Source { kPaper, kBaselines, kImitation };
   std::string finding;  // in words, e.g. "pi3 tracks better than pi2"
   std::string column;   // of RunColumns()
   std::string a;
@@ -23,6 +24,7 @@ struct Claim {
   std::string b;       // paired claims
   double bound = 0.0;  // bounds
   Source source = Source::kPaper;
+  double factor = 1.0;  // paired claims: b's column is scaled by it
 };
 
 // The paper's findings that a comparison of pi0-pi4 can test (Section VI; examples/RESULTS.md):
@@ -37,7 +39,12 @@ const std::vector<Claim>& PaperClaims();
 // sliders fixed at 0, pi4 against computed torque on pi4's slider agent, in position and in
 // orientation. Stated as learning's claim: "holds" means the policy tracks better.
 const std::vector<Claim>& BaselineClaims();
-// PaperClaims, then BaselineClaims: what compare tests.
+// The students of DAgger (pi1-dagger, pi4-dagger) against TD3's policies in their slots (pi1, pi4)
+// and against their teachers (computed-torque, ct-slider-agent): better than TD3's, within 1.3
+// times the teacher's position error, and pi4-dagger as a learned full stand-in for pi0 below 0.8 mm
+// and 0.3 deg.
+const std::vector<Claim>& ImitationClaims();
+// PaperClaims, BaselineClaims, then ImitationClaims: what compare tests.
 std::vector<Claim> ComparisonClaims();
 
 // A claim tested on a comparison. With several training seeds the statistic is, per seed, the

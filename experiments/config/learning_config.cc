@@ -28,7 +28,8 @@ double ReadPositive(const ConfigNode& node, const std::string& key) {
 
 // Replaces the fields of `fields` named in `overrides` by their text; unknown names are errors
 // naming `what` the fields are ("a TD3 hyperparameter").
-void ApplyOverrides(const ConfigNode& overrides, ConfigFields* fields, const std::string& what = "a TD3 hyperparameter") {
+void ApplyOverrides(const ConfigNode& overrides, ConfigFields* fields,
+                    const std::string& what = "a TD3 hyperparameter") {
   for (const std::string& key : overrides.Keys()) {
     bool known = false;
     for (auto& [name, value] : *fields) {

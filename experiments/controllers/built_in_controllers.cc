@@ -85,6 +85,28 @@ ControllerRegistry BuiltInControllers() {
                        blocks.tension = r.MakeComputedTorque();
                        return blocks;
                      }});
+  // The students of DAgger (rcdpr train --teacher, docs/imitation.md): tension policies that learned
+  // computed torque's tensions in pi1's and pi4's slots, on the feed-forward observation.
+  registry.Register({"pi1-dagger",
+                     "pi1's slot by DAgger from computed torque (sliders fixed at 0)",
+                     {{{"tau-dagger.policy", Agent::kTau}}, false, SliderStart::kZero},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakeFixedSliders();
+                       blocks.tension = r.MakePolicyBlock("tau-dagger.policy", "tau_policy");
+                       return blocks;
+                     }});
+  registry.Register({"pi4-dagger",
+                     "pi4's slot by DAgger from ct-slider-agent (on the slider agent)",
+                     {{{"slider.policy", Agent::kSlider}, {"tension-slider-dagger.policy", Agent::kTension}},
+                      false,
+                      SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakePolicyBlock("slider.policy", "slider_policy");
+                       blocks.tension = r.MakePolicyBlock("tension-slider-dagger.policy", "tension_policy");
+                       return blocks;
+                     }});
   // pi1 and pi4 with tension agents trained on randomised robots (examples/config/randomized.yaml):
   // their own controllers, in robustness studies by default, not in compare's table.
   ControllerDefinition pi1_dr{"pi1-dr",

@@ -58,10 +58,10 @@ learning::CheckpointMetadata MakePolicyMetadata(const ExperimentConfig& config, 
   if (config.learning.domain_randomization.Enabled()) {
     metadata.strings["domain_randomization"] = FormatDomainRandomization(config.learning.domain_randomization);
   }
-  cdpr::PolicyBlock::StoreScaling(cdpr::MakeObservationScaling(config.cdpr.robot,
-                                                               config.cdpr.trajectory.peak_speed_m_per_s,
-                                                               config.learning.scales, observation),
-                                  &metadata);
+  cdpr::PolicyBlock::StoreScaling(
+      cdpr::MakeObservationScaling(config.cdpr.robot, config.cdpr.trajectory.peak_speed_m_per_s, config.learning.scales,
+                                   observation),
+      &metadata);
   return metadata;
 }
 

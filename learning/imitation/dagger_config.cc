@@ -18,6 +18,7 @@ const FieldTable<DaggerConfig>& DaggerTable() {
                                                     .Add("hidden_sizes", &DaggerConfig::hidden_sizes)
                                                     .Add("hidden_activation", &DaggerConfig::hidden_activation)
                                                     .Add("learning_rate", &DaggerConfig::learning_rate)
+                                                    .Add("learning_rate_decay", &DaggerConfig::learning_rate_decay)
                                                     .Add("adam_beta1", &DaggerConfig::adam_beta1)
                                                     .Add("adam_beta2", &DaggerConfig::adam_beta2)
                                                     .Add("adam_epsilon", &DaggerConfig::adam_epsilon)
@@ -54,6 +55,8 @@ void DaggerConfig::Validate() const {
                FormatField(hidden_sizes));
   RequireField(finite_positive(learning_rate), caller, "learning_rate", "a finite value > 0",
                FormatField(learning_rate));
+  RequireField(learning_rate_decay > 0.0 && learning_rate_decay <= 1.0, caller, "learning_rate_decay",
+               "a value in (0, 1]", FormatField(learning_rate_decay));
   RequireField(adam_beta1 >= 0.0 && adam_beta1 < 1.0, caller, "adam_beta1", "a value in [0, 1)",
                FormatField(adam_beta1));
   RequireField(adam_beta2 >= 0.0 && adam_beta2 < 1.0, caller, "adam_beta2", "a value in [0, 1)",

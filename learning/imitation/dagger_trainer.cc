@@ -1,5 +1,6 @@
 #include "learning/imitation/dagger_trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -90,6 +91,10 @@ uint64_t DaggerTrainer::EpisodeSeed(uint64_t seed, int episode) {
   return RandomGenerator::DeriveSeed(RandomGenerator::DeriveSeed(seed, kEpisodeStream), static_cast<uint64_t>(episode));
 }
 
+double DaggerTrainer::LearningRate(int round) const {
+  return config_.learning_rate * std::pow(config_.learning_rate_decay, round);
+}
+
 double DaggerTrainer::TeacherShare(int round) const {
   return config_.first_teacher_share * std::pow(config_.teacher_share_decay, round);
 }
@@ -130,7 +135,8 @@ double DaggerTrainer::TrainEpoch() {
   const int batch = config_.batch_size;
   order_.resize(size);
   for (int i = 0; i < size; ++i) order_[i] = i;
-  for (int i = size - 1; i > 0; --i) std::swap(order_[i], order_[shuffling_.UniformIndex(static_cast<uint32_t>(i + 1))]);
+  for (int i = size - 1; i > 0; --i)
+    std::swap(order_[i], order_[shuffling_.UniformIndex(static_cast<uint32_t>(i + 1))]);
   double loss_sum = 0.0;
   int batches = 0;
   for (int first = 0; first + batch <= size; first += batch, ++batches) {
@@ -177,6 +183,7 @@ DaggerSummary DaggerTrainer::Train(const DaggerCallbacks& callbacks) {
                                std::to_string(dataset_.size()) + " samples, fewer than one minibatch of " +
                                std::to_string(config_.batch_size) + " (collect more episodes per round)");
     }
+    adam_.set_learning_rate(LearningRate(rounds_completed_));
     for (int epoch = 0; epoch < config_.epochs_per_round; ++epoch) round.training_loss = TrainEpoch();
     if (!std::isfinite(round.training_loss)) {
       throw std::runtime_error("DaggerTrainer::Train: non-finite training loss in round " +
@@ -241,14 +248,14 @@ void DaggerTrainer::SaveCheckpoint(const std::string& path, const CheckpointMeta
   writer.WriteFloats(bounds_.low().data(), bounds_.size());
   writer.WriteFloats(bounds_.high().data(), bounds_.size());
   WriteConfigFields(SettingsFields(), &writer);
+  writer.WriteI64(rounds_completed_);
+  writer.WriteI64(episodes_completed_);
+  writer.WriteI64(env_steps_);
   student_.WriteTo(&writer);
   adam_.WriteTo(&writer);
   dataset_.WriteTo(&writer);
   WriteRandomGenerator(mixing_, &writer);
   WriteRandomGenerator(shuffling_, &writer);
-  writer.WriteI64(rounds_completed_);
-  writer.WriteI64(episodes_completed_);
-  writer.WriteI64(env_steps_);
   writer.WriteBool(has_best_);
   writer.WriteF64(best_evaluation_return_);
   writer.WriteFloats(best_parameters_.data(), best_parameters_.size());
@@ -271,30 +278,32 @@ CheckpointMetadata DaggerTrainer::LoadCheckpoint(const std::string& path) {
   if (low != bounds_.low() || high != bounds_.high()) {
     reader.Fail("the checkpoint's action bounds differ from the environment's");
   }
-  const std::string differences = DescribeFieldDifferences(
-      ReadConfigFields(&reader), SettingsFields(), [](const std::string& name) { return name == "rounds"; });
+  const std::string differences = DescribeFieldDifferences(ReadConfigFields(&reader), SettingsFields(),
+                                                           [](const std::string& name) { return name == "rounds"; });
   if (!differences.empty()) reader.Fail("configuration differs from the trainer's: " + differences);
+  const int64_t rounds = reader.ReadI64("round count");
+  const int64_t episodes = reader.ReadI64("episode count");
+  const int64_t env_steps = reader.ReadI64("environment step count");
+  if (rounds < 0 || rounds > INT32_MAX || episodes < 0 || episodes > INT32_MAX || env_steps < 0) {
+    reader.Fail("corrupt payload: negative or oversized counters");
+  }
   Mlp student = student_;
   student.ReadParametersFrom(&reader, "student");
   Adam adam = adam_;
+  // The optimizer was saved at the learning rate of the last round it trained.
+  adam.set_learning_rate(LearningRate(std::max<int>(0, static_cast<int>(rounds) - 1)));
   adam.ReadFrom(&reader, "student optimizer");
   ImitationDataset dataset(dataset_.observation_size(), dataset_.action_size(), dataset_.capacity());
   dataset.ReadFrom(&reader);
   RandomGenerator mixing, shuffling;
   ReadRandomGenerator(&reader, "mixing generator", &mixing);
   ReadRandomGenerator(&reader, "shuffle generator", &shuffling);
-  const int64_t rounds = reader.ReadI64("round count");
-  const int64_t episodes = reader.ReadI64("episode count");
-  const int64_t env_steps = reader.ReadI64("environment step count");
   const bool has_best = reader.ReadBool("best student flag");
   const double best_return = reader.ReadF64("best evaluation return");
   Eigen::VectorXf best_parameters(student_.num_parameters());
   reader.ReadFloats("best student parameters", best_parameters.data(), best_parameters.size());
   CheckpointMetadata metadata = CheckpointMetadata::ReadFrom(&reader);
   reader.ExpectEnd();
-  if (rounds < 0 || rounds > INT32_MAX || episodes < 0 || episodes > INT32_MAX || env_steps < 0) {
-    reader.Fail("corrupt payload: negative or oversized counters");
-  }
   student_ = std::move(student);
   adam_ = std::move(adam);
   dataset_ = std::move(dataset);

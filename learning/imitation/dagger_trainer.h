@@ -70,8 +70,9 @@ class DaggerTrainer {
                 const DaggerConfig& config, Environment* evaluation_environment);
 
   static uint64_t EpisodeSeed(uint64_t seed, int episode);
-  // The teacher share of round `round`.
+  // The teacher share and the learning rate of round `round`.
   double TeacherShare(int round) const;
+  double LearningRate(int round) const;
 
   DaggerSummary Train(const DaggerCallbacks& callbacks = {});
   // Evaluates the current student (is_best left false); changes no training state.

@@ -58,8 +58,7 @@ void ImitationDataset::ReadFrom(BinaryReader* reader) {
   const uint64_t size = reader->ReadU64("dataset size");
   const uint64_t next = reader->ReadU64("dataset next index");
   const int64_t added = reader->ReadI64("dataset samples added");
-  if (size > capacity || next >= capacity || added < static_cast<int64_t>(size) ||
-      (size < capacity && next != size)) {
+  if (size > capacity || next >= capacity || added < static_cast<int64_t>(size) || (size < capacity && next != size)) {
     reader->Fail("corrupt payload: inconsistent dataset counters");
   }
   reader->ReadFloats("dataset observations", observations_.data(), observations_.rows() * static_cast<int64_t>(size));

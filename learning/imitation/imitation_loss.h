@@ -18,14 +18,16 @@ class ImitationLoss {
   // "mse", "wrench", ...: recorded in the student's policy file.
   virtual std::string name() const = 0;
   // Writes W (action_size x action_size) for `observation`.
-  virtual void CalcMetric(const Eigen::Ref<const Eigen::VectorXd>& observation, Eigen::Ref<Eigen::MatrixXd> metric) const = 0;
+  virtual void CalcMetric(const Eigen::Ref<const Eigen::VectorXd>& observation,
+                          Eigen::Ref<Eigen::MatrixXd> metric) const = 0;
 };
 
 // The mean-squared error over the action's entries: W = I / action_size.
 class MeanSquaredLoss final : public ImitationLoss {
  public:
   std::string name() const override { return "mse"; }
-  void CalcMetric(const Eigen::Ref<const Eigen::VectorXd>& observation, Eigen::Ref<Eigen::MatrixXd> metric) const override;
+  void CalcMetric(const Eigen::Ref<const Eigen::VectorXd>& observation,
+                  Eigen::Ref<Eigen::MatrixXd> metric) const override;
 };
 
 }  // namespace rcdpr::learning

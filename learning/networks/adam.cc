@@ -47,6 +47,14 @@ void Adam::Step(Eigen::Ref<Eigen::VectorXf> parameters, const Eigen::Ref<const E
   parameters.array() -= step_size * (m_.array() / (v_.array().sqrt() / sqrt_correction2 + epsilon));
 }
 
+void Adam::set_learning_rate(double learning_rate) {
+  if (!(learning_rate > 0.0) || !std::isfinite(learning_rate)) {
+    throw std::invalid_argument("Adam::set_learning_rate: expected a finite learning rate > 0, got " +
+                                std::to_string(learning_rate));
+  }
+  options_.learning_rate = learning_rate;
+}
+
 void Adam::SetState(const Eigen::VectorXf& first_moment, const Eigen::VectorXf& second_moment, int64_t step_count) {
   if (first_moment.size() != m_.size() || second_moment.size() != v_.size() || step_count < 0) {
     throw std::invalid_argument("Adam::SetState: expected two moments of size " + std::to_string(m_.size()) +

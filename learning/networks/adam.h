@@ -27,6 +27,8 @@ class Adam {
   Adam(int num_parameters, const Options& options);
 
   const Options& options() const { return options_; }
+  // For a schedule: the learning rate of the steps that follow (finite, > 0).
+  void set_learning_rate(double learning_rate);
   int num_parameters() const { return static_cast<int>(m_.size()); }
 
   // One descent step on `parameters` along `gradient` (both num_parameters long).

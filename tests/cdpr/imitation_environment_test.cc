@@ -1,5 +1,7 @@
 // The rCDPR's imitation pieces: an environment with a teacher beside the learner, the feed-forward
 // observation deployed, and the wrench-space loss.
+#include "learning/imitation/imitation_environment.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,7 +11,6 @@
 #include "cdpr/controllers/computed_torque_controller.h"
 #include "cdpr/learning/cdpr_environment.h"
 #include "cdpr/learning/wrench_space_loss.h"
-#include "learning/imitation/imitation_environment.h"
 #include "systems/analysis/simulator.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "tests/test_utilities/default_config.h"
@@ -105,8 +106,9 @@ TEST(ImitationEnvironment, ATeacherWithoutAFourVectorOutputIsRefused) {
   const CdprConfig config = test::DefaultConfig();
   auto teacher = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector3d::Zero());
   teacher->set_name("three");
-  EXPECT_THAT([&] { TauEnvironment(config, std::move(teacher)); },
-              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("teacher 'three' must have a 4-vector")));
+  EXPECT_THAT(
+      [&] { TauEnvironment(config, std::move(teacher)); },
+      ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("teacher 'three' must have a 4-vector")));
   CdprEnvironmentSpec spec;
   spec.agent = Agent::kEndToEnd;
   spec.teacher_block = Teacher(config);
@@ -118,8 +120,8 @@ TEST(FeedForwardObservation, AppendsTheDesiredAccelerationAndDeploysBitForBit) {
   const CdprModel model(config.robot);
   const double period = config.simulation.control_period_s;
   ObservationScales scales;
-  const ObservationScaling scaling = MakeObservationScaling(config.robot, config.trajectory.peak_speed_m_per_s,
-                                                            scales, ObservationVariant::kFeedForward);
+  const ObservationScaling scaling = MakeObservationScaling(config.robot, config.trajectory.peak_speed_m_per_s, scales,
+                                                            ObservationVariant::kFeedForward);
   ASSERT_EQ(scaling.offset.size(), 25);
   learning::Mlp actor({25, 16, 16, 4},
                       {learning::Activation::kRelu, learning::Activation::kRelu, learning::Activation::kTanh}, 9);
@@ -127,9 +129,9 @@ TEST(FeedForwardObservation, AppendsTheDesiredAccelerationAndDeploysBitForBit) {
   learning::CheckpointMetadata metadata;
   PolicyBlock::StoreScaling(scaling, &metadata);
   EXPECT_EQ(metadata.strings.at("observation"), "feedforward");
-  learning::ActorPolicy policy(std::move(actor),
-                               learning::ActionBounds(Eigen::VectorXf::Constant(4, 0.5f), Eigen::VectorXf::Constant(4, 2.0f)),
-                               metadata);
+  learning::ActorPolicy policy(
+      std::move(actor), learning::ActionBounds(Eigen::VectorXf::Constant(4, 0.5f), Eigen::VectorXf::Constant(4, 2.0f)),
+      metadata);
   EXPECT_EQ(PolicyBlock::ScalingOf(policy).variant, ObservationVariant::kFeedForward);
 
   CdprEnvironment environment = TauEnvironment(config, nullptr, ObservationVariant::kFeedForward);
@@ -161,9 +163,10 @@ TEST(FeedForwardObservation, AppendsTheDesiredAccelerationAndDeploysBitForBit) {
     ASSERT_EQ(Eigen::Vector4d(block.get_output_port(0).Eval(context)), Eigen::Vector4d(actions[k])) << "step " << k;
   }
   // The last three entries are x_d'' over its scales.
-  const Eigen::Vector3d expected = acceleration.Eval(simulator.get_context()).cwiseQuotient(
-      Eigen::Vector3d(scales.acceleration_scale_m_per_s2, scales.acceleration_scale_m_per_s2,
-                      scales.angular_acceleration_scale_rad_per_s2));
+  const Eigen::Vector3d expected =
+      acceleration.Eval(simulator.get_context())
+          .cwiseQuotient(Eigen::Vector3d(scales.acceleration_scale_m_per_s2, scales.acceleration_scale_m_per_s2,
+                                         scales.angular_acceleration_scale_rad_per_s2));
   EXPECT_LT((observation.tail<3>() - expected).norm(), 1e-6 * (1.0 + expected.norm()));
   EXPECT_GT(expected.head<2>().norm(), 0.0);
 }

@@ -39,7 +39,7 @@ const Claim kPi3Below5{"pi3 tracks below 5 mm", "rmse_mm", "pi3", Claim::Kind::k
 // printed under their own heading, after the paper's.
 TEST(PaperClaims, TheBaselinesClaimsFollowThePapersUnderTheirOwnHeading) {
   const std::vector<Claim> all = ComparisonClaims();
-  ASSERT_EQ(all.size(), PaperClaims().size() + BaselineClaims().size());
+  ASSERT_EQ(all.size(), PaperClaims().size() + BaselineClaims().size() + ImitationClaims().size());
   for (const Claim& claim : BaselineClaims()) {
     EXPECT_EQ(claim.source, Claim::Source::kBaselines);
     EXPECT_EQ(claim.kind, Claim::Kind::kLowerThan);
@@ -58,6 +58,23 @@ TEST(PaperClaims, TheBaselinesClaimsFollowThePapersUnderTheirOwnHeading) {
   EXPECT_LT(paper, text.find("pi3 tracks better than pi2"));
   EXPECT_LT(text.find("pi3 tracks better than pi2"), ours);
   EXPECT_LT(ours, text.find("pi3 beats pi2 on the same sliders"));
+}
+
+// "Within 1.3 times the teacher" tests a - 1.3 b, and says so.
+TEST(PaperClaims, AFactorScalesTheOtherControllersColumn) {
+  Claim within{"pi3 tracks within 1.3x of pi2", "rmse_mm", "pi3", Claim::Kind::kLowerThan, "pi2", 0.0,
+               Claim::Source::kImitation,       1.3};
+  // pi3 1.2, 1.25, 1.3 against pi2 1: differences -0.1, -0.05, 0 at 1.3x.
+  const auto verdicts = EvaluateClaims({Result("policies", {1.2, 1.25, 1.3}, {1, 1, 1})}, {within});
+  ASSERT_EQ(verdicts.size(), 1u);
+  EXPECT_NEAR(verdicts[0].statistic.mean, -0.05, 1e-12);
+  const std::string text = FormatClaimVerdicts(verdicts);
+  EXPECT_THAT(text, HasSubstr("students (DAgger) against TD3's policies and their teachers"));
+  EXPECT_THAT(text, HasSubstr("rmse_mm pi3 - 1.3*pi2"));
+  for (const Claim& claim : ImitationClaims()) {
+    EXPECT_EQ(claim.source, Claim::Source::kImitation) << claim.finding;
+    EXPECT_TRUE(claim.a == "pi1-dagger" || claim.a == "pi4-dagger") << claim.finding;
+  }
 }
 
 TEST(PaperClaims, OneSeedIsPairedOverTheReferences) {

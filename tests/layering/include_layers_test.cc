@@ -35,8 +35,8 @@ const std::vector<Library>& ProjectLayers() {
       {"cdpr", {"model", "blocks", "controllers", "config", "closed_loop", "learning"}},
       {"optim", {}},
       {"experiments",
-       {"reporting", "parallel", "config", "training", "controllers", "comparison", "robustness", "animation",
-        "commands"}},
+       {"reporting", "parallel", "config", "training", "controllers", "imitation", "comparison", "robustness",
+        "animation", "commands"}},
   };
   return layers;
 }

@@ -128,9 +128,8 @@ DaggerConfig LinearConfig() {
 class DaggerTrainerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("rcdpr_dagger_test_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    directory_ = fs::temp_directory_path() / ("rcdpr_dagger_test_" + std::to_string(::getpid()) + "_" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(directory_);
     fs::create_directories(directory_);
   }
@@ -193,11 +192,17 @@ TEST_F(DaggerTrainerTest, TheLossMetricDecidesWhatIsLearned) {
 }
 
 TEST_F(DaggerTrainerTest, ResumingGivesTheSameStudentBitForBit) {
-  DaggerTrainer straight(&imitation_, std::make_shared<MeanSquaredLoss>(), LinearConfig(), &evaluation_);
+  const auto decaying = [] {
+    DaggerConfig config = LinearConfig();
+    config.learning_rate_decay = 0.7;
+    return config;
+  };
+  DaggerTrainer straight(&imitation_, std::make_shared<MeanSquaredLoss>(), decaying(), &evaluation_);
   straight.Train();
 
-  DaggerConfig half = LinearConfig();
+  DaggerConfig half = decaying();
   half.rounds = 2;
+  // A decaying learning rate resumes at its place in the schedule.
   LinearTeacherEnv first_env(system_);
   DaggerTrainer first(&first_env, std::make_shared<MeanSquaredLoss>(), half, &evaluation_);
   first.Train();
@@ -206,7 +211,7 @@ TEST_F(DaggerTrainerTest, ResumingGivesTheSameStudentBitForBit) {
   first.SaveCheckpoint(Path("dagger.ckpt"), metadata);
 
   LinearTeacherEnv second_env(system_);
-  DaggerTrainer second(&second_env, std::make_shared<MeanSquaredLoss>(), LinearConfig(), &evaluation_);
+  DaggerTrainer second(&second_env, std::make_shared<MeanSquaredLoss>(), decaying(), &evaluation_);
   EXPECT_EQ(second.LoadCheckpoint(Path("dagger.ckpt")), metadata);
   EXPECT_EQ(second.rounds_completed(), 2);
   second.Train();
@@ -233,8 +238,8 @@ TEST_F(DaggerTrainerTest, ACheckpointOfOtherSettingsIsRefusedByName) {
 TEST(DaggerConfig, InvalidSettingsAreNamed) {
   DaggerConfig config;
   config.teacher_share_decay = 1.5;
-  EXPECT_THAT([&] { config.Validate(); },
-              ::testing::ThrowsMessage<FieldError>(HasSubstr("teacher_share_decay is invalid (expected a value in [0, 1]")));
+  EXPECT_THAT([&] { config.Validate(); }, ::testing::ThrowsMessage<FieldError>(
+                                              HasSubstr("teacher_share_decay is invalid (expected a value in [0, 1]")));
   config = DaggerConfig();
   config.max_samples = 10;
   EXPECT_THAT([&] { config.Validate(); }, ::testing::ThrowsMessage<FieldError>(HasSubstr("max_samples")));

@@ -49,6 +49,9 @@ rcdpr_add_command_test(NAME tool_rejects_negative_seeds EXIT_CODE 2
 # so that ctest can run again over the folders of its last run.
 string(REPLACE "evaluation_trajectories: 10" "evaluation_trajectories: 2" quick_text "${default_text}")
 string(REPLACE "warmup_steps: 500" "warmup_steps: 50" quick_text "${quick_text}")
+string(REPLACE "dagger: {rounds: 10, episodes_per_round: 200, epochs_per_round: 200, hidden_sizes: \"128,128\"}"
+       "dagger: {rounds: 1, episodes_per_round: 3, epochs_per_round: 2, batch_size: 32, hidden_sizes: \"16,16\"}"
+       quick_text "${quick_text}")
 set(quick_config ${out}/quick_training.yaml)
 file(WRITE ${quick_config} "${quick_text}")
 set(agents_dir ${out}/agents)
@@ -83,18 +86,59 @@ rcdpr_add_command_test(NAME tool_train_rejects_a_corrupt_checkpoint EXIT_CODE 1
 rcdpr_add_command_test(NAME tool_train_checks_the_range_of_episodes EXIT_CODE 2
   MATCH "'--episodes' expects an integer in \\[1, 1000000\\], got '4294967297'"
   COMMAND rcdpr train --agent tau --episodes 4294967297 --out ${agents_dir}/never)
+# The students of a teacher (DAgger) in the three tension slots, on the feed-forward observation.
+rcdpr_add_command_test(NAME tool_train_student_tau MATCH "trainer: dagger\nteacher: computed-torque\nloss: wrench\nobservation: feedforward\nseed: 1\nrounds: 1"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --observation feedforward --config ${quick_config}
+          --seed 1 --force --out ${agents_dir}/tau-dagger)
+set_tests_properties(tool_train_student_tau PROPERTIES FIXTURES_SETUP trained_tau_dagger)
+rcdpr_add_command_test(NAME tool_train_student_priors MATCH "teacher: pi0\nloss: mse"
+  COMMAND rcdpr train --agent tension --teacher pi0 --loss mse --observation feedforward --config ${quick_config}
+          --seed 1 --force --out ${agents_dir}/priors-dagger)
+set_tests_properties(tool_train_student_priors PROPERTIES FIXTURES_SETUP trained_priors_dagger)
+rcdpr_add_command_test(NAME tool_train_student_slider MATCH "teacher: ct-slider-agent"
+  COMMAND rcdpr train --agent tension --teacher ct-slider-agent --observation feedforward --config ${quick_config}
+          --slider-policy ${agents_dir}/slider/best.policy --seed 1 --force --out ${agents_dir}/slider-dagger)
+set_tests_properties(tool_train_student_slider PROPERTIES
+  FIXTURES_REQUIRED trained_slider FIXTURES_SETUP trained_slider_dagger)
+# Two rounds straight, and one round resumed for a second: the same student, bit for bit.
+rcdpr_add_command_test(NAME tool_train_student_two_rounds MATCH "rounds: 2"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --rounds 2 --config ${quick_config}
+          --seed 3 --force --out ${agents_dir}/student-straight)
+set_tests_properties(tool_train_student_two_rounds PROPERTIES FIXTURES_SETUP student_straight)
+rcdpr_add_command_test(NAME tool_train_student_one_round MATCH "rounds: 1"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --rounds 1 --config ${quick_config}
+          --seed 3 --force --out ${agents_dir}/student-first)
+set_tests_properties(tool_train_student_one_round PROPERTIES FIXTURES_SETUP student_first)
+rcdpr_add_command_test(NAME tool_train_student_resumes MATCH "rounds: 2"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --rounds 2 --config ${quick_config}
+          --seed 3 --force --resume ${agents_dir}/student-first/checkpoint.ckpt --out ${agents_dir}/student-resumed)
+set_tests_properties(tool_train_student_resumes PROPERTIES FIXTURES_REQUIRED student_first FIXTURES_SETUP student_resumed)
+add_test(NAME tool_train_student_resumes_bit_for_bit
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${agents_dir}/student-straight/policy.policy
+          ${agents_dir}/student-resumed/policy.policy)
+set_tests_properties(tool_train_student_resumes_bit_for_bit PROPERTIES FIXTURES_REQUIRED "student_straight;student_resumed")
+rcdpr_add_command_test(NAME tool_train_student_names_the_teachers EXIT_CODE 2
+  MATCH "--teacher: no controller 'nope' \\(registered: pi0, pi1, "
+  COMMAND rcdpr train --agent tau --teacher nope --out ${agents_dir}/never)
+rcdpr_add_command_test(NAME tool_train_student_learns_tensions EXIT_CODE 2
+  MATCH "--teacher goes with --agent tau or tension"
+  COMMAND rcdpr train --agent slider --teacher computed-torque --out ${agents_dir}/never)
+rcdpr_add_command_test(NAME tool_train_rounds_need_a_teacher EXIT_CODE 2 MATCH "--rounds goes with --teacher"
+  COMMAND rcdpr train --agent tau --rounds 3 --out ${agents_dir}/never)
+rcdpr_add_command_test(NAME tool_train_student_checks_the_loss EXIT_CODE 2 MATCH "--loss: expected mse or wrench, got 'l1'"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --loss l1 --out ${agents_dir}/never)
 add_test(NAME tool_gather_policies
   COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${out}/policies
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
 set_tests_properties(tool_gather_policies PROPERTIES FIXTURES_SETUP gathered_policies
-  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider")
+  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider;trained_tau_dagger;trained_slider_dagger")
 rcdpr_add_command_test(NAME tool_compare
   MATCH "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +phi RMS deg +max phi deg +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 "
   COMMAND rcdpr compare --config ${quick_config} --policies ${out}/policies --trajectories 3
           --out ${out}/compare --no-plot)
 set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
-  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=24
+  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=30
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step,policy_seed"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
@@ -105,9 +149,12 @@ set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compar
 rcdpr_add_command_test(NAME tool_compare_first_reference MATCH "wrote [^\n]*compare_first/summary.csv"
   CLEAN ${out}/compare_first COMMAND rcdpr compare --trajectories 1 --no-plot --out ${out}/compare_first)
 set_tests_properties(tool_compare_first_reference PROPERTIES FIXTURES_SETUP compared_first)
+# To 1e-9 relative: the same simulation on AVX2 and on AVX-512 differs in the last bits.
+add_executable(same_csv_within same_csv_within.cc)
+target_link_libraries(same_csv_within PRIVATE rcdpr_compile_options)
 add_test(NAME tool_compare_first_reference_is_pinned
-  COMMAND ${CMAKE_COMMAND} -DA=${CMAKE_CURRENT_SOURCE_DIR}/data/compare_first_reference.csv
-          -DB=${out}/compare_first/summary.csv -DIGNORE=compute_us_per_step -P ${CMAKE_CURRENT_SOURCE_DIR}/same_csv_but.cmake)
+  COMMAND same_csv_within ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_first_reference.csv
+          ${out}/compare_first/summary.csv 1e-9 compute_us_per_step)
 set_tests_properties(tool_compare_first_reference_is_pinned PROPERTIES FIXTURES_REQUIRED compared_first)
 # The results do not depend on how the references are spread over worker processes (all columns
 # but the CPU time, to the last bit: summary.csv holds every double exactly).

@@ -1,4 +1,4 @@
-#include "experiments/training/imitation_training.h"
+#include "experiments/imitation/imitation_training.h"
 
 #include <chrono>
 #include <filesystem>
@@ -113,8 +113,7 @@ class ImitationRun {
     fields.emplace_back("observation", cdpr::ObservationVariantName(spec_.observation));
     fields.emplace_back("learning.imitation.null_weight_m_per_n",
                         systems::FormatShortest(config_.learning.imitation.null_weight_m_per_n));
-    fields.emplace_back("controller.position_gain_per_s2",
-                        FormatVector(config_.cdpr.controller.position_gain_per_s2));
+    fields.emplace_back("controller.position_gain_per_s2", FormatVector(config_.cdpr.controller.position_gain_per_s2));
     return fields;
   }
   static std::string FormatVector(const Eigen::Vector3d& values) {
@@ -186,8 +185,8 @@ std::string ImitationRun::Summary(const learning::DaggerSummary& summary) const 
 std::string ImitationRun::Run(const std::function<void(const std::string& line)>& report) {
   if (!spec_.resume.empty()) Resume();
   const TrainingFolder folder(spec_.out_dir, spec_.resume, spec_.overwrite);
-  metadata_ = MakePolicyMetadata(config_, spec_.agent, spec_.slider_policy, spec_.config_path, spec_.seed,
-                                 spec_.observation);
+  metadata_ =
+      MakePolicyMetadata(config_, spec_.agent, spec_.slider_policy, spec_.config_path, spec_.seed, spec_.observation);
   metadata_.strings["trainer"] = "dagger";
   metadata_.strings["teacher"] = spec_.teacher;
   metadata_.strings["loss"] = spec_.loss;
@@ -231,9 +230,8 @@ std::string ImitationRun::Run(const std::function<void(const std::string& line)>
 std::unique_ptr<systems::System> MakeTeacherBlock(const ExperimentConfig& config, const ControllerRegistry& registry,
                                                   const std::string& name, const std::string& policies) {
   const ControllerDefinition& teacher = registry.Get(name);
-  const TrainedActors actors = teacher.needs.actors.empty()
-                                   ? TrainedActors()
-                                   : TrainedActors::Load(policies, {&teacher}, config);
+  const TrainedActors actors =
+      teacher.needs.actors.empty() ? TrainedActors() : TrainedActors::Load(policies, {&teacher}, config);
   const ControllerResources resources(config, teacher, actors, nullptr);
   cdpr::ControllerBlocks blocks = teacher.make_blocks(resources);
   if (blocks.tension == nullptr) {

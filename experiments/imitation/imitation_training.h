@@ -25,9 +25,9 @@ struct ImitationTrainingSpec {
   std::string teacher_policies;
   std::string loss = "wrench";  // "mse" or "wrench" (cdpr::WrenchSpaceLoss)
   cdpr::ObservationVariant observation = cdpr::ObservationVariant::kEq7;
-  std::uint64_t seed = 0;      // the student, the mixing, the shuffles, the episode references
-  std::optional<int> rounds;   // default: config.learning.imitation.dagger.rounds
-  std::string resume;          // a checkpoint to continue from (same configuration and settings)
+  std::uint64_t seed = 0;     // the student, the mixing, the shuffles, the episode references
+  std::optional<int> rounds;  // default: config.learning.imitation.dagger.rounds
+  std::string resume;         // a checkpoint to continue from (same configuration and settings)
   std::string out_dir;
   bool overwrite = false;
   std::string config_path;  // recorded in the checkpoint and the policies
@@ -50,6 +50,7 @@ std::unique_ptr<systems::System> MakeTeacherBlock(const ExperimentConfig& config
 // per round), learning_curve.png and training.txt. `report` receives a line per round with an ETA.
 // Returns the text of training.txt.
 std::string TrainImitation(const ExperimentConfig& config, const ControllerRegistry& registry,
-                           const ImitationTrainingSpec& spec, const std::function<void(const std::string& line)>& report);
+                           const ImitationTrainingSpec& spec,
+                           const std::function<void(const std::string& line)>& report);
 
 }  // namespace rcdpr::experiments
