@@ -1,5 +1,6 @@
 #include "experiments/commands/compare_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -68,6 +69,12 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   spec.workers = static_cast<int>(line.GetInt("workers", 0, 4096));
   spec.first_seed = line.GetUnsigned("seed", UINT64_MAX - 1000000);
   spec.controllers = ControllersOfOnly(line, registry);
+  const std::string baseline = line.Get("baseline");
+  if (line.Given("baseline") &&
+      std::find(spec.controllers.begin(), spec.controllers.end(), baseline) == spec.controllers.end()) {
+    throw UsageError(command + ": --baseline: '" + baseline + "' is not one of the compared controllers (" +
+                     Join(spec.controllers, ",") + ")");
+  }
   spec.policies_dir = line.Get("policies");
   spec.figure_title_prefix = command;
   spec.ranks = RanksUnlessWorkers(line);
@@ -87,7 +94,7 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   std::string caption;
   if (per_seed.size() == 1) {
     const ComparisonStatistics statistics = CalcComparisonStatistics(result);
-    std::fputs(FormatComparisonTable(result, statistics, line.Get("baseline")).c_str(), stdout);
+    std::fputs(FormatComparisonTable(result, statistics, baseline).c_str(), stdout);
     for (std::size_t c = 0; c < statistics.size(); ++c) {
       for (const ColumnStatistics& s : statistics[c]) {
         means[c].push_back(s.mean);
@@ -97,7 +104,7 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
     caption = "mean and SD over the references";
   } else {
     const SeededStatistics statistics = CalcSeededStatistics(per_seed);
-    std::fputs(FormatSeededComparisonTable(per_seed, statistics, line.Get("baseline")).c_str(), stdout);
+    std::fputs(FormatSeededComparisonTable(per_seed, statistics, baseline).c_str(), stdout);
     for (std::size_t c = 0; c < statistics.size(); ++c) {
       for (const MeanInterval& s : statistics[c]) {
         means[c].push_back(s.mean);

@@ -1,5 +1,7 @@
 #include "experiments/commands/run_flags.h"
 
+#include <algorithm>
+
 #include "experiments/reporting/text_format.h"
 
 namespace rcdpr::experiments {
@@ -10,6 +12,9 @@ std::vector<std::string> ControllersOfOnly(const CommandLine& line, const Contro
     if (!registry.Has(name)) {
       throw UsageError(line.command() + ": --only: no controller '" + name +
                        "' (registered: " + Join(registry.Names(), ",") + ")");
+    }
+    if (std::find(controllers.begin(), controllers.end(), name) != controllers.end()) {
+      throw UsageError(line.command() + ": --only: controller '" + name + "' is named twice");
     }
     controllers.push_back(name);
   }

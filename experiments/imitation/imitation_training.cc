@@ -149,6 +149,11 @@ void ImitationRun::Resume() {
   if (!differences.empty()) {
     throw std::runtime_error(spec_.resume + ": trained with another configuration (" + differences + ")");
   }
+  if (trainer_.rounds_completed() >= dagger_.rounds) {
+    throw std::runtime_error(spec_.resume + ": has completed " + std::to_string(trainer_.rounds_completed()) +
+                             " rounds, so a run of " + std::to_string(dagger_.rounds) +
+                             " would train nothing (ask for more with --rounds)");
+  }
   try {
     record_.RestoreFrom(stored);
   } catch (const std::exception& e) {

@@ -132,6 +132,11 @@ void AgentTrainingRun::Resume() {
   if (!differences.empty()) {
     throw std::runtime_error(spec_.resume + ": trained with another configuration (" + differences + ")");
   }
+  if (trainer_.episodes_completed() >= loop_.episodes) {
+    throw std::runtime_error(spec_.resume + ": has completed " + std::to_string(trainer_.episodes_completed()) +
+                             " episodes, so a run of " + std::to_string(loop_.episodes) +
+                             " would train nothing (ask for more with --episodes)");
+  }
   try {
     record_.RestoreFrom(stored);
   } catch (const std::exception& e) {

@@ -80,7 +80,12 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec) {
   const auto asked = [&](const std::string& name) {
     return std::find(spec.trainings.begin(), spec.trainings.end(), name) != spec.trainings.end();
   };
+  // Each seed once, in the order given: a seed named twice would start two runs on one folder.
+  std::vector<std::uint64_t> seeds;
   for (std::uint64_t seed : spec.seeds) {
+    if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+  }
+  for (std::uint64_t seed : seeds) {
     const bool slider_trained = fs::exists(fs::path(spec.out_dir) / SeedFolder(seed) / "slider" / "training.txt");
     if (asked("tension-slider") && !asked("slider") && !slider_trained) {
       throw std::invalid_argument("PlanSweep: tension-slider trains on the seed's slider agent, which " + spec.out_dir +
@@ -88,7 +93,7 @@ std::vector<SweepJob> PlanSweep(const SweepSpec& spec) {
     }
   }
   std::vector<SweepJob> jobs;
-  for (std::uint64_t seed : spec.seeds) {
+  for (std::uint64_t seed : seeds) {
     int slider = -1;
     for (const SweepTraining& training : SweepTrainings()) {
       if (!asked(training.name)) continue;

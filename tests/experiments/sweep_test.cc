@@ -34,6 +34,18 @@ TEST(Sweep, PlansEverySeedInTrainingOrderWithTheSliderFirst) {
   EXPECT_EQ(jobs[4].directory, "/sweep/seed-7/slider");
 }
 
+// A seed named twice is planned once (two runs on one folder would refuse each other).
+TEST(Sweep, PlansASeedNamedTwiceOnce) {
+  SweepSpec spec;
+  spec.trainings = {"tau", "tau"};
+  spec.seeds = {3, 0, 3, 0};
+  spec.out_dir = "/sweep";
+  const std::vector<SweepJob> jobs = PlanSweep(spec);
+  ASSERT_EQ(jobs.size(), 2u);
+  EXPECT_EQ(jobs[0].seed, 3u);
+  EXPECT_EQ(jobs[1].seed, 0u);
+}
+
 TEST(Sweep, RejectsWhatItCannotTrain) {
   SweepSpec spec;
   spec.seeds = {0};

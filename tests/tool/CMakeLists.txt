@@ -80,6 +80,16 @@ add_test(NAME tool_train_evaluations_schema
           "-DHEADER=episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return,mean_phi_rms_deg"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_train_evaluations_schema PROPERTIES FIXTURES_REQUIRED resumed_tau)
+rcdpr_add_command_test(NAME tool_train_resume_must_train_more EXIT_CODE 1
+  MATCH "checkpoint.ckpt: has completed 3 episodes, so a run of 2 would train nothing \\(ask for more with --episodes\\)"
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 2 --seed 1 --force
+          --resume ${agents_dir}/tau/checkpoint.ckpt --out ${agents_dir}/tau-shorter)
+set_tests_properties(tool_train_resume_must_train_more PROPERTIES FIXTURES_REQUIRED trained_tau)
+rcdpr_add_command_test(NAME tool_train_student_resume_must_train_more EXIT_CODE 1
+  MATCH "has completed 1 rounds, so a run of 1 would train nothing"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --rounds 1 --config ${quick_config} --seed 3 --force
+          --resume ${agents_dir}/student-first/checkpoint.ckpt --out ${agents_dir}/student-again)
+set_tests_properties(tool_train_student_resume_must_train_more PROPERTIES FIXTURES_REQUIRED student_first)
 rcdpr_add_command_test(NAME tool_train_rejects_a_corrupt_checkpoint EXIT_CODE 1
   MATCH "rcdpr train: error: .*quick_training.yaml' is not an rcdpr checkpoint"
   COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
@@ -127,6 +137,11 @@ rcdpr_add_command_test(NAME tool_train_rounds_need_a_teacher EXIT_CODE 2 MATCH "
   COMMAND rcdpr train --agent tau --rounds 3 --out ${agents_dir}/never)
 rcdpr_add_command_test(NAME tool_train_student_checks_the_loss EXIT_CODE 2 MATCH "--loss: expected mse or wrench, got 'l1'"
   COMMAND rcdpr train --agent tau --teacher computed-torque --loss l1 --out ${agents_dir}/never)
+rcdpr_add_command_test(NAME tool_compare_names_a_controller_once EXIT_CODE 2
+  MATCH "--only: controller 'pi0' is named twice" COMMAND rcdpr compare --only pi0,pi0 --out ${out}/never)
+rcdpr_add_command_test(NAME tool_compare_baseline_is_compared EXIT_CODE 2
+  MATCH "--baseline: 'foo' is not one of the compared controllers \\(pi0\\)"
+  COMMAND rcdpr compare --only pi0 --baseline foo --out ${out}/never)
 add_test(NAME tool_gather_policies
   COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${out}/policies
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
