@@ -116,8 +116,16 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
   # 1 (cloning), each round fitting the aggregated dataset for 200 epochs. On the held-out references
   # (pi1's slot, teacher computed-torque, wrench loss, seed 0, round 10): 64-64 with the eq. (7)
   # observation 1.26 mm at 0.30 deg; with the feed-forward 1.10 mm at 0.29 deg; 128-128 with it
-  # 0.91 mm at 0.27 deg by round 7 (learning_rate_decay 0.7, which cost the 64-64 student 0.35 mm).
-  # Epochs matter as much: 100 instead of 200 left the 64-64 student at 1.79 mm after 6 rounds.
+  # 1.05 mm at 0.28 deg (best round 1.01 mm), and with the learning rate decaying by 0.7 per round
+  # 0.86 mm at 0.27 deg (best round by return 0.89 mm at 0.25 deg): Adam's noise at a constant rate
+  # was the limit (training loss 6.2e-6 against 2.1e-6). The same decay cost the 64-64 student 0.35
+  # mm. Epochs matter as much: 100 instead of 200 left the 64-64 student at 1.79 mm after 6 rounds.
   imitation:
     null_weight_m_per_n: 0.01  # the wrench loss's weight on tension errors in P's null space
-    dagger: {rounds: 10, episodes_per_round: 200, epochs_per_round: 200, hidden_sizes: "128,128"}
+    dagger:                    # any DaggerConfig field
+      rounds: 10
+      episodes_per_round: 200
+      epochs_per_round: 200
+      batch_size: 256
+      hidden_sizes: "128,128"
+      learning_rate_decay: 0.7

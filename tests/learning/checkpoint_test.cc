@@ -168,18 +168,19 @@ TEST_F(CheckpointTest, EveryFlippedHeaderByteIsACorruptFile) {
         message = e.what();
       }
       EXPECT_THAT(message, HasSubstr("ActorPolicy::Load: file '" + Path("damaged.bin") + "'"));
+      // Kind 2 (a policy) with its low bit flipped is 3 (an imitation checkpoint), a known kind:
+      // the checksum, which covers the header, catches it.
+      const bool known_kind = offset == 12 && mask == 0x01;
+      const bool kind_field = offset >= 12 && offset < 16 && !known_kind;
+      const bool size_field = offset >= 16 && offset < 24;
       std::string expected;
       if (offset < 8) {
         expected = "is not an rcdpr checkpoint (wrong magic, expected \"RCDPRTD3\", got \"";
       } else if (offset < 12) {
         expected = "is corrupt or from another rcdpr: unsupported format version (expected 1, got ";
-      } else if (offset == 12 && mask == 0x01) {
-        // Kind 2 (a policy) becomes 3 (an imitation checkpoint), a known kind: the checksum,
-        // which covers the header, catches it.
-        expected = "is corrupt: checksum mismatch (stored 0x";
-      } else if (offset < 16) {
+      } else if (kind_field) {
         expected = "is corrupt: unknown kind ";
-      } else if (offset < 24) {
+      } else if (size_field) {
         expected = "bytes, but the file has " + payload_bytes + " bytes between header and checksum";
       } else {
         expected = "is corrupt: checksum mismatch (stored 0x";

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "learning/common/random_generator.h"
 
@@ -39,7 +40,7 @@ struct LinearSystem {
 // The system with its teacher, counting the steps the teacher drove.
 class LinearTeacherEnv final : public ImitationEnvironment {
  public:
-  explicit LinearTeacherEnv(LinearSystem system) : system_(system) {
+  explicit LinearTeacherEnv(LinearSystem system) : system_(std::move(system)) {
     step_.observation = Eigen::VectorXd::Zero(2);
     step_.teacher_action = Eigen::VectorXd::Zero(2);
   }
@@ -82,7 +83,8 @@ class LinearTeacherEnv final : public ImitationEnvironment {
 class LinearEnv final : public Environment {
  public:
   explicit LinearEnv(LinearSystem system)
-      : Environment(2, Eigen::VectorXd::Constant(2, -2.0), Eigen::VectorXd::Constant(2, 2.0)), system_(system) {}
+      : Environment(2, Eigen::VectorXd::Constant(2, -2.0), Eigen::VectorXd::Constant(2, 2.0)),
+        system_(std::move(system)) {}
 
  private:
   void DoReset(uint64_t seed, Eigen::Ref<Eigen::VectorXd> observation) override {

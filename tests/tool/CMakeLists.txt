@@ -49,9 +49,18 @@ rcdpr_add_command_test(NAME tool_rejects_negative_seeds EXIT_CODE 2
 # so that ctest can run again over the folders of its last run.
 string(REPLACE "evaluation_trajectories: 10" "evaluation_trajectories: 2" quick_text "${default_text}")
 string(REPLACE "warmup_steps: 500" "warmup_steps: 50" quick_text "${quick_text}")
-string(REPLACE "dagger: {rounds: 10, episodes_per_round: 200, epochs_per_round: 200, hidden_sizes: \"128,128\"}"
-       "dagger: {rounds: 1, episodes_per_round: 3, epochs_per_round: 2, batch_size: 32, hidden_sizes: \"16,16\"}"
-       quick_text "${quick_text}")
+# One quick DAgger round of a small student.
+foreach(pair "rounds: 10|rounds: 1" "episodes_per_round: 200|episodes_per_round: 3" "epochs_per_round: 200|epochs_per_round: 2"
+             "batch_size: 256|batch_size: 32" "hidden_sizes: \"128,128\"|hidden_sizes: \"16,16\"")
+  string(REPLACE "|" ";" parts "${pair}")
+  list(GET parts 0 from)
+  list(GET parts 1 to)
+  string(FIND "${quick_text}" "${from}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "tests/tool: default.yaml has no '${from}' to make the quick configuration from")
+  endif()
+  string(REPLACE "${from}" "${to}" quick_text "${quick_text}")
+endforeach()
 set(quick_config ${out}/quick_training.yaml)
 file(WRITE ${quick_config} "${quick_text}")
 set(agents_dir ${out}/agents)
