@@ -173,12 +173,14 @@ set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compar
 rcdpr_add_command_test(NAME tool_compare_first_reference MATCH "wrote [^\n]*compare_first/summary.csv"
   CLEAN ${out}/compare_first COMMAND rcdpr compare --trajectories 1 --no-plot --out ${out}/compare_first)
 set_tests_properties(tool_compare_first_reference PROPERTIES FIXTURES_SETUP compared_first)
-# To 1e-9 relative: the same simulation on AVX2 and on AVX-512 differs in the last bits.
+# To 1e-4 relative: the same build on AVX2 and on AVX-512 rounds differently in the last bits,
+# and pi2's closed loop amplifies that to about 1e-5 (measured); every other controller agrees far
+# closer. On one machine the results are equal bit for bit.
 add_executable(same_csv_within same_csv_within.cc)
 target_link_libraries(same_csv_within PRIVATE rcdpr_compile_options)
 add_test(NAME tool_compare_first_reference_is_pinned
   COMMAND same_csv_within ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_first_reference.csv
-          ${out}/compare_first/summary.csv 1e-9 compute_us_per_step)
+          ${out}/compare_first/summary.csv 1e-4 compute_us_per_step)
 set_tests_properties(tool_compare_first_reference_is_pinned PROPERTIES FIXTURES_REQUIRED compared_first)
 # The results do not depend on how the references are spread over worker processes (all columns
 # but the CPU time, to the last bit: summary.csv holds every double exactly).
