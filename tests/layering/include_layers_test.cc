@@ -8,7 +8,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -66,10 +65,22 @@ Place PlaceOf(const std::string& path, const std::vector<Library>& layers) {
   return {};
 }
 
+// The header of a quoted include line (`#include "a/b.h"`, spaces allowed around `#`), else "".
+// (By hand: GCC 12 warns falsely inside <regex> under the sanitizer build.)
+std::string QuotedInclude(const std::string& line) {
+  std::size_t at = line.find_first_not_of(" \t");
+  if (at == std::string::npos || line[at] != '#') return "";
+  at = line.find_first_not_of(" \t", at + 1);
+  if (at == std::string::npos || line.compare(at, 7, "include") != 0) return "";
+  at = line.find_first_not_of(" \t", at + 7);
+  if (at == std::string::npos || line[at] != '"') return "";
+  const std::size_t end = line.find('"', at + 1);
+  return end == std::string::npos || end == at + 1 ? "" : line.substr(at + 1, end - at - 1);
+}
+
 // Every include of a library source under `root` that goes the wrong way, as
 // "file:line: includes header (reason)".
 std::vector<std::string> FindWrongIncludes(const fs::path& root, const std::vector<Library>& layers) {
-  static const std::regex kInclude(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::vector<std::string> problems;
   for (const Library& library : layers) {
     if (!fs::exists(root / library.folder)) continue;
@@ -85,9 +96,8 @@ std::vector<std::string> FindWrongIncludes(const fs::path& root, const std::vect
       std::ifstream in(entry.path());
       std::string line;
       for (int number = 1; std::getline(in, line); ++number) {
-        std::smatch match;
-        if (!std::regex_search(line, match, kInclude)) continue;
-        const std::string header = match[1];
+        const std::string header = QuotedInclude(line);
+        if (header.empty()) continue;
         const Place to = PlaceOf(header, layers);
         if (to.library < 0) continue;  // not a library header (generated, python/, tests/)
         std::string reason;
