@@ -4,6 +4,7 @@
 rcdpr_add_library(learning
   SOURCES
     common/action_bounds.cc
+    common/best_actor.cc
     common/binary_reader.cc
     common/binary_writer.cc
     common/checkpoint.cc
@@ -13,6 +14,7 @@ rcdpr_add_library(learning
     environments/diagram_env.cc
     environments/environment.cc
     environments/pendulum_env.cc
+    environments/policy_evaluation.cc
     imitation/dagger_config.cc
     imitation/dagger_trainer.cc
     imitation/imitation_dataset.cc
@@ -29,6 +31,7 @@ rcdpr_add_library(learning
     td3/td3_config.cc
   HEADERS
     common/action_bounds.h
+    common/best_actor.h
     common/binary_reader.h
     common/binary_writer.h
     common/checkpoint.h
@@ -40,6 +43,7 @@ rcdpr_add_library(learning
     environments/diagram_env.h
     environments/environment.h
     environments/pendulum_env.h
+    environments/policy_evaluation.h
     imitation/dagger_config.h
     imitation/dagger_trainer.h
     imitation/imitation_dataset.h

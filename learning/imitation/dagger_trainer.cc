@@ -9,6 +9,7 @@
 #include "learning/common/binary_reader.h"
 #include "learning/common/binary_writer.h"
 #include "learning/config/checkpoint_fields.h"
+#include "learning/environments/policy_evaluation.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -75,7 +76,7 @@ DaggerTrainer::DaggerTrainer(ImitationEnvironment* environment, std::shared_ptr<
       dataset_(environment->observation_size(), environment->action_size(), config.max_samples),
       mixing_(RandomGenerator::DeriveSeed(config.seed, kMixingStream)),
       shuffling_(RandomGenerator::DeriveSeed(config.seed, kShuffleStream)),
-      best_parameters_(student_.parameters()),
+      best_(student_.parameters()),
       batch_workspace_(student_, config.batch_size),
       single_workspace_(student_, 1),
       batch_observations_(environment->observation_size(), config.batch_size),
@@ -84,7 +85,9 @@ DaggerTrainer::DaggerTrainer(ImitationEnvironment* environment, std::shared_ptr<
       output_gradient_(environment->action_size(), config.batch_size),
       observation_(environment->observation_size()),
       action_(environment->action_size()),
-      action_double_(environment->action_size()),
+      action_double_(Eigen::VectorXd::Zero(environment->action_size())),
+      error_(environment->action_size()),
+      weighted_error_(environment->action_size()),
       metric_(environment->action_size(), environment->action_size()) {}
 
 uint64_t DaggerTrainer::EpisodeSeed(uint64_t seed, int episode) {
@@ -103,24 +106,27 @@ EpisodeReport DaggerTrainer::CollectEpisode(double share) {
   const auto start = std::chrono::steady_clock::now();
   EpisodeReport report;
   report.episode = episodes_completed_;
-  Eigen::VectorXd state = environment_->Reset(EpisodeSeed(config_.seed, episodes_completed_));
+  state_ = environment_->Reset(EpisodeSeed(config_.seed, episodes_completed_));
   while (true) {
-    observation_ = state.cast<float>();
-    bounds_.ScaleFromUnit(student_.Forward(observation_, &single_workspace_), action_);
-    action_double_ = action_.cast<double>();
+    // The student acts only where the teacher does not (a step the teacher drives ignores the action).
     const bool teacher_acts = mixing_.Uniform() < share;
+    if (!teacher_acts) {
+      observation_ = state_.cast<float>();
+      bounds_.ScaleFromUnit(student_.Forward(observation_, &single_workspace_), action_);
+      action_double_ = action_.cast<double>();
+    }
     const ImitationStep& step = environment_->Step(action_double_, teacher_acts);
     if (!step.observation.allFinite() || !step.teacher_action.allFinite()) {
       throw std::runtime_error("DaggerTrainer::Train: non-finite observation or teacher action at environment step " +
                                std::to_string(env_steps_) + " (episode " + std::to_string(episodes_completed_) + ")");
     }
-    loss_->CalcMetric(state, metric_);
-    dataset_.Add(state, step.teacher_action, metric_);
+    loss_->CalcMetric(state_, metric_);
+    dataset_.Add(state_, step.teacher_action, metric_);
     ++env_steps_;
     ++report.episode_steps;
     report.episode_return += step.reward;
     if (step.terminated || step.truncated) break;
-    state = step.observation;
+    state_ = step.observation;
   }
   ++episodes_completed_;
   report.env_steps = env_steps_;
@@ -148,12 +154,11 @@ double DaggerTrainer::TrainEpoch() {
     bounds_.ScaleFromUnit(unit, batch_actions_);
     double loss = 0.0;
     for (int j = 0; j < batch; ++j) {
-      const Eigen::VectorXf error = batch_actions_.col(j) - batch_targets_.col(j);
-      const Eigen::Map<const Eigen::MatrixXf> metric = dataset_.metric(order_[first + j]);
-      const Eigen::VectorXf weighted = metric * error;
-      loss += error.dot(weighted);
+      error_ = batch_actions_.col(j) - batch_targets_.col(j);
+      weighted_error_.noalias() = dataset_.metric(order_[first + j]) * error_;
+      loss += error_.dot(weighted_error_);
       // d(loss)/d(unit) = half_range .* 2 W (a - a*) / batch.
-      output_gradient_.col(j) = (2.0f / batch) * bounds_.half_range().cwiseProduct(weighted);
+      output_gradient_.col(j) = (2.0f / batch) * bounds_.half_range().cwiseProduct(weighted_error_);
     }
     student_.Backward(output_gradient_, &batch_workspace_);
     adam_.Step(student_.mutable_parameters(), student_.gradient());
@@ -191,12 +196,7 @@ DaggerSummary DaggerTrainer::Train(const DaggerCallbacks& callbacks) {
     }
     ++rounds_completed_;
     EvaluationReport evaluation = Evaluate();
-    if (!has_best_ || evaluation.mean_return > best_evaluation_return_) {
-      has_best_ = true;
-      best_evaluation_return_ = evaluation.mean_return;
-      best_parameters_ = student_.parameters();
-      evaluation.is_best = true;
-    }
+    best_.Offer(&evaluation, student_.parameters());
     round.wall_time_s = SecondsSince(start);
     if (callbacks.on_round && !callbacks.on_round(round, evaluation)) summary.stopped_by_callback = true;
   }
@@ -208,31 +208,14 @@ DaggerSummary DaggerTrainer::Train(const DaggerCallbacks& callbacks) {
 }
 
 EvaluationReport DaggerTrainer::Evaluate() {
-  EvaluationReport report;
+  EvaluationReport report = EvaluatePolicy(
+      evaluation_environment_, config_.evaluation_seeds, 1.0,
+      [this](const Eigen::VectorXf& observation, Eigen::VectorXf* action) {
+        bounds_.ScaleFromUnit(student_.Forward(observation, &single_workspace_), *action);
+      },
+      "DaggerTrainer::Evaluate", "");
   report.env_steps = env_steps_;
   report.episodes_completed = episodes_completed_;
-  for (uint64_t seed : config_.evaluation_seeds) {
-    observation_ = evaluation_environment_->Reset(seed).cast<float>();
-    double episode_return = 0.0;
-    while (true) {
-      bounds_.ScaleFromUnit(student_.Forward(observation_, &single_workspace_), action_);
-      action_double_ = action_.cast<double>();
-      const StepResult& step = evaluation_environment_->Step(action_double_);
-      if (!step.observation.allFinite() || !std::isfinite(step.reward)) {
-        throw std::runtime_error(
-            "DaggerTrainer::Evaluate: non-finite observation or reward in the evaluation episode with seed " +
-            std::to_string(seed));
-      }
-      episode_return += step.reward;
-      observation_ = step.observation.cast<float>();
-      if (step.terminated || step.truncated) break;
-    }
-    report.returns.push_back(episode_return);
-    report.discounted_returns.push_back(episode_return);
-    report.mean_return += episode_return;
-  }
-  report.mean_return /= static_cast<double>(report.returns.size());
-  report.mean_discounted_return = report.mean_return;
   return report;
 }
 
@@ -256,9 +239,7 @@ void DaggerTrainer::SaveCheckpoint(const std::string& path, const CheckpointMeta
   dataset_.WriteTo(&writer);
   WriteRandomGenerator(mixing_, &writer);
   WriteRandomGenerator(shuffling_, &writer);
-  writer.WriteBool(has_best_);
-  writer.WriteF64(best_evaluation_return_);
-  writer.WriteFloats(best_parameters_.data(), best_parameters_.size());
+  best_.WriteTo(&writer);
   metadata.WriteTo(&writer);
   WriteCheckpointFile(path, CheckpointKind::kImitation, writer.bytes(), "DaggerTrainer::SaveCheckpoint");
 }
@@ -298,10 +279,8 @@ CheckpointMetadata DaggerTrainer::LoadCheckpoint(const std::string& path) {
   RandomGenerator mixing, shuffling;
   ReadRandomGenerator(&reader, "mixing generator", &mixing);
   ReadRandomGenerator(&reader, "shuffle generator", &shuffling);
-  const bool has_best = reader.ReadBool("best student flag");
-  const double best_return = reader.ReadF64("best evaluation return");
-  Eigen::VectorXf best_parameters(student_.num_parameters());
-  reader.ReadFloats("best student parameters", best_parameters.data(), best_parameters.size());
+  BestActor best = best_;
+  best.ReadFrom(&reader);
   CheckpointMetadata metadata = CheckpointMetadata::ReadFrom(&reader);
   reader.ExpectEnd();
   student_ = std::move(student);
@@ -312,9 +291,7 @@ CheckpointMetadata DaggerTrainer::LoadCheckpoint(const std::string& path) {
   rounds_completed_ = static_cast<int>(rounds);
   episodes_completed_ = static_cast<int>(episodes);
   env_steps_ = env_steps;
-  has_best_ = has_best;
-  best_evaluation_return_ = best_return;
-  best_parameters_ = best_parameters;
+  best_ = std::move(best);
   return metadata;
 }
 
@@ -323,9 +300,9 @@ ActorPolicy DaggerTrainer::MakePolicy(const CheckpointMetadata& metadata) const 
 }
 
 ActorPolicy DaggerTrainer::MakeBestPolicy(const CheckpointMetadata& metadata) const {
-  if (!has_best_) return MakePolicy(metadata);
+  if (!best_.has_best()) return MakePolicy(metadata);
   Mlp student = student_;
-  student.mutable_parameters() = best_parameters_;
+  student.mutable_parameters() = best_.parameters();
   return ActorPolicy(std::move(student), bounds_, metadata);
 }
 

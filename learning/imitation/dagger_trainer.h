@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "learning/common/action_bounds.h"
+#include "learning/common/best_actor.h"
 #include "learning/common/checkpoint.h"
 #include "learning/common/random_generator.h"
 #include "learning/common/training_reports.h"
@@ -94,16 +95,14 @@ class DaggerTrainer {
   int rounds_completed() const { return rounds_completed_; }
   int episodes_completed() const { return episodes_completed_; }
   int64_t env_steps() const { return env_steps_; }
-  bool has_best() const { return has_best_; }
-  double best_evaluation_return() const { return best_evaluation_return_; }
+  bool has_best() const { return best_.has_best(); }
+  double best_evaluation_return() const { return best_.best_return(); }
 
  private:
   // Collects one episode with teacher share `share` into the dataset; returns its report.
   EpisodeReport CollectEpisode(double share);
   // One pass over the dataset in shuffled minibatches; returns the mean minibatch loss.
   double TrainEpoch();
-  // The student's actions for the observations in batch_observations_ (into batch_actions_).
-  void CalcStudentActions(const Eigen::Ref<const Eigen::MatrixXf>& observations, Eigen::MatrixXf* actions);
   ConfigFields SettingsFields() const;
 
   ImitationEnvironment* environment_;
@@ -120,9 +119,7 @@ class DaggerTrainer {
   int rounds_completed_ = 0;
   int episodes_completed_ = 0;
   int64_t env_steps_ = 0;
-  bool has_best_ = false;
-  double best_evaluation_return_ = 0.0;
-  Eigen::VectorXf best_parameters_;
+  BestActor best_;
 
   Mlp::Workspace batch_workspace_;
   Mlp::Workspace single_workspace_;
@@ -131,9 +128,13 @@ class DaggerTrainer {
   Eigen::MatrixXf batch_targets_;
   Eigen::MatrixXf batch_actions_;
   Eigen::MatrixXf output_gradient_;
+  // Collection and minibatch buffers, so that neither allocates per step or sample.
+  Eigen::VectorXd state_;
   Eigen::VectorXf observation_;
   Eigen::VectorXf action_;
   Eigen::VectorXd action_double_;
+  Eigen::VectorXf error_;
+  Eigen::VectorXf weighted_error_;
   Eigen::MatrixXd metric_;
 };
 

@@ -11,6 +11,7 @@
 #include "learning/common/binary_writer.h"
 #include "learning/common/random_generator.h"
 #include "learning/config/checkpoint_fields.h"
+#include "learning/environments/policy_evaluation.h"
 
 namespace rcdpr::learning {
 namespace {
@@ -88,7 +89,7 @@ OffPolicyTrainer::OffPolicyTrainer(Environment* environment, OffPolicyAlgorithmF
                      RandomGenerator::DeriveSeed(config.seed, kReplayStream)),
       batch_(environment->observation_size(), environment->action_size(), config.batch_size),
       next_evaluation_step_(config.evaluation_period_steps),
-      best_actor_parameters_(algorithm_->actor().parameters()),
+      best_(algorithm_->actor().parameters()),
       observation_(Eigen::VectorXf::Zero(environment->observation_size())),
       next_observation_(Eigen::VectorXf::Zero(environment->observation_size())),
       action_(Eigen::VectorXf::Zero(environment->action_size())),
@@ -201,48 +202,20 @@ void OffPolicyTrainer::CheckFinite(const Eigen::VectorXd& observation, double re
 
 EvaluationReport OffPolicyTrainer::EvaluateAndKeepBest() {
   EvaluationReport evaluation = Evaluate();
-  if (!has_best_ || evaluation.mean_return > best_evaluation_return_) {
-    has_best_ = true;
-    best_evaluation_return_ = evaluation.mean_return;
-    best_actor_parameters_ = algorithm_->actor().parameters();
-    evaluation.is_best = true;
-  }
+  best_.Offer(&evaluation, algorithm_->actor().parameters());
   return evaluation;
 }
 
 EvaluationReport OffPolicyTrainer::Evaluate() {
-  EvaluationReport report;
+  OffPolicyAlgorithm* algorithm = algorithm_.get();
+  EvaluationReport report = EvaluatePolicy(
+      evaluation_environment_, config_.evaluation_seeds, algorithm->discount(),
+      [algorithm](const Eigen::VectorXf& observation, Eigen::VectorXf* action) {
+        algorithm->CalcAction(observation, *action);
+      },
+      "OffPolicyTrainer::Evaluate", " (after " + std::to_string(env_steps_) + " training steps)");
   report.env_steps = env_steps_;
   report.episodes_completed = episodes_completed_;
-  for (uint64_t seed : config_.evaluation_seeds) {
-    const Eigen::VectorXd& first = evaluation_environment_->Reset(seed);
-    observation_ = first.cast<float>();
-    double episode_return = 0.0, discounted_return = 0.0, weight = 1.0;
-    while (true) {
-      algorithm_->CalcAction(observation_, action_);
-      action_double_ = action_.cast<double>();
-      const StepResult& step = evaluation_environment_->Step(action_double_);
-      if (!step.observation.allFinite() || !std::isfinite(step.reward)) {
-        throw std::runtime_error(
-            "OffPolicyTrainer::Evaluate: non-finite observation or reward in the evaluation episode "
-            "with seed " +
-            std::to_string(seed) + " (after " + std::to_string(env_steps_) + " training steps)");
-      }
-      episode_return += step.reward;
-      discounted_return += weight * step.reward;
-      weight *= algorithm_->discount();
-      observation_ = step.observation.cast<float>();
-      if (step.terminated || step.truncated) break;
-    }
-    report.returns.push_back(episode_return);
-    report.discounted_returns.push_back(discounted_return);
-    report.mean_return += episode_return;
-    report.mean_discounted_return += discounted_return;
-  }
-  if (!report.returns.empty()) {
-    report.mean_return /= static_cast<double>(report.returns.size());
-    report.mean_discounted_return /= static_cast<double>(report.returns.size());
-  }
   return report;
 }
 
@@ -255,9 +228,7 @@ void OffPolicyTrainer::SaveCheckpoint(const std::string& path, const CheckpointM
   writer.WriteI64(env_steps_);
   writer.WriteI64(episodes_completed_);
   writer.WriteI64(next_evaluation_step_);
-  writer.WriteBool(has_best_);
-  writer.WriteF64(best_evaluation_return_);
-  writer.WriteFloats(best_actor_parameters_.data(), best_actor_parameters_.size());
+  best_.WriteTo(&writer);
   metadata.WriteTo(&writer);
   WriteCheckpointFile(path, CheckpointKind::kTraining, writer.bytes(), "OffPolicyTrainer::SaveCheckpoint");
 }
@@ -304,10 +275,8 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
   const int64_t env_steps = reader.ReadI64("environment step count");
   const int64_t episodes_completed = reader.ReadI64("episode count");
   const int64_t next_evaluation_step = reader.ReadI64("next evaluation step");
-  const bool has_best = reader.ReadBool("best actor flag");
-  const double best_evaluation_return = reader.ReadF64("best evaluation return");
-  Eigen::VectorXf best_actor_parameters(own.actor().num_parameters());
-  reader.ReadFloats("best actor parameters", best_actor_parameters.data(), best_actor_parameters.size());
+  BestActor best = best_;
+  best.ReadFrom(&reader);
   CheckpointMetadata metadata = CheckpointMetadata::ReadFrom(&reader);
   reader.ExpectEnd();
   if (env_steps < 0 || episodes_completed < 0 || episodes_completed > INT32_MAX || next_evaluation_step < 0) {
@@ -319,9 +288,7 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
   env_steps_ = env_steps;
   episodes_completed_ = static_cast<int>(episodes_completed);
   next_evaluation_step_ = next_evaluation_step;
-  has_best_ = has_best;
-  best_evaluation_return_ = best_evaluation_return;
-  best_actor_parameters_ = best_actor_parameters;
+  best_ = std::move(best);
   return metadata;
 }
 
@@ -337,9 +304,9 @@ ActorPolicy OffPolicyTrainer::MakePolicy(const CheckpointMetadata& metadata) con
 }
 
 ActorPolicy OffPolicyTrainer::MakeBestPolicy(const CheckpointMetadata& metadata) const {
-  if (!has_best_) return MakePolicy(metadata);
+  if (!best_.has_best()) return MakePolicy(metadata);
   Mlp actor = algorithm_->actor();
-  actor.mutable_parameters() = best_actor_parameters_;
+  actor.mutable_parameters() = best_.parameters();
   return ActorPolicy(std::move(actor), algorithm_->action_bounds(), metadata);
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "learning/common/best_actor.h"
 #include "learning/common/checkpoint.h"
 #include "learning/common/training_reports.h"
 #include "learning/environments/environment.h"
@@ -93,8 +94,8 @@ class OffPolicyTrainer {
   const ReplayBuffer& replay_buffer() const { return replay_buffer_; }
   int64_t env_steps() const { return env_steps_; }
   int episodes_completed() const { return episodes_completed_; }
-  bool has_best() const { return has_best_; }
-  double best_evaluation_return() const { return best_evaluation_return_; }
+  bool has_best() const { return best_.has_best(); }
+  double best_evaluation_return() const { return best_.best_return(); }
 
  private:
   // Runs one training episode; returns its report.
@@ -116,9 +117,7 @@ class OffPolicyTrainer {
   int64_t env_steps_ = 0;
   int episodes_completed_ = 0;
   int64_t next_evaluation_step_ = 0;
-  bool has_best_ = false;
-  double best_evaluation_return_ = 0.0;
-  Eigen::VectorXf best_actor_parameters_;
+  BestActor best_;
 
   Eigen::VectorXf observation_;
   Eigen::VectorXf next_observation_;
