@@ -65,6 +65,7 @@ rcdpr_add_library(experiments
     training/sweep_figure.cc
     training/training_folder.cc
     training/training_record.cc
+    training/training_run.cc
     training/training_setting.cc
   HEADERS
     animation/animation_page.h
@@ -122,6 +123,7 @@ rcdpr_add_library(experiments
     training/sweep_figure.h
     training/training_folder.h
     training/training_record.h
+    training/training_run.h
     training/training_setting.h
   DEPENDS ${experiments_mpi} rcdpr::optim rcdpr::cdpr rcdpr::learning)
 # The MPI job a process was launched in (process_group.h): OpenMPI's, or an error when launched by

@@ -12,28 +12,43 @@ namespace rcdpr::experiments {
 
 namespace {
 
+// The flags every run reads, TD3's and a student's alike, into its spec.
+template <class Spec>
+void ReadRunFlags(const CommandLine& line, const std::vector<std::string>& arguments, Spec* spec) {
+  try {
+    spec->agent = cdpr::ParseAgent(line.Get("agent"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(line.command() + ": --agent: " + e.what());
+  }
+  if (line.Has("slider-policy")) spec->slider_policy = line.Get("slider-policy");
+  if (!spec->slider_policy.empty() && spec->agent != cdpr::Agent::kTension) {
+    throw UsageError(line.command() + ": --slider-policy goes with --agent tension");
+  }
+  spec->seed = line.GetUnsigned("seed");
+  if (line.Has("resume")) spec->resume = line.Get("resume");
+  spec->out_dir = line.Get("out");
+  spec->overwrite = line.GetSwitch("force");
+  spec->config_path = line.Get("config");
+  spec->command = line.command();
+  for (const std::string& argument : arguments) spec->command += " " + argument;
+}
+
+void PrintProgress(const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); }
+
 // The imitation run of `line` (--teacher given).
 int RunImitation(const CommandLine& line, const ControllerRegistry& registry,
                  const std::vector<std::string>& arguments) {
   ImitationTrainingSpec spec;
-  try {
-    spec.agent = cdpr::ParseAgent(line.Get("agent"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(line.command() + ": --agent: " + e.what());
-  }
+  ReadRunFlags(line, arguments, &spec);
   if (spec.agent != cdpr::Agent::kTau && spec.agent != cdpr::Agent::kTension) {
     throw UsageError(line.command() + ": --teacher goes with --agent tau or tension (a student learns tensions)");
   }
   if (line.Given("episodes")) throw UsageError(line.command() + ": --episodes is TD3's; a student trains --rounds");
-  if (line.Has("slider-policy")) spec.slider_policy = line.Get("slider-policy");
-  if (!spec.slider_policy.empty() && spec.agent != cdpr::Agent::kTension) {
-    throw UsageError(line.command() + ": --slider-policy goes with --agent tension");
-  }
   spec.teacher = line.Get("teacher");
-  if (!registry.Has(spec.teacher)) {
-    std::string names;
-    for (const std::string& name : registry.Names()) names += (names.empty() ? "" : ", ") + name;
-    throw UsageError(line.command() + ": --teacher: no controller '" + spec.teacher + "' (registered: " + names + ")");
+  try {
+    registry.Get(spec.teacher);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(line.command() + ": --teacher: " + e.what());
   }
   spec.teacher_policies = line.Get("teacher-policies");
   spec.loss = line.Get("loss");
@@ -45,18 +60,8 @@ int RunImitation(const CommandLine& line, const ControllerRegistry& registry,
   } catch (const std::invalid_argument& e) {
     throw UsageError(line.command() + ": --observation: " + e.what());
   }
-  spec.seed = line.GetUnsigned("seed");
   if (line.Has("rounds")) spec.rounds = static_cast<int>(line.GetInt("rounds", 1, 10000));
-  if (line.Has("resume")) spec.resume = line.Get("resume");
-  spec.out_dir = line.Get("out");
-  spec.overwrite = line.GetSwitch("force");
-  spec.config_path = line.Get("config");
-  spec.command = line.command();
-  for (const std::string& argument : arguments) spec.command += " " + argument;
-  const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
-  const std::string summary = TrainImitation(
-      config, registry, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
-  std::cout << summary;
+  std::cout << TrainImitation(LoadExperimentConfig(spec.config_path), registry, spec, PrintProgress);
   return 0;
 }
 
@@ -107,27 +112,9 @@ int RunTrainCommand(const std::string& program, const ControllerRegistry& regist
     if (line.Given(flag)) throw UsageError(line.command() + ": --" + std::string(flag) + " goes with --teacher");
   }
   AgentTrainingSpec spec;
-  try {
-    spec.agent = cdpr::ParseAgent(line.Get("agent"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(line.command() + ": --agent: " + e.what());
-  }
-  if (line.Has("slider-policy")) spec.slider_policy = line.Get("slider-policy");
-  if (!spec.slider_policy.empty() && spec.agent != cdpr::Agent::kTension) {
-    throw UsageError(line.command() + ": --slider-policy goes with --agent tension");
-  }
-  spec.seed = line.GetUnsigned("seed");
+  ReadRunFlags(line, arguments, &spec);
   if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 1000000));
-  if (line.Has("resume")) spec.resume = line.Get("resume");
-  spec.out_dir = line.Get("out");
-  spec.overwrite = line.GetSwitch("force");
-  spec.config_path = line.Get("config");
-  spec.command = line.command();
-  for (const std::string& argument : arguments) spec.command += " " + argument;
-  const ExperimentConfig config = LoadExperimentConfig(spec.config_path);
-  const std::string summary =
-      TrainAgent(config, spec, [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); });
-  std::cout << summary;
+  std::cout << TrainAgent(LoadExperimentConfig(spec.config_path), spec, PrintProgress);
   return 0;
 }
 

@@ -8,16 +8,14 @@
 #include "cdpr/learning/wrench_space_loss.h"
 #include "experiments/controllers/controller_resources.h"
 #include "experiments/controllers/trained_actors.h"
-#include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/text_format.h"
 #include "experiments/training/agent_environment.h"
-#include "experiments/training/agent_training.h"
 #include "experiments/training/evaluation_tracking.h"
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
+#include "experiments/training/training_run.h"
 #include "experiments/training/training_setting.h"
 #include "learning/imitation/dagger_trainer.h"
-#include "systems/io/atomic_file.h"
 
 namespace rcdpr::experiments {
 namespace {
@@ -113,12 +111,7 @@ class ImitationRun {
     fields.emplace_back("observation", cdpr::ObservationVariantName(spec_.observation));
     fields.emplace_back("learning.imitation.null_weight_m_per_n",
                         systems::FormatShortest(config_.learning.imitation.null_weight_m_per_n));
-    fields.emplace_back("controller.position_gain_per_s2", FormatVector(config_.cdpr.controller.position_gain_per_s2));
     return fields;
-  }
-  static std::string FormatVector(const Eigen::Vector3d& values) {
-    return systems::FormatShortest(values[0]) + " " + systems::FormatShortest(values[1]) + " " +
-           systems::FormatShortest(values[2]);
   }
   void Resume();
   std::string Path(const char* name) const { return (std::filesystem::path(spec_.out_dir) / name).string(); }
@@ -139,35 +132,16 @@ class ImitationRun {
 };
 
 void ImitationRun::Resume() {
-  const learning::CheckpointMetadata stored = trainer_.LoadCheckpoint(spec_.resume);
-  const auto recorded = stored.strings.find(kTrainingSettingKey);
-  if (recorded == stored.strings.end()) {
-    throw std::runtime_error(spec_.resume + ": records no training setting, so it cannot be checked against this run");
-  }
-  const std::string differences =
-      DescribeSettingDifferences(ParseSettingFields(recorded->second), ParseSettingFields(setting_));
-  if (!differences.empty()) {
-    throw std::runtime_error(spec_.resume + ": trained with another configuration (" + differences + ")");
-  }
+  ContinueTrainingRecord(spec_.resume, trainer_.LoadCheckpoint(spec_.resume), setting_, &record_);
   if (trainer_.rounds_completed() >= dagger_.rounds) {
     throw std::runtime_error(spec_.resume + ": has completed " + std::to_string(trainer_.rounds_completed()) +
                              " rounds, so a run of " + std::to_string(dagger_.rounds) +
                              " would train nothing (ask for more with --rounds)");
   }
-  try {
-    record_.RestoreFrom(stored);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(spec_.resume + ": " + e.what());
-  }
 }
 
 void ImitationRun::Save(double elapsed_s) const {
-  learning::CheckpointMetadata checkpoint_metadata = metadata_;
-  checkpoint_metadata.strings[kTrainingSettingKey] = setting_;
-  record_.StoreIn(elapsed_s, &checkpoint_metadata);
-  trainer_.SaveCheckpoint(Path("checkpoint.ckpt"), checkpoint_metadata);
-  trainer_.MakePolicy(metadata_).Save(Path("policy.policy"));
-  record_.Write(spec_.out_dir);
+  SaveTrainingRun(trainer_, spec_.out_dir, metadata_, setting_, record_, elapsed_s);
 }
 
 std::string ImitationRun::Summary(const learning::DaggerSummary& summary) const {
@@ -176,14 +150,8 @@ std::string ImitationRun::Summary(const learning::DaggerSummary& summary) const 
        << "\nteacher: " << spec_.teacher << "\nloss: " << spec_.loss
        << "\nobservation: " << cdpr::ObservationVariantName(spec_.observation) << "\nseed: " << spec_.seed
        << "\nrounds: " << summary.rounds_completed << "\nepisodes: " << summary.episodes_completed
-       << "\nenv_steps: " << summary.env_steps << "\nsamples: " << trainer_.dataset().size()
-       << "\nwall_time_s: " << record_.total_wall_time_s(summary.wall_time_s)
-       << "\nbest_evaluation_return: " << record_.best_return()
-       << "\nbest_evaluation_rmse_mm: " << record_.best_rmse_mm()
-       << "\nfinal_evaluation_return: " << record_.last_evaluation_return()
-       << "\nfinal_evaluation_rmse_mm: " << record_.last_evaluation_rmse_mm()
-       << "\nbest_evaluation_phi_rms_deg: " << record_.best_phi_rms_deg()
-       << "\nfinal_evaluation_phi_rms_deg: " << record_.last_evaluation_phi_rms_deg() << "\n";
+       << "\nenv_steps: " << summary.env_steps << "\nsamples: " << trainer_.dataset().size() << "\n"
+       << EvaluationSummaryLines(record_, summary.wall_time_s);
   return text.str();
 }
 
@@ -221,12 +189,7 @@ std::string ImitationRun::Run(const std::function<void(const std::string& line)>
   Save(elapsed_s());
   if (!std::filesystem::exists(Path("best.policy"))) trainer_.MakeBestPolicy(metadata_).Save(Path("best.policy"));
   std::string text = Summary(summary);
-  systems::WriteFileAtomically(Path("training.txt"), text, "TrainImitation");
-  if (GnuplotAvailable()) {
-    PlotLearningCurve(spec_.out_dir, "rcdpr train: " + name_);
-  } else {
-    report("gnuplot not found: no learning_curve.png (install gnuplot-nox); the CSV files are complete");
-  }
+  FinishTrainingFolder(spec_.out_dir, text, "rcdpr train: " + name_, report);
   return text;
 }
 

@@ -13,10 +13,10 @@
 #include "experiments/training/randomized_environment.h"
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
+#include "experiments/training/training_run.h"
 #include "experiments/training/training_setting.h"
 #include "learning/off_policy/off_policy_trainer.h"
 #include "learning/td3/td3_agent.h"
-#include "systems/io/atomic_file.h"
 #include "systems/math/constants.h"
 
 namespace rcdpr::experiments {
@@ -120,27 +120,11 @@ class AgentTrainingRun {
 };
 
 void AgentTrainingRun::Resume() {
-  const learning::CheckpointMetadata stored = trainer_.LoadCheckpoint(spec_.resume);
-  const auto recorded = stored.strings.find(kTrainingSettingKey);
-  if (recorded == stored.strings.end()) {
-    throw std::runtime_error(spec_.resume +
-                             ": records no training setting (written before checkpoints did), so it "
-                             "cannot be checked against this configuration; start a new run");
-  }
-  const std::string differences =
-      DescribeSettingDifferences(ParseSettingFields(recorded->second), ParseSettingFields(setting_));
-  if (!differences.empty()) {
-    throw std::runtime_error(spec_.resume + ": trained with another configuration (" + differences + ")");
-  }
+  ContinueTrainingRecord(spec_.resume, trainer_.LoadCheckpoint(spec_.resume), setting_, &record_);
   if (trainer_.episodes_completed() >= loop_.episodes) {
     throw std::runtime_error(spec_.resume + ": has completed " + std::to_string(trainer_.episodes_completed()) +
                              " episodes, so a run of " + std::to_string(loop_.episodes) +
                              " would train nothing (ask for more with --episodes)");
-  }
-  try {
-    record_.RestoreFrom(stored);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(spec_.resume + ": " + e.what());
   }
 }
 
@@ -150,25 +134,14 @@ learning::CheckpointMetadata AgentTrainingRun::PolicyMetadata() const {
 }
 
 void AgentTrainingRun::Save(double elapsed_s) const {
-  learning::CheckpointMetadata checkpoint_metadata = metadata_;
-  checkpoint_metadata.strings[kTrainingSettingKey] = setting_;
-  record_.StoreIn(elapsed_s, &checkpoint_metadata);
-  trainer_.SaveCheckpoint(Path("checkpoint.ckpt"), checkpoint_metadata);
-  trainer_.MakePolicy(metadata_).Save(Path("policy.policy"));
-  record_.Write(spec_.out_dir);
+  SaveTrainingRun(trainer_, spec_.out_dir, metadata_, setting_, record_, elapsed_s);
 }
 
 std::string AgentTrainingRun::Summary(const learning::TrainingSummary& summary) const {
   std::ostringstream text;
   text << "command: " << spec_.command << "\nagent: " << agent_name_ << "\nseed: " << loop_.seed
-       << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps
-       << "\nwall_time_s: " << record_.total_wall_time_s(summary.wall_time_s)
-       << "\nbest_evaluation_return: " << record_.best_return()
-       << "\nbest_evaluation_rmse_mm: " << record_.best_rmse_mm()
-       << "\nfinal_evaluation_return: " << record_.last_evaluation_return()
-       << "\nfinal_evaluation_rmse_mm: " << record_.last_evaluation_rmse_mm()
-       << "\nbest_evaluation_phi_rms_deg: " << record_.best_phi_rms_deg()
-       << "\nfinal_evaluation_phi_rms_deg: " << record_.last_evaluation_phi_rms_deg() << "\n";
+       << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps << "\n"
+       << EvaluationSummaryLines(record_, summary.wall_time_s);
   return text.str();
 }
 
@@ -206,12 +179,7 @@ std::string AgentTrainingRun::Run(const std::function<void(const std::string& li
   Save(elapsed_s());
   if (!std::filesystem::exists(Path("best.policy"))) trainer_.MakeBestPolicy(metadata_).Save(Path("best.policy"));
   std::string text = Summary(summary);
-  systems::WriteFileAtomically(Path("training.txt"), text, "TrainAgent");
-  if (GnuplotAvailable()) {
-    PlotLearningCurve(spec_.out_dir, "rcdpr train: " + agent_name_);
-  } else {
-    report("gnuplot not found: no learning_curve.png (install gnuplot-nox); the CSV files are complete");
-  }
+  FinishTrainingFolder(spec_.out_dir, text, "rcdpr train: " + agent_name_, report);
   return text;
 }
 
