@@ -235,6 +235,7 @@ CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpe
   }
   Eigen::VectorXd low, high;
   CalcActionBounds(spec.agent, robot, &low, &high);
+  const bool has_teacher = spec.teacher_block != nullptr;
   AddActionInput(spec.agent, config.simulation.control_period_s, 0.5 * (low + high), *closed_loop,
                  std::move(spec.teacher_block), &builder);
   builder.ExportOutput(observation->get_output_port(0), "observation");
@@ -245,7 +246,7 @@ CdprEnvironment MakeCdprEnvironment(const CdprConfig& config, CdprEnvironmentSpe
   learning::DiagramEnv::Hooks hooks = MakeEpisodeHooks(config, spec, loop, closed_loop, tracking);
   auto env = std::make_unique<learning::DiagramEnv>(std::move(environment), config.simulation.control_period_s,
                                                     config.simulation.integrator, low, high, std::move(hooks));
-  if (env->diagram().num_input_ports() > 1) env->FixInput("use_teacher", Eigen::VectorXd::Zero(1));
+  if (has_teacher) env->FixInput("use_teacher", Eigen::VectorXd::Zero(1));
   return {std::move(env), tracking};
 }
 

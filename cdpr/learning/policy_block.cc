@@ -53,7 +53,11 @@ learning::ActorPolicy PolicyBlock::LoadPolicy(const std::string& path, int actio
 
 PolicyBlock::PolicyBlock(const learning::ActorPolicy& policy, const CdprModel& model,
                          const std::vector<ActionOutput>& outputs, double control_period_s, std::string name)
-    : ObservationInputBlock(std::move(name), ScalingOf(policy).variant), model_(model), scaling_(ScalingOf(policy)) {
+    : PolicyBlock(policy, ScalingOf(policy), model, outputs, control_period_s, std::move(name)) {}
+
+PolicyBlock::PolicyBlock(const learning::ActorPolicy& policy, ObservationScaling scaling, const CdprModel& model,
+                         const std::vector<ActionOutput>& outputs, double control_period_s, std::string name)
+    : ObservationInputBlock(std::move(name), scaling.variant), model_(model), scaling_(std::move(scaling)) {
   const int size = ObservationSizeOf(scaling_.variant);
   if (policy.observation_size() != size) {
     throw std::invalid_argument("PolicyBlock: the policy expects " + std::to_string(policy.observation_size()) +

@@ -50,6 +50,8 @@ class PolicyBlock final : public ObservationInputBlock {
     Eigen::VectorXd action;
   };
 
+  PolicyBlock(const learning::ActorPolicy& policy, ObservationScaling scaling, const CdprModel& model,
+              const std::vector<ActionOutput>& outputs, double control_period_s, std::string name);
   void Act(const systems::Context& context, Eigen::Ref<Eigen::VectorXd> held_action) const;
 
   CdprModel model_;
