@@ -114,7 +114,9 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
   # Students of a controller's tension block (rcdpr train --teacher NAME, docs/imitation.md): DAgger
   # rounds of 200 episodes, the teacher acting on a share of the steps that halves every round from
   # 1 (cloning), each round fitting the aggregated dataset for 200 epochs. On the held-out references
-  # (pi1's slot, teacher computed-torque, wrench loss, seed 0, round 10): 64-64 with the eq. (7)
+  # (`rcdpr train --agent tau --teacher computed-torque --seed 0 [--observation feedforward]` with
+  # these settings changed one at a time; training.txt's best_evaluation_*, and evaluations.csv
+  # per round; pi1's slot, wrench loss, round 10): 64-64 with the eq. (7)
   # observation 1.26 mm at 0.30 deg; with the feed-forward 1.10 mm at 0.29 deg; 128-128 with it
   # 1.05 mm at 0.28 deg (best round 1.01 mm), and with the learning rate decaying by 0.7 per round
   # 0.86 mm at 0.27 deg (best round by return 0.89 mm at 0.25 deg): Adam's noise at a constant rate
