@@ -51,6 +51,9 @@ class OffPolicyAlgorithm {
 
   // One training step on a minibatch of the loop's batch size.
   virtual OffPolicyUpdateResult Update(const ReplayBatch& batch) = 0;
+  // The same step for the critics alone: the actor (and its target) stay as they are, so the
+  // critics learn that actor's values (actor_updated is false).
+  virtual OffPolicyUpdateResult UpdateCritics(const ReplayBatch& batch) = 0;
   // Update calls so far (restored from checkpoints).
   virtual int64_t num_updates() const = 0;
 
@@ -58,6 +61,10 @@ class OffPolicyAlgorithm {
   // checkpoint's shape check.
   virtual const Mlp& actor() const = 0;
   virtual std::string DescribeCriticShape() const = 0;
+  // Makes `actor` (of the actor's shape, else std::invalid_argument naming both) the actor and
+  // its target, e.g. an actor trained elsewhere to start from; the critics, the optimisers' state and
+  // the counters stay.
+  virtual void SetActor(const Mlp& actor) = 0;
 
   virtual void WriteTo(BinaryWriter* writer) const = 0;
   // Restores a state written by WriteTo; fails with "wrong shape" unless sizes, bounds and

@@ -1,5 +1,6 @@
 #include "learning/off_policy/off_policy_config.h"
 
+#include <algorithm>
 #include <string>
 
 namespace rcdpr::learning {
@@ -14,6 +15,7 @@ const FieldTable<OffPolicyConfig>& OffPolicyTable() {
           .Add("episodes", &OffPolicyConfig::episodes)
           .Add("max_env_steps", &OffPolicyConfig::max_env_steps)
           .Add("updates_per_step", &OffPolicyConfig::updates_per_step)
+          .Add("actor_start_steps", &OffPolicyConfig::actor_start_steps)
           .Add("evaluation_period_steps", &OffPolicyConfig::evaluation_period_steps)
           .Add("evaluation_seeds", &OffPolicyConfig::evaluation_seeds)
           .Add("seed", &OffPolicyConfig::seed);
@@ -50,6 +52,8 @@ void OffPolicyConfig::Validate() const {
                Range(0, kMaxSteps) + " (0: no limit)", FormatField(max_env_steps));
   RequireField(updates_per_step >= 0 && updates_per_step <= kMaxUpdatesPerStep, caller, "updates_per_step",
                Range(0, kMaxUpdatesPerStep), FormatField(updates_per_step));
+  RequireField(actor_start_steps >= 0 && actor_start_steps <= kMaxSteps, caller, "actor_start_steps",
+               Range(0, kMaxSteps) + " (0: the actor trains from the first update)", FormatField(actor_start_steps));
   RequireField(evaluation_period_steps >= 0 && evaluation_period_steps <= kMaxSteps, caller, "evaluation_period_steps",
                Range(0, kMaxSteps) + " (0: never)", FormatField(evaluation_period_steps));
   RequireField(evaluation_seeds.size() <= kMaxEvaluationSeeds, caller, "evaluation_seeds",
@@ -64,5 +68,14 @@ ConfigFields OffPolicyConfig::ToFields() const { return OffPolicyTable().ToField
 OffPolicyConfig OffPolicyConfig::FromFields(const ConfigFields& fields) { return OffPolicyTable().FromFields(fields); }
 
 bool OffPolicyConfig::HasField(const std::string& name) { return OffPolicyTable().Has(name); }
+
+void OffPolicyConfig::AddFieldsAddedLater(ConfigFields* stored) {
+  const ConfigFields defaults = OffPolicyConfig{}.ToFields();
+  for (const char* added : {"actor_start_steps"}) {
+    const auto named = [added](const auto& field) { return field.first == added; };
+    if (std::any_of(stored->begin(), stored->end(), named)) continue;
+    stored->push_back(*std::find_if(defaults.begin(), defaults.end(), named));
+  }
+}
 
 }  // namespace rcdpr::learning

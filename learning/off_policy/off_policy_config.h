@@ -19,6 +19,9 @@ struct OffPolicyConfig {
   static OffPolicyConfig FromFields(const ConfigFields& fields);
   // Whether `name` is one of this struct's fields.
   static bool HasField(const std::string& name);
+  // Adds to the settings `stored` (a checkpoint's) each field it lacks that was added after the
+  // first checkpoints were written (actor_start_steps), at its default: the value those runs had.
+  static void AddFieldsAddedLater(ConfigFields* stored);
 
   int batch_size = 256;
   int buffer_capacity = 1000000;
@@ -30,6 +33,11 @@ struct OffPolicyConfig {
   int64_t max_env_steps = 0;
   // Gradient updates per environment step after the warm-up.
   int updates_per_step = 1;
+  // The updates after environment steps 1..actor_start_steps train the critics only, leaving the
+  // actor as it is (OffPolicyAlgorithm::UpdateCritics): a run that starts from a given actor
+  // (OffPolicyTrainer::StartFrom) lets its critics learn that actor's values before the actor
+  // follows them. 0: every update trains the actor too (TD3 as published).
+  int64_t actor_start_steps = 0;
   // Evaluate the noise-free actor at the first episode end at or after every multiple of this many
   // environment steps (0: never), one episode per evaluation seed.
   int64_t evaluation_period_steps = 5000;

@@ -107,6 +107,19 @@ uint64_t OffPolicyTrainer::EpisodeSeed(uint64_t seed, int episode) {
   return RandomGenerator::DeriveSeed(RandomGenerator::DeriveSeed(seed, kEpisodeStream), static_cast<uint64_t>(episode));
 }
 
+void OffPolicyTrainer::StartFrom(const Mlp& actor) {
+  if (env_steps_ != 0 || episodes_completed_ != 0 || algorithm_->num_updates() != 0) {
+    throw std::logic_error("OffPolicyTrainer::StartFrom: training has begun (" + std::to_string(env_steps_) +
+                           " environment steps); an actor to start from is given before the first episode");
+  }
+  if (actor.DescribeShape() != algorithm_->actor().DescribeShape()) {
+    throw std::invalid_argument("OffPolicyTrainer::StartFrom: the actor is " + actor.DescribeShape() + " (expected " +
+                                algorithm_->actor().DescribeShape() + ")");
+  }
+  algorithm_->SetActor(actor);
+  best_ = BestActor(algorithm_->actor().parameters());
+}
+
 bool OffPolicyTrainer::Finished() const {
   return episodes_completed_ >= config_.episodes || (config_.max_env_steps > 0 && env_steps_ >= config_.max_env_steps);
 }
@@ -159,9 +172,11 @@ EpisodeReport OffPolicyTrainer::RunEpisode() {
     replay_buffer_.Add(observation_, action_, static_cast<float>(step.reward), next_observation_, step.terminated);
     report.episode_return += step.reward;
     if (!warmup) {
+      const bool train_actor = env_steps_ > config_.actor_start_steps;
       for (int u = 0; u < config_.updates_per_step; ++u) {
         replay_buffer_.Sample(&batch_);
-        const OffPolicyUpdateResult result = algorithm_->Update(batch_);
+        const OffPolicyUpdateResult result =
+            train_actor ? algorithm_->Update(batch_) : algorithm_->UpdateCritics(batch_);
         const bool finite =
             std::isfinite(result.critic_loss) && (!result.actor_updated || std::isfinite(result.actor_loss));
         if (!finite) {
@@ -263,7 +278,8 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
     reader.Fail("the checkpoint's action bounds differ from the environment's");
   }
 
-  const ConfigFields stored_fields = ReadConfigFields(&reader);
+  ConfigFields stored_fields = ReadConfigFields(&reader);
+  OffPolicyConfig::AddFieldsAddedLater(&stored_fields);
   const std::string differences = DescribeFieldDifferences(stored_fields, SettingsFields(), IsRunLengthField);
   if (!differences.empty()) reader.Fail("configuration differs from the trainer's: " + differences);
 
@@ -296,7 +312,9 @@ ConfigFields OffPolicyTrainer::ReadCheckpointFields(const std::string& path) {
   const std::string caller = "OffPolicyTrainer::ReadCheckpointFields";
   BinaryReader reader(ReadCheckpointFile(path, CheckpointKind::kTraining, caller), caller + ": file '" + path + "'");
   SkipShapes(&reader);
-  return ReadConfigFields(&reader);
+  ConfigFields fields = ReadConfigFields(&reader);
+  OffPolicyConfig::AddFieldsAddedLater(&fields);
+  return fields;
 }
 
 ActorPolicy OffPolicyTrainer::MakePolicy(const CheckpointMetadata& metadata) const {

@@ -37,7 +37,8 @@ struct TrainingSummary {
 //   - episode k is reset with seed EpisodeSeed(config.seed, k);
 //   - the first config.warmup_steps environment steps take uniformly random actions and do no
 //     updates; afterwards actions are the algorithm's exploration and each step is followed by
-//     config.updates_per_step Update calls on minibatches from the replay buffer;
+//     config.updates_per_step Update calls on minibatches from the replay buffer (UpdateCritics
+//     calls up to environment step config.actor_start_steps);
 //   - transitions store not_done = 0 only for a true termination (a truncation bootstraps);
 //   - after the episode that reaches each multiple of config.evaluation_period_steps, the noise-free
 //     actor is evaluated on config.evaluation_seeds; the best actor so far is kept;
@@ -64,6 +65,13 @@ class OffPolicyTrainer {
   static uint64_t EpisodeSeed(uint64_t seed, int episode);
 
   TrainingSummary Train(const OffPolicyCallbacks& callbacks = {});
+
+  // Fine-tuning: before the first episode (else std::logic_error), makes `actor` (of the
+  // algorithm's actor shape, else std::invalid_argument) the algorithm's actor and the best actor
+  // so far, not yet evaluated: the first EvaluateAndKeepBest then makes it the actor to beat, so
+  // that the best actor's held-out return is never below the start's. Checkpoints hold the result
+  // like any other state.
+  void StartFrom(const Mlp& actor);
 
   // Evaluates the current noise-free actor on config.evaluation_seeds (is_best is left false). Does
   // not change the training state.

@@ -166,7 +166,11 @@ void Td3Agent::CalcCriticTarget(const ReplayBatch& batch, const Eigen::Ref<const
   target.array() = batch.reward.array() + discount * batch.not_done.array() * q1.array().min(q2.array());
 }
 
-OffPolicyUpdateResult Td3Agent::Update(const ReplayBatch& batch) {
+OffPolicyUpdateResult Td3Agent::Update(const ReplayBatch& batch) { return Step(batch, true); }
+
+OffPolicyUpdateResult Td3Agent::UpdateCritics(const ReplayBatch& batch) { return Step(batch, false); }
+
+OffPolicyUpdateResult Td3Agent::Step(const ReplayBatch& batch, bool train_actor) {
   const internal::ScopedFlushDenormals flush_denormals;
   const int b = batch_size_;
   generator_.FillNormal(noise_.data(), b * action_size());
@@ -191,7 +195,8 @@ OffPolicyUpdateResult Td3Agent::Update(const ReplayBatch& batch) {
   result.critic_loss = update_critic(&critic1_, &critic1_workspace_, &critic1_optimizer_) +
                        update_critic(&critic2_, &critic2_workspace_, &critic2_optimizer_);
 
-  if (num_critic_updates_ % config_.policy_delay == 0) {
+  if (num_critic_updates_ % config_.policy_delay != 0) return result;
+  if (train_actor) {
     // critic_input_ still holds s on top; replace a by pi(s).
     auto policy_action = critic_input_.bottomRows(m);
     action_bounds_.ScaleFromUnit(actor_.Forward(batch.observation, &actor_workspace_), policy_action);
@@ -204,12 +209,21 @@ OffPolicyUpdateResult Td3Agent::Update(const ReplayBatch& batch) {
         critic1_workspace_.input_gradient().bottomRows(m).array().colwise() * action_bounds_.half_range().array();
     actor_.Backward(actor_output_gradient_, &actor_workspace_, Mlp::Gradients::kParameters);
     actor_optimizer_.Step(actor_.mutable_parameters(), actor_.gradient());
-    SoftUpdate(critic1_, &target_critic1_);
-    SoftUpdate(critic2_, &target_critic2_);
     SoftUpdate(actor_, &target_actor_);
     ++num_actor_updates_;
   }
+  SoftUpdate(critic1_, &target_critic1_);
+  SoftUpdate(critic2_, &target_critic2_);
   return result;
+}
+
+void Td3Agent::SetActor(const Mlp& actor) {
+  if (actor.DescribeShape() != actor_.DescribeShape()) {
+    throw std::invalid_argument("Td3Agent::SetActor: the actor is " + actor.DescribeShape() + " (expected " +
+                                actor_.DescribeShape() + ")");
+  }
+  actor_.mutable_parameters() = actor.parameters();
+  target_actor_.mutable_parameters() = actor.parameters();
 }
 
 void Td3Agent::SoftUpdate(const Mlp& online, Mlp* target) const {

@@ -67,6 +67,9 @@ class Td3Agent final : public OffPolicyAlgorithm {
   // One TD3 training step on `batch` (batch_size transitions), drawing the target smoothing noise
   // from the agent's generator.
   OffPolicyUpdateResult Update(const ReplayBatch& batch) override;
+  // Update without the actor's step: the critics' step and, every policy_delay-th call, the Polyak
+  // update of the critics' targets (the actor's target stays with the actor).
+  OffPolicyUpdateResult UpdateCritics(const ReplayBatch& batch) override;
   int64_t num_updates() const override { return num_critic_updates_; }
 
   // The clipped double-Q target y (1 x B) for `batch`, with the target smoothing noise given as
@@ -76,6 +79,7 @@ class Td3Agent final : public OffPolicyAlgorithm {
 
   const Mlp& actor() const override { return actor_; }
   std::string DescribeCriticShape() const override { return critic1_.DescribeShape(); }
+  void SetActor(const Mlp& actor) override;
   const Mlp& critic1() const { return critic1_; }
   const Mlp& critic2() const { return critic2_; }
   const Mlp& target_actor() const { return target_actor_; }
@@ -102,6 +106,8 @@ class Td3Agent final : public OffPolicyAlgorithm {
   void ReadFrom(BinaryReader* reader) override;
 
  private:
+  // Update (train_actor) or UpdateCritics.
+  OffPolicyUpdateResult Step(const ReplayBatch& batch, bool train_actor);
   void SoftUpdate(const Mlp& online, Mlp* target) const;
 
   Td3Config config_;

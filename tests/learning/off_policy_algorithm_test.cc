@@ -1,21 +1,26 @@
 // The training loop drives any OffPolicyAlgorithm, not only TD3: a second algorithm is one class
 // and its factory. The one here is deliberately simple and fully predictable, so that each duty of
 // the loop can be checked against a count or a closed form: the warm-up's random actions, the
-// updates per step, the evaluations and the best actor, checkpoints of the algorithm's own state,
-// and the refusal of another algorithm's checkpoint.
+// updates per step, the critics-first start, an actor given to start from, the evaluations and the
+// best actor, checkpoints of the algorithm's own state (and of the settings before a field was
+// added), and the refusal of another algorithm's checkpoint.
 #include "learning/off_policy/off_policy_algorithm.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "learning/common/binary_writer.h"
+#include "learning/common/checkpoint.h"
 #include "learning/common/random_generator.h"
+#include "learning/config/checkpoint_fields.h"
 #include "learning/off_policy/off_policy_trainer.h"
 #include "tests/test_utilities/line_environment.h"
 #include "tests/test_utilities/td3_training.h"
@@ -76,10 +81,18 @@ class RewardDriftAlgorithm final : public OffPolicyAlgorithm {
     result.critic_loss = poison_loss_at_update == updates_ ? std::nanf("") : -mean_reward;
     return result;
   }
+  OffPolicyUpdateResult UpdateCritics(const ReplayBatch& batch) override {
+    ++updates_;
+    ++critic_only_updates;
+    OffPolicyUpdateResult result;
+    result.critic_loss = -batch.reward.mean();
+    return result;
+  }
   int64_t num_updates() const override { return updates_; }
 
   const Mlp& actor() const override { return actor_; }
   std::string DescribeCriticShape() const override { return "no critic"; }
+  void SetActor(const Mlp& actor) override { actor_.mutable_parameters() = actor.parameters(); }
 
   void WriteTo(BinaryWriter* writer) const override {
     actor_.WriteTo(writer);
@@ -95,6 +108,7 @@ class RewardDriftAlgorithm final : public OffPolicyAlgorithm {
   // Not state (not checkpointed): what this instance was asked to do.
   int random_actions = 0;
   int exploration_actions = 0;
+  int critic_only_updates = 0;
   int64_t poison_loss_at_update = -1;
 
  private:
@@ -185,6 +199,94 @@ TEST(OffPolicyAlgorithm, ACheckpointResumesTheAlgorithmsOwnStateExactly) {
   EXPECT_THAT([&] { other.LoadCheckpoint(path); },
               ThrowsMessage<std::runtime_error>(
                   HasSubstr("configuration differs from the trainer's: step_size (expected 0.02, got 0.01)")));
+  fs::remove_all(directory);
+}
+
+TEST(OffPolicyAlgorithm, UpdatesUpToActorStartStepsLeaveTheActorToTheCritics) {
+  LineEnv env(4);
+  OffPolicyConfig loop = Loop();
+  loop.warmup_steps = 0;  // the actor acts (with exploration) from the first step
+  loop.actor_start_steps = 9;
+  OffPolicyTrainer trainer(&env, RewardDriftAlgorithm::Factory(0.01), loop);
+  const Eigen::VectorXf initial = trainer.algorithm().actor().parameters();
+  OffPolicyCallbacks callbacks;
+  callbacks.on_episode = [&](const EpisodeReport& episode) {
+    // After 8 steps (2 episodes of 4) only the critics have learned; after 12 the actor has too.
+    if (episode.episode == 1) {
+      EXPECT_EQ(trainer.algorithm().actor().parameters(), initial);
+    } else if (episode.episode == 2) {
+      EXPECT_NE(trainer.algorithm().actor().parameters(), initial);
+    }
+    return true;
+  };
+  trainer.Train(callbacks);
+  EXPECT_EQ(Drift(trainer).random_actions, 0);
+  EXPECT_EQ(Drift(trainer).exploration_actions, 24);
+  EXPECT_EQ(Drift(trainer).critic_only_updates, 3 * 9);
+  EXPECT_EQ(trainer.algorithm().num_updates(), 3 * 24);
+}
+
+TEST(OffPolicyAlgorithm, StartFromMakesTheGivenActorTheOneToBeat) {
+  LineEnv env(4);
+  OffPolicyTrainer trainer(&env, RewardDriftAlgorithm::Factory(0.01), Loop());
+  Mlp given = trainer.algorithm().actor();
+  given.Initialize(5);
+  trainer.StartFrom(given);
+  EXPECT_EQ(trainer.algorithm().actor().parameters(), given.parameters());
+  EXPECT_EQ(trainer.MakeBestPolicy().actor().parameters(), given.parameters());
+  const EvaluationReport start = trainer.EvaluateAndKeepBest();
+  EXPECT_TRUE(start.is_best);
+  trainer.Train();
+  EXPECT_GE(trainer.best_evaluation_return(), start.mean_return);
+  EXPECT_THAT([&] { trainer.StartFrom(given); },
+              ThrowsMessage<std::logic_error>(HasSubstr("OffPolicyTrainer::StartFrom: training has begun")));
+
+  LineEnv other_env(4);
+  OffPolicyTrainer fresh(&other_env, RewardDriftAlgorithm::Factory(0.01), Loop());
+  const Mlp wider({2, 3, 1}, {Activation::kRelu, Activation::kTanh}, 1);
+  EXPECT_THAT([&] { fresh.StartFrom(wider); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("the actor is " + wider.DescribeShape())));
+}
+
+TEST(OffPolicyAlgorithm, ACheckpointWrittenBeforeActorStartStepsResumesWithItsDefault) {
+  const fs::path directory = fs::temp_directory_path() / ("rcdpr_off_policy_legacy_" + std::to_string(::getpid()));
+  fs::create_directories(directory);
+  const std::string path = (directory / "run.ckpt").string();
+  LineEnv env(4);
+  OffPolicyConfig half = Loop();
+  half.episodes = 3;
+  OffPolicyTrainer first(&env, RewardDriftAlgorithm::Factory(0.01), half);
+  first.Train();
+  first.SaveCheckpoint(path);
+  // The file as the trainer wrote it before the field existed: the same bytes without its entry.
+  const ConfigFields fields = OffPolicyTrainer::ReadCheckpointFields(path);
+  ConfigFields legacy;
+  for (const auto& field : fields) {
+    if (field.first != "actor_start_steps") legacy.push_back(field);
+  }
+  ASSERT_EQ(legacy.size() + 1, fields.size());
+  BinaryWriter current_block, legacy_block;
+  WriteConfigFields(fields, &current_block);
+  WriteConfigFields(legacy, &legacy_block);
+  std::string payload = ReadCheckpointFile(path, CheckpointKind::kTraining, "test");
+  const size_t at = payload.find(current_block.bytes());
+  ASSERT_NE(at, std::string::npos);
+  payload.replace(at, current_block.bytes().size(), legacy_block.bytes());
+  WriteCheckpointFile(path, CheckpointKind::kTraining, payload, "test");
+
+  ConfigFields read = OffPolicyTrainer::ReadCheckpointFields(path), expected = fields;
+  std::sort(read.begin(), read.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(read, expected);  // the missing field at its default (at the end)
+  LineEnv second_env(4);
+  OffPolicyTrainer second(&second_env, RewardDriftAlgorithm::Factory(0.01), Loop());
+  second.LoadCheckpoint(path);
+  EXPECT_EQ(second.env_steps(), 12);
+  OffPolicyConfig delayed = Loop();
+  delayed.actor_start_steps = 5;
+  OffPolicyTrainer other(&second_env, RewardDriftAlgorithm::Factory(0.01), delayed);
+  EXPECT_THAT([&] { other.LoadCheckpoint(path); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("actor_start_steps (expected 5, got 0)")));
   fs::remove_all(directory);
 }
 

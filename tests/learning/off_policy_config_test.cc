@@ -20,6 +20,7 @@ TEST(OffPolicyConfig, DefaultsAreTheReferenceImplementation) {
   EXPECT_EQ(config.warmup_steps, 25000);
   EXPECT_EQ(config.evaluation_period_steps, 5000);
   EXPECT_EQ(config.updates_per_step, 1);
+  EXPECT_EQ(config.actor_start_steps, 0);  // not a setting of the reference: its actor trains from the start
   EXPECT_EQ(config.seed, 0u);
   EXPECT_NO_THROW(config.Validate());
 }
@@ -67,6 +68,24 @@ TEST(OffPolicyConfig, FromFieldsRejectsNonIntegersAndOverflow) {
 }
 
 // Every integer field has a range: a typo cannot ask for a buffer beyond the machine's memory.
+// Checkpoints written before actor_start_steps existed were trained with its default.
+TEST(OffPolicyConfig, FieldsAddedLaterTakeTheirDefaultInOlderSettings) {
+  OffPolicyConfig config;
+  config.seed = 4;
+  config.actor_start_steps = 7;
+  ConfigFields older;
+  for (const auto& field : config.ToFields()) {
+    if (field.first != "actor_start_steps") older.push_back(field);
+  }
+  OffPolicyConfig::AddFieldsAddedLater(&older);
+  const OffPolicyConfig read = OffPolicyConfig::FromFields(older);
+  EXPECT_EQ(read.actor_start_steps, 0);
+  EXPECT_EQ(read.seed, 4u);
+  ConfigFields current = config.ToFields();
+  OffPolicyConfig::AddFieldsAddedLater(&current);
+  EXPECT_EQ(current, config.ToFields());  // a field present is kept as it is
+}
+
 TEST(OffPolicyConfig, ValidateBoundsEveryIntegerField) {
   const auto error_of = [](const std::function<void(OffPolicyConfig*)>& edit) {
     OffPolicyConfig config;
@@ -90,6 +109,9 @@ TEST(OffPolicyConfig, ValidateBoundsEveryIntegerField) {
   EXPECT_THAT(error_of([](OffPolicyConfig* c) { c->warmup_steps = 20000000000; }),
               HasSubstr("warmup_steps is invalid (expected an integer in [0, 10000000000], got 20000000000)"));
   EXPECT_THAT(error_of([](OffPolicyConfig* c) { c->max_env_steps = -1; }), HasSubstr("max_env_steps: "));
+  EXPECT_THAT(error_of([](OffPolicyConfig* c) { c->actor_start_steps = -1; }),
+              HasSubstr("actor_start_steps is invalid (expected an integer in [0, 10000000000] (0: the actor trains "
+                        "from the first update), got -1)"));
   EXPECT_THAT(error_of([](OffPolicyConfig* c) { c->evaluation_period_steps = -1; }),
               HasSubstr("evaluation_period_steps: "));
   EXPECT_THAT(error_of([](OffPolicyConfig* c) { c->evaluation_seeds = std::vector<uint64_t>(1001, 0); }),

@@ -255,6 +255,52 @@ TEST(Td3Agent, SameSeedGivesBitIdenticalNetworks) {
   EXPECT_NE(a.actor().parameters(), c.actor().parameters());
 }
 
+TEST(Td3Agent, UpdateCriticsTakesUpdatesCriticStepsAndLeavesTheActor) {
+  // Over one policy delay (2 calls) the critics' steps do not depend on the actor's: Update and
+  // UpdateCritics must leave the same critics and critic targets, and only Update moves the actor.
+  const test::Td3Training config = TinyConfig(8);
+  Td3Agent full = MakeAgent(2, Bounds(), config), critics_only = MakeAgent(2, Bounds(), config);
+  const Eigen::VectorXf actor = critics_only.actor().parameters();
+  const Eigen::VectorXf target_critic = critics_only.target_critic1().parameters();
+  for (int k = 0; k < 2; ++k) {
+    const ReplayBatch batch = RandomBatch(8, 300 + k);
+    EXPECT_TRUE(full.Update(batch).actor_updated == (k == 1));
+    EXPECT_FALSE(critics_only.UpdateCritics(batch).actor_updated);
+  }
+  EXPECT_EQ(critics_only.critic1().parameters(), full.critic1().parameters());
+  EXPECT_EQ(critics_only.critic2().parameters(), full.critic2().parameters());
+  EXPECT_EQ(critics_only.target_critic1().parameters(), full.target_critic1().parameters());
+  EXPECT_EQ(critics_only.target_critic2().parameters(), full.target_critic2().parameters());
+  EXPECT_NE(critics_only.target_critic1().parameters(), target_critic);
+  EXPECT_EQ(critics_only.actor().parameters(), actor);
+  EXPECT_EQ(critics_only.target_actor().parameters(), actor);
+  EXPECT_NE(full.actor().parameters(), actor);
+  EXPECT_EQ(critics_only.num_critic_updates(), 2);
+  EXPECT_EQ(critics_only.num_actor_updates(), 0);
+}
+
+TEST(Td3Agent, SetActorReplacesTheActorAndItsTargetOfTheSameShapeOnly) {
+  const test::Td3Training config = TinyConfig();
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
+  Mlp given = agent.actor();
+  given.Initialize(99);
+  const Eigen::VectorXf critic = agent.critic1().parameters();
+  agent.SetActor(given);
+  EXPECT_EQ(agent.actor().parameters(), given.parameters());
+  EXPECT_EQ(agent.target_actor().parameters(), given.parameters());
+  EXPECT_EQ(agent.critic1().parameters(), critic);
+  Eigen::VectorXf observation(2), action(1);
+  observation << 0.3f, -0.7f;
+  agent.CalcAction(observation, action);
+  const double expected = 1.0 + 2.0 * ReferenceForward(given, Eigen::MatrixXd(observation.cast<double>()))(0, 0);
+  EXPECT_NEAR(action[0], expected, 1e-5);
+
+  const Mlp wider({2, 4, 1}, {Activation::kRelu, Activation::kTanh}, 1);
+  EXPECT_THAT([&] { agent.SetActor(wider); }, ThrowsMessage<std::invalid_argument>(::testing::AllOf(
+                                                  HasSubstr("Td3Agent::SetActor"), HasSubstr(wider.DescribeShape()),
+                                                  HasSubstr(agent.actor().DescribeShape()))));
+}
+
 TEST(Td3Agent, RepeatedUpdatesOnOneBatchReduceTheCriticLoss) {
   test::Td3Training config = TinyConfig(8);
   config.critic_learning_rate = 1e-2;
