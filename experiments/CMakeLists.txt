@@ -59,6 +59,7 @@ rcdpr_add_library(experiments
     training/agent_environment.cc
     training/agent_training.cc
     training/evaluation_tracking.cc
+    training/initial_actor.cc
     training/randomized_environment.cc
     training/sweep.cc
     training/sweep_eta.cc
@@ -117,6 +118,7 @@ rcdpr_add_library(experiments
     training/agent_environment.h
     training/agent_training.h
     training/evaluation_tracking.h
+    training/initial_actor.h
     training/randomized_environment.h
     training/sweep.h
     training/sweep_eta.h

@@ -111,6 +111,14 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # two within both 5 mm and 1 deg.
       on_priors:
         pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}
+  # Fine-tuning TD3 from a given actor (rcdpr train --init-policy FILE, e.g. a student below): over
+  # every agent's settings. The critics learn the given actor's values first (actor_start_steps,
+  # no random warm-up), the actor then follows at a tenth of the tau agent's rate, and exploration
+  # and target smoothing are a tenth of Table I's (0.01 of the tension half-range is 7.5 mN, near a
+  # degree of static tilt of this platform).
+  fine_tuning:
+    td3: {warmup_steps: 0, actor_start_steps: 5000, actor_learning_rate: 0.00001, exploration_noise: 0.01,
+          policy_noise: 0.02, noise_clip: 0.05, episodes: 300}
   # Students of a controller's tension block (rcdpr train --teacher NAME, docs/imitation.md): DAgger
   # rounds of 200 episodes, the teacher acting on a share of the steps that halves every round from
   # 1 (cloning), each round fitting the aggregated dataset for 200 epochs. On the held-out references

@@ -88,7 +88,11 @@ int RunTrainCommand(const std::string& program, const ControllerRegistry& regist
       "visited state labelled with the teacher's tensions, the aggregated dataset fitted with Adam) in the slot\n"
       "of --agent tau (sliders at 0) or tension (priors, or --slider-policy), with --loss wrench (tension errors\n"
       "weighed by the pose error they cause) or mse, on --observation eq7 or feedforward (eq. (7) and the\n"
-      "desired acceleration). Same files; checkpoints after every round; evaluations.csv has a row per round.",
+      "desired acceleration). Same files; checkpoints after every round; evaluations.csv has a row per round.\n"
+      "With --init-policy FILE, TD3 starts from that policy's actor (fine-tuning, e.g. of a student): the same\n"
+      "agent, robot and slider source, its network shape and observation, the agent's settings with\n"
+      "learning.fine_tuning.td3 on top (a gentler actor, little exploration, critics first); the start is\n"
+      "evaluated first, so best.policy is never below it on the held-out references' return.",
       {{"agent", "NAME", "tau, end-to-end, slider or tension", "", true},
        {"config", "FILE", "configuration (YAML)", ShippedPath("config/default.yaml")},
        {"out", "DIR", "output directory (created if needed)", "", true},
@@ -102,18 +106,24 @@ int RunTrainCommand(const std::string& program, const ControllerRegistry& regist
         ShippedPath("policies")},
        {"loss", "NAME", "student: wrench or mse", "wrench"},
        {"observation", "NAME", "student: eq7 or feedforward", "eq7"},
-       {"rounds", "N", "student: DAgger rounds (default: the configuration's learning.imitation)", ""}});
+       {"rounds", "N", "student: DAgger rounds (default: the configuration's learning.imitation)", ""},
+       {"init-policy", "FILE", "TD3: start from this policy's actor (fine-tuning; name it again with --resume)", ""}});
   if (!line.Parse(arguments)) {
     std::cout << line.Usage();
     return 0;
   }
-  if (line.Has("teacher")) return RunImitation(line, registry, arguments);
+  if (line.Has("teacher")) {
+    if (line.Given("init-policy"))
+      throw UsageError(line.command() + ": --init-policy is TD3's; it goes without --teacher");
+    return RunImitation(line, registry, arguments);
+  }
   for (const char* flag : {"rounds", "loss", "observation", "teacher-policies"}) {
     if (line.Given(flag)) throw UsageError(line.command() + ": --" + std::string(flag) + " goes with --teacher");
   }
   AgentTrainingSpec spec;
   ReadRunFlags(line, arguments, &spec);
   if (line.Has("episodes")) spec.episodes = static_cast<int>(line.GetInt("episodes", 1, 1000000));
+  if (line.Has("init-policy")) spec.init_policy = line.Get("init-policy");
   std::cout << TrainAgent(LoadExperimentConfig(spec.config_path), spec, PrintProgress);
   return 0;
 }

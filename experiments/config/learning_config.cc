@@ -58,7 +58,8 @@ ConfigFields Select(const ConfigFields& fields, HasField has_field) {
 // Table I's values for `agent`, then each of `overrides` in turn, on TD3's hyperparameters and
 // the loop's settings (one "td3" section holds both). The settings are validated after each
 // layer, so that an error names the field of the layer that made them invalid.
-void ResolveTd3(Agent agent, const std::vector<ConfigNode>& overrides, AgentTrainingConfig* training) {
+void ResolveTd3(Agent agent, const std::vector<ConfigNode>& overrides, learning::Td3Config* resolved_td3,
+                learning::OffPolicyConfig* resolved_loop) {
   Td3Config td3;
   OffPolicyConfig loop;
   ApplyTableI(agent, &td3, &loop);
@@ -79,8 +80,8 @@ void ResolveTd3(Agent agent, const std::vector<ConfigNode>& overrides, AgentTrai
                 "valid TD3 settings for agent '" + AgentName(agent) + "' (" + e.what() + ")");
     }
   }
-  training->td3 = td3;
-  training->loop = loop;
+  *resolved_td3 = td3;
+  *resolved_loop = loop;
 }
 
 RewardWeights ReadWeights(const ConfigNode& node, Agent agent) {
@@ -174,13 +175,23 @@ LearningConfig ReadLearningConfig(const systems::ConfigFile& file) {
   config.domain_randomization = ReadDomainRandomization(node);
   const ConfigNode common = node.GetMap("td3");
   const ConfigNode agents = node.GetMap("agents");
+  // The optional "fine_tuning: {td3: {...}}": the last layer of a run from a given actor.
+  std::vector<ConfigNode> fine_tuning;
+  if (node.Has("fine_tuning")) {
+    const ConfigNode section = node.GetMap("fine_tuning");
+    fine_tuning.push_back(section.GetMap("td3"));
+    section.RejectUnreadFields();
+  }
   std::vector<std::uint64_t> evaluation_seeds;
   for (int i = 0; i < config.evaluation_trajectories; ++i) {
     evaluation_seeds.push_back(config.first_evaluation_seed + static_cast<std::uint64_t>(i));
   }
-  const auto resolve = [&](Agent agent, const std::vector<ConfigNode>& layers, AgentTrainingConfig* training) {
-    ResolveTd3(agent, layers, training);
+  const auto resolve = [&](Agent agent, std::vector<ConfigNode> layers, AgentTrainingConfig* training) {
+    ResolveTd3(agent, layers, &training->td3, &training->loop);
+    layers.insert(layers.end(), fine_tuning.begin(), fine_tuning.end());
+    ResolveTd3(agent, layers, &training->fine_tuning_td3, &training->fine_tuning_loop);
     training->loop.evaluation_seeds = evaluation_seeds;
+    training->fine_tuning_loop.evaluation_seeds = evaluation_seeds;
   };
   for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
     const ConfigNode section = agents.GetMap(AgentName(agent));

@@ -16,12 +16,15 @@ namespace rcdpr::experiments {
 // How one agent of Table I is trained: its reward weights, the pose term of its e_x (the
 // configuration's for all agents, or its own), its TD3 hyperparameters and the training loop's
 // settings (for both: Table I's values, then the configuration's overrides for all agents, then its
-// own).
+// own), and the same with the optional learning.fine_tuning.td3 on top, for a run that starts from a
+// given actor (rcdpr train --init-policy).
 struct AgentTrainingConfig {
   cdpr::RewardWeights weights;
   cdpr::PoseErrorScales pose_error;
   learning::Td3Config td3;
   learning::OffPolicyConfig loop;
+  learning::Td3Config fine_tuning_td3;
+  learning::OffPolicyConfig fine_tuning_loop;
 };
 
 // How students learn from a teacher (rcdpr train --teacher): DAgger's settings and the
@@ -65,7 +68,8 @@ struct LearningConfig {
 // 2000), and per agent
 // ("tau", "end-to-end", "slider", "tension") its reward weights w1..w5, optionally its own
 // "pose_error" (replacing the section's) and its own "td3" overrides, for "tension" also
-// "on_priors: {pose_error: {...}, td3: {...}}" (pi3's settings over pi4's, both optional).
+// "on_priors: {pose_error: {...}, td3: {...}}" (pi3's settings over pi4's, both optional), and the
+// optional "fine_tuning: {td3: {...}}" over every agent's settings for runs from a given actor.
 // Errors name file, line and field.
 LearningConfig ReadLearningConfig(const systems::ConfigFile& file);
 

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "experiments/reporting/gnuplot.h"
 #include "experiments/reporting/text_format.h"
 #include "experiments/training/evaluation_tracking.h"
+#include "experiments/training/initial_actor.h"
 #include "experiments/training/randomized_environment.h"
 #include "experiments/training/training_folder.h"
 #include "experiments/training/training_record.h"
@@ -80,22 +82,47 @@ class AgentTrainingRun {
       : config_(config),
         spec_(spec),
         agent_name_(cdpr::AgentName(spec.agent)),
+        initial_(spec.init_policy.empty() ? std::nullopt
+                                          : std::optional<InitialActor>(LoadInitialActor(spec.init_policy, spec.agent,
+                                                                                         spec.slider_policy, config))),
+        observation_(initial_ ? initial_->observation : cdpr::ObservationVariant::kEq7),
         loop_(LoopOf(config, spec)),
-        training_(MakeTrainingEnvironment(config, spec.agent, spec.slider_policy)),
-        evaluation_(MakeTrainingEnvironment(config, spec.agent, spec.slider_policy)),
-        trainer_(training_.env.get(),
-                 learning::Td3Agent::Factory(config.learning.For(spec.agent, spec.slider_policy.empty()).td3), loop_,
+        training_(MakeTrainingEnvironment(config, spec.agent, spec.slider_policy, observation_)),
+        evaluation_(MakeTrainingEnvironment(config, spec.agent, spec.slider_policy, observation_)),
+        trainer_(training_.env.get(), learning::Td3Agent::Factory(Td3Of(config, spec, initial_)), loop_,
                  evaluation_.env.get()),
-        setting_(FormatSettingFields(TrainingFields(config, spec.agent, spec.slider_policy))) {}
+        setting_(FormatSettingFields(Setting())) {
+    if (initial_ && (initial_->policy.action_bounds().low() != trainer_.algorithm().action_bounds().low() ||
+                     initial_->policy.action_bounds().high() != trainer_.algorithm().action_bounds().high())) {
+      throw std::runtime_error(spec.init_policy + ": its action bounds differ from the " + agent_name_ +
+                               " agent's in this configuration");
+    }
+  }
 
   std::string Run(const std::function<void(const std::string& line)>& report);
 
  private:
   static learning::OffPolicyConfig LoopOf(const ExperimentConfig& config, const AgentTrainingSpec& spec) {
-    learning::OffPolicyConfig loop = config.learning.For(spec.agent, spec.slider_policy.empty()).loop;
+    const AgentTrainingConfig& training = config.learning.For(spec.agent, spec.slider_policy.empty());
+    learning::OffPolicyConfig loop = spec.init_policy.empty() ? training.loop : training.fine_tuning_loop;
     loop.seed = spec.seed;
     if (spec.episodes) loop.episodes = *spec.episodes;
     return loop;
+  }
+  // The agent's TD3 settings; from a given actor, the fine-tuning ones in that actor's shape.
+  static learning::Td3Config Td3Of(const ExperimentConfig& config, const AgentTrainingSpec& spec,
+                                   const std::optional<InitialActor>& initial) {
+    const AgentTrainingConfig& training = config.learning.For(spec.agent, spec.slider_policy.empty());
+    return initial ? WithActorShapeOf(training.fine_tuning_td3, initial->policy) : training.td3;
+  }
+  // What a resumed run must match: TrainingFields, and a fine-tuning run's start and observation.
+  SettingFields Setting() const {
+    SettingFields fields = TrainingFields(config_, spec_.agent, spec_.slider_policy);
+    if (initial_) {
+      fields.emplace_back("init_policy", spec_.init_policy);
+      fields.emplace_back("observation", cdpr::ObservationVariantName(observation_));
+    }
+    return fields;
   }
 
   // Continues spec.resume, which must have been trained with this configuration.
@@ -110,6 +137,8 @@ class AgentTrainingRun {
   const ExperimentConfig& config_;
   const AgentTrainingSpec& spec_;
   std::string agent_name_;
+  std::optional<InitialActor> initial_;
+  cdpr::ObservationVariant observation_;
   learning::OffPolicyConfig loop_;
   AgentEnvironment training_;
   AgentEnvironment evaluation_;
@@ -129,8 +158,10 @@ void AgentTrainingRun::Resume() {
 }
 
 learning::CheckpointMetadata AgentTrainingRun::PolicyMetadata() const {
-  return MakePolicyMetadata(config_, spec_.agent, spec_.slider_policy, spec_.config_path, spec_.seed,
-                            cdpr::ObservationVariant::kEq7);
+  learning::CheckpointMetadata metadata =
+      MakePolicyMetadata(config_, spec_.agent, spec_.slider_policy, spec_.config_path, spec_.seed, observation_);
+  if (initial_) metadata.strings["initial_policy"] = spec_.init_policy;
+  return metadata;
 }
 
 void AgentTrainingRun::Save(double elapsed_s) const {
@@ -139,8 +170,13 @@ void AgentTrainingRun::Save(double elapsed_s) const {
 
 std::string AgentTrainingRun::Summary(const learning::TrainingSummary& summary) const {
   std::ostringstream text;
-  text << "command: " << spec_.command << "\nagent: " << agent_name_ << "\nseed: " << loop_.seed
-       << "\nepisodes: " << summary.episodes_completed << "\nenv_steps: " << summary.env_steps << "\n"
+  text << "command: " << spec_.command << "\nagent: " << agent_name_;
+  if (initial_) {
+    text << "\ninitial_policy: " << spec_.init_policy
+         << "\nobservation: " << cdpr::ObservationVariantName(observation_);
+  }
+  text << "\nseed: " << loop_.seed << "\nepisodes: " << summary.episodes_completed
+       << "\nenv_steps: " << summary.env_steps << "\n"
        << EvaluationSummaryLines(record_, summary.wall_time_s);
   return text.str();
 }
@@ -174,6 +210,10 @@ std::string AgentTrainingRun::Run(const std::function<void(const std::string& li
                         rmse_mm, phi_rms_deg, evaluated.is_best ? " (best so far)" : ""));
     return true;
   };
+  if (initial_ && spec_.resume.empty()) {
+    trainer_.StartFrom(initial_->policy.actor());
+    callbacks.on_evaluation(trainer_.EvaluateAndKeepBest());
+  }
   const learning::TrainingSummary summary = trainer_.Train(callbacks);
   callbacks.on_evaluation(trainer_.EvaluateAndKeepBest());
   Save(elapsed_s());

@@ -18,6 +18,10 @@ struct AgentTrainingSpec {
   std::uint64_t seed = 0;       // networks, exploration, replay sampling, episode references
   std::optional<int> episodes;  // default: Table I's, or the configuration's override
   std::string resume;           // a checkpoint to continue from (same configuration)
+  // Fine-tuning: start from the actor of this policy file (LoadInitialActor: the same agent, robot,
+  // slider source and observation scaling), with its network shape and observation, and the
+  // agent's settings with learning.fine_tuning.td3 on top; a resumed fine-tuning run names it again.
+  std::string init_policy;
   std::string out_dir;
   // Replace a run that out_dir already holds (else that is an error, unless this run resumes it).
   bool overwrite = false;
@@ -36,7 +40,9 @@ struct AgentTrainingSpec {
 // the robot they were trained with, see CheckActorFits), learning_curve.csv and
 // evaluations.csv (TrainingRecord, continued across resumes), learning_curve.png (with gnuplot)
 // and training.txt, all atomically. `report` receives a progress line every 10 episodes and after
-// every evaluation. Returns the text of training.txt.
+// every evaluation. A fine-tuning run (spec.init_policy) evaluates its starting actor first, so its
+// best.policy is never below the start on the held-out references' return. Returns the text of
+// training.txt.
 std::string TrainAgent(const ExperimentConfig& config, const AgentTrainingSpec& spec,
                        const std::function<void(const std::string& line)>& report);
 

@@ -5,15 +5,19 @@
 namespace rcdpr::experiments {
 
 RandomizedAgentEnvironment::RandomizedAgentEnvironment(const ExperimentConfig& config, cdpr::Agent agent,
-                                                       const std::string& slider_policy)
-    : RandomizedAgentEnvironment(config, agent, slider_policy, MakeAgentEnvironment(config, agent, slider_policy)) {}
+                                                       const std::string& slider_policy,
+                                                       cdpr::ObservationVariant observation)
+    : RandomizedAgentEnvironment(config, agent, slider_policy, observation,
+                                 MakeAgentEnvironment(config, agent, slider_policy, {observation, nullptr})) {}
 
 RandomizedAgentEnvironment::RandomizedAgentEnvironment(const ExperimentConfig& config, cdpr::Agent agent,
-                                                       std::string slider_policy, cdpr::CdprEnvironment nominal)
+                                                       std::string slider_policy, cdpr::ObservationVariant observation,
+                                                       cdpr::CdprEnvironment nominal)
     : learning::Environment(nominal.env->observation_size(), nominal.env->action_low(), nominal.env->action_high()),
       config_(config),
       agent_(agent),
       slider_policy_(std::move(slider_policy)),
+      observation_(observation),
       inner_(std::move(nominal)),
       robot_(config.cdpr.true_robot) {}
 
@@ -27,7 +31,7 @@ void RandomizedAgentEnvironment::DoReset(uint64_t seed, Eigen::Ref<Eigen::Vector
                           config_.cdpr.simulation.dynamics_period_s, seed);
   ExperimentConfig drawn = config_;
   drawn.cdpr.true_robot = robot_;
-  inner_ = MakeAgentEnvironment(drawn, agent_, slider_policy_);
+  inner_ = MakeAgentEnvironment(drawn, agent_, slider_policy_, {observation_, nullptr});
   observation = inner_.env->Reset(seed);
   CopyTracking();
 }
@@ -49,12 +53,12 @@ void RandomizedAgentEnvironment::CopyTracking() {
 }
 
 AgentEnvironment MakeTrainingEnvironment(const ExperimentConfig& config, cdpr::Agent agent,
-                                         const std::string& slider_policy) {
+                                         const std::string& slider_policy, cdpr::ObservationVariant observation) {
   if (!config.learning.domain_randomization.Enabled()) {
-    cdpr::CdprEnvironment environment = MakeAgentEnvironment(config, agent, slider_policy);
+    cdpr::CdprEnvironment environment = MakeAgentEnvironment(config, agent, slider_policy, {observation, nullptr});
     return {std::move(environment.env), environment.tracking};
   }
-  auto environment = std::make_unique<RandomizedAgentEnvironment>(config, agent, slider_policy);
+  auto environment = std::make_unique<RandomizedAgentEnvironment>(config, agent, slider_policy, observation);
   std::shared_ptr<const cdpr::EpisodeTracking> tracking = environment->tracking();
   return {std::move(environment), tracking};
 }

@@ -208,5 +208,34 @@ TEST(LearningConfig, DuplicateTd3OverridesNameBothLines) {
                                                 line + ", again at line " + line + ")"));
 }
 
+// learning.fine_tuning.td3 is the last layer over every agent's settings, for runs from a given
+// actor only; the agent's own settings beneath it stay.
+TEST(LearningConfig, FineTuningSettingsLayerOverEveryAgent) {
+  const LearningConfig config = ReadLearningConfig(systems::ConfigFile::Load(test::ConfigPath("default.yaml")));
+  for (Agent agent : {Agent::kTau, Agent::kEndToEnd, Agent::kSlider, Agent::kTension}) {
+    const AgentTrainingConfig& training = config.agents.at(agent);
+    EXPECT_EQ(training.fine_tuning_loop.warmup_steps, 0) << AgentName(agent);
+    EXPECT_GT(training.fine_tuning_loop.actor_start_steps, 0) << AgentName(agent);
+    EXPECT_EQ(training.loop.actor_start_steps, 0) << AgentName(agent);
+    EXPECT_EQ(training.fine_tuning_loop.batch_size, training.loop.batch_size) << AgentName(agent);
+    EXPECT_EQ(training.fine_tuning_loop.evaluation_seeds, training.loop.evaluation_seeds) << AgentName(agent);
+    EXPECT_LT(training.fine_tuning_td3.exploration_noise, training.td3.exploration_noise) << AgentName(agent);
+    EXPECT_DOUBLE_EQ(training.fine_tuning_td3.discount, training.td3.discount) << AgentName(agent);
+  }
+  EXPECT_EQ(config.For(Agent::kTension, true).fine_tuning_loop.updates_per_step, 2);
+
+  std::string text = ShippedText();
+  const auto at = text.find("  fine_tuning:\n    td3: {");
+  ASSERT_NE(at, std::string::npos) << "the shipped configuration changed: update this test";
+  std::string unknown = text;
+  unknown.replace(at, 15, "  fine_tuning:\n    rate: 1\n");
+  EXPECT_THAT([&] { ReadLearningConfig(systems::ConfigFile::Parse(unknown, "unknown.yaml")); },
+              ::testing::ThrowsMessage<systems::ConfigError>(::testing::HasSubstr("learning.fine_tuning.rate")));
+  std::string invalid = text;
+  invalid.replace(invalid.find("actor_start_steps: "), 19, "actor_start_steps: -");
+  EXPECT_THAT([&] { ReadLearningConfig(systems::ConfigFile::Parse(invalid, "invalid.yaml")); },
+              ::testing::ThrowsMessage<systems::ConfigError>(::testing::HasSubstr("actor_start_steps")));
+}
+
 }  // namespace
 }  // namespace rcdpr::experiments

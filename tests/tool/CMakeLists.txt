@@ -146,6 +146,31 @@ rcdpr_add_command_test(NAME tool_train_rounds_need_a_teacher EXIT_CODE 2 MATCH "
   COMMAND rcdpr train --agent tau --rounds 3 --out ${agents_dir}/never)
 rcdpr_add_command_test(NAME tool_train_student_checks_the_loss EXIT_CODE 2 MATCH "--loss: expected mse or wrench, got 'l1'"
   COMMAND rcdpr train --agent tau --teacher computed-torque --loss l1 --out ${agents_dir}/never)
+# TD3 from a student's actor (fine-tuning): the start is evaluated first (the row at 0 steps), the
+# run observes what the actor was trained on, and an actor of another agent or slider source is refused.
+rcdpr_add_command_test(NAME tool_train_fine_tunes_a_student
+  MATCH "agent: tau\ninitial_policy: .*tau-dagger/best.policy\nobservation: feedforward\nseed: 1\nepisodes: 2"
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 2 --seed 1 --force
+          --init-policy ${agents_dir}/tau-dagger/best.policy --out ${agents_dir}/tau-fine-tuned)
+set_tests_properties(tool_train_fine_tunes_a_student PROPERTIES
+  FIXTURES_REQUIRED trained_tau_dagger FIXTURES_SETUP fine_tuned_tau)
+add_test(NAME tool_train_fine_tuning_evaluates_its_start
+  COMMAND ${CMAKE_COMMAND} -DCSV=${agents_dir}/tau-fine-tuned/evaluations.csv -DROWS=2 -DFIRST_ROW_PREFIX=0,0,
+          "-DHEADER=episodes,env_steps,mean_return,mean_rmse_mm,is_best,mean_discounted_return,mean_phi_rms_deg"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
+set_tests_properties(tool_train_fine_tuning_evaluates_its_start PROPERTIES FIXTURES_REQUIRED fine_tuned_tau)
+rcdpr_add_command_test(NAME tool_train_fine_tuning_checks_the_agent EXIT_CODE 1
+  MATCH "tau-dagger/best.policy: holds an actor of agent tau, where an actor of agent slider is needed"
+  COMMAND rcdpr train --agent slider --config ${quick_config} --episodes 2 --force
+          --init-policy ${agents_dir}/tau-dagger/best.policy --out ${agents_dir}/never)
+set_tests_properties(tool_train_fine_tuning_checks_the_agent PROPERTIES FIXTURES_REQUIRED trained_tau_dagger)
+rcdpr_add_command_test(NAME tool_train_fine_tuning_checks_the_slider_source EXIT_CODE 1
+  MATCH "a tension actor trained on a slider policy, where this run's sliders come from the Ipopt priors"
+  COMMAND rcdpr train --agent tension --config ${quick_config} --episodes 2 --force
+          --init-policy ${agents_dir}/slider-dagger/best.policy --out ${agents_dir}/never)
+set_tests_properties(tool_train_fine_tuning_checks_the_slider_source PROPERTIES FIXTURES_REQUIRED trained_slider_dagger)
+rcdpr_add_command_test(NAME tool_train_init_policy_is_td3s EXIT_CODE 2 MATCH "--init-policy is TD3's.*it goes without --teacher"
+  COMMAND rcdpr train --agent tau --teacher computed-torque --init-policy ${quick_config} --out ${agents_dir}/never)
 rcdpr_add_command_test(NAME tool_compare_names_a_controller_once EXIT_CODE 2
   MATCH "--only: controller 'pi0' is named twice" COMMAND rcdpr compare --only pi0,pi0 --out ${out}/never)
 rcdpr_add_command_test(NAME tool_compare_baseline_is_compared EXIT_CODE 2

@@ -1,4 +1,5 @@
-# Fails unless CSV's first line is HEADER and it has ROWS data lines.
+# Fails unless CSV's first line is HEADER and it has ROWS data lines (and, given FIRST_ROW_PREFIX,
+# its first data line starts with it).
 file(STRINGS ${CSV} lines)
 list(GET lines 0 header)
 if(NOT header STREQUAL HEADER)
@@ -8,4 +9,11 @@ list(LENGTH lines count)
 math(EXPR rows "${count} - 1")
 if(NOT rows EQUAL ROWS)
   message(FATAL_ERROR "${CSV}: ${rows} data rows, expected ${ROWS}")
+endif()
+if(DEFINED FIRST_ROW_PREFIX)
+  list(GET lines 1 first)
+  string(FIND "${first}" "${FIRST_ROW_PREFIX}" at)
+  if(NOT at EQUAL 0)
+    message(FATAL_ERROR "${CSV}: first row\n  ${first}\nexpected to start with\n  ${FIRST_ROW_PREFIX}")
+  endif()
 endif()
