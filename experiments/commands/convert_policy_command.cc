@@ -17,7 +17,9 @@ int RunConvertPolicyCommand(const std::string& program, const std::vector<std::s
                    "adds the robot and control period of --config (the configuration it was trained with) to it.\n"
                    "Nothing is retrained. The file must be an actor of a Table I agent (its metadata names one) and\n"
                    "the observation scaling it carries must be the one --config gives, which a configuration with\n"
-                   "another frame, other limits or another peak speed would not.",
+                   "another frame, other limits or another peak speed would not. A file that already records the\n"
+                   "robot it was trained with is never rewritten: a --config of that robot has nothing to add, any\n"
+                   "other is an error naming the fields that differ.",
                    {{"policy", "FILE", "the policy file", "", true},
                     {"config", "FILE", "the configuration it was trained with", ShippedPath("config/default.yaml")},
                     {"out", "FILE", "where to write the converted file (default: in place, atomically)", ""}});
@@ -45,13 +47,25 @@ int RunConvertPolicyCommand(const std::string& program, const std::vector<std::s
                              " gives: it was trained with another configuration");
   }
   learning::CheckpointMetadata metadata = policy.metadata();
-  const bool had_record = metadata.strings.count(kTrainedWithKey) != 0;
+  const auto record = metadata.strings.find(kTrainedWithKey);
+  if (record != metadata.strings.end()) {
+    const std::string differences =
+        DescribeSettingDifferences(ParseSettingFields(record->second), DeploymentFields(config));
+    if (!differences.empty()) {
+      throw std::runtime_error(path + ": already records the robot it was trained with, which is not " +
+                               line.Get("config") + "'s (" + differences +
+                               "); convert-policy adds a missing record and never rewrites one");
+    }
+    std::printf("%s: agent %s, already records the robot of %s; nothing to convert, nothing written\n", path.c_str(),
+                agent_entry->second.c_str(), line.Get("config").c_str());
+    return 0;
+  }
   RecordDeploymentFields(config, &metadata);
   const learning::ActorPolicy converted(policy.actor(), policy.action_bounds(), metadata);
   const std::string out = line.Has("out") ? line.Get("out") : path;
   converted.Save(out);
-  std::printf("%s: agent %s, %s the robot of %s; wrote %s\n", path.c_str(), agent_entry->second.c_str(),
-              had_record ? "re-recorded" : "recorded", line.Get("config").c_str(), out.c_str());
+  std::printf("%s: agent %s, recorded the robot of %s; wrote %s\n", path.c_str(), agent_entry->second.c_str(),
+              line.Get("config").c_str(), out.c_str());
   return 0;
 }
 

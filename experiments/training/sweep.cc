@@ -42,7 +42,13 @@ AgentTrainingSpec TrainingSpec(const SweepJob& job, const SweepSpec& spec) {
                      (spec.episodes ? " --episodes " + std::to_string(*spec.episodes) : "") + " --out " +
                      job.directory + " (rcdpr sweep: " + job.training.name + ")";
   const fs::path checkpoint = fs::path(job.directory) / "checkpoint.ckpt";
-  if (fs::exists(checkpoint)) training.resume = checkpoint.string();
+  if (fs::exists(checkpoint)) {
+    training.resume = checkpoint.string();
+  } else {
+    // The job's own folder, interrupted before its first checkpoint: what it holds (a best.policy of
+    // an early evaluation) is what the fresh run writes again.
+    training.overwrite = true;
+  }
   return training;
 }
 

@@ -10,6 +10,13 @@
 #include <stdexcept>
 
 namespace rcdpr::experiments {
+namespace {
+
+// What a run writes beside its checkpoint (TrainAgent, TrainImitation).
+constexpr const char* kRunOutputs[] = {"best.policy",     "policy.policy", "learning_curve.csv",
+                                       "evaluations.csv", "training.txt",  "learning_curve.png"};
+
+}  // namespace
 
 TrainingFolder::TrainingFolder(const std::string& directory, const std::string& resume, bool overwrite) {
   namespace fs = std::filesystem;
@@ -28,12 +35,27 @@ TrainingFolder::TrainingFolder(const std::string& directory, const std::string& 
   const fs::path checkpoint = fs::path(directory) / "checkpoint.ckpt";
   std::error_code error;
   const bool continues = !resume.empty() && fs::equivalent(resume, checkpoint, error);
-  if (fs::exists(checkpoint) && !continues && !overwrite) {
-    ::close(lock_fd_);
-    lock_fd_ = -1;
+  if (continues || overwrite) return;
+  if (fs::exists(checkpoint)) {
+    Release();
     throw std::runtime_error(directory + ": holds a training run (" + checkpoint.string() +
                              "); continue it with --resume " + checkpoint.string() + ", or replace it with --force");
   }
+  std::string outputs;
+  for (const char* name : kRunOutputs) {
+    if (fs::exists(fs::path(directory) / name)) outputs += (outputs.empty() ? "" : ", ") + std::string(name);
+  }
+  if (!outputs.empty()) {
+    Release();
+    throw std::runtime_error(directory + ": holds the outputs of an earlier run (" + outputs +
+                             ") and no checkpoint.ckpt to continue it from; replace them with --force, or choose "
+                             "another --out");
+  }
+}
+
+void TrainingFolder::Release() {
+  ::close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 TrainingFolder::~TrainingFolder() {

@@ -45,5 +45,25 @@ TEST(TrainingFolder, KeepsAnEarlierRunUnlessResumedOrReplaced) {
   EXPECT_NO_THROW(TrainingFolder replaced(folder, "", true));
 }
 
+// D2: a folder with an earlier run's outputs but no checkpoint (copied, or its checkpoint deleted)
+// is no less an earlier run.
+TEST(TrainingFolder, KeepsTheOutputsOfARunWithoutItsCheckpoint) {
+  const std::string folder = Folder("outputs");
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder + "/best.policy") << "an actor";
+  std::ofstream(folder + "/training.txt") << "a record";
+  EXPECT_THAT([&] { TrainingFolder fresh(folder, "", false); },
+              ThrowsMessage<std::runtime_error>(HasSubstr(
+                  folder + ": holds the outputs of an earlier run (best.policy, training.txt) and no checkpoint.ckpt "
+                           "to continue it from; replace them with --force, or choose another --out")));
+  EXPECT_THAT([&] { TrainingFolder elsewhere(folder, "/some/other/checkpoint.ckpt", false); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("holds the outputs of an earlier run")));
+  EXPECT_NO_THROW(TrainingFolder replaced(folder, "", true));
+  std::ofstream(folder + "/notes.txt") << "the user's own file";
+  std::filesystem::remove(folder + "/best.policy");
+  std::filesystem::remove(folder + "/training.txt");
+  EXPECT_NO_THROW(TrainingFolder unrelated(folder, "", false));  // only a run's own files count
+}
+
 }  // namespace
 }  // namespace rcdpr::experiments

@@ -99,6 +99,12 @@ rcdpr_add_command_test(NAME tool_train_student_resume_must_train_more EXIT_CODE 
   COMMAND rcdpr train --agent tau --teacher computed-torque --rounds 1 --config ${quick_config} --seed 3 --force
           --resume ${agents_dir}/student-first/checkpoint.ckpt --out ${agents_dir}/student-again)
 set_tests_properties(tool_train_student_resume_must_train_more PROPERTIES FIXTURES_REQUIRED student_first)
+# D2: a folder with an earlier run's best.policy but no checkpoint is not overwritten.
+file(MAKE_DIRECTORY ${out}/earlier_outputs)
+file(WRITE ${out}/earlier_outputs/best.policy "an earlier actor")
+rcdpr_add_command_test(NAME tool_train_keeps_an_earlier_runs_outputs EXIT_CODE 1
+  MATCH "earlier_outputs: holds the outputs of an earlier run \\(best.policy\\) and no checkpoint.ckpt"
+  COMMAND rcdpr train --agent tau --config ${quick_config} --episodes 1 --out ${out}/earlier_outputs)
 rcdpr_add_command_test(NAME tool_train_rejects_a_corrupt_checkpoint EXIT_CODE 1
   MATCH "rcdpr train: error: .*quick_training.yaml' is not an rcdpr checkpoint"
   COMMAND rcdpr train --agent tau --config ${quick_config} --resume ${quick_config} --out ${agents_dir}/corrupt)
@@ -268,6 +274,17 @@ set_tests_properties(tool_converts_an_old_policy_file PROPERTIES FIXTURES_SETUP 
 rcdpr_add_command_test(NAME tool_runs_a_converted_policy MATCH "\npi1 +[0-9.]+ "
   COMMAND rcdpr compare --only pi1 --policies ${out}/converted --trajectories 1 --out ${out}/compare_converted --no-plot)
 set_tests_properties(tool_runs_a_converted_policy PROPERTIES FIXTURES_REQUIRED converted_policy)
+# D1: a file that records its robot is never rewritten (a heavier robot has the same observation
+# scaling, so only the record can tell), and converting it again with its own robot writes nothing.
+rcdpr_add_command_test(NAME tool_convert_keeps_the_recorded_robot EXIT_CODE 1
+  MATCH "converted/tau.policy: already records the robot it was trained with, which is not .*heavier.yaml's \\(robot.mass_kg: trained with 0.1, this configuration has 0.2\\). convert-policy adds a missing record and never rewrites one"
+  COMMAND rcdpr convert-policy --policy ${out}/converted/tau.policy --config ${out}/heavier.yaml
+          --out ${out}/converted/heavier.policy)
+set_tests_properties(tool_convert_keeps_the_recorded_robot PROPERTIES FIXTURES_REQUIRED converted_policy)
+rcdpr_add_command_test(NAME tool_convert_of_a_recorded_policy_writes_nothing
+  MATCH "agent tau, already records the robot of .*default.yaml. nothing to convert, nothing written"
+  COMMAND rcdpr convert-policy --policy ${out}/converted/tau.policy --out ${out}/converted/again.policy)
+set_tests_properties(tool_convert_of_a_recorded_policy_writes_nothing PROPERTIES FIXTURES_REQUIRED converted_policy)
 # A configuration with other tension limits scales the observation otherwise: not the one it was trained with.
 string(REPLACE "tension_max_n: 2.0" "tension_max_n: 3.0" stronger_text "${default_text}")
 file(WRITE ${out}/stronger.yaml "${stronger_text}")
