@@ -1,5 +1,6 @@
 #include "learning/config/config_fields.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -72,6 +73,16 @@ void RequireField(bool condition, const std::string& caller, const std::string& 
                   const std::string& got) {
   if (!condition) {
     throw FieldError(field, caller + ": " + field + " is invalid (expected " + expectation + ", got " + got + ")");
+  }
+}
+
+void AddFieldsAddedLater(const ConfigFields& defaults, const std::vector<std::string>& added, ConfigFields* stored) {
+  for (const std::string& name : added) {
+    const auto named = [&name](const auto& field) { return field.first == name; };
+    if (std::any_of(stored->begin(), stored->end(), named)) continue;
+    const auto found = std::find_if(defaults.begin(), defaults.end(), named);
+    if (found == defaults.end()) throw std::logic_error("AddFieldsAddedLater: no default for field '" + name + "'");
+    stored->push_back(*found);
   }
 }
 

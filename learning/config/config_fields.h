@@ -130,4 +130,8 @@ class FieldTable {
 void RequireField(bool condition, const std::string& caller, const std::string& field, const std::string& expectation,
                   const std::string& got);
 
+// Adds to `stored` (the settings a checkpoint holds) each of the fields `added` that it lacks, with
+// its value in `defaults`: settings written before those fields existed were those defaults.
+void AddFieldsAddedLater(const ConfigFields& defaults, const std::vector<std::string>& added, ConfigFields* stored);
+
 }  // namespace rcdpr::learning

@@ -43,6 +43,9 @@ class OffPolicyAlgorithm {
   // The algorithm's hyperparameters, exact (written before the loop's in checkpoints, which
   // resume only into the same settings).
   virtual ConfigFields HyperparameterFields() const = 0;
+  // Adds to `stored` (a checkpoint's hyperparameters) those it lacks because they were added to
+  // the algorithm after it was written, at their defaults (none by default).
+  virtual void AddHyperparametersAddedLater(ConfigFields* /*stored*/) const {}
 
   virtual void CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action) = 0;
   virtual void CalcExplorationAction(const Eigen::Ref<const Eigen::VectorXf>& observation,

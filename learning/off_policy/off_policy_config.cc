@@ -1,6 +1,5 @@
 #include "learning/off_policy/off_policy_config.h"
 
-#include <algorithm>
 #include <string>
 
 namespace rcdpr::learning {
@@ -70,12 +69,7 @@ OffPolicyConfig OffPolicyConfig::FromFields(const ConfigFields& fields) { return
 bool OffPolicyConfig::HasField(const std::string& name) { return OffPolicyTable().Has(name); }
 
 void OffPolicyConfig::AddFieldsAddedLater(ConfigFields* stored) {
-  const ConfigFields defaults = OffPolicyConfig{}.ToFields();
-  for (const char* added : {"actor_start_steps"}) {
-    const auto named = [added](const auto& field) { return field.first == added; };
-    if (std::any_of(stored->begin(), stored->end(), named)) continue;
-    stored->push_back(*std::find_if(defaults.begin(), defaults.end(), named));
-  }
+  learning::AddFieldsAddedLater(OffPolicyConfig{}.ToFields(), {"actor_start_steps"}, stored);
 }
 
 }  // namespace rcdpr::learning

@@ -279,6 +279,7 @@ CheckpointMetadata OffPolicyTrainer::LoadCheckpoint(const std::string& path) {
   }
 
   ConfigFields stored_fields = ReadConfigFields(&reader);
+  own.AddHyperparametersAddedLater(&stored_fields);
   OffPolicyConfig::AddFieldsAddedLater(&stored_fields);
   const std::string differences = DescribeFieldDifferences(stored_fields, SettingsFields(), IsRunLengthField);
   if (!differences.empty()) reader.Fail("configuration differs from the trainer's: " + differences);
@@ -312,9 +313,7 @@ ConfigFields OffPolicyTrainer::ReadCheckpointFields(const std::string& path) {
   const std::string caller = "OffPolicyTrainer::ReadCheckpointFields";
   BinaryReader reader(ReadCheckpointFile(path, CheckpointKind::kTraining, caller), caller + ": file '" + path + "'");
   SkipShapes(&reader);
-  ConfigFields fields = ReadConfigFields(&reader);
-  OffPolicyConfig::AddFieldsAddedLater(&fields);
-  return fields;
+  return ReadConfigFields(&reader);
 }
 
 ActorPolicy OffPolicyTrainer::MakePolicy(const CheckpointMetadata& metadata) const {

@@ -86,11 +86,13 @@ class OffPolicyTrainer {
   // Restores a checkpoint written by SaveCheckpoint and returns its metadata. The file must match
   // this trainer: observation size, action bounds and network shapes ("wrong shape" otherwise) and
   // every setting of the algorithm and of the loop except the run length (episodes,
-  // max_env_steps), which keeps this trainer's values so that a run can be extended. Throws
+  // max_env_steps), which keeps this trainer's values so that a run can be extended; a setting
+  // added after the file was written counts as its default. Throws
   // std::runtime_error naming the file and the problem; on failure the trainer is unchanged.
   CheckpointMetadata LoadCheckpoint(const std::string& path);
-  // The settings stored in a training checkpoint: the algorithm's hyperparameters, then the
-  // loop's (OffPolicyConfig) fields.
+  // The settings stored in a training checkpoint, as stored: the algorithm's hyperparameters, then
+  // the loop's (OffPolicyConfig) fields (a file written before a field existed lacks it;
+  // LoadCheckpoint takes it at its default).
   static ConfigFields ReadCheckpointFields(const std::string& path);
 
   // The current actor, and the actor of the best evaluation so far (the current one if none yet).

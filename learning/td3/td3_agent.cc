@@ -1,5 +1,6 @@
 #include "learning/td3/td3_agent.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -75,6 +76,7 @@ Td3Agent::Td3Agent(int observation_size, const ActionBounds& action_bounds, cons
       target_actor_(actor_),
       target_critic1_(critic1_),
       target_critic2_(critic2_),
+      anchor_actor_(actor_),
       actor_optimizer_(actor_.num_parameters(), AdamOptions(config, config.actor_learning_rate)),
       critic1_optimizer_(critic1_.num_parameters(), AdamOptions(config, config.critic_learning_rate)),
       critic2_optimizer_(critic2_.num_parameters(), AdamOptions(config, config.critic_learning_rate)),
@@ -86,6 +88,7 @@ Td3Agent::Td3Agent(int observation_size, const ActionBounds& action_bounds, cons
       target_critic1_workspace_(critic1_, batch_size),
       target_critic2_workspace_(critic2_, batch_size),
       inference_workspace_(actor_, 1),
+      anchor_workspace_(actor_, config.anchor_alpha > 0.0 ? batch_size : 1),
       critic_input_(Eigen::MatrixXf::Zero(critic1_.input_size(), batch_size)),
       target_critic_input_(Eigen::MatrixXf::Zero(critic1_.input_size(), batch_size)),
       noise_(Eigen::MatrixXf::Zero(action_bounds.size(), batch_size)),
@@ -199,14 +202,24 @@ OffPolicyUpdateResult Td3Agent::Step(const ReplayBatch& batch, bool train_actor)
   if (train_actor) {
     // critic_input_ still holds s on top; replace a by pi(s).
     auto policy_action = critic_input_.bottomRows(m);
-    action_bounds_.ScaleFromUnit(actor_.Forward(batch.observation, &actor_workspace_), policy_action);
+    const Eigen::MatrixXf& unit_action = actor_.Forward(batch.observation, &actor_workspace_);
+    action_bounds_.ScaleFromUnit(unit_action, policy_action);
     const Eigen::MatrixXf& q = critic1_.Forward(critic_input_, &critic1_workspace_);
-    result.actor_loss = -q.mean();
+    const bool anchored = config_.anchor_alpha > 0.0;
+    // TD3+BC's lambda = alpha / mean|Q|, a constant of the gradient; 1 without the anchor.
+    const float q_weight =
+        anchored ? static_cast<float>(config_.anchor_alpha) / std::max(q.cwiseAbs().mean(), 1e-12f) : 1.0f;
+    result.actor_loss = -q_weight * q.mean();
     result.actor_updated = true;
-    q_gradient_.setConstant(-1.0f / static_cast<float>(b));
+    q_gradient_.setConstant(-q_weight / static_cast<float>(b));
     critic1_.Backward(q_gradient_, &critic1_workspace_, Mlp::Gradients::kInput);
     actor_output_gradient_ =
         critic1_workspace_.input_gradient().bottomRows(m).array().colwise() * action_bounds_.half_range().array();
+    if (anchored) {
+      const Eigen::MatrixXf& anchor = anchor_actor_.Forward(batch.observation, &anchor_workspace_);
+      result.actor_loss += (unit_action - anchor).colwise().squaredNorm().mean();
+      actor_output_gradient_ += (2.0f / static_cast<float>(b)) * (unit_action - anchor);
+    }
     actor_.Backward(actor_output_gradient_, &actor_workspace_, Mlp::Gradients::kParameters);
     actor_optimizer_.Step(actor_.mutable_parameters(), actor_.gradient());
     SoftUpdate(actor_, &target_actor_);
@@ -224,6 +237,7 @@ void Td3Agent::SetActor(const Mlp& actor) {
   }
   actor_.mutable_parameters() = actor.parameters();
   target_actor_.mutable_parameters() = actor.parameters();
+  anchor_actor_.mutable_parameters() = actor.parameters();
 }
 
 void Td3Agent::SoftUpdate(const Mlp& online, Mlp* target) const {
@@ -242,6 +256,8 @@ void Td3Agent::WriteTo(BinaryWriter* writer) const {
   target_actor_.WriteTo(writer);
   target_critic1_.WriteTo(writer);
   target_critic2_.WriteTo(writer);
+  // Only an anchored agent has one (so the checkpoints of plain TD3 read as before it existed).
+  if (config_.anchor_alpha > 0.0) anchor_actor_.WriteTo(writer);
   actor_optimizer_.WriteTo(writer);
   critic1_optimizer_.WriteTo(writer);
   critic2_optimizer_.WriteTo(writer);
@@ -271,6 +287,7 @@ void Td3Agent::ReadFrom(BinaryReader* reader) {
   target_actor_.ReadParametersFrom(reader, "target actor");
   target_critic1_.ReadParametersFrom(reader, "target critic 1");
   target_critic2_.ReadParametersFrom(reader, "target critic 2");
+  if (config_.anchor_alpha > 0.0) anchor_actor_.ReadParametersFrom(reader, "anchor actor");
   actor_optimizer_.ReadFrom(reader, "actor optimizer");
   critic1_optimizer_.ReadFrom(reader, "critic 1 optimizer");
   critic2_optimizer_.ReadFrom(reader, "critic 2 optimizer");

@@ -27,7 +27,8 @@ namespace rcdpr::learning {
 //   critic loss = mean((Q1(s, a) - y)^2) + mean((Q2(s, a) - y)^2), one Adam step on each critic;
 //   every policy_delay-th call (the 2nd, 4th, ... for delay 2) also: actor loss = -mean(Q1(s, pi(s)))
 //   with the just-updated critic, one Adam step on the actor, then the Polyak update
-//   target <- tau * online + (1 - tau) * target of all three targets.
+//   target <- tau * online + (1 - tau) * target of all three targets. With anchor_alpha > 0 the
+//   actor loss is TD3+BC's with the actor it started from as the behaviour (Td3Config::anchor_alpha).
 // h is the action half-range; the actor output is center + h * tanh(.), so with bounds
 // [-max_action, max_action] this is the reference's max_action * tanh and max_action-scaled noise.
 //
@@ -54,6 +55,7 @@ class Td3Agent final : public OffPolicyAlgorithm {
   const ActionBounds& action_bounds() const override { return action_bounds_; }
   double discount() const override { return config_.discount; }
   ConfigFields HyperparameterFields() const override { return config_.ToFields(); }
+  void AddHyperparametersAddedLater(ConfigFields* stored) const override { Td3Config::AddFieldsAddedLater(stored); }
 
   // The deterministic policy pi(s) for one observation.
   void CalcAction(const Eigen::Ref<const Eigen::VectorXf>& observation, Eigen::Ref<Eigen::VectorXf> action) override;
@@ -85,6 +87,7 @@ class Td3Agent final : public OffPolicyAlgorithm {
   const Mlp& target_actor() const { return target_actor_; }
   const Mlp& target_critic1() const { return target_critic1_; }
   const Mlp& target_critic2() const { return target_critic2_; }
+  const Mlp& anchor_actor() const { return anchor_actor_; }
   // For tests and tools that set weights by hand; shapes must not change.
   Mlp& mutable_actor() { return actor_; }
   Mlp& mutable_critic1() { return critic1_; }
@@ -99,7 +102,8 @@ class Td3Agent final : public OffPolicyAlgorithm {
   int64_t num_critic_updates() const { return num_critic_updates_; }
   int64_t num_actor_updates() const { return num_actor_updates_; }
 
-  // Writes sizes, bounds, the six networks, the three optimisers, the generator and the counters.
+  // Writes sizes, bounds, the six networks (and the anchor when anchored), the three optimisers,
+  // the generator and the counters.
   void WriteTo(BinaryWriter* writer) const override;
   // Restores an agent written by WriteTo; fails with "wrong shape" unless the observation size,
   // action bounds and network shapes equal this agent's.
@@ -119,6 +123,7 @@ class Td3Agent final : public OffPolicyAlgorithm {
   Mlp target_actor_;
   Mlp target_critic1_;
   Mlp target_critic2_;
+  Mlp anchor_actor_;  // the actor to stay near when config_.anchor_alpha > 0 (SetActor's)
   Adam actor_optimizer_;
   Adam critic1_optimizer_;
   Adam critic2_optimizer_;
@@ -134,6 +139,7 @@ class Td3Agent final : public OffPolicyAlgorithm {
   Mlp::Workspace target_critic1_workspace_;
   Mlp::Workspace target_critic2_workspace_;
   Mlp::Workspace inference_workspace_;
+  Mlp::Workspace anchor_workspace_;        // batch_size_ when anchored
   Eigen::MatrixXf critic_input_;           // [s; a] or [s; pi(s)]
   Eigen::MatrixXf target_critic_input_;    // [s'; a']
   Eigen::MatrixXf noise_;                  // standard normal draws, action_size x B

@@ -22,7 +22,8 @@ const FieldTable<Td3Config>& Td3Table() {
                                                  .Add("critic_learning_rate", &Td3Config::critic_learning_rate)
                                                  .Add("adam_beta1", &Td3Config::adam_beta1)
                                                  .Add("adam_beta2", &Td3Config::adam_beta2)
-                                                 .Add("adam_epsilon", &Td3Config::adam_epsilon);
+                                                 .Add("adam_epsilon", &Td3Config::adam_epsilon)
+                                                 .Add("anchor_alpha", &Td3Config::anchor_alpha);
   return table;
 }
 
@@ -68,6 +69,8 @@ void Td3Config::Validate() const {
   RequireField(adam_beta2 >= 0.0 && adam_beta2 < 1.0, caller, "adam_beta2", "a value in [0, 1)",
                FormatField(adam_beta2));
   RequireField(finite_positive(adam_epsilon), caller, "adam_epsilon", "a finite value > 0", FormatField(adam_epsilon));
+  RequireField(finite_at_least(anchor_alpha, 0.0), caller, "anchor_alpha", "a finite value >= 0 (0: no anchor)",
+               FormatField(anchor_alpha));
 }
 
 ConfigFields Td3Config::ToFields() const { return Td3Table().ToFields(*this); }
@@ -75,5 +78,9 @@ ConfigFields Td3Config::ToFields() const { return Td3Table().ToFields(*this); }
 Td3Config Td3Config::FromFields(const ConfigFields& fields) { return Td3Table().FromFields(fields); }
 
 bool Td3Config::HasField(const std::string& name) { return Td3Table().Has(name); }
+
+void Td3Config::AddFieldsAddedLater(ConfigFields* stored) {
+  learning::AddFieldsAddedLater(Td3Config{}.ToFields(), {"anchor_alpha"}, stored);
+}
 
 }  // namespace rcdpr::learning

@@ -22,6 +22,9 @@ struct Td3Config {
   static Td3Config FromFields(const ConfigFields& fields);
   // Whether `name` is one of this struct's fields.
   static bool HasField(const std::string& name);
+  // Adds to `stored` (a checkpoint's settings) each field added after the first checkpoints
+  // (anchor_alpha) that it lacks, at its default.
+  static void AddFieldsAddedLater(ConfigFields* stored);
 
   // Networks. The critics see [observation; action]; the actor's output layer is tanh, scaled to the
   // action bounds; the critics' output layer is linear.
@@ -45,6 +48,13 @@ struct Td3Config {
   double adam_beta1 = 0.9;
   double adam_beta2 = 0.999;
   double adam_epsilon = 1e-8;
+  // Fine-tuning from a given actor: 0 is TD3 as published. Above 0 the actor's loss is TD3+BC's
+  // (Fujimoto and Gu 2021) with the actor it started from (the one SetActor gave, else its
+  // initialisation) as the behaviour to stay near:
+  //   -(anchor_alpha / mean|Q1(s, pi(s))|) mean Q1(s, pi(s)) + mean ||u(s) - u_0(s)||^2,
+  // u the actor's tanh outputs (the action per half-range from the centre), u_0 the anchor's, the
+  // mean|Q1| held constant in the gradient. TD3+BC's authors use 2.5; smaller stays nearer u_0.
+  double anchor_alpha = 0.0;
 };
 
 }  // namespace rcdpr::learning

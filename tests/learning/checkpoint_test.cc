@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "learning/common/binary_writer.h"
+#include "learning/config/checkpoint_fields.h"
 #include "learning/environments/pendulum_env.h"
 #include "learning/networks/actor_policy.h"
 #include "learning/off_policy/off_policy_trainer.h"
@@ -116,6 +117,40 @@ TEST_F(CheckpointTest, TrainingCheckpointRoundTrip) {
   const ConfigFields loop = SmallConfig().loop().ToFields();
   settings.insert(settings.end(), loop.begin(), loop.end());
   EXPECT_EQ(OffPolicyTrainer::ReadCheckpointFields(Path("run.ckpt")), settings);
+}
+
+// A TD3 checkpoint of the release before anchor_alpha and actor_start_steps (the same bytes
+// without those two settings) resumes into today's trainer of the default settings, bit for bit.
+TEST_F(CheckpointTest, ACheckpointOfTheEarlierSettingsResumes) {
+  PendulumEnv env;
+  OffPolicyTrainer trainer = test::MakeTd3Trainer(&env, SmallConfig());
+  trainer.Train();
+  trainer.SaveCheckpoint(Path("run.ckpt"));
+  const ConfigFields fields = OffPolicyTrainer::ReadCheckpointFields(Path("run.ckpt"));
+  ConfigFields earlier;
+  for (const auto& field : fields) {
+    if (field.first != "anchor_alpha" && field.first != "actor_start_steps") earlier.push_back(field);
+  }
+  ASSERT_EQ(earlier.size() + 2, fields.size());
+  BinaryWriter current_block, earlier_block;
+  WriteConfigFields(fields, &current_block);
+  WriteConfigFields(earlier, &earlier_block);
+  std::string payload = ReadCheckpointFile(Path("run.ckpt"), CheckpointKind::kTraining, "test");
+  const size_t at = payload.find(current_block.bytes());
+  ASSERT_NE(at, std::string::npos);
+  payload.replace(at, current_block.bytes().size(), earlier_block.bytes());
+  WriteCheckpointFile(Path("earlier.ckpt"), CheckpointKind::kTraining, payload, "test");
+
+  PendulumEnv other_env;
+  OffPolicyTrainer restored = test::MakeTd3Trainer(&other_env, SmallConfig());
+  restored.LoadCheckpoint(Path("earlier.ckpt"));
+  EXPECT_EQ(test::Td3Of(restored).actor().parameters(), test::Td3Of(trainer).actor().parameters());
+  EXPECT_EQ(test::Td3Of(restored).generator().state(), test::Td3Of(trainer).generator().state());
+  test::Td3Training anchored = SmallConfig();
+  anchored.anchor_alpha = 2.5;
+  OffPolicyTrainer other = test::MakeTd3Trainer(&other_env, anchored);
+  EXPECT_THAT([&] { other.LoadCheckpoint(Path("earlier.ckpt")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("anchor_alpha (expected 2.5, got 0)")));
 }
 
 TEST_F(CheckpointTest, TruncatedFilesAreRejected) {

@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -274,10 +273,7 @@ TEST(OffPolicyAlgorithm, ACheckpointWrittenBeforeActorStartStepsResumesWithItsDe
   payload.replace(at, current_block.bytes().size(), legacy_block.bytes());
   WriteCheckpointFile(path, CheckpointKind::kTraining, payload, "test");
 
-  ConfigFields read = OffPolicyTrainer::ReadCheckpointFields(path), expected = fields;
-  std::sort(read.begin(), read.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(read, expected);  // the missing field at its default (at the end)
+  EXPECT_EQ(OffPolicyTrainer::ReadCheckpointFields(path), legacy);  // as stored
   LineEnv second_env(4);
   OffPolicyTrainer second(&second_env, RewardDriftAlgorithm::Factory(0.01), Loop());
   second.LoadCheckpoint(path);

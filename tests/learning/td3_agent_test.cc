@@ -189,6 +189,77 @@ TEST(Td3Agent, UpdateUsesTheGradientsOfTheTd3Losses) {
   }
 }
 
+// With an anchor (fine-tuning) the actor's gradient is TD3+BC's: finite differences of
+// -(alpha / mean|Q1|) mean Q1(s, pi(s)) + mean ||u(s) - u_0(s)||^2, mean|Q1| held at its value.
+TEST(Td3Agent, AnAnchoredUpdateUsesTheGradientOfTheTd3PlusBcLoss) {
+  test::Td3Training config = TinyConfig();
+  config.policy_delay = 1;
+  config.anchor_alpha = 2.5;
+  Td3Agent agent = MakeAgent(2, Bounds(), config);
+  Mlp anchor = agent.actor();
+  anchor.Initialize(42);
+  agent.SetActor(anchor);
+  ASSERT_EQ(agent.anchor_actor().parameters(), anchor.parameters());
+  agent.mutable_actor().Initialize(41);  // away from its anchor, so that the behaviour term has a gradient
+  const Td3Agent before = agent;
+  const ReplayBatch batch = RandomBatch(4, 9);
+  const OffPolicyUpdateResult result = agent.Update(batch);
+  ASSERT_TRUE(result.actor_updated);
+
+  const Eigen::MatrixXd observations = batch.observation.cast<double>();
+  const Eigen::MatrixXd anchor_unit = ReferenceForward(anchor, observations);
+  const auto q_of = [&](const Eigen::VectorXd& p) {
+    const Eigen::MatrixXd action = (1.0 + 2.0 * ReferenceForward(before.actor(), p, observations).array()).matrix();
+    return Eigen::MatrixXd(ReferenceForward(agent.critic1(), Stack(batch.observation, action)));
+  };
+  const Eigen::VectorXd q0 = before.actor().parameters().cast<double>();
+  const double lambda = 2.5 / q_of(q0).cwiseAbs().mean();
+  const auto actor_loss = [&](const Eigen::VectorXd& p) {
+    const Eigen::MatrixXd unit = ReferenceForward(before.actor(), p, observations);
+    return -lambda * q_of(p).mean() + (unit - anchor_unit).colwise().squaredNorm().mean();
+  };
+  EXPECT_NEAR(result.actor_loss, actor_loss(q0), 1e-4);
+  constexpr double kStep = 1e-6;
+  double largest = 0.0;
+  for (int i = 0; i < q0.size(); ++i) {
+    Eigen::VectorXd plus = q0, minus = q0;
+    plus[i] += kStep;
+    minus[i] -= kStep;
+    const double expected = (actor_loss(plus) - actor_loss(minus)) / (2 * kStep);
+    largest = std::max(largest, std::abs(expected));
+    ASSERT_NEAR(agent.actor().gradient()[i], expected, 1e-4 + 1e-4 * std::abs(expected)) << "actor parameter " << i;
+  }
+  EXPECT_GT(largest, 1e-2);  // the check has something to check
+}
+
+TEST(Td3Agent, AnAnchorAtTheActorOnlyScalesTheGradientAndPlainTd3StoresNone) {
+  // At u = u_0 the behaviour term's gradient vanishes: the anchored actor gradient is the plain one
+  // times lambda. Only an anchored agent's state holds the anchor.
+  test::Td3Training config = TinyConfig();
+  config.policy_delay = 1;
+  Td3Agent plain = MakeAgent(2, Bounds(), config);
+  config.anchor_alpha = 1.0;
+  Td3Agent anchored = MakeAgent(2, Bounds(), config);  // the same networks: the same seed
+  const ReplayBatch batch = RandomBatch(4, 11);
+  plain.Update(batch);
+  anchored.Update(batch);
+  const Eigen::VectorXf& g_plain = plain.actor().gradient();
+  const Eigen::VectorXf& g_anchored = anchored.actor().gradient();
+  const float lambda = g_anchored.dot(g_plain) / g_plain.squaredNorm();
+  EXPECT_GT(lambda, 0.0f);
+  EXPECT_LT((g_anchored - lambda * g_plain).norm(), 1e-5f * g_anchored.norm());
+  BinaryWriter plain_bytes, anchored_bytes, actor_bytes;
+  plain.WriteTo(&plain_bytes);
+  anchored.WriteTo(&anchored_bytes);
+  anchored.anchor_actor().WriteTo(&actor_bytes);
+  EXPECT_EQ(anchored_bytes.bytes().size(), plain_bytes.bytes().size() + actor_bytes.bytes().size());
+  Td3Agent restored = MakeAgent(2, Bounds(), config);
+  BinaryReader reader(anchored_bytes.bytes(), "test");
+  restored.ReadFrom(&reader);
+  EXPECT_TRUE(reader.at_end());
+  EXPECT_EQ(restored.anchor_actor().parameters(), anchored.anchor_actor().parameters());
+}
+
 TEST(Td3Agent, ActorAndTargetsUpdateEveryPolicyDelayCriticUpdates) {
   test::Td3Training config = TinyConfig();
   config.policy_delay = 3;

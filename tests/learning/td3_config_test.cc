@@ -41,14 +41,20 @@ TEST(Td3Config, FieldsRoundTripExactly) {
   EXPECT_EQ(copy.critic_hidden_activation, Activation::kTanh);
 }
 
-// The order checkpoints have always held them in (the loop's fields follow).
+// The order checkpoints have always held them in (the loop's fields follow); a field added later
+// comes last (anchor_alpha; a checkpoint without it was written with its default, 0).
 TEST(Td3Config, FieldsInTheCheckpointsOrder) {
   std::vector<std::string> names;
   for (const auto& [name, value] : Td3Config().ToFields()) names.push_back(name);
   EXPECT_EQ(names, (std::vector<std::string>{"actor_hidden_sizes", "critic_hidden_sizes", "actor_hidden_activation",
                                              "critic_hidden_activation", "discount", "tau", "policy_noise",
                                              "noise_clip", "policy_delay", "exploration_noise", "actor_learning_rate",
-                                             "critic_learning_rate", "adam_beta1", "adam_beta2", "adam_epsilon"}));
+                                             "critic_learning_rate", "adam_beta1", "adam_beta2", "adam_epsilon",
+                                             "anchor_alpha"}));
+  ConfigFields older = Td3Config().ToFields();
+  older.pop_back();
+  Td3Config::AddFieldsAddedLater(&older);
+  EXPECT_EQ(older, Td3Config().ToFields());
   EXPECT_TRUE(Td3Config::HasField("tau"));
   EXPECT_FALSE(Td3Config::HasField("batch_size"));
 }
@@ -58,7 +64,7 @@ TEST(Td3Config, FromFieldsRejectsBadInput) {
   auto missing = fields;
   missing.pop_back();
   EXPECT_THAT([&] { Td3Config::FromFields(missing); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("missing field 'adam_epsilon'")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("missing field 'anchor_alpha'")));
   auto unknown = fields;
   unknown.emplace_back("learning_rate", "1");
   EXPECT_THAT([&] { Td3Config::FromFields(unknown); },
