@@ -2,9 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 #include "systems/io/atomic_file.h"
@@ -46,17 +48,30 @@ int CsvTable::Column(const std::string& name) const {
   throw std::runtime_error("CSV table has no column '" + name + "'");
 }
 
-CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& required_columns) {
+CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& required_columns, const CsvLimits& limits) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open the CSV file");
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > limits.max_bytes) {
+    throw std::runtime_error(path + ": " + std::to_string(size) + " bytes, more than the " +
+                             std::to_string(limits.max_bytes) + " a CSV file may have here");
+  }
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) throw std::runtime_error(path + ": reading the CSV file failed");
-  return ParseCsv(text.str(), path, required_columns);
+  return ParseCsv(text.str(), path, required_columns, limits);
 }
 
-CsvTable ParseCsv(const std::string& text, const std::string& path, const std::vector<std::string>& required_columns) {
-  std::istringstream file(text);
+CsvTable ParseCsv(const std::string& text, const std::string& path, const std::vector<std::string>& required_columns,
+                  const CsvLimits& limits) {
+  if (text.size() > limits.max_bytes) {
+    throw std::runtime_error(path + ": " + std::to_string(text.size()) + " bytes, more than the " +
+                             std::to_string(limits.max_bytes) + " a CSV file may have here");
+  }
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  const std::string_view bom = "\xEF\xBB\xBF";
+  std::istringstream file(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   CsvTable table;
   std::string line;
   int line_number = 0;
@@ -66,8 +81,21 @@ CsvTable ParseCsv(const std::string& text, const std::string& path, const std::v
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::vector<std::string> cells = SplitLine(line);
     if (table.header.empty()) {
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        for (std::size_t before = 0; before < c; ++before) {
+          if (cells[before] == cells[c]) {
+            throw std::runtime_error(path + ":" + std::to_string(line_number) + ": column '" + cells[c] +
+                                     "' is named twice (columns " + std::to_string(before + 1) + " and " +
+                                     std::to_string(c + 1) + ")");
+          }
+        }
+      }
       table.header = cells;
       continue;
+    }
+    if (rows.size() >= limits.max_rows) {
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": more than the " +
+                               std::to_string(limits.max_rows) + " data rows a CSV file may have here");
     }
     if (cells.size() != table.header.size()) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": expected " +

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,12 +19,23 @@ struct CsvTable {
   int Column(const std::string& name) const;
 };
 
-// Reads `path`; every column of `required_columns` must be present. Blank lines are skipped. Throws
-// std::runtime_error naming the file, line and column for anything that is not a finite number, a
-// short or long row, a missing column or an empty table.
-CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& required_columns);
+// The largest CSV file ReadCsv and ParseCsv take, in bytes and in data rows: checked before the
+// file is read and as rows are stored, so that a runaway file fails at once instead of exhausting
+// memory. A 600 s closed-loop log at a 1 ms log period is 600,000 rows of about 250 bytes.
+struct CsvLimits {
+  std::size_t max_bytes = std::size_t{512} << 20;  // 512 MiB
+  std::size_t max_rows = 2000000;
+};
+
+// Reads `path`; every column of `required_columns` must be present. Blank lines are skipped, and a
+// UTF-8 byte-order mark before the header. Throws std::runtime_error naming the file, line and
+// column for anything that is not a finite number, a short or long row, a missing column, a column
+// named twice, an empty table, or a file beyond `limits`.
+CsvTable ReadCsv(const std::string& path, const std::vector<std::string>& required_columns,
+                 const CsvLimits& limits = {});
 // The same for CSV text, reported as the file `path`.
-CsvTable ParseCsv(const std::string& text, const std::string& path, const std::vector<std::string>& required_columns);
+CsvTable ParseCsv(const std::string& text, const std::string& path, const std::vector<std::string>& required_columns,
+                  const CsvLimits& limits = {});
 
 // One cell of a CsvWriter row: a number or a name.
 class CsvCell {

@@ -97,6 +97,32 @@ std::string ReadText(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
 }
 
+// D8: bounded before the rows are stored (the file's size before it is read); D15: a column named
+// twice is an error, not a second column silently ignored; a spreadsheet's byte-order mark is not
+// part of the first column's name.
+TEST(CsvFile, BoundsTheFileNamesARepeatedColumnAndSkipsAByteOrderMark) {
+  CsvLimits limits;
+  limits.max_rows = 3;
+  const std::string four_rows = "t,a\n0,1\n1,2\n2,3\n3,4\n";
+  EXPECT_EQ(ParseCsv("t,a\n0,1\n1,2\n2,3\n", "three.csv", {"t"}, limits).rows.rows(), 3);
+  EXPECT_THAT(
+      [&] { ParseCsv(four_rows, "four.csv", {"t"}, limits); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("four.csv:5: more than the 3 data rows a CSV file may have")));
+  limits = CsvLimits();
+  limits.max_bytes = 10;
+  const std::string path = Write("csv_bounded.csv", four_rows);
+  EXPECT_THAT(
+      [&] { ReadCsv(path, {"t"}, limits); },
+      ThrowsMessage<std::runtime_error>(HasSubstr(path + ": 20 bytes, more than the 10 a CSV file may have here")));
+  EXPECT_EQ(ReadCsv(path, {"t"}).rows.rows(), 4);  // the default limits are far larger
+
+  EXPECT_THAT(
+      [&] { ParseCsv("t,tau1,tau2,tau1\n0,1,2,3\n", "twice.csv", {"t"}); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("twice.csv:1: column 'tau1' is named twice (columns 2 and 4)")));
+  const CsvTable marked = ParseCsv("\xEF\xBB\xBFt,a\n0,1\n", "marked.csv", {"t", "a"});
+  EXPECT_EQ(marked.header.front(), "t");
+}
+
 TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporaryBehind) {
   const std::string path = Write("atomic.txt", "first");
   Write("atomic.txt", "second");
