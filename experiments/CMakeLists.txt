@@ -41,6 +41,7 @@ rcdpr_add_library(experiments
     controllers/slider_swap.cc
     controllers/trained_actors.cc
     imitation/imitation_training.cc
+    parallel/child_process.cc
     parallel/job_processes.cc
     parallel/process_group.cc
     parallel/rank_jobs.cc
@@ -100,6 +101,7 @@ rcdpr_add_library(experiments
     controllers/slider_swap.h
     controllers/trained_actors.h
     imitation/imitation_training.h
+    parallel/child_process.h
     parallel/job_processes.h
     parallel/process_group.h
     parallel/rank_jobs.h

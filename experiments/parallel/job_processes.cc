@@ -10,6 +10,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "experiments/parallel/child_process.h"
+
 namespace rcdpr::experiments {
 namespace {
 
@@ -63,9 +65,13 @@ int RunJobsInProcesses(int count, int parallel, const std::vector<std::vector<in
           changed = true;
         } else if (readiness == JobReadiness::kReady && static_cast<int>(running.size()) < parallel) {
           std::fflush(nullptr);  // else the child would write the parent's buffered output again
+          const pid_t parent = ::getpid();
           const pid_t pid = ::fork();
           if (pid < 0) throw std::runtime_error(std::string("RunJobsInProcesses: fork: ") + std::strerror(errno));
-          if (pid == 0) RunChild(j, run);
+          if (pid == 0) {
+            EndWithParent(parent);
+            RunChild(j, run);
+          }
           state[j] = JobState::kRunning;
           running[pid] = {j, std::chrono::steady_clock::now()};
           changed = true;

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "experiments/parallel/child_process.h"
+
 namespace rcdpr::experiments {
 namespace {
 
@@ -87,9 +89,11 @@ void RunInWorkerProcesses(int workers, const std::function<void(int worker, cons
   for (int w = 0; w < workers; ++w) {
     int fds[2];
     if (::pipe(fds) != 0) throw std::runtime_error(std::string("worker processes: pipe: ") + std::strerror(errno));
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("worker processes: fork: ") + std::strerror(errno));
     if (pid == 0) {
+      EndWithParent(parent);
       ::close(fds[0]);
       for (int v = 0; v < w; ++v) ::close(pool[v].fd);
       RunWorker(w, fds[1], work);

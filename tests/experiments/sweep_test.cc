@@ -2,11 +2,17 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "experiments/parallel/job_processes.h"
@@ -83,6 +89,46 @@ TEST(SweepEta, NamesTheTrainingsNoneOfWhoseJobsHasEnded) {
             ", ETA of the sweep unknown (no end-to-end, slider job has ended yet)");
   // Before the first job ends, no ETA at all.
   EXPECT_EQ(DescribeSweepEta({"tau", "end-to-end"}, {}, 2, "the sweep"), "");
+}
+
+// D7: kill -9 of the process running the jobs (rcdpr sweep) ends its job processes too. This
+// test process becomes the subreaper of the orphans, so that it can see how the job ended.
+TEST(JobProcesses, AJobEndsWhenItsParentIsKilled) {
+  ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    ::close(fds[0]);
+    RunJobsInProcesses(
+        1, 1, {{}},
+        [&](int) {
+          const pid_t self = ::getpid();
+          if (::write(fds[1], &self, sizeof(self)) != sizeof(self)) return 1;
+          ::sleep(60);  // a long training
+          return 0;
+        },
+        [](int, bool, double) {});
+    _exit(0);
+  }
+  ::close(fds[1]);
+  pid_t job = 0;
+  ASSERT_EQ(::read(fds[0], &job, sizeof(job)), static_cast<ssize_t>(sizeof(job)));
+  ::close(fds[0]);
+  ::kill(parent, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(parent, &status, 0), parent);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  pid_t reaped = 0;
+  while (reaped == 0 && std::chrono::steady_clock::now() < deadline) {
+    reaped = ::waitpid(job, &status, WNOHANG);
+    if (reaped == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (reaped == 0) ::kill(job, SIGKILL);  // do not leave it behind when the test fails
+  ASSERT_EQ(reaped, job) << "the job outlived its killed parent";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ::prctl(PR_SET_CHILD_SUBREAPER, 0);
 }
 
 TEST(JobProcesses, RunsJobsAfterWhatTheyNeedAndSkipsThoseWhoseNeedsFailed) {
