@@ -86,7 +86,7 @@ ControllerRegistry BuiltInControllers() {
                        return blocks;
                      }});
   // The students of DAgger (rcdpr train --teacher, docs/imitation.md): tension policies that learned
-  // computed torque's tensions in pi1's and pi4's slots, on the feed-forward observation.
+  // computed torque's tensions in pi1's, pi3's and pi4's slots, on the feed-forward observation.
   registry.Register({"pi1-dagger",
                      "pi1's slot by DAgger from computed torque (sliders fixed at 0)",
                      {{{"tau-dagger.policy", Agent::kTau}}, false, SliderStart::kZero},
@@ -94,6 +94,15 @@ ControllerRegistry BuiltInControllers() {
                        cdpr::ControllerBlocks blocks;
                        blocks.slider = r.MakeFixedSliders();
                        blocks.tension = r.MakePolicyBlock("tau-dagger.policy", "tau_policy");
+                       return blocks;
+                     }});
+  registry.Register({"pi3-dagger",
+                     "pi3's slot by DAgger from pi0 (on the Ipopt priors)",
+                     {{{"tension-priors-dagger.policy", Agent::kTension}}, true, SliderStart::kInitialPoint},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakeSliderPriors();
+                       blocks.tension = r.MakePolicyBlock("tension-priors-dagger.policy", "tension_policy");
                        return blocks;
                      }});
   registry.Register({"pi4-dagger",

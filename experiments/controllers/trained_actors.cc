@@ -1,5 +1,6 @@
 #include "experiments/controllers/trained_actors.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -40,6 +41,14 @@ TrainedActors TrainedActors::Load(const std::string& directory,
     auto policy = std::make_shared<const learning::ActorPolicy>(
         cdpr::PolicyBlock::LoadPolicy(path.string(), cdpr::ActionSizeOf(actor.agent)));
     CheckActorFits(*policy, path.string(), actor.agent, config);
+    // A tension actor runs on the sliders it was trained on: a controller on the priors (pi3) or on
+    // a slider actor (pi4) says which.
+    const ControllerNeeds& needs = controller->needs;
+    const bool on_slider_actor = std::any_of(needs.actors.begin(), needs.actors.end(),
+                                             [](const ActorFile& a) { return a.agent == cdpr::Agent::kSlider; });
+    if (actor.agent == cdpr::Agent::kTension && (needs.slider_priors || on_slider_actor)) {
+      CheckSliderSource(*policy, path.string(), needs.slider_priors, "controller " + controller->name + "'s");
+    }
     trained.actors_.emplace(actor.file, Entry{actor.agent, std::move(policy)});
   }
   return trained;

@@ -7,28 +7,12 @@
 #include "experiments/training/training_setting.h"
 
 namespace rcdpr::experiments {
-namespace {
-
-std::string SliderSourceOf(const std::string& slider_policy) {
-  return slider_policy.empty() ? "the Ipopt priors" : "a slider policy";
-}
-
-}  // namespace
-
 InitialActor LoadInitialActor(const std::string& path, cdpr::Agent agent, const std::string& slider_policy,
                               const ExperimentConfig& config) {
   InitialActor initial{cdpr::PolicyBlock::LoadPolicy(path, cdpr::ActionSizeOf(agent))};
   CheckActorFits(initial.policy, path, agent, config);
   const std::string where = path + ": ";
-  if (agent == cdpr::Agent::kTension) {
-    const auto& strings = initial.policy.metadata().strings;
-    const auto trained_on = strings.find("slider_policy");
-    const std::string recorded = trained_on == strings.end() ? std::string() : trained_on->second;
-    if (recorded.empty() != slider_policy.empty()) {
-      throw std::runtime_error(where + "a tension actor trained on " + SliderSourceOf(recorded) +
-                               ", where this run's sliders come from " + SliderSourceOf(slider_policy));
-    }
-  }
+  if (agent == cdpr::Agent::kTension) CheckSliderSource(initial.policy, path, slider_policy.empty(), "this run's");
   const cdpr::ObservationScaling scaling = cdpr::PolicyBlock::ScalingOf(initial.policy);
   initial.observation = scaling.variant;
   const cdpr::ObservationScaling own = cdpr::MakeObservationScaling(

@@ -115,6 +115,16 @@ SettingFields TrainingFields(const ExperimentConfig& config, cdpr::Agent agent, 
   return fields;
 }
 
+void CheckSliderSource(const learning::ActorPolicy& policy, const std::string& path, bool on_priors,
+                       const std::string& user) {
+  const auto& strings = policy.metadata().strings;
+  const auto recorded = strings.find("slider_policy");
+  if (recorded == strings.end() || recorded->second.empty() == on_priors) return;
+  const auto source = [](bool priors) { return priors ? std::string("the Ipopt priors") : "a slider policy"; };
+  throw std::runtime_error(path + ": a tension actor trained on " + source(!on_priors) + ", where " + user +
+                           " sliders come from " + source(on_priors));
+}
+
 void CheckActorFits(const learning::ActorPolicy& policy, const std::string& path, cdpr::Agent agent,
                     const ExperimentConfig& config) {
   const auto& strings = policy.metadata().strings;

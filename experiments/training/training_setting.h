@@ -30,6 +30,13 @@ void RecordDeploymentFields(const ExperimentConfig& config, learning::Checkpoint
 // Throws std::runtime_error naming `path` unless `policy` is an actor of `agent` (metadata "agent")
 // trained with this configuration's DeploymentFields, naming every field that differs; a policy
 // file without the record (written before it existed) is refused with how to convert it.
+// Throws std::runtime_error naming `path` unless the tension actor `policy` was trained on the
+// sliders `on_priors` says: the Ipopt priors (its metadata's slider_policy empty) or a slider policy
+// (slider_policy names it). `user` says whose sliders they are ("this run's", "controller pi3's").
+// A file that records no slider_policy (written before it was recorded) passes.
+void CheckSliderSource(const learning::ActorPolicy& policy, const std::string& path, bool on_priors,
+                       const std::string& user);
+
 void CheckActorFits(const learning::ActorPolicy& policy, const std::string& path, cdpr::Agent agent,
                     const ExperimentConfig& config);
 

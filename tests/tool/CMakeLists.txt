@@ -186,14 +186,14 @@ add_test(NAME tool_gather_policies
   COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${out}/policies
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
 set_tests_properties(tool_gather_policies PROPERTIES FIXTURES_SETUP gathered_policies
-  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider;trained_tau_dagger;trained_slider_dagger")
+  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider;trained_tau_dagger;trained_priors_dagger;trained_slider_dagger")
 rcdpr_add_command_test(NAME tool_compare
   MATCH "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +phi RMS deg +max phi deg +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 "
   COMMAND rcdpr compare --config ${quick_config} --policies ${out}/policies --trajectories 3
           --out ${out}/compare --no-plot)
 set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
-  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=30
+  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=33
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step,policy_seed"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
@@ -265,6 +265,13 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/old_format_tau.policy ${out}/old
 rcdpr_add_command_test(NAME tool_compare_rejects_an_actor_of_another_agent EXIT_CODE 1
   MATCH "wrong_agent/tau.policy: holds an actor of agent slider, where an actor of agent tau is needed"
   COMMAND rcdpr compare --only pi1 --policies ${out}/wrong_agent --trajectories 1 --out ${out}/x)
+# D5: pi4's tension actor copied over pi3's runs on sliders it was not trained on: refused.
+file(MAKE_DIRECTORY ${out}/wrong_sliders)
+configure_file(${PROJECT_SOURCE_DIR}/examples/policies/seed-0/tension-slider.policy
+               ${out}/wrong_sliders/tension-priors.policy COPYONLY)
+rcdpr_add_command_test(NAME tool_compare_rejects_a_tension_actor_of_other_sliders EXIT_CODE 1
+  MATCH "wrong_sliders/tension-priors.policy: a tension actor trained on a slider policy, where controller pi3's sliders come from the Ipopt priors"
+  COMMAND rcdpr compare --only pi3 --policies ${out}/wrong_sliders --trajectories 1 --out ${out}/x)
 rcdpr_add_command_test(NAME tool_compare_rejects_old_policy_files EXIT_CODE 1
   MATCH "old_format/tau.policy: written before policy files recorded the robot they were trained with. convert it once with: rcdpr convert-policy --policy"
   COMMAND rcdpr compare --only pi1 --policies ${out}/old_format --trajectories 1 --out ${out}/x)
