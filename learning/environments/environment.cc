@@ -43,6 +43,14 @@ const StepResult& Environment::Step(const Eigen::Ref<const Eigen::VectorXd>& act
     throw std::invalid_argument("Environment::Step: action has size " + std::to_string(action.size()) + " (expected " +
                                 std::to_string(action_size()) + ")");
   }
+  // A non-finite action would poison the episode's state (an integrator error now, every later
+  // step after it): refused before it reaches the environment, which stays as it was.
+  for (Eigen::Index i = 0; i < action.size(); ++i) {
+    if (!std::isfinite(action[i])) {
+      throw std::invalid_argument("Environment::Step: action entry " + std::to_string(i) + " is " +
+                                  std::to_string(action[i]) + " (expected finite numbers)");
+    }
+  }
   step_result_.reward = 0.0;
   step_result_.terminated = false;
   step_result_.truncated = false;

@@ -5,6 +5,8 @@ rcdpr.experiments.MakeAgentEnvironment, the pendulum): reset(seed=...) -> (obs, 
 step(action) -> (obs, reward, terminated, truncated, info), with the C++ environment's own
 rewards, terminations and truncations. Box describes the spaces with bounds as arrays.
 """
+import numbers
+
 import numpy as np
 
 
@@ -60,6 +62,9 @@ class Env:
         self._next_seed = int(np.random.default_rng().integers(0, 2**63))
 
     def reset(self, *, seed=None, options=None):
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral)
+                                 or not 0 <= int(seed) < 2**64):
+            raise ValueError(f"reset: seed must be None or an integer in [0, 2**64), got {seed!r}")
         episode_seed = self._next_seed if seed is None else int(seed)
         self._next_seed = (episode_seed + 1) % 2**64
         observation = self.environment.Reset(episode_seed)

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rcdpr::learning {
@@ -54,6 +56,16 @@ TEST(Environment, ResetAndStepFollowTheEpisodeProtocol) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("Environment::Step: action has size 2 (expected 1)")));
   env.resize_observation = true;
   EXPECT_THAT([&] { env.Step(action); }, ThrowsMessage<std::logic_error>(HasSubstr("resized the observation to 5")));
+}
+
+TEST(Environment, ANonFiniteActionIsRefusedBeforeTheEnvironmentSeesIt) {
+  CountingEnv env;
+  env.Reset(4);
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_THAT([&] { env.Step(Eigen::VectorXd::Constant(1, bad)); },
+                ThrowsMessage<std::invalid_argument>(HasSubstr("Environment::Step: action entry 0 is ")));
+  }
+  EXPECT_EQ(env.Step(Eigen::VectorXd::Constant(1, 0.5)).observation[1], 1.0);  // the first step taken
 }
 
 class BadBoundsEnv final : public Environment {

@@ -57,6 +57,23 @@ def test_episodes_are_determined_by_their_seed(tau_env):
     assert not np.array_equal(first, second)  # unseeded resets draw new episodes
 
 
+def test_a_seed_that_is_not_an_integer_and_a_non_finite_action_are_refused(tau_env):
+    # D14: reset(seed=1.5) ran seed 1; D13: a NaN action became an integrator error that poisoned
+    # every later step. Both are refused, and the episode goes on as if they had not been asked.
+    for seed in (1.5, -1, 2**64, True, "3"):
+        with pytest.raises(ValueError, match=r"reset: seed must be None or an integer in \[0, 2\*\*64\)"):
+            tau_env.reset(seed=seed)
+    tau_env.reset(seed=np.uint64(5))
+    action = np.full(4, 1.0)
+    first, *_ = tau_env.step(action)
+    with pytest.raises(ValueError, match="action entry 2 is nan"):
+        tau_env.step(np.array([1.0, 1.0, np.nan, 1.0]))
+    tau_env.reset(seed=5)
+    again, *_ = tau_env.step(action)
+    np.testing.assert_array_equal(first, again)
+    tau_env.step(action)  # the refused action left the episode running
+
+
 def test_a_failed_episode_terminates_and_pays_for_the_steps_it_left(tau_env, experiment_config):
     # Pulling hard to one corner throws the platform off its reference within a few steps.
     _, rewards, terminated, truncated = rollout(tau_env, lambda observation: np.array([2.0, 0.5, 0.5, 2.0]), seed=1)
