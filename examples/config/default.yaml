@@ -111,14 +111,20 @@ learning:                    # the TD3 agents of Table I (Sections V-VI)
       # two within both 5 mm and 1 deg.
       on_priors:
         pose_error: {orientation_scale_rad: 0.03, angular_velocity_scale_rad_per_s: 0.15}
-  # Fine-tuning TD3 from a given actor (rcdpr train --init-policy FILE, e.g. a student below): over
-  # every agent's settings. The critics learn the given actor's values first (actor_start_steps,
-  # no random warm-up), the actor then follows at a tenth of the tau agent's rate, and exploration
-  # and target smoothing are a tenth of Table I's (0.01 of the tension half-range is 7.5 mN, near a
-  # degree of static tilt of this platform).
+  # Fine-tuning TD3 from a given actor (rcdpr train --init-policy FILE, e.g. a student below), over
+  # every agent's settings: no random warm-up, the critics alone for the first 5000 steps, then the
+  # actor at a tenth of the tau agent's rate with TD3+BC's pull towards the actor it started from
+  # (anchor_alpha), exploration and target smoothing a tenth of Table I's (0.01 of the tension
+  # half-range is 7.5 mN). On the held-out references (pi1's slot, the seed-0 student at 0.886 mm
+  # and 0.253 deg; `rcdpr train --agent tau --init-policy examples/policies/seed-0/tau-dagger.policy`
+  # with these settings changed one at a time; training.txt's best_ and final_evaluation_*): without
+  # the anchor every actor rate tried (1e-5, 1e-6, 1e-7; critics first for 5000-40000 steps;
+  # exploration 0.01-0.1) left the student within 2000 actor steps, ending at 1.8-21 mm; with the
+  # anchor, alpha 2.5 (TD3+BC's own) ended at 5.6 mm, 0.5 at 1.9 mm, 0.1 at 1.10 mm and 0.18 deg,
+  # 0.02 at 0.92 mm and 0.14 deg after 300 episodes, and 0.89 mm and 0.11 deg after 1000 (458 s).
   fine_tuning:
-    td3: {warmup_steps: 0, actor_start_steps: 5000, actor_learning_rate: 0.00001, exploration_noise: 0.01,
-          policy_noise: 0.02, noise_clip: 0.05, episodes: 300}
+    td3: {warmup_steps: 0, actor_start_steps: 5000, actor_learning_rate: 0.00001, anchor_alpha: 0.02,
+          exploration_noise: 0.01, policy_noise: 0.02, noise_clip: 0.05, episodes: 1000}
   # Students of a controller's tension block (rcdpr train --teacher NAME, docs/imitation.md): DAgger
   # rounds of 200 episodes, the teacher acting on a share of the steps that halves every round from
   # 1 (cloning), each round fitting the aggregated dataset for 200 epochs. On the held-out references

@@ -96,6 +96,17 @@ ControllerRegistry BuiltInControllers() {
                        blocks.tension = r.MakePolicyBlock("tau-dagger.policy", "tau_policy");
                        return blocks;
                      }});
+  // pi1-dagger fine-tuned by TD3 on eq. (9)'s return, anchored to the student (rcdpr train
+  // --init-policy, learning.fine_tuning).
+  registry.Register({"pi1-finetuned",
+                     "pi1-dagger fine-tuned by TD3 (anchored to it), sliders fixed at 0",
+                     {{{"tau-finetuned.policy", Agent::kTau}}, false, SliderStart::kZero},
+                     [](const ControllerResources& r) {
+                       cdpr::ControllerBlocks blocks;
+                       blocks.slider = r.MakeFixedSliders();
+                       blocks.tension = r.MakePolicyBlock("tau-finetuned.policy", "tau_policy");
+                       return blocks;
+                     }});
   registry.Register({"pi3-dagger",
                      "pi3's slot by DAgger from pi0 (on the Ipopt priors)",
                      {{{"tension-priors-dagger.policy", Agent::kTension}}, true, SliderStart::kInitialPoint},

@@ -22,12 +22,12 @@ cdpr::ControllerBlocks ComputedTorqueBlocks(const ControllerResources& resources
 
 TEST(ControllerRegistry, HoldsThePaperPoliciesWithWhatTheyNeed) {
   const ControllerRegistry registry = BuiltInControllers();
-  EXPECT_EQ(registry.Names(),
-            (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque", "ct-integral",
-                                      "ct-slider-agent", "pi1-dagger", "pi3-dagger", "pi4-dagger", "pi1-dr", "pi4-dr", "lqr"}));
+  EXPECT_EQ(registry.Names(), (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque",
+                                                        "ct-integral", "ct-slider-agent", "pi1-dagger", "pi1-finetuned",
+                                                        "pi3-dagger", "pi4-dagger", "pi1-dr", "pi4-dr", "lqr"}));
   EXPECT_EQ(registry.DefaultComparison(),
             (std::vector<std::string>{"pi0", "pi1", "pi2", "pi3", "pi4", "computed-torque", "ct-integral",
-                                      "ct-slider-agent", "pi1-dagger", "pi3-dagger", "pi4-dagger"}));
+                                      "ct-slider-agent", "pi1-dagger", "pi1-finetuned", "pi3-dagger", "pi4-dagger"}));
   // The domain-randomised agents run their own files, on the same sliders as pi1 and pi4.
   EXPECT_EQ(registry.Get("pi1-dr").needs.actors.front().file, "tau-dr.policy");
   EXPECT_EQ(registry.Get("pi4-dr").needs.actors.back().file, "tension-slider-dr.policy");
@@ -87,11 +87,11 @@ TEST(ControllerRegistry, RejectsBadRegistrations) {
 }
 
 TEST(ControllerRegistry, NamesTheRegisteredControllersForAnUnknownOne) {
-  EXPECT_THAT([] { BuiltInControllers().Get("pi9"); },
-              ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, "
-                            "computed-torque, ct-integral, ct-slider-agent, pi1-dagger, pi3-dagger, pi4-dagger, pi1-dr, pi4-dr, "
-                            "lqr)")));
+  EXPECT_THAT([] { BuiltInControllers().Get("pi9"); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
+                                                           "no controller 'pi9' (registered: pi0, pi1, pi2, pi3, pi4, "
+                                                           "computed-torque, ct-integral, ct-slider-agent, pi1-dagger, "
+                                                           "pi1-finetuned, pi3-dagger, pi4-dagger, pi1-dr, pi4-dr, "
+                                                           "lqr)")));
 }
 
 }  // namespace

@@ -73,7 +73,9 @@ TEST(PaperClaims, AFactorScalesTheOtherControllersColumn) {
   EXPECT_THAT(text, HasSubstr("rmse_mm pi3 - 1.3*pi2"));
   for (const Claim& claim : ImitationClaims()) {
     EXPECT_EQ(claim.source, Claim::Source::kImitation) << claim.finding;
-    EXPECT_TRUE(claim.a == "pi1-dagger" || claim.a == "pi3-dagger" || claim.a == "pi4-dagger") << claim.finding;
+    EXPECT_TRUE(claim.a == "pi1-dagger" || claim.a == "pi1-finetuned" || claim.a == "pi3-dagger" ||
+                claim.a == "pi4-dagger")
+        << claim.finding;
   }
 }
 

@@ -186,14 +186,14 @@ add_test(NAME tool_gather_policies
   COMMAND ${CMAKE_COMMAND} -DAGENTS=${agents_dir} -DPOLICIES=${out}/policies
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gather_policies.cmake)
 set_tests_properties(tool_gather_policies PROPERTIES FIXTURES_SETUP gathered_policies
-  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider;trained_tau_dagger;trained_priors_dagger;trained_slider_dagger")
+  FIXTURES_REQUIRED "trained_tau;trained_end-to-end;trained_slider;trained_tension;trained_tension_slider;trained_tau_dagger;fine_tuned_tau;trained_priors_dagger;trained_slider_dagger")
 rcdpr_add_command_test(NAME tool_compare
   MATCH "policy +pos RMSE mm +vel RMSE mm/s +max err mm +mean kappa +min kappa +mean lambda +kappa>0 share +mean tau N +tau rate N/s +phi RMS deg +max phi deg +CPU us/step\npi0 .*\npi1 .*\npi2 .*\npi3 .*\npi4 "
   COMMAND rcdpr compare --config ${quick_config} --policies ${out}/policies --trajectories 3
           --out ${out}/compare --no-plot)
 set_tests_properties(tool_compare PROPERTIES FIXTURES_REQUIRED gathered_policies FIXTURES_SETUP compared)
 add_test(NAME tool_compare_csv_schema
-  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=33
+  COMMAND ${CMAKE_COMMAND} -DCSV=${out}/compare/summary.csv -DROWS=36
           "-DHEADER=policy,trajectory,seed,rmse_mm,velocity_rmse_mm_per_s,max_error_mm,mean_kappa,min_kappa,mean_lambda,feasible_share,mean_tension_n,tension_rate_rms_n_per_s,phi_rms_deg,max_phi_deg,compute_us_per_step,policy_seed"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.cmake)
 set_tests_properties(tool_compare_csv_schema PROPERTIES FIXTURES_REQUIRED compared)
