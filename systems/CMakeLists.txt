@@ -26,6 +26,7 @@ rcdpr_add_library(systems
     framework/witness_function.cc
     io/atomic_file.cc
     io/csv_file.cc
+    math/exact_sum.cc
     plants/mass_spring_damper.cc
     primitives/adder.cc
     primitives/constant_vector_source.cc
@@ -74,6 +75,7 @@ rcdpr_add_library(systems
     io/atomic_file.h
     io/csv_file.h
     math/constants.h
+    math/exact_sum.h
     plants/mass_spring_damper.h
     primitives/adder.h
     primitives/constant_vector_source.h

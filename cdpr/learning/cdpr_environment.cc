@@ -203,8 +203,8 @@ learning::DiagramEnv::Hooks MakeEpisodeHooks(const CdprConfig& config, const Cdp
     tracking->squared_error_sum_m2 += squared_error;
     tracking->squared_orientation_error_sum_rad2 += squared_orientation_error;
     ++tracking->steps;
-    tracking->lifetime_squared_error_sum_m2 += squared_error;
-    tracking->lifetime_squared_orientation_error_sum_rad2 += squared_orientation_error;
+    tracking->lifetime_squared_error_sum_m2.Add(squared_error);
+    tracking->lifetime_squared_orientation_error_sum_rad2.Add(squared_orientation_error);
     ++tracking->lifetime_steps;
   };
   return hooks;

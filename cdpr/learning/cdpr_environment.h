@@ -13,6 +13,7 @@
 #include "cdpr/learning/policy_block.h"
 #include "cdpr/learning/reward.h"
 #include "learning/environments/diagram_env.h"
+#include "systems/math/exact_sum.h"
 
 namespace rcdpr::cdpr {
 
@@ -74,9 +75,11 @@ struct EpisodeTracking {
   double squared_error_sum_m2 = 0.0;  // this episode
   double squared_orientation_error_sum_rad2 = 0.0;
   int steps = 0;
-  int reference_steps = 0;                     // control periods the episode's reference lasts (the truncation)
-  double lifetime_squared_error_sum_m2 = 0.0;  // every episode of the environment
-  double lifetime_squared_orientation_error_sum_rad2 = 0.0;
+  int reference_steps = 0;  // control periods the episode's reference lasts (the truncation)
+  // Every episode of the environment, as exact sums: a window's statistic (a held-out evaluation's
+  // RMSE, the difference of two readings) does not depend on the episodes before it.
+  systems::ExactSum lifetime_squared_error_sum_m2;
+  systems::ExactSum lifetime_squared_orientation_error_sum_rad2;
   long lifetime_steps = 0;
   double RmseMm() const { return steps > 0 ? 1e3 * std::sqrt(squared_error_sum_m2 / steps) : 0.0; }
 };
