@@ -49,6 +49,7 @@ rcdpr_add_library(experiments
     parallel/worker_processes.cc
     reporting/closed_loop_log.cc
     reporting/gnuplot.cc
+    reporting/output_folder.cc
     reporting/progress.cc
     reporting/statistics.cc
     reporting/text_format.cc
@@ -109,6 +110,7 @@ rcdpr_add_library(experiments
     parallel/worker_processes.h
     reporting/closed_loop_log.h
     reporting/gnuplot.h
+    reporting/output_folder.h
     reporting/progress.h
     reporting/statistics.h
     reporting/text_format.h

@@ -6,6 +6,7 @@
 pybind11_add_module(rcdpr_python MODULE NO_EXTRAS
   src/module.cc
   src/ownership.cc
+  src/lent_objects.cc
   src/port_mimic.cc
   src/py_leaf_system.cc
   src/framework_py.cc

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "experiments/animation/animation_page.h"
 #include "experiments/commands/command_line.h"
@@ -16,10 +17,17 @@
 #include "experiments/parallel/process_group.h"
 #include "experiments/reporting/closed_loop_log.h"
 #include "experiments/reporting/gnuplot.h"
+#include "experiments/reporting/output_folder.h"
 #include "experiments/reporting/text_format.h"
 
 namespace rcdpr::experiments {
 namespace {
+
+// The files a compare run writes (output_folder.h), with the temporaries of one cut off.
+std::vector<std::string> CompareOutputs() {
+  return {"summary.csv",      "claims.csv",       "figure8.png",    "figure8.dat.tmp", "trajectories.html",
+          "trajectory_*.csv", "trajectory_*.png", "*.geometry.tmp", "*.tmp.[0-9]*"};
+}
 
 CommandLine MakeCompareCommandLine(const std::string& command, const ControllerRegistry& registry) {
   std::string controllers;
@@ -87,6 +95,8 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
     std::printf("gnuplot not found: no PNG figures (install gnuplot-nox); the CSV files and the page are complete\n");
   }
   const std::vector<PolicySet> sets = FindPolicySets(spec.policies_dir);
+  std::optional<OutputFolder> folder;  // rank 0's, claimed before the first trajectory log is written
+  if (root) folder.emplace(directory, CommandText(line, arguments), CompareOutputs());
   const std::vector<ComparisonResult> per_seed = RunComparisons(registry, config, spec, sets);
   if (!root) return 0;  // rank 0 reports
   const ComparisonResult& result = per_seed.front();
@@ -115,7 +125,6 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
   }
   const std::vector<ClaimVerdict> verdicts = EvaluateClaims(per_seed, ComparisonClaims());
   std::fputs(FormatClaimVerdicts(verdicts).c_str(), stdout);
-  std::filesystem::create_directories(directory);
   const std::string summary = (directory / "summary.csv").string();
   WriteComparisonCsv(per_seed, summary);
   std::printf("wrote %s\n", summary.c_str());
@@ -139,6 +148,7 @@ int RunCompareCommand(const std::string& program, const ControllerRegistry& regi
     page.Write(html);
     std::printf("wrote %s\n", html.c_str());
   }
+  folder->Finish();
   return 0;
 }
 

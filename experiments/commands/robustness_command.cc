@@ -10,6 +10,7 @@
 #include "experiments/controllers/policy_sets.h"
 #include "experiments/parallel/process_group.h"
 #include "experiments/reporting/gnuplot.h"
+#include "experiments/reporting/output_folder.h"
 #include "experiments/reporting/text_format.h"
 #include "experiments/robustness/robustness.h"
 #include "experiments/robustness/robustness_report.h"
@@ -70,7 +71,8 @@ int RunRobustnessCommand(const std::string& program, const ControllerRegistry& r
   if (!root) return 0;  // rank 0 reports
   const std::vector<RobustnessVerdict> verdicts = EvaluateRobustness(result);
   std::fputs(FormatRobustnessReport(result, verdicts).c_str(), stdout);
-  std::filesystem::create_directories(directory);
+  const OutputFolder folder(directory, CommandText(line, arguments),
+                            {"robustness.csv", "verdicts.csv", "robustness_*.png", "*.dat.tmp", "*.tmp.[0-9]*"});
   const std::string runs = (directory / "robustness.csv").string();
   WriteRobustnessCsv(result, runs);
   const std::string verdicts_csv = (directory / "verdicts.csv").string();
@@ -80,6 +82,7 @@ int RunRobustnessCommand(const std::string& program, const ControllerRegistry& r
     for (std::size_t a = 0; a < result.study.axes.size(); ++a) PlotRobustnessAxis(result, a, directory.string());
     std::printf("wrote %s\n", (directory / "robustness_<axis>.png").string().c_str());
   }
+  folder.Finish();
   return 0;
 }
 

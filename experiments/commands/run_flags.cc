@@ -6,6 +6,12 @@
 
 namespace rcdpr::experiments {
 
+std::string CommandText(const CommandLine& line, const std::vector<std::string>& arguments) {
+  std::string text = line.command();
+  for (const std::string& argument : arguments) text += " " + argument;
+  return text;
+}
+
 std::vector<std::string> ControllersOfOnly(const CommandLine& line, const ControllerRegistry& registry) {
   std::vector<std::string> controllers;
   for (const std::string& name : line.GetList("only")) {

@@ -9,6 +9,9 @@
 
 namespace rcdpr::experiments {
 
+// The command as typed ("rcdpr compare --out o ..."), for the records a run writes.
+std::string CommandText(const CommandLine& line, const std::vector<std::string>& arguments);
+
 // The flags that compare and robustness share.
 // The controllers of "--only", each registered; throws UsageError naming the flag, the unknown
 // controller and the registered ones.

@@ -11,12 +11,14 @@
 #include "experiments/animation/animation_page.h"
 #include "experiments/commands/command_line.h"
 #include "experiments/commands/expectations.h"
+#include "experiments/commands/run_flags.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/config/shipped_files.h"
 #include "experiments/controllers/controller_run.h"
 #include "experiments/controllers/slider_swap.h"
 #include "experiments/reporting/closed_loop_log.h"
 #include "experiments/reporting/gnuplot.h"
+#include "experiments/reporting/output_folder.h"
 #include "experiments/reporting/progress.h"
 #include "experiments/reporting/text_format.h"
 #include "experiments/reporting/trajectory_figure.h"
@@ -270,7 +272,8 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
   const std::vector<std::pair<std::string, double>> metrics = SummaryMetrics(log, request.metric_names);
 
   const std::filesystem::path directory = line.Get("out");
-  std::filesystem::create_directories(directory);
+  const OutputFolder folder(directory, CommandText(line, arguments),
+                            {"log.csv", "trajectory.png", "trajectory.html", "*.geometry.tmp", "*.tmp.[0-9]*"});
   const std::string log_csv = (directory / "log.csv").string();
   WriteClosedLoopLog(log_csv, log);
   PrintSummary(metrics, request, run);
@@ -279,6 +282,7 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
     const std::string title = line.command() + ": " + request.controller + ", seed " + std::to_string(request.seed);
     WritePictures(directory, log_csv, title, request.controller, run);
   }
+  folder.Finish();
   return CheckBounds(line.command(), request.expectations, metrics);
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "experiments/commands/command_line.h"
+#include "experiments/commands/run_flags.h"
 #include "experiments/config/shipped_files.h"
 #include "experiments/imitation/imitation_training.h"
 #include "experiments/training/agent_training.h"
@@ -29,8 +30,7 @@ void ReadRunFlags(const CommandLine& line, const std::vector<std::string>& argum
   spec->out_dir = line.Get("out");
   spec->overwrite = line.GetSwitch("force");
   spec->config_path = line.Get("config");
-  spec->command = line.command();
-  for (const std::string& argument : arguments) spec->command += " " + argument;
+  spec->command = CommandText(line, arguments);
 }
 
 void PrintProgress(const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); }

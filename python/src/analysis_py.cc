@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "python/src/bindings.h"
+#include "python/src/lent_objects.h"
 #include "python/src/ownership.h"
 #include "systems/analysis/linear_quadratic_regulator.h"
 #include "systems/analysis/linearize.h"
@@ -70,7 +71,7 @@ void BindAnalysis(py::module_& m) {
               return;
             }
             simulator.set_monitor([monitor = *monitor](const Context& context) {
-              monitor(py::cast(&context, py::return_value_policy::reference));
+              CallWithLentContext(context, "the simulator's monitor", monitor);
             });
           },
           py::arg("monitor"), "monitor(context) after Initialize and every step; None removes it.")

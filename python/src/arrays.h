@@ -1,20 +1,15 @@
 #pragma once
 
-// NumPy views of Eigen vectors without copies: a writable view for the buffers that callbacks
-// fill (outputs, derivatives, next discrete states), a read-only one for values a Python caller
-// may look at but not change behind the Context's back (input values, state). A view refers to
-// memory owned elsewhere: `base` keeps that owner alive (none: valid only during a callback).
+// A read-only NumPy view of doubles owned elsewhere, for values a Python caller may look at but not
+// change behind their owner's back (a Context's state, a port's value, a log): `base` keeps the
+// owner alive. Buffers a callback fills, and views of a context lent to a callback, are not made
+// here (python/src/lent_objects.h).
 
 #include <pybind11/numpy.h>
 
 #include <Eigen/Core>
 
 namespace rcdpr::python {
-
-inline pybind11::array_t<double> WritableView(Eigen::Ref<Eigen::VectorXd> vector,
-                                              pybind11::handle base = pybind11::none()) {
-  return pybind11::array_t<double>({vector.size()}, {static_cast<Eigen::Index>(sizeof(double))}, vector.data(), base);
-}
 
 inline pybind11::array_t<double> ReadOnlyView(const double* data, Eigen::Index size, pybind11::handle base) {
   pybind11::array_t<double> view({size}, {static_cast<Eigen::Index>(sizeof(double))}, data, base);

@@ -9,6 +9,7 @@
 
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
+#include "python/src/lent_objects.h"
 #include "python/src/py_leaf_system.h"
 #include "systems/config/config_file.h"
 #include "systems/framework/context.h"
@@ -65,8 +66,8 @@ void BindPorts(py::module_& m) {
       .def(
           "Eval",
           [](const InputPort& port, py::object context) {
-            const Eigen::VectorXd& value = port.Eval(context.cast<const Context&>());
-            return ReadOnlyView(value.data(), value.size(), context);
+            const Eigen::VectorXd& value = port.Eval(ContextOf(context));
+            return ValuesIn(context, value.data(), value.size());
           },
           py::arg("context"),
           "The value in `context`: a read-only view into the context (copy it to keep it past the next "
@@ -86,64 +87,93 @@ void BindPorts(py::module_& m) {
       .def(
           "Eval",
           [](const OutputPort& port, py::object context) {
-            const Eigen::VectorXd& value = port.Eval(context.cast<const Context&>());
-            return ReadOnlyView(value.data(), value.size(), context);
+            const Eigen::VectorXd& value = port.Eval(ContextOf(context));
+            return ValuesIn(context, value.data(), value.size());
           },
           py::arg("context"), "The value in `context`: a read-only view into the context's cache.")
       .def("Describe", &OutputPort::Describe);
 }
 
+// Every method goes through ContextOf, which refuses an expired view (python/src/lent_objects.h).
 void BindContext(py::module_& m) {
+  auto reads = [](auto method) { return [method](py::handle self) { return (ContextOf(self).*method)(); }; };
   py::class_<Context>(m, "Context",
                       "All run-time data of one System: time, state, parameters, fixed inputs, random seed "
-                      "and output cache. Getters return read-only views; change values with the Set* methods.")
-      .def("get_system", &Context::get_system, py::return_value_policy::reference)
-      .def("is_root", &Context::is_root)
-      .def("get_time", &Context::get_time)
-      .def("SetTime", &Context::SetTime, py::arg("time_s"))
-      .def("num_continuous_states", &Context::num_continuous_states)
+                      "and output cache. Getters return read-only views (copies in a callback, which is lent "
+                      "the context for the call only); change values with the Set* methods.")
+      .def(
+          "get_system", [](py::handle self) -> const System& { return ContextOf(self).get_system(); },
+          py::return_value_policy::reference)
+      .def("is_root", reads(&Context::is_root))
+      .def("get_time", reads(&Context::get_time))
+      .def(
+          "SetTime", [](py::handle self, double time_s) { MutableContextOf(self).SetTime(time_s); }, py::arg("time_s"))
+      .def("num_continuous_states", reads(&Context::num_continuous_states))
       .def("get_continuous_state",
-           [](py::object self) {
-             const Context& context = self.cast<const Context&>();
-             auto state = context.get_continuous_state();
-             return ReadOnlyView(state.data(), state.size(), self);
+           [](py::handle self) {
+             auto state = ContextOf(self).get_continuous_state();
+             return ValuesIn(self, state.data(), state.size());
            })
       .def(
           "SetContinuousState",
-          [](Context& context, const Eigen::VectorXd& state) { context.SetContinuousState(state); }, py::arg("state"))
-      .def("num_discrete_state_groups", &Context::num_discrete_state_groups)
+          [](py::handle self, const Eigen::VectorXd& state) { MutableContextOf(self).SetContinuousState(state); },
+          py::arg("state"))
+      .def("num_discrete_state_groups", reads(&Context::num_discrete_state_groups))
       .def(
           "get_discrete_state",
-          [](py::object self, int group) {
-            auto state = self.cast<const Context&>().get_discrete_state(group);
-            return ReadOnlyView(state.data(), state.size(), self);
+          [](py::handle self, int group) {
+            auto state = ContextOf(self).get_discrete_state(group);
+            return ValuesIn(self, state.data(), state.size());
           },
           py::arg("group") = 0)
       .def(
           "SetDiscreteState",
-          [](Context& context, int group, const Eigen::VectorXd& value) { context.SetDiscreteState(group, value); },
+          [](py::handle self, int group, const Eigen::VectorXd& value) {
+            MutableContextOf(self).SetDiscreteState(group, value);
+          },
           py::arg("group"), py::arg("value"))
-      .def("num_numeric_parameters", &Context::num_numeric_parameters)
+      .def("num_numeric_parameters", reads(&Context::num_numeric_parameters))
       .def(
           "get_numeric_parameter",
-          [](py::object self, int index) {
-            const Eigen::VectorXd& value = self.cast<const Context&>().get_numeric_parameter(index);
-            return ReadOnlyView(value.data(), value.size(), self);
+          [](py::handle self, int index) {
+            const Eigen::VectorXd& value = ContextOf(self).get_numeric_parameter(index);
+            return ValuesIn(self, value.data(), value.size());
           },
           py::arg("index"))
       .def(
           "SetNumericParameter",
-          [](Context& context, int index, const Eigen::VectorXd& value) { context.SetNumericParameter(index, value); },
+          [](py::handle self, int index, const Eigen::VectorXd& value) {
+            MutableContextOf(self).SetNumericParameter(index, value);
+          },
           py::arg("index"), py::arg("value"))
-      .def("get_random_seed", &Context::get_random_seed)
-      .def("SetRandomSeed", &Context::SetRandomSeed, py::arg("seed"))
-      .def("num_subcontexts", &Context::num_subcontexts)
-      .def("get_subcontext", &Context::get_subcontext, py::arg("index"), py::return_value_policy::reference_internal)
-      .def("get_mutable_subcontext", &Context::get_mutable_subcontext, py::arg("index"),
-           py::return_value_policy::reference_internal)
-      .def("DescribeSystem", &Context::DescribeSystem)
-      .def("Clone", &Context::Clone, py::keep_alive<0, 1>(),
-           "A deep, independent copy of this root context (cache invalidated): a branch of the simulation.");
+      .def("get_random_seed", reads(&Context::get_random_seed))
+      .def(
+          "SetRandomSeed", [](py::handle self, std::uint64_t seed) { MutableContextOf(self).SetRandomSeed(seed); },
+          py::arg("seed"))
+      .def("num_subcontexts", reads(&Context::num_subcontexts))
+      .def(
+          "get_subcontext",
+          [](py::handle self, int index) {
+            py::object view = py::cast(&ContextOf(self).get_subcontext(index), py::return_value_policy::reference);
+            py::detail::keep_alive_impl(view, self);
+            LendWith(self, view);
+            return view;
+          },
+          py::arg("index"))
+      .def(
+          "get_mutable_subcontext",
+          [](py::handle self, int index) {
+            py::object view =
+                py::cast(&MutableContextOf(self).get_mutable_subcontext(index), py::return_value_policy::reference);
+            py::detail::keep_alive_impl(view, self);
+            LendWith(self, view);
+            return view;
+          },
+          py::arg("index"))
+      .def("DescribeSystem", reads(&Context::DescribeSystem))
+      .def(
+          "Clone", [](py::handle self) { return ContextOf(self).Clone(); }, py::keep_alive<0, 1>(),
+          "A deep, independent copy of this root context (cache invalidated): a branch of the simulation.");
 }
 
 void BindSystem(py::module_& m) {
@@ -189,9 +219,9 @@ void BindLeafSystem(py::module_& m) {
   py::class_<LeafSystem, PyLeafSystem, System>(
       m, "LeafSystem",
       "A block. Subclass it in Python: call LeafSystem.__init__(self, name), then declare ports, state and "
-      "events; output, update and publish callbacks are called as f(context, buffer) with a writable NumPy "
-      "view to fill (publish: f(context)). Override DoCalcTimeDerivatives(context, derivatives) for "
-      "continuous state.")
+      "events; output, update and publish callbacks are called as f(context, buffer) with a NumPy array "
+      "to fill (publish: f(context)), both lent for the call only (keeping the context is an error). "
+      "Override DoCalcTimeDerivatives(context, derivatives) for continuous state.")
       .def(py::init_alias<std::string>(), py::arg("name"))
       .def("num_numeric_parameters", &LeafSystem::num_numeric_parameters)
       .def("num_abstract_parameters", &LeafSystem::num_abstract_parameters)

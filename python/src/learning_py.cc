@@ -11,6 +11,7 @@
 #include "learning/environments/pendulum_env.h"
 #include "learning/networks/actor_policy.h"
 #include "python/src/bindings.h"
+#include "python/src/lent_objects.h"
 #include "python/src/ownership.h"
 #include "python/src/port_mimic.h"
 
@@ -22,31 +23,39 @@ namespace {
 using learning::DiagramEnv;
 using learning::Environment;
 
-// The diagram and context a DiagramEnv hook receives, as Python objects (views).
+// The diagram a DiagramEnv hook receives, as a Python object (the diagram's own: the environment
+// took it from Python, and its Python object keeps the environment alive).
 py::object View(const diagrams::Diagram& diagram) { return py::cast(&diagram, py::return_value_policy::reference); }
-py::object View(const systems::Context& context) { return py::cast(&context, py::return_value_policy::reference); }
+
+// Calls a hook with the diagram and its root context, lent for the call (python/src/lent_objects.h).
+template <class... Args>
+py::object CallHook(const py::function& hook, const char* name, const diagrams::Diagram& diagram,
+                    const systems::Context& root, Args... args) {
+  return CallWithLentContext(root, std::string("DiagramEnv's ") + name + " hook",
+                             [&](py::handle context) { return hook(View(diagram), context, args...); });
+}
 
 DiagramEnv::Hooks MakeHooks(py::function reset, py::function terminated, py::function truncated,
                             std::optional<py::function> termination_reward, std::optional<py::function> after_step) {
   DiagramEnv::Hooks hooks;
   hooks.reset = [reset](const diagrams::Diagram& diagram, systems::Context* root, std::uint64_t seed) {
-    reset(View(diagram), View(*root), seed);
+    CallHook(reset, "reset", diagram, *root, seed);
   };
   hooks.terminated = [terminated](const diagrams::Diagram& diagram, const systems::Context& root) {
-    return terminated(View(diagram), View(root)).cast<bool>();
+    return CallHook(terminated, "terminated", diagram, root).cast<bool>();
   };
   hooks.truncated = [truncated](const diagrams::Diagram& diagram, const systems::Context& root, int steps) {
-    return truncated(View(diagram), View(root), steps).cast<bool>();
+    return CallHook(truncated, "truncated", diagram, root, steps).cast<bool>();
   };
   if (termination_reward) {
     hooks.termination_reward = [f = *termination_reward](const diagrams::Diagram& diagram, const systems::Context& root,
                                                          int steps) {
-      return f(View(diagram), View(root), steps).cast<double>();
+      return CallHook(f, "termination_reward", diagram, root, steps).cast<double>();
     };
   }
   if (after_step) {
     hooks.after_step = [f = *after_step](const diagrams::Diagram& diagram, const systems::Context& root) {
-      f(View(diagram), View(root));
+      CallHook(f, "after_step", diagram, root);
     };
   }
   return hooks;

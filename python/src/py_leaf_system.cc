@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "python/src/arrays.h"
+#include "python/src/lent_objects.h"
 
 namespace py = pybind11;
 
@@ -31,8 +31,11 @@ const systems::OutputPort& PyLeafSystem::DeclarePythonOutputPort(std::string nam
   Callback callback(this, std::move(calc));
   return DeclareVectorOutputPort(
       std::move(name), size,
-      [callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> value) {
-        callback(py::cast(&context, py::return_value_policy::reference), WritableView(value));
+      [this, callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> value) {
+        FillThroughCopy(value, [&](py::handle buffer) {
+          CallWithLentContext(context, Describe("an output's calc"),
+                              [&](py::handle view) { return callback(view, buffer); });
+        });
       },
       std::move(prerequisites));
 }
@@ -41,53 +44,63 @@ void PyLeafSystem::DeclarePythonPeriodicDiscreteUpdate(double period_s, double o
                                                        py::function update) {
   Callback callback(this, std::move(update));
   DeclarePeriodicDiscreteUpdate(period_s, offset_s, group,
-                                [callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-                                  callback(py::cast(&context, py::return_value_policy::reference), WritableView(next));
+                                [this, callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+                                  FillThroughCopy(next, [&](py::handle buffer) {
+                                    CallWithLentContext(context, Describe("a periodic discrete update"),
+                                                        [&](py::handle view) { return callback(view, buffer); });
+                                  });
                                 });
 }
 
 void PyLeafSystem::DeclarePythonPeriodicPublish(double period_s, double offset_s, py::function publish) {
   Callback callback(this, std::move(publish));
-  DeclarePeriodicPublish(period_s, offset_s, [callback](const systems::Context& context) {
-    callback(py::cast(&context, py::return_value_policy::reference));
+  DeclarePeriodicPublish(period_s, offset_s, [this, callback](const systems::Context& context) {
+    CallWithLentContext(context, Describe("a periodic publish"), callback);
   });
 }
 
 void PyLeafSystem::DeclarePythonPerStepPublish(py::function publish) {
   Callback callback(this, std::move(publish));
-  DeclarePerStepPublish([callback](const systems::Context& context) {
-    callback(py::cast(&context, py::return_value_policy::reference));
+  DeclarePerStepPublish([this, callback](const systems::Context& context) {
+    CallWithLentContext(context, Describe("a per-step publish"), callback);
   });
 }
 
-systems::WitnessFunction::Calc PyLeafSystem::WitnessCalc(Callback calc) {
-  return [calc](const systems::Context& context) {
-    return calc(py::cast(&context, py::return_value_policy::reference)).cast<double>();
+systems::WitnessFunction::Calc PyLeafSystem::WitnessCalc(Callback calc) const {
+  return [this, calc](const systems::Context& context) {
+    return CallWithLentContext(context, Describe("a witness function"), calc).cast<double>();
   };
 }
 
 void PyLeafSystem::DeclarePythonWitnessPublish(std::string name, systems::WitnessDirection direction, py::function calc,
                                                py::function publish) {
   Callback action(this, std::move(publish));
-  DeclareWitnessFunction(
-      std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))),
-      [action](const systems::Context& context) { action(py::cast(&context, py::return_value_policy::reference)); });
+  DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))),
+                         [this, action](const systems::Context& context) {
+                           CallWithLentContext(context, Describe("a witness publish"), action);
+                         });
 }
 
 void PyLeafSystem::DeclarePythonWitnessUpdate(std::string name, systems::WitnessDirection direction, py::function calc,
                                               int group, py::function update) {
   Callback action(this, std::move(update));
   DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))), group,
-                         [action](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-                           action(py::cast(&context, py::return_value_policy::reference), WritableView(next));
+                         [this, action](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+                           FillThroughCopy(next, [&](py::handle buffer) {
+                             CallWithLentContext(context, Describe("a witness update"),
+                                                 [&](py::handle view) { return action(view, buffer); });
+                           });
                          });
 }
 
 void PyLeafSystem::DeclarePythonInitializationDiscreteUpdate(int group, py::function update) {
   Callback callback(this, std::move(update));
   DeclareInitializationDiscreteUpdate(
-      group, [callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-        callback(py::cast(&context, py::return_value_policy::reference), WritableView(next));
+      group, [this, callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
+        FillThroughCopy(next, [&](py::handle buffer) {
+          CallWithLentContext(context, Describe("an initialization update"),
+                              [&](py::handle view) { return callback(view, buffer); });
+        });
       });
 }
 
@@ -98,7 +111,14 @@ void PyLeafSystem::DoCalcTimeDerivatives(const systems::Context& context,
     LeafSystem::DoCalcTimeDerivatives(context, derivatives);
     return;
   }
-  override(py::cast(&context, py::return_value_policy::reference), WritableView(derivatives));
+  FillThroughCopy(derivatives, [&](py::handle buffer) {
+    CallWithLentContext(context, Describe("DoCalcTimeDerivatives"),
+                        [&](py::handle view) { return override(view, buffer); });
+  });
+}
+
+std::string PyLeafSystem::Describe(const std::string& callback) const {
+  return "LeafSystem '" + get_name() + "': " + callback;
 }
 
 }  // namespace rcdpr::python

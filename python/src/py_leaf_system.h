@@ -3,8 +3,8 @@
 // A LeafSystem written in Python: the class that Python subclasses of rcdpr.systems.LeafSystem
 // instantiate. It makes the Declare* methods callable from the subclass's __init__, turns Python
 // callables into the framework's callbacks (outputs, discrete updates, publishes, witnesses) and forwards
-// DoCalcTimeDerivatives to a Python override. Callbacks receive the Context and a writable NumPy
-// view of the buffer to fill (valid during the call only).
+// DoCalcTimeDerivatives to a Python override. Callbacks receive the Context and a NumPy array to
+// fill, both lent for the call only (python/src/lent_objects.h).
 //
 // A callback that is a bound method of the block itself is stored as its function, not as the
 // bound method: a bound method refers to the block, and the block (in C++) to its callbacks, a
@@ -65,7 +65,10 @@ class PyLeafSystem final : public systems::LeafSystem {
   };
 
   // A Python witness value as the framework takes it: a float (a NumPy scalar or an int will do).
-  static systems::WitnessFunction::Calc WitnessCalc(Callback calc);
+  systems::WitnessFunction::Calc WitnessCalc(Callback calc) const;
+
+  // "LeafSystem '<name>': <callback>", naming a callback in errors.
+  std::string Describe(const std::string& callback) const;
 };
 
 }  // namespace rcdpr::python

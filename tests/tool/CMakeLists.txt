@@ -241,6 +241,18 @@ rcdpr_add_command_test(NAME tool_compare_names_missing_policies EXIT_CODE 1
   MATCH "no_policies/tau.policy: no such policy file \\(the chosen controllers need tau.policy, end-to-end.policy"
   COMMAND rcdpr compare --policies ${out}/no_policies --trajectories 1 --out ${out}/missing)
 
+# A run owns its output folder: no output of the run before it stays beside its own.
+add_test(NAME tool_compare_owns_its_output_folder
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:rcdpr> -DDIR=${out}/owned_compare
+          "-DRUN1=compare;--only;computed-torque,ct-integral;--trajectories;1"
+          "-DRUN2=compare;--only;computed-torque;--trajectories;1;--no-plot"
+          "-DGONE=trajectory_computed-torque.csv;trajectory_ct-integral.csv;trajectories.html;claims.csv"
+          "-DKEPT=summary.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_owned.cmake)
+add_test(NAME tool_simulate_owns_its_output_folder
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:rcdpr> -DDIR=${out}/owned_simulate
+          "-DRUN1=simulate" "-DRUN2=simulate;--no-plot"
+          "-DGONE=trajectory.html;trajectory.png" "-DKEPT=log.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_owned.cmake)
+
 # No lost work: a folder that holds a run is kept unless the new run resumes it or --force replaces it.
 rcdpr_add_command_test(NAME tool_train_keeps_an_earlier_run EXIT_CODE 1
   MATCH "agents/tau: holds a training run \\(.*agents/tau/checkpoint.ckpt\\). continue it with --resume"
