@@ -1,5 +1,6 @@
 #include "optim/slider_prior_solver.h"
 
+#include <algorithm>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -155,7 +156,20 @@ SliderPriorSolver::Polished SliderPriorSolver::Cold(const SliderQuality& quality
   return best;
 }
 
-SliderPrior SliderPriorSolver::Return(Polished solved) {
+SliderPrior SliderPriorSolver::Return(const SliderQuality& quality, Polished solved) {
+  // No prior is worse than the fixed robot's sliders (pi1's: at 0, inside the travel), whatever the
+  // solvers found (a travel far larger than the frame once left the global stage below them).
+  const cdpr::CdprParameters& robot = model_.parameters();
+  const Eigen::Vector4d fixed = Eigen::Vector4d::Constant(std::clamp(0.0, robot.slider_min_m, robot.slider_max_m));
+  SliderPrior at_fixed = Describe(quality, fixed);
+  if (at_fixed.objective > solved.prior.objective) {
+    at_fixed.converged = true;
+    at_fixed.used_global_search = solved.prior.used_global_search;
+    at_fixed.solver = "fixed sliders";
+    at_fixed.status = "no solver found a point better than the fixed sliders (" + solved.prior.solver + ": " +
+                      solved.prior.status + ")";
+    solved = Polished{at_fixed, std::nullopt};
+  }
   warm_start_ = std::move(solved.multipliers);
   last_objective_ = solved.prior.objective;
   return std::move(solved.prior);
@@ -176,7 +190,7 @@ SliderPrior SliderPriorSolver::SolveCold(const Eigen::Vector3d& pose) {
   if (!pose.allFinite()) return NotFinite();
   const SliderQuality quality(model_, pose, config_.weights);
   warm_solves_since_check_ = 0;
-  return Return(Cold(quality));
+  return Return(quality, Cold(quality));
 }
 
 SliderPrior SliderPriorSolver::SolveWarm(const Eigen::Vector3d& pose, const Eigen::Vector4d& previous_sliders_m) {
@@ -195,7 +209,7 @@ SliderPrior SliderPriorSolver::SolveWarm(const Eigen::Vector3d& pose, const Eige
     if (global.prior.objective > solved.prior.objective || !solved.prior.converged) solved = std::move(global);
     warm_solves_since_check_ = 0;
   }
-  return Return(std::move(solved));
+  return Return(quality, std::move(solved));
 }
 
 SliderPrior SliderPriorSolver::Polish(const Eigen::Vector3d& pose, const Eigen::Vector4d& start) {

@@ -35,6 +35,8 @@ struct SliderPrior {
 // the global stage when both fail, when the objective dropped by more than config.quality_drop,
 // and every config.global_check_every solves; the better point wins. Wrench
 // feasibility (kappa >= 0) is required whenever the starting point or the global stage reaches it.
+// A prior is never worse than the fixed robot's sliders (at 0, inside the travel): when they are
+// better than what the solvers found, they are the prior (solver "fixed sliders").
 // Holds one Ipopt application: one solver per thread (copies are independent). Ipopt's linear solver
 // (Debian's sequential MUMPS) has process-wide state, so solves of all solvers in a process are
 // serialised by a lock; the global stage and the rest run in parallel.
@@ -65,8 +67,9 @@ class SliderPriorSolver {
   Polished PolishWarm(const SliderQuality& quality, const Eigen::Vector4d& start,
                       const SliderPriorProblem::Multipliers& warm_start);
   Polished Cold(const SliderQuality& quality);
-  // Records what the next warm solve starts from (the returned solution's multipliers) and returns its prior.
-  SliderPrior Return(Polished solved);
+  // Records what the next warm solve starts from (the returned solution's multipliers) and returns its
+  // prior, or the fixed sliders' when they are better.
+  SliderPrior Return(const SliderQuality& quality, Polished solved);
   SliderPrior Describe(const SliderQuality& quality, const Eigen::Vector4d& sliders) const;
 
   cdpr::CdprModel model_;

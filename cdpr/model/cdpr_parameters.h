@@ -43,9 +43,18 @@ struct ParameterProblem {
   std::string expectation;
 };
 
+// The largest frame side accepted (m): far beyond any cable robot built, small enough that the
+// frame's numbers stay ordinary.
+constexpr double kMaxFrameSideM = 1000.0;
+// How far outside the frame a rail's anchor may reach, as a share of the frame side: a rail mounted
+// off the frame's edge (the robustness study's true robots move rails by up to 10 mm).
+constexpr double kRailOutsideFrameShare = 0.05;
+
 // Every problem of `parameters`: non-positive mass or inertia, negative damping, tension_min >=
-// tension_max or tension_min <= 0, an empty slider range, a non-positive speed limit or frame,
-// anchors of two cables that coincide anywhere on their travel, coincident attachments.
+// tension_max or tension_min <= 0, an empty slider range, a non-positive speed limit, a frame side
+// outside (0, kMaxFrameSideM], a platform whose diagonal does not fit in the frame, a rail whose
+// anchor leaves the frame by more than kRailOutsideFrameShare of its side anywhere on its travel, anchors of two cables
+// that coincide anywhere on their travel, coincident attachments.
 std::vector<ParameterProblem> FindParameterProblems(const CdprParameters& parameters);
 
 }  // namespace rcdpr::cdpr

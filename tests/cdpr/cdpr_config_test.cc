@@ -90,6 +90,30 @@ TEST(CdprConfig, RejectsCoincidentAnchors) {
                                        "cables 0 and 1 meet"));
 }
 
+// The geometry against the frame: each of these was accepted, and the prior then came out worse
+// than the fixed sliders (kappa 0.16 against 0.83 with a 5 m travel), or the trajectory search
+// failed with a message about kappa_margin and an internal seed.
+TEST(CdprConfig, RejectsRailsThatLeaveTheFrame) {
+  EXPECT_THAT(ErrorOf(Edited("slider_travel_m: [0.0, 0.57]", "slider_travel_m: [0.0, 5.0]")),
+              HasSubstr("field 'robot.cables': expected rails on the frame [0, 0.86]^2 (at most 0.043 m outside "
+                        "it) over the slider travel, but cable 0's anchor is at (5.145, 0) m at travel 5 m"));
+  EXPECT_THAT(ErrorOf(Edited("rail_origin_m: [0.145, 0.0]", "rail_origin_m: [5.0, 5.0]")),
+              HasSubstr("but cable 0's anchor is at (5, 5) m at travel 0 m"));
+  EXPECT_THAT(ErrorOf(Edited("rail_origin_m: [0.145, 0.0]", "rail_origin_m: [0.145, -0.05]")),
+              HasSubstr("cable 0's anchor is at (0.145, -0.05) m"));
+  // A rail mounted a few millimetres off the frame's edge is a robot, as the robustness study's are.
+  EXPECT_NO_THROW(ReadCdprConfig(
+      systems::ConfigFile::Parse(Edited("rail_origin_m: [0.145, 0.0]", "rail_origin_m: [0.145, -0.01]"), "r.yaml")));
+}
+
+TEST(CdprConfig, RejectsAPlatformOrFrameOutOfProportion) {
+  EXPECT_THAT(ErrorOf(Edited("platform_width_m: 0.16", "platform_width_m: 0.9")),
+              HasSubstr("field 'robot.platform_width_m': expected a platform that fits in the frame (diagonal "
+                        "0.900888 m, frame side 0.86 m)"));
+  EXPECT_THAT(ErrorOf(Edited("frame_side_m: 0.86", "frame_side_m: 1e300")),
+              HasSubstr("field 'robot.frame_side_m': expected a frame side in (0, 1000] m, got '1e300'"));
+}
+
 TEST(CdprConfig, RejectsAControlPeriodThatIsNoMultipleOfTheDynamicsPeriod) {
   EXPECT_THAT(ErrorOf(Edited("control_period_s: 0.05", "control_period_s: 0.0505")),
               HasSubstr("field 'simulation.control_period_s': expected a whole multiple of dynamics_period_s"));

@@ -100,5 +100,35 @@ TEST(SliderPriorSolver, RequiresWrenchFeasibilityWhereTheFixedRobotLacksIt) {
   EXPECT_GT(prior.lambda, 0.0);
 }
 
+// A solver starved of evaluations and iterations finds poor points; what it returns is never
+// worse than the fixed robot's sliders (at 0), which it returns instead, saying so.
+TEST(SliderPriorSolver, APriorIsNeverWorseThanTheFixedSliders) {
+  const cdpr::CdprModel model(test::DefaultConfig().robot);
+  PriorConfig starved;
+  starved.global_evaluations = 9;
+  starved.global_starts = 1;
+  starved.ipopt_max_iterations = 1;
+  SliderPriorSolver solver(model, starved);
+  const QualityWeights weights = starved.weights;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.2, 0.66), angle(-0.1, 0.1);
+  int fixed_returned = 0;
+  Eigen::Vector4d previous = Eigen::Vector4d::Zero();
+  for (int i = 0; i < 40; ++i) {
+    const Eigen::Vector3d pose(coordinate(random), coordinate(random), angle(random));
+    const cdpr::PoseQuality at_fixed = model.CalcPoseQuality(pose, Eigen::Vector4d::Zero());
+    const double fixed_objective = weights.kappa * at_fixed.kappa + weights.lambda * at_fixed.lambda;
+    const SliderPrior prior = i % 2 == 0 ? solver.SolveCold(pose) : solver.SolveWarm(pose, previous);
+    EXPECT_GE(prior.objective, fixed_objective) << "pose " << pose.transpose() << ": " << prior.solver;
+    if (prior.solver == "fixed sliders") {
+      ++fixed_returned;
+      EXPECT_EQ(prior.sliders_m, Eigen::Vector4d::Zero());
+      EXPECT_NE(prior.status.find("no solver found a point better than the fixed sliders"), std::string::npos);
+    }
+    previous = prior.sliders_m;
+  }
+  EXPECT_GT(fixed_returned, 0);  // the starved solver did fall below the fixed sliders
+}
+
 }  // namespace
 }  // namespace rcdpr::optim
