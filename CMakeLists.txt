@@ -57,9 +57,10 @@ if(RCDPR_BUILD_EXAMPLES)
 endif()
 # The Python module rcdpr (python/): built by default when Python 3 (its Development.Module and
 # NumPy components) and pybind11 are found. CMake looks for Debian's own interpreter,
-# /usr/bin/python3, unless -DPython3_EXECUTABLE=... names another. Not by default in the
-# sanitizer build, where it would add about 6 CPU minutes (-DRCDPR_BUILD_PYTHON=ON builds it, and
-# tests/python preloads the sanitizer runtimes), nor in the fuzzing build.
+# /usr/bin/python3, unless -DPython3_EXECUTABLE=... names another. Not by default in a sanitizer
+# build (-DRCDPR_BUILD_PYTHON=ON builds it, and tests/python preloads the sanitizer runtimes; the
+# debug-asan preset does, so that the pytest suite runs under ASan and UBSan: 3.4 CPU minutes of
+# compilation, 15 s of tests), nor in the fuzzing build.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()

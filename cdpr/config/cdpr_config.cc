@@ -240,6 +240,10 @@ CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
   config.source = file.path();
   config.robot = ReadRobot(file.Section("robot"));
   config.simulation = ReadSimulation(file.Section("simulation"));
+  if (const std::optional<ParameterProblem> platform =
+          FindPlatformIntegrationProblem(config.robot, config.simulation)) {
+    file.Section("robot").Fail(platform->field, platform->expectation);
+  }
   config.noise = ReadNoise(file.Section("noise"));
   config.trajectory = ReadTrajectory(file.Section("trajectory"), config.robot, config.simulation);
   config.controller = ReadController(file.Section("controller"));
@@ -267,6 +271,30 @@ std::string FindCableIntegrationProblem(const CdprConfig& config) {
        << integrator.fixed_step_s << " s is stable below " << 2.78 / integrator.fixed_step_s
        << " rad/s), or softer cables or heavier winches";
   return text.str();
+}
+
+std::optional<ParameterProblem> FindPlatformIntegrationProblem(const CdprParameters& robot,
+                                                               const SimulationConfig& simulation) {
+  const systems::IntegratorConfig& integrator = simulation.integrator;
+  if (integrator.type != systems::IntegratorType::kRungeKutta4) return std::nullopt;
+  const double h = integrator.fixed_step_s;
+  struct Mode {
+    const char* field;
+    const char* what;
+    double inertia, damping;
+    const char* unit;
+  };
+  for (const Mode& mode :
+       {Mode{"mass_kg", "a mass", robot.mass_kg, robot.linear_damping_n_s_per_m, "kg"},
+        Mode{"inertia_kg_m2", "an inertia", robot.inertia_kg_m2, robot.angular_damping_n_m_s_per_rad, "kg m^2"}}) {
+    if (h * mode.damping <= 2.5 * mode.inertia) continue;
+    std::ostringstream text;
+    text << mode.what << " of at least " << h * mode.damping / 2.5 << " " << mode.unit
+         << " (its damping makes a mode of " << mode.damping / mode.inertia << " 1/s, which rk4 at " << h
+         << " s follows only below " << 2.78 / h << " 1/s), or simulation.integrator cvode-bdf";
+    return ParameterProblem{mode.field, text.str()};
+  }
+  return std::nullopt;
 }
 
 std::string FindActuatorLagProblem(const CdprConfig& config) {

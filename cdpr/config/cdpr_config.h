@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -58,6 +59,12 @@ RobotDeviations ReadRobotDeviations(const systems::ConfigNode& node, const CdprP
 // 2.8 krad/s at 1 ms. The problem of `config`'s integrator with its true robot's cables, or an
 // empty string: RK4 with elastic cables whose mode is above 2.5 / h.
 std::string FindCableIntegrationProblem(const CdprConfig& config);
+// The platform's damping is a mode of rate c / m (c / I for the rotation): RK4 with step h follows
+// it only for h c / m below 2.78, so it needs m >= h c / 2.5 (and I likewise; 4e-6 kg m^2 for the
+// default damping at 1 ms; a tiny inertia made the integrator fail instead). The problem (field of
+// the robot section and expectation) of `robot` under `simulation`'s integrator, if any.
+std::optional<ParameterProblem> FindPlatformIntegrationProblem(const CdprParameters& robot,
+                                                               const SimulationConfig& simulation);
 // The tension actuators' first-order lag is continuous state with the eigenvalue -1 / T: RK4 with
 // step h is stable only for h / T below 2.78 (its stability interval on the real axis), so it
 // needs T >= h / 2.5 (0.4 ms at 1 ms), where CVODE's BDF takes any T. The problem, or an empty string.

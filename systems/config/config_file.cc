@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 namespace rcdpr::systems {
@@ -203,6 +204,10 @@ ConfigFile ConfigFile::Parse(const std::string& text, const std::string& name) {
     while (parser.HandleNextDocument(checker)) {
     }
     return ConfigFile(YAML::Load(text), name);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp calls its depth limit a "bad file"; say what it is.
+    throw ConfigError(name + ":" + Line(e.mark) + ": invalid YAML: nested " + std::to_string(e.depth()) +
+                      " levels deep, deeper than the YAML reader follows (a configuration nests a few levels)");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(name + ":" + Line(e.mark) + ": invalid YAML: " + e.msg);
   }

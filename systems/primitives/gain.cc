@@ -1,8 +1,20 @@
 #include "systems/primitives/gain.h"
 
-namespace rcdpr::systems {
+#include <stdexcept>
+#include <string>
 
-Gain::Gain(double k, int size) : Gain(Eigen::VectorXd::Constant(size, k)) {}
+namespace rcdpr::systems {
+namespace {
+
+// `size`, checked before a vector of it is made (a negative one made std::bad_alloc).
+int CheckedGainSize(int size) {
+  if (size < 0) throw std::invalid_argument("Gain: size must be >= 0, got " + std::to_string(size));
+  return size;
+}
+
+}  // namespace
+
+Gain::Gain(double k, int size) : Gain(Eigen::VectorXd::Constant(CheckedGainSize(size), k)) {}
 
 Gain::Gain(const Eigen::VectorXd& k) : LeafSystem("gain"), k_(k) {
   DeclareVectorInputPort("u", static_cast<int>(k.size()));

@@ -27,6 +27,9 @@ VectorLog& VectorLog::operator=(const VectorLog& other) {
 }
 
 void VectorLog::Reserve(int num_samples) {
+  if (num_samples < 0) {
+    throw std::invalid_argument("VectorLog: the samples to reserve must be >= 0, got " + std::to_string(num_samples));
+  }
   reserved_samples_ = std::max(reserved_samples_, num_samples);
   times_.reserve(num_samples);
   values_.reserve(static_cast<std::size_t>(num_samples) * size_);

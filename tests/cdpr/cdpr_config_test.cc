@@ -114,6 +114,19 @@ TEST(CdprConfig, RejectsAPlatformOrFrameOutOfProportion) {
               HasSubstr("field 'robot.frame_side_m': expected a frame side in (0, 1000] m, got '1e300'"));
 }
 
+// A tiny inertia made RK4 fail at the first step with an integrator error naming no field.
+TEST(CdprConfig, RejectsAnInertiaTooSmallForTheFixedStep) {
+  EXPECT_THAT(ErrorOf(Edited("inertia_kg_m2: 2.2666666666666667e-4", "inertia_kg_m2: 1e-9")),
+              HasSubstr("field 'robot.inertia_kg_m2': expected an inertia of at least 4e-06 kg m^2 (its damping makes "
+                        "a mode of 1e+07 1/s, which rk4 at 0.001 s follows only below 2780 1/s), or "
+                        "simulation.integrator cvode-bdf, got '1e-9'"));
+  const std::string bdf = Edited("integrator: rk4", "integrator: cvode-bdf");
+  EXPECT_NO_THROW(
+      ReadCdprConfig(systems::ConfigFile::Parse(bdf.substr(0, bdf.find("inertia_kg_m2")) + "inertia_kg_m2: 1e-9" +
+                                                    bdf.substr(bdf.find('\n', bdf.find("inertia_kg_m2"))),
+                                                "r.yaml")));
+}
+
 TEST(CdprConfig, RejectsAControlPeriodThatIsNoMultipleOfTheDynamicsPeriod) {
   EXPECT_THAT(ErrorOf(Edited("control_period_s: 0.05", "control_period_s: 0.0505")),
               HasSubstr("field 'simulation.control_period_s': expected a whole multiple of dynamics_period_s"));

@@ -50,6 +50,13 @@ TEST(ConfigFile, RejectsASecondDocumentAndKeysThatAreNotNames) {
   EXPECT_THAT(ErrorOf("s: [1, 2"), HasSubstr("c.yaml:1: invalid YAML"));
 }
 
+// yaml-cpp's depth limit said only "bad file".
+TEST(ConfigFile, NamesNestingTooDeepForTheReader) {
+  EXPECT_THAT(ErrorOf("s: " + std::string(3000, '[') + std::string(3000, ']')),
+              ::testing::MatchesRegex("c.yaml:1: invalid YAML: nested [0-9]+ levels deep, deeper than the YAML reader "
+                                      "follows .*"));
+}
+
 // A reader may fail at an optional field that is absent (its value is implied by another): the
 // error names the field at its mapping's line, and says it was not given.
 TEST(ConfigFile, FailingAtAnAbsentFieldNamesItAtItsMapping) {

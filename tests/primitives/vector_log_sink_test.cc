@@ -1,5 +1,6 @@
 #include "systems/primitives/vector_log_sink.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "systems/analysis/simulator.h"
@@ -30,6 +31,12 @@ TEST(VectorLogSink, PerStepRecordingFollowsSimulatorSteps) {
   const VectorLog& log = sink.GetLog(simulator.get_context());
   ASSERT_EQ(log.num_samples(), 3);  // Initialize and two steps
   EXPECT_EQ(log.sample_times()[2], 0.7);
+}
+
+TEST(VectorLogSink, RejectsANegativeReservation) {
+  EXPECT_THAT([] { VectorLogSink sink(2, 0.0, -1); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("VectorLog: the samples to reserve must be >= 0, got -1")));
 }
 
 }  // namespace

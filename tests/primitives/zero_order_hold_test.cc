@@ -1,5 +1,6 @@
 #include "systems/primitives/zero_order_hold.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "systems/analysis/simulator.h"
@@ -29,6 +30,11 @@ TEST(ZeroOrderHold, HoldsBetweenSamples) {
   EXPECT_EQ(hold.get_output_port(0).Eval(context)[0], 1.0);
   simulator.AdvanceTo(0.151);
   EXPECT_EQ(hold.get_output_port(0).Eval(context)[0], 2.0);
+}
+
+TEST(ZeroOrderHold, RejectsANegativeSize) {
+  EXPECT_THAT([] { ZeroOrderHold hold(0.1, -2); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
+                                                       "ZeroOrderHold: size must be >= 0, got -2")));
 }
 
 }  // namespace
