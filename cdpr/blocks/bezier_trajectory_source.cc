@@ -87,7 +87,7 @@ BezierTrajectory BezierTrajectorySource::DrawTrajectory(std::uint64_t seed) cons
   }
   throw std::runtime_error("BezierTrajectorySource: no trajectory with kappa > " +
                            std::to_string(config_.kappa_margin) + " along its path found in " +
-                           std::to_string(config_.max_attempts) + " draws for seed " + std::to_string(seed) +
+                           std::to_string(config_.max_attempts) + " draws for its random seed " + std::to_string(seed) +
                            "; lower trajectory.kappa_margin, the waypoint spacing or the workspace margin");
 }
 

@@ -135,13 +135,21 @@ void Context::SetNumericParameter(int index, const Eigen::Ref<const Eigen::Vecto
 }
 
 void Context::SetRandomSeed(std::uint64_t seed) {
+  try {
+    SeedTree(seed);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("random seed " + std::to_string(seed) + " of " + DescribeSystem() + ": " + e.what());
+  }
+}
+
+void Context::SeedTree(std::uint64_t seed) {
   random_seed_ = seed;
   if (leaf_ != nullptr) {
     leaf_->SetRandomState(this);
     return;
   }
   // Subcontext i gets output i of SplitMix64(seed): well separated, whatever the seeds' spacing.
-  for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->SetRandomSeed(SplitMix64::NthOutput(seed, i));
+  for (std::size_t i = 0; i < children_.size(); ++i) children_[i]->SeedTree(SplitMix64::NthOutput(seed, i));
 }
 
 const Context& Context::get_subcontext(int index) const {

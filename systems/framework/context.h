@@ -148,7 +148,8 @@ class Context {
   }
 
   // The seed from which this context's random systems draw; setting it on a diagram context
-  // derives a distinct seed for every subcontext, then lets each random system re-seed.
+  // derives a distinct seed for every subcontext, then lets each random system re-seed. A random
+  // system that cannot (std::runtime_error) fails naming this seed: its own is a derived one.
   std::uint64_t get_random_seed() const { return random_seed_; }
   void SetRandomSeed(std::uint64_t seed);
 
@@ -171,6 +172,9 @@ class Context {
   friend class internal::ContextTreeBuilder;
 
   explicit Context(const System* system);
+
+  // SetRandomSeed without naming the seed in errors: the step for each context of the tree.
+  void SeedTree(std::uint64_t seed);
 
   // Clone's step for one context of the tree: copies this context's own data (and recursively its
   // subcontexts') from `source`, a context of the same system at the same place in its tree.

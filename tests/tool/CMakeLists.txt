@@ -8,6 +8,8 @@ file(READ ${default_config} default_text)
 string(REPLACE "mass_kg: 0.1" "mass_kg: 0" bad_mass_text "${default_text}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_mass.yaml "${bad_mass_text}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/unknown_section.yaml "${default_text}\nextras:\n  colour: red\n")
+string(REPLACE "kappa_margin: 0.3 " "kappa_margin: 0.99 " strict_kappa_text "${default_text}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/strict_kappa.yaml "${strict_kappa_text}")
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 
 rcdpr_add_command_test(NAME tool_rejects_unknown_flags EXIT_CODE 2 MATCH "rcdpr simulate: unknown flag '--colour'"
@@ -18,6 +20,11 @@ rcdpr_add_command_test(NAME tool_names_a_failed_bound EXIT_CODE 1
 rcdpr_add_command_test(NAME tool_reports_bad_config EXIT_CODE 1
                        MATCH "bad_mass.yaml:[0-9]+: field 'robot.mass_kg': expected a mass > 0 kg, got '0'"
                        COMMAND rcdpr simulate --config ${out}/bad_mass.yaml --out ${out}/bad)
+# A reference that cannot be drawn names the diagram's seed (the blocks see seeds derived from it):
+# here the default context's, 0, before the run's seed is set.
+rcdpr_add_command_test(NAME tool_names_the_seed_of_an_impossible_reference EXIT_CODE 1
+                       MATCH "random seed 0 of [^:]*: BezierTrajectorySource: no trajectory with kappa > 0.99"
+                       COMMAND rcdpr simulate --config ${out}/strict_kappa.yaml --seed 7 --out ${out}/strict --no-plot)
 rcdpr_add_command_test(NAME tool_graph MATCH "digraph \"closed_loop\".*computed_torque" COMMAND rcdpr graph)
 rcdpr_add_command_test(NAME tool_graph_of_a_learned_controller MATCH "slider_policy.*tension_policy"
                        COMMAND rcdpr graph --controller pi4)
