@@ -29,13 +29,13 @@ std::vector<std::string> ListedFiles(const fs::path& manifest) {
   return files;
 }
 
-void RemoveOutput(const fs::path& file, const std::string& command) {
+void RemoveOutput(const fs::path& file) {
   std::error_code error;
   if (fs::is_directory(fs::symlink_status(file, error))) return;  // a folder is never an output
   fs::remove(file, error);
   if (error) {
-    throw std::runtime_error(command + ": cannot remove the earlier output '" + file.string() + "' (" +
-                             error.message() + ")");
+    throw std::runtime_error("--out: cannot remove the earlier output '" + file.string() + "' (" + error.message() +
+                             ")");
   }
 }
 
@@ -46,12 +46,12 @@ OutputFolder::OutputFolder(fs::path directory, std::string command, std::vector<
   std::error_code error;
   fs::create_directories(directory_, error);
   if (error || !fs::is_directory(directory_)) {
-    throw std::runtime_error(command_ + ": --out: cannot create the folder '" + directory_.string() + "'" +
+    throw std::runtime_error("--out: cannot create the folder '" + directory_.string() + "'" +
                              (error ? " (" + error.message() + ")" : std::string(" (a file of that name exists)")));
   }
   const fs::path manifest = directory_ / kManifest;
-  for (const std::string& name : ListedFiles(manifest)) RemoveOutput(directory_ / name, command_);
-  for (const std::string& name : OwnFiles()) RemoveOutput(directory_ / name, command_);
+  for (const std::string& name : ListedFiles(manifest)) RemoveOutput(directory_ / name);
+  for (const std::string& name : OwnFiles()) RemoveOutput(directory_ / name);
   WriteManifest("running", {});
 }
 
@@ -80,7 +80,7 @@ void OutputFolder::WriteManifest(const std::string& status, const std::vector<st
   text << "# What the last run wrote into this folder; the next run into it removes these files first.\n"
        << "command: " << command_ << "\nstatus: " << status << "\n";
   for (const std::string& file : files) text << "file: " << file << "\n";
-  systems::WriteFileAtomically((directory_ / kManifest).string(), text.str(), command_);
+  systems::WriteFileAtomically((directory_ / kManifest).string(), text.str(), "--out");
 }
 
 }  // namespace rcdpr::experiments

@@ -22,8 +22,8 @@ class OutputFolder {
  public:
   static constexpr const char* kManifest = "outputs.txt";
 
-  // `command` is the command line recorded in the manifest. Throws std::runtime_error when the
-  // folder cannot be created or an earlier output cannot be removed.
+  // `command` is the command line recorded in the manifest. Throws std::runtime_error ("--out:
+  // ...") when the folder cannot be created or an earlier output cannot be removed.
   OutputFolder(std::filesystem::path directory, std::string command, std::vector<std::string> patterns);
 
   const std::filesystem::path& directory() const { return directory_; }

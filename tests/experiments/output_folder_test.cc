@@ -66,8 +66,7 @@ TEST(OutputFolder, CreatesItsFolderOrSaysWhyNot) {
   const fs::path file = Folder("file") / "taken";
   Touch(file);
   EXPECT_THAT([&] { OutputFolder(file, "rcdpr simulate", {"log.csv"}); },
-              ThrowsMessage<std::runtime_error>(
-                  HasSubstr("rcdpr simulate: --out: cannot create the folder '" + file.string() + "'")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("--out: cannot create the folder '" + file.string() + "'")));
 }
 
 TEST(OutputFolder, LeavesFoldersOfOutputNamesAlone) {

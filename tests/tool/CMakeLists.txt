@@ -259,6 +259,7 @@ add_test(NAME tool_simulate_owns_its_output_folder
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:rcdpr> -DDIR=${out}/owned_simulate
           "-DRUN1=simulate" "-DRUN2=simulate;--no-plot"
           "-DGONE=trajectory.html;trajectory.png" "-DKEPT=log.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_owned.cmake)
+set_tests_properties(tool_compare_owns_its_output_folder tool_simulate_owns_its_output_folder PROPERTIES LABELS hostile)
 
 # No lost work: a folder that holds a run is kept unless the new run resumes it or --force replaces it.
 rcdpr_add_command_test(NAME tool_train_keeps_an_earlier_run EXIT_CODE 1
