@@ -70,7 +70,7 @@ std::vector<std::string> OutputFolder::OwnFiles() const {
 }
 
 std::vector<std::string> OutputFolder::Finish() const {
-  const std::vector<std::string> files = OwnFiles();
+  std::vector<std::string> files = OwnFiles();
   WriteManifest("complete", files);
   return files;
 }
