@@ -22,7 +22,9 @@ void ExactSum::Add(double term) {
   const double scaled = std::ldexp(term, kHalfBits);
   const double high = std::trunc(scaled);
   const double low = std::nearbyint(std::ldexp(scaled - high, kHalfBits));
-  units_ += (static_cast<Int128>(static_cast<int64_t>(high)) << kHalfBits) + static_cast<int64_t>(low);
+  // (A multiplication, not a shift: shifting a negative value left is undefined before C++20.)
+  constexpr Int128 kHalfUnit = Int128{1} << kHalfBits;
+  units_ += static_cast<Int128>(static_cast<int64_t>(high)) * kHalfUnit + static_cast<int64_t>(low);
 }
 
 ExactSum& ExactSum::operator+=(const ExactSum& other) {
