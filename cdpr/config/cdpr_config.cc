@@ -143,12 +143,6 @@ constexpr double kMaxPeakSpeedMPerS = 1.0;
 constexpr double kMaxReferenceS = 600.0;  // 120 times the default's 5 s
 constexpr int kMaxAttempts = 10000;
 
-std::string Number(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 TrajectoryConfig ReadTrajectory(const systems::ConfigNode& node, const CdprParameters& robot,
                                 const SimulationConfig& simulation) {
   TrajectoryConfig t;
@@ -156,29 +150,29 @@ TrajectoryConfig ReadTrajectory(const systems::ConfigNode& node, const CdprParam
   const auto spacing = node.GetDoubles("waypoint_spacing_m", 2);
   if (!(spacing[0] >= kMinSpacingM && spacing[0] <= spacing[1] && spacing[1] <= robot.frame_side_m)) {
     node.Fail("waypoint_spacing_m",
-              "[min, max] with " + Number(kMinSpacingM) + " <= min <= max <= robot.frame_side_m (m)");
+              "[min, max] with " + ParameterText(kMinSpacingM) + " <= min <= max <= robot.frame_side_m (m)");
   }
   t.spacing_min_m = spacing[0];
   t.spacing_max_m = spacing[1];
   t.peak_speed_m_per_s = node.GetDouble("peak_speed_m_per_s");
   if (!(t.peak_speed_m_per_s >= kMinPeakSpeedMPerS && t.peak_speed_m_per_s <= kMaxPeakSpeedMPerS)) {
     node.Fail("peak_speed_m_per_s",
-              "a speed in [" + Number(kMinPeakSpeedMPerS) + ", " + Number(kMaxPeakSpeedMPerS) + "] m/s");
+              "a speed in [" + ParameterText(kMinPeakSpeedMPerS) + ", " + ParameterText(kMaxPeakSpeedMPerS) + "] m/s");
   }
   const double segments = t.num_waypoints - 1.0;
   const double shortest_s = segments * t.spacing_min_m / t.peak_speed_m_per_s;
   const double needed_s = std::max(simulation.control_period_s, simulation.log_period_s);
   if (!(shortest_s >= needed_s)) {
-    node.Fail("peak_speed_m_per_s",
-              "a speed at which every reference lasts one control and one log period (" + Number(needed_s) +
-                  " s), but (waypoints - 1) * waypoint_spacing_m[0] / peak_speed_m_per_s = " + Number(shortest_s) +
-                  " s");
+    node.Fail("peak_speed_m_per_s", "a speed at which every reference lasts one control and one log period (" +
+                                        ParameterText(needed_s) +
+                                        " s), but (waypoints - 1) * waypoint_spacing_m[0] / peak_speed_m_per_s = " +
+                                        ParameterText(shortest_s) + " s");
   }
   const double longest_s = 5.0 * segments * t.spacing_max_m / t.peak_speed_m_per_s;
   if (!(longest_s <= kMaxReferenceS)) {
-    node.Fail("peak_speed_m_per_s", "a speed at which no reference lasts more than " + Number(kMaxReferenceS) +
+    node.Fail("peak_speed_m_per_s", "a speed at which no reference lasts more than " + ParameterText(kMaxReferenceS) +
                                         " s, but 5 * (waypoints - 1) * waypoint_spacing_m[1] / peak_speed_m_per_s = " +
-                                        Number(longest_s) + " s");
+                                        ParameterText(longest_s) + " s");
   }
   t.kappa_margin = node.GetDouble("kappa_margin");
   // Holding the platform at rest needs tensions tau = alpha z within [tension_min, tension_max],
@@ -256,6 +250,11 @@ CdprConfig ReadCdprConfig(const systems::ConfigFile& file) {
     if (const std::string cables = FindCableIntegrationProblem(config); !cables.empty()) {
       section.Fail("cable_axial_stiffness_n", cables);
     }
+    const CdprParameters truth = TrueParameters(config.robot, config.true_robot);
+    if (const std::optional<ParameterProblem> platform = FindPlatformIntegrationProblem(truth, config.simulation)) {
+      section.Fail(platform->field == "mass_kg" ? "mass_scale" : "inertia_scale",
+                   "a simulated platform with " + platform->expectation);
+    }
   }
   return config;
 }
@@ -310,6 +309,11 @@ std::string FindActuatorLagProblem(const CdprConfig& config) {
 }
 
 std::string FindIntegratorProblem(const CdprConfig& config) {
+  if (const std::optional<ParameterProblem> platform =
+          FindPlatformIntegrationProblem(TrueParameters(config.robot, config.true_robot), config.simulation)) {
+    return "the simulated platform's " + platform->field + " (true_robot's scales applied): expected " +
+           platform->expectation;
+  }
   const std::string lag = FindActuatorLagProblem(config);
   return lag.empty() ? FindCableIntegrationProblem(config) : lag;
 }

@@ -69,7 +69,8 @@ std::optional<ParameterProblem> FindPlatformIntegrationProblem(const CdprParamet
 // step h is stable only for h / T below 2.78 (its stability interval on the real axis), so it
 // needs T >= h / 2.5 (0.4 ms at 1 ms), where CVODE's BDF takes any T. The problem, or an empty string.
 std::string FindActuatorLagProblem(const CdprConfig& config);
-// The first of the two problems above, or an empty string.
+// The first of the problems above (the platform's of the simulated robot, true_robot's scales
+// applied, then the lag's, then the cables'), or an empty string. Every ClosedLoop checks it.
 std::string FindIntegratorProblem(const CdprConfig& config);
 
 // The first problem of config.true_robot, or an empty string: FindDeviationProblems' first

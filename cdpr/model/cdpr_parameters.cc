@@ -28,13 +28,13 @@ double SegmentDistance(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, con
                    point_to_segment(q1, p0, p1)});
 }
 
-std::string Number(double value) {
+}  // namespace
+
+std::string ParameterText(double value) {
   std::ostringstream text;
   text << value;
   return text.str();
 }
-
-}  // namespace
 
 std::vector<ParameterProblem> FindParameterProblems(const CdprParameters& p) {
   std::vector<ParameterProblem> problems;
@@ -42,7 +42,7 @@ std::vector<ParameterProblem> FindParameterProblems(const CdprParameters& p) {
     if (!ok) problems.push_back({field, expectation});
   };
   require(p.frame_side_m > 0.0 && p.frame_side_m <= kMaxFrameSideM, "frame_side_m",
-          "a frame side in (0, " + Number(kMaxFrameSideM) + "] m");
+          "a frame side in (0, " + ParameterText(kMaxFrameSideM) + "] m");
   require(p.mass_kg > 0.0, "mass_kg", "a mass > 0 kg");
   require(p.inertia_kg_m2 > 0.0, "inertia_kg_m2", "an inertia > 0 kg m^2");
   require(p.linear_damping_n_s_per_m >= 0.0, "linear_damping_n_s_per_m", "a damping >= 0 N s/m");
@@ -55,8 +55,8 @@ std::vector<ParameterProblem> FindParameterProblems(const CdprParameters& p) {
   require(p.platform_height_m > 0.0, "platform_height_m", "a height > 0 m");
   const double diagonal_m = std::hypot(p.platform_width_m, p.platform_height_m);
   require(!(diagonal_m >= p.frame_side_m), "platform_width_m",
-          "a platform that fits in the frame (diagonal " + Number(diagonal_m) + " m, frame side " +
-              Number(p.frame_side_m) + " m)");
+          "a platform that fits in the frame (diagonal " + ParameterText(diagonal_m) + " m, frame side " +
+              ParameterText(p.frame_side_m) + " m)");
   constexpr double kCoincidenceM = 1e-9;
   for (int i = 0; i < kNumCables; ++i) {
     const CableMount& a = p.cables[i];
@@ -67,9 +67,10 @@ std::vector<ParameterProblem> FindParameterProblems(const CdprParameters& p) {
       const bool on_frame = anchor.x() >= -reach_m && anchor.x() <= p.frame_side_m + reach_m &&
                             anchor.y() >= -reach_m && anchor.y() <= p.frame_side_m + reach_m;
       require(on_frame, "cables",
-              "rails on the frame [0, " + Number(p.frame_side_m) + "]^2 (at most " + Number(reach_m) +
+              "rails on the frame [0, " + ParameterText(p.frame_side_m) + "]^2 (at most " + ParameterText(reach_m) +
                   " m outside it) over the slider travel, but cable " + std::to_string(i) + "'s anchor is at (" +
-                  Number(anchor.x()) + ", " + Number(anchor.y()) + ") m at travel " + Number(travel_m) + " m");
+                  ParameterText(anchor.x()) + ", " + ParameterText(anchor.y()) + ") m at travel " +
+                  ParameterText(travel_m) + " m");
     }
     for (int j = i + 1; j < kNumCables; ++j) {
       const CableMount& b = p.cables[j];

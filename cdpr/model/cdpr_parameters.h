@@ -43,6 +43,9 @@ struct ParameterProblem {
   std::string expectation;
 };
 
+// `value` as the robot's configuration errors print it: six significant digits ("0.043", "1e+300").
+std::string ParameterText(double value);
+
 // The largest frame side accepted (m): far beyond any cable robot built, small enough that the
 // frame's numbers stay ordinary.
 constexpr double kMaxFrameSideM = 1000.0;

@@ -176,6 +176,32 @@ TEST(RobotDeviations, RungeKuttaIsRefusedForLagsBeyondItsStabilityLimit) {
   EXPECT_EQ(FindIntegratorProblem(config), "");
 }
 
+// The simulated platform, not only the configured one: a true robot scaled far lighter is refused
+// where every closed loop is built (a configuration made in code, a randomised draw), as the robot
+// section is on reading.
+TEST(RobotDeviations, RungeKuttaIsRefusedForAPlatformTooLightForItsDamping) {
+  CdprConfig config = test::DefaultConfig();
+  config.true_robot.mass_scale = 0.005;  // 0.5 g: h c / m = 2, within RK4's bound of 2.5
+  EXPECT_EQ(FindIntegratorProblem(config), "");
+  config.true_robot.mass_scale = 0.001;
+  EXPECT_THAT(FindIntegratorProblem(config),
+              HasSubstr("the simulated platform's mass_kg (true_robot's scales applied): expected a mass of at least "
+                        "0.0004 kg"));
+  EXPECT_THAT(
+      [&] {
+        ControllerBlocks blocks;
+        blocks.slider = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Zero());
+        blocks.tension = std::make_unique<systems::ConstantVectorSource>(Eigen::Vector4d::Constant(0.7));
+        ClosedLoop loop(config, std::move(blocks));
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("ClosedLoop: the simulated platform's mass_kg")));
+  EXPECT_THAT(TrueRobotErrorOf("  inertia_scale: 0.001\n"),
+              HasSubstr("field 'true_robot.inertia_scale': expected a simulated platform with an inertia of at least "
+                        "4e-06 kg m^2"));
+  config.simulation.integrator.type = systems::IntegratorType::kCvodeBdf;
+  EXPECT_EQ(FindIntegratorProblem(config), "");
+}
+
 TEST(RobotDeviations, AMeasurementDelayShowsThePoseOfItsDelayAgo) {
   CdprConfig config = test::DefaultConfig();
   config.true_robot.measurement_delay_s = 0.02;
