@@ -31,31 +31,30 @@ py::object View(const diagrams::Diagram& diagram) { return py::cast(&diagram, py
 template <class... Args>
 py::object CallHook(const py::function& hook, const char* name, const diagrams::Diagram& diagram,
                     const systems::Context& root, Args... args) {
-  return CallWithLentContext(root, std::string("DiagramEnv's ") + name + " hook",
-                             [&](py::handle context) { return hook(View(diagram), context, args...); });
+  return CallWithLentContext(root, name, [&](py::handle context) { return hook(View(diagram), context, args...); });
 }
 
 DiagramEnv::Hooks MakeHooks(py::function reset, py::function terminated, py::function truncated,
                             std::optional<py::function> termination_reward, std::optional<py::function> after_step) {
   DiagramEnv::Hooks hooks;
   hooks.reset = [reset](const diagrams::Diagram& diagram, systems::Context* root, std::uint64_t seed) {
-    CallHook(reset, "reset", diagram, *root, seed);
+    CallHook(reset, "DiagramEnv's reset hook", diagram, *root, seed);
   };
   hooks.terminated = [terminated](const diagrams::Diagram& diagram, const systems::Context& root) {
-    return CallHook(terminated, "terminated", diagram, root).cast<bool>();
+    return CallHook(terminated, "DiagramEnv's terminated hook", diagram, root).cast<bool>();
   };
   hooks.truncated = [truncated](const diagrams::Diagram& diagram, const systems::Context& root, int steps) {
-    return CallHook(truncated, "truncated", diagram, root, steps).cast<bool>();
+    return CallHook(truncated, "DiagramEnv's truncated hook", diagram, root, steps).cast<bool>();
   };
   if (termination_reward) {
     hooks.termination_reward = [f = *termination_reward](const diagrams::Diagram& diagram, const systems::Context& root,
                                                          int steps) {
-      return CallHook(f, "termination_reward", diagram, root, steps).cast<double>();
+      return CallHook(f, "DiagramEnv's termination_reward hook", diagram, root, steps).cast<double>();
     };
   }
   if (after_step) {
     hooks.after_step = [f = *after_step](const diagrams::Diagram& diagram, const systems::Context& root) {
-      CallHook(f, "after_step", diagram, root);
+      CallHook(f, "DiagramEnv's after_step hook", diagram, root);
     };
   }
   return hooks;

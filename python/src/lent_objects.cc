@@ -72,8 +72,8 @@ const systems::Context* PointerOf(py::handle context) {
 
 }  // namespace
 
-py::object CallWithLentContext(const systems::Context& context, const std::string& callback,
-                               const std::function<py::object(py::handle)>& call) {
+py::object CallWithLentContext(const systems::Context& context, const char* callback,
+                               const std::function<py::object(py::handle)>& call, const systems::System* block) {
   py::object made = py::cast(&context, py::return_value_policy::reference);
   if (Py_REFCNT(made.ptr()) > 1) return call(made);  // a view Python had before: not lent by this call
   const py::handle view = made;
@@ -101,7 +101,8 @@ py::object CallWithLentContext(const systems::Context& context, const std::strin
     throw;
   }
   if (give_back()) {
-    throw std::logic_error(callback +
+    const std::string who = block != nullptr ? "LeafSystem '" + block->get_name() + "': " + callback : callback;
+    throw std::logic_error(who +
                            " kept the Context it was given (it is lent for the call only and has expired); keep the "
                            "values you need instead (context.get_time(), np.array(port.Eval(context)))");
   }
@@ -114,8 +115,7 @@ void LendWith(py::handle parent, py::handle view) {
 }
 
 void FillThroughCopy(Eigen::Ref<Eigen::VectorXd> buffer, const std::function<void(py::handle)>& call) {
-  py::array_t<double> array(buffer.size());
-  std::copy(buffer.data(), buffer.data() + buffer.size(), array.mutable_data());
+  py::array_t<double> array(buffer.size(), buffer.data());  // without a base: a copy NumPy owns
   call(array);
   std::copy(array.data(), array.data() + buffer.size(), buffer.data());
 }
@@ -126,9 +126,7 @@ systems::Context& MutableContextOf(py::handle context) { return const_cast<syste
 
 py::array_t<double> ValuesIn(py::handle context, const double* data, Eigen::Index size) {
   if (LendingOf(context) == nullptr) return ReadOnlyView(data, size, context);
-  py::array_t<double> copy(size);
-  std::copy(data, data + size, copy.mutable_data());
-  return copy;
+  return py::array_t<double>(size, data);  // without a base: a copy NumPy owns
 }
 
 }  // namespace rcdpr::python

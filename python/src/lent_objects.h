@@ -27,10 +27,12 @@
 
 namespace rcdpr::python {
 
-// Calls `call` with a lent view of `context` and returns what it returns; `callback` names the
-// callback in the error raised when it kept the view.
-pybind11::object CallWithLentContext(const systems::Context& context, const std::string& callback,
-                                     const std::function<pybind11::object(pybind11::handle)>& call);
+// Calls `call` with a lent view of `context` and returns what it returns. The error raised when
+// the callback kept the view names it: "LeafSystem '<block's name>': <callback>" for a block's
+// (`block` given), else `callback` alone (built only then: this runs at every call).
+pybind11::object CallWithLentContext(const systems::Context& context, const char* callback,
+                                     const std::function<pybind11::object(pybind11::handle)>& call,
+                                     const systems::System* block = nullptr);
 
 // Calls `call` with a NumPy array holding `buffer`'s values and copies the array back into `buffer`.
 void FillThroughCopy(Eigen::Ref<Eigen::VectorXd> buffer, const std::function<void(pybind11::handle)>& call);

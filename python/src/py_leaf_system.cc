@@ -8,6 +8,20 @@
 namespace py = pybind11;
 
 namespace rcdpr::python {
+namespace {
+
+// Calls f(context, buffer) with `block`'s context and the buffer to fill, both lent for the call
+// (python/src/lent_objects.h); `callback` names it in errors.
+template <class F>
+void CallFilling(const systems::System* block, const char* callback, const F& f, const systems::Context& context,
+                 Eigen::Ref<Eigen::VectorXd> buffer) {
+  FillThroughCopy(buffer, [&](py::handle array) {
+    CallWithLentContext(
+        context, callback, [&](py::handle view) { return f(view, array); }, block);
+  });
+}
+
+}  // namespace
 
 PyLeafSystem::Callback::Callback(const PyLeafSystem* block, py::function callable) : block_(block) {
   if (py::hasattr(callable, "__self__") && py::hasattr(callable, "__func__") &&
@@ -32,10 +46,7 @@ const systems::OutputPort& PyLeafSystem::DeclarePythonOutputPort(std::string nam
   return DeclareVectorOutputPort(
       std::move(name), size,
       [this, callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> value) {
-        FillThroughCopy(value, [&](py::handle buffer) {
-          CallWithLentContext(context, Describe("an output's calc"),
-                              [&](py::handle view) { return callback(view, buffer); });
-        });
+        CallFilling(this, "an output's calc", callback, context, value);
       },
       std::move(prerequisites));
 }
@@ -45,30 +56,27 @@ void PyLeafSystem::DeclarePythonPeriodicDiscreteUpdate(double period_s, double o
   Callback callback(this, std::move(update));
   DeclarePeriodicDiscreteUpdate(period_s, offset_s, group,
                                 [this, callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-                                  FillThroughCopy(next, [&](py::handle buffer) {
-                                    CallWithLentContext(context, Describe("a periodic discrete update"),
-                                                        [&](py::handle view) { return callback(view, buffer); });
-                                  });
+                                  CallFilling(this, "a periodic discrete update", callback, context, next);
                                 });
 }
 
 void PyLeafSystem::DeclarePythonPeriodicPublish(double period_s, double offset_s, py::function publish) {
   Callback callback(this, std::move(publish));
   DeclarePeriodicPublish(period_s, offset_s, [this, callback](const systems::Context& context) {
-    CallWithLentContext(context, Describe("a periodic publish"), callback);
+    CallWithLentContext(context, "a periodic publish", callback, this);
   });
 }
 
 void PyLeafSystem::DeclarePythonPerStepPublish(py::function publish) {
   Callback callback(this, std::move(publish));
   DeclarePerStepPublish([this, callback](const systems::Context& context) {
-    CallWithLentContext(context, Describe("a per-step publish"), callback);
+    CallWithLentContext(context, "a per-step publish", callback, this);
   });
 }
 
 systems::WitnessFunction::Calc PyLeafSystem::WitnessCalc(Callback calc) const {
   return [this, calc](const systems::Context& context) {
-    return CallWithLentContext(context, Describe("a witness function"), calc).cast<double>();
+    return CallWithLentContext(context, "a witness function", calc, this).cast<double>();
   };
 }
 
@@ -77,7 +85,7 @@ void PyLeafSystem::DeclarePythonWitnessPublish(std::string name, systems::Witnes
   Callback action(this, std::move(publish));
   DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))),
                          [this, action](const systems::Context& context) {
-                           CallWithLentContext(context, Describe("a witness publish"), action);
+                           CallWithLentContext(context, "a witness publish", action, this);
                          });
 }
 
@@ -86,10 +94,7 @@ void PyLeafSystem::DeclarePythonWitnessUpdate(std::string name, systems::Witness
   Callback action(this, std::move(update));
   DeclareWitnessFunction(std::move(name), direction, WitnessCalc(Callback(this, std::move(calc))), group,
                          [this, action](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-                           FillThroughCopy(next, [&](py::handle buffer) {
-                             CallWithLentContext(context, Describe("a witness update"),
-                                                 [&](py::handle view) { return action(view, buffer); });
-                           });
+                           CallFilling(this, "a witness update", action, context, next);
                          });
 }
 
@@ -97,10 +102,7 @@ void PyLeafSystem::DeclarePythonInitializationDiscreteUpdate(int group, py::func
   Callback callback(this, std::move(update));
   DeclareInitializationDiscreteUpdate(
       group, [this, callback](const systems::Context& context, Eigen::Ref<Eigen::VectorXd> next) {
-        FillThroughCopy(next, [&](py::handle buffer) {
-          CallWithLentContext(context, Describe("an initialization update"),
-                              [&](py::handle view) { return callback(view, buffer); });
-        });
+        CallFilling(this, "an initialization update", callback, context, next);
       });
 }
 
@@ -111,14 +113,7 @@ void PyLeafSystem::DoCalcTimeDerivatives(const systems::Context& context,
     LeafSystem::DoCalcTimeDerivatives(context, derivatives);
     return;
   }
-  FillThroughCopy(derivatives, [&](py::handle buffer) {
-    CallWithLentContext(context, Describe("DoCalcTimeDerivatives"),
-                        [&](py::handle view) { return override(view, buffer); });
-  });
-}
-
-std::string PyLeafSystem::Describe(const std::string& callback) const {
-  return "LeafSystem '" + get_name() + "': " + callback;
+  CallFilling(this, "DoCalcTimeDerivatives", override, context, derivatives);
 }
 
 }  // namespace rcdpr::python

@@ -66,9 +66,6 @@ class PyLeafSystem final : public systems::LeafSystem {
 
   // A Python witness value as the framework takes it: a float (a NumPy scalar or an int will do).
   systems::WitnessFunction::Calc WitnessCalc(Callback calc) const;
-
-  // "LeafSystem '<name>': <callback>", naming a callback in errors.
-  std::string Describe(const std::string& callback) const;
 };
 
 }  // namespace rcdpr::python
