@@ -23,10 +23,10 @@
 namespace rcdpr::experiments {
 namespace {
 
-// The files a compare run writes (output_folder.h), with the temporaries of one cut off.
+// The files a compare run writes (output_folder.h), with gnuplot's data files of one cut off.
 std::vector<std::string> CompareOutputs() {
-  return {"summary.csv",      "claims.csv",       "figure8.png",    "figure8.dat.tmp", "trajectories.html",
-          "trajectory_*.csv", "trajectory_*.png", "*.geometry.tmp", "*.tmp.[0-9]*"};
+  return {"summary.csv",       "claims.csv",       "figure8.png",      "figure8.dat.tmp",
+          "trajectories.html", "trajectory_*.csv", "trajectory_*.png", "*.geometry.tmp"};
 }
 
 CommandLine MakeCompareCommandLine(const std::string& command, const ControllerRegistry& registry) {

@@ -72,7 +72,7 @@ int RunRobustnessCommand(const std::string& program, const ControllerRegistry& r
   const std::vector<RobustnessVerdict> verdicts = EvaluateRobustness(result);
   std::fputs(FormatRobustnessReport(result, verdicts).c_str(), stdout);
   const OutputFolder folder(directory, CommandText(line, arguments),
-                            {"robustness.csv", "verdicts.csv", "robustness_*.png", "*.dat.tmp", "*.tmp.[0-9]*"});
+                            {"robustness.csv", "verdicts.csv", "robustness_*.png", "*.dat.tmp"});
   const std::string runs = (directory / "robustness.csv").string();
   WriteRobustnessCsv(result, runs);
   const std::string verdicts_csv = (directory / "verdicts.csv").string();

@@ -273,7 +273,7 @@ int RunSimulateCommand(const std::string& program, const ControllerRegistry& reg
 
   const std::filesystem::path directory = line.Get("out");
   const OutputFolder folder(directory, CommandText(line, arguments),
-                            {"log.csv", "trajectory.png", "trajectory.html", "*.geometry.tmp", "*.tmp.[0-9]*"});
+                            {"log.csv", "trajectory.png", "trajectory.html", "*.geometry.tmp"});
   const std::string log_csv = (directory / "log.csv").string();
   WriteClosedLoopLog(log_csv, log);
   PrintSummary(metrics, request, run);

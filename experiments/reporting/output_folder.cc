@@ -29,6 +29,15 @@ std::vector<std::string> ListedFiles(const fs::path& manifest) {
   return files;
 }
 
+// The output a file stands for: itself, or for WriteFileAtomically's temporary of an output
+// ("<output>.tmp.<process id>", left by a run cut off) that output.
+std::string OutputOf(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at + 5 == name.size()) return name;
+  const bool process_id = name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+  return process_id ? name.substr(0, at) : name;
+}
+
 void RemoveOutput(const fs::path& file) {
   std::error_code error;
   if (fs::is_directory(fs::symlink_status(file, error))) return;  // a folder is never an output
@@ -60,8 +69,9 @@ std::vector<std::string> OutputFolder::OwnFiles() const {
   for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
-    const bool matches = std::any_of(patterns_.begin(), patterns_.end(), [&name](const std::string& pattern) {
-      return fnmatch(pattern.c_str(), name.c_str(), 0) == 0;
+    const std::string output = OutputOf(name);
+    const bool matches = std::any_of(patterns_.begin(), patterns_.end(), [&output](const std::string& pattern) {
+      return fnmatch(pattern.c_str(), output.c_str(), 0) == 0;
     });
     if (matches) files.push_back(name);
   }

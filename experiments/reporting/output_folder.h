@@ -14,7 +14,8 @@ namespace rcdpr::experiments {
 // Claiming the folder (the constructor; once the run's inputs are known to be good, before it
 // writes anything) removes every earlier output: the files the manifest of the run before lists
 // (`outputs.txt`, whatever command wrote it), and the files named as this command's outputs are
-// (`patterns`, e.g. "trajectory_*"), manifest or not. It then writes the manifest with "status:
+// (`patterns`, e.g. "trajectory_*", and the atomic-write temporaries of such files that a run cut
+// off left), manifest or not. It then writes the manifest with "status:
 // running". Finish() rewrites it with "status: complete" and the files this run wrote, which are
 // the ones matching `patterns` now. Files of other names are never touched; a run cut off leaves
 // "running" in the manifest.
@@ -25,8 +26,6 @@ class OutputFolder {
   // `command` is the command line recorded in the manifest. Throws std::runtime_error ("--out:
   // ...") when the folder cannot be created or an earlier output cannot be removed.
   OutputFolder(std::filesystem::path directory, std::string command, std::vector<std::string> patterns);
-
-  const std::filesystem::path& directory() const { return directory_; }
 
   // Records the run's outputs in the manifest; returns their names (sorted).
   std::vector<std::string> Finish() const;

@@ -34,6 +34,8 @@ TEST(OutputFolder, RemovesTheEarlierRunsOutputsAndNothingElse) {
   const fs::path folder = Folder("earlier");
   Touch(folder / "summary.csv");
   Touch(folder / "trajectory_pi1.csv");    // this command's name, no manifest needed
+  Touch(folder / "summary.csv.tmp.4242");  // the temporary of one, left by a run cut off
+  Touch(folder / "notes.txt.tmp.4242");    // the user's
   Touch(folder / "robustness.csv");        // another command's output, listed in its manifest
   Touch(folder / "notes.txt");             // the user's
   Touch(folder / "trajectory_notes.txt");  // not this command's pattern
@@ -43,6 +45,8 @@ TEST(OutputFolder, RemovesTheEarlierRunsOutputsAndNothingElse) {
   const OutputFolder claimed(folder, "rcdpr compare --only pi0", {"summary.csv", "trajectory_*.csv"});
   EXPECT_FALSE(fs::exists(folder / "summary.csv"));
   EXPECT_FALSE(fs::exists(folder / "trajectory_pi1.csv"));
+  EXPECT_FALSE(fs::exists(folder / "summary.csv.tmp.4242"));
+  EXPECT_TRUE(fs::exists(folder / "notes.txt.tmp.4242"));
   EXPECT_FALSE(fs::exists(folder / "robustness.csv"));
   EXPECT_TRUE(fs::exists(folder / "notes.txt"));
   EXPECT_TRUE(fs::exists(folder / "trajectory_notes.txt"));
