@@ -60,7 +60,7 @@ endif()
 # /usr/bin/python3, unless -DPython3_EXECUTABLE=... names another. Not by default in a sanitizer
 # build (-DRCDPR_BUILD_PYTHON=ON builds it, and tests/python preloads the sanitizer runtimes; the
 # debug-asan preset does, so that the pytest suite runs under ASan and UBSan: 3.4 CPU minutes of
-# compilation, 15 s of tests), nor in the fuzzing build.
+# compilation and 15 s of tests, README "Python"), nor in the fuzzing build.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()

@@ -112,7 +112,7 @@ hostile_case(config_zero_mass 1 "field 'robot.mass_kg': expected a mass > 0 kg, 
   simulate --config ${in}/zero_mass.yaml --out ${out}/e --no-plot)
 hostile_case(config_not_yaml 1 "not_yaml.yaml:[0-9]+: invalid YAML"
   simulate --config ${in}/not_yaml.yaml --out ${out}/e --no-plot)
-hostile_case(config_missing 1 "no_such.yaml"
+hostile_case(config_missing 1 "no_such.yaml: cannot open the configuration file \\(No such file or directory\\)"
   simulate --config ${in}/no_such.yaml --out ${out}/e --no-plot)
 hostile_case(policy_cut_short 1 "tau.policy' is truncated or corrupt"
   simulate --controller pi1 --policies ${in}/cut_policy --out ${out}/e --no-plot)
@@ -128,5 +128,5 @@ hostile_case(negative_seed 2 "'--seed' expects an integer in \\[0, 1844674407370
 hostile_case(negative_workers 2 "'--workers' expects an integer in \\[0, 4096\\], got '-1'"
   compare --workers -1 --out ${out}/e)
 hostile_case(unknown_controller 2 "--controller: no controller 'pi9'" simulate --controller pi9 --out ${out}/e)
-hostile_case(malformed_bound 2 "--expect" simulate --expect "rmse_mm<<1" --out ${out}/e --no-plot)
+hostile_case(malformed_bound 2 "--expect: 'rmse_mm<<1' needs a number after '<'" simulate --expect "rmse_mm<<1" --out ${out}/e --no-plot)
 hostile_case(unknown_command 2 "rcdpr: unknown command 'fly'" fly)

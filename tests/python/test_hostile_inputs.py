@@ -53,6 +53,7 @@ def test_connecting_ports_of_different_sizes_names_both():
     builder = diagrams.DiagramBuilder()
     source = builder.AddSystem(systems.ConstantVectorSource(np.zeros(3)))
     gain = builder.AddSystem(systems.Gain(1.0, 2))
-    with pytest.raises(Exception, match="size"):
-        builder.Connect(source, gain)
+    builder.Connect(source, gain)  # the builder collects the wiring's problems; Build names them all
+    with pytest.raises(RuntimeError, match=r"mismatched sizes connecting output port 'y' \(size 3\) of system "
+                                           r"'constant' to input port 'u' \(size 2\) of system 'gain'"):
         builder.Build("mismatched")
